@@ -759,7 +759,9 @@ pub fn to_rgba8(c: Vec3) -> [u8; 4] {
 /// One channel in [0, 1] to 0–255; NaN gives 0 (the cast saturates and maps NaN to 0).
 #[inline(always)]
 fn channel(x: f32) -> u8 {
-    (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    // Through i32: the saturating float-to-i32 cast vectorises, the one to u8 does not. The
+    // value is in [0.5, 255.5] (or NaN, which both casts map to 0), so the result is the same.
+    (x.clamp(0.0, 1.0) * 255.0 + 0.5) as i32 as u8
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -833,11 +835,13 @@ pub(crate) fn power(x: f32, n: f32) -> f32 {
 #[inline(always)]
 fn nrm3(x: f32, y: f32, z: f32) -> (f32, f32, f32) {
     let rcp = 1.0 / (x * x + y * y + z * z).sqrt();
-    if rcp.is_finite() && rcp > 0.0 {
-        (x * rcp, y * rcp, z * rcp)
-    } else {
-        (0.0, 0.0, 0.0)
-    }
+    // `&`, not `&&`: no branch, so the batch loops vectorise (selects per lane).
+    let ok = rcp.is_finite() & (rcp > 0.0);
+    (
+        if ok { x * rcp } else { 0.0 },
+        if ok { y * rcp } else { 0.0 },
+        if ok { z * rcp } else { 0.0 },
+    )
 }
 
 #[inline(always)]

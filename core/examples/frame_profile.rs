@@ -1,0 +1,26 @@
+//! Renders frames of the bench scene in a loop, for profilers (`valgrind --tool=callgrind`,
+//! `perf`): `cargo run --release -p cg-core --example frame_profile -- DISTANCE FRAMES THREADS`.
+
+use cg_core::render::bench::BenchScene;
+use cg_core::render::{Framebuffer, Mesh, Renderer, Workers};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let distance: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3.6);
+    let frames: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(20);
+    let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let mut scene = BenchScene::new(Mesh::bench_default(), distance);
+    let mut renderer = Renderer::new(Workers::new(threads));
+    let Ok(mut fb) = Framebuffer::new(1024, 768) else {
+        return;
+    };
+    let mut covered = 0;
+    let start = std::time::Instant::now();
+    for i in 0..frames {
+        if let Ok(f) = scene.render(&mut renderer, i, &mut fb) {
+            covered = f.stats.covered_pixels;
+        }
+    }
+    let ms = start.elapsed().as_secs_f64() * 1000.0 / frames as f64;
+    println!("distance {distance}: {ms:.2} ms/frame (mean), covered {covered}");
+}

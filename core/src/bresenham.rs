@@ -486,9 +486,23 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
     })
 }
 
-/// Bresenham's pixels without a trace (for previews and large lines).
-pub fn line_pixels(from: [i64; 2], to: [i64; 2], ties: Ties) -> Vec<[i64; 2]> {
+/// Bresenham's pixels without a trace (for previews and large lines). The same input checks as
+/// [`bresenham`]: coordinates within ±[`MAX_COORD`], at most [`MAX_PIXELS`] pixels.
+pub fn line_pixels(
+    from: [i64; 2],
+    to: [i64; 2],
+    ties: Ties,
+) -> Result<Vec<[i64; 2]>, BresenhamError> {
+    for c in [from[0], from[1], to[0], to[1]] {
+        if !(-MAX_COORD..=MAX_COORD).contains(&c) {
+            return Err(BresenhamError::OutOfRange(c));
+        }
+    }
     let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+    let count = dx.abs().max(dy.abs()) + 1;
+    if count > MAX_PIXELS {
+        return Err(BresenhamError::TooLong(count));
+    }
     let swap_xy = dy.abs() > dx.abs();
     let (mut a0, mut b0, mut a1, mut b1) = if swap_xy {
         (from[1], from[0], to[1], to[0])
@@ -525,7 +539,7 @@ pub fn line_pixels(from: [i64; 2], to: [i64; 2], ties: Ties) -> Vec<[i64; 2]> {
     if reversed {
         out.reverse();
     }
-    out
+    Ok(out)
 }
 
 /// Named example inputs, including the edge cases of the lesson: `(message key, input)`.
@@ -824,7 +838,10 @@ mod tests {
             ([2, 2], [-6, 2]),
         ] {
             for ties in [Ties::Ne, Ties::E] {
-                assert_eq!(line_pixels(from, to, ties), run(from, to, ties).pixels);
+                assert_eq!(
+                    line_pixels(from, to, ties).expect("in range"),
+                    run(from, to, ties).pixels
+                );
             }
         }
     }
@@ -843,5 +860,14 @@ mod tests {
             ties: Ties::Ne,
         });
         assert!(matches!(r, Err(BresenhamError::TooLong(_))));
+        // The untraced version checks the same: no overflow for i64 extremes.
+        assert_eq!(
+            line_pixels([0, 0], [i64::MIN, i64::MAX], Ties::Ne),
+            Err(BresenhamError::OutOfRange(i64::MIN))
+        );
+        assert!(matches!(
+            line_pixels([-MAX_COORD, 0], [MAX_COORD, 0], Ties::E),
+            Err(BresenhamError::TooLong(_))
+        ));
     }
 }

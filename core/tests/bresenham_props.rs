@@ -340,7 +340,7 @@ proptest! {
         let b = run(from, to, ties);
         check_geometry(from, to, &b.pixels)?;
         prop_assert_eq!(&b.pixels, &reference(from, to, ties));
-        prop_assert_eq!(&line_pixels(from, to, ties), &b.pixels);
+        prop_assert_eq!(&line_pixels(from, to, ties).expect("in range"), &b.pixels);
         let mut order = b.pixels.clone();
         if b.reduction.reversed {
             order.reverse();

@@ -102,7 +102,7 @@ fn slopes_0_to_1_equal_skimage_exactly() {
             l.from, l.to, l.note
         );
         assert_eq!(
-            line_pixels(l.from, l.to, Ties::Ne),
+            line_pixels(l.from, l.to, Ties::Ne).expect("in range"),
             l.pixels,
             "line_pixels() vs skimage for {:?} → {:?} ({})",
             l.from,
@@ -132,7 +132,10 @@ fn ties_e_differs_from_skimage_exactly_where_a_tie_occurs() {
     for l in &r.lines {
         let ne = run(l.from, l.to, Ties::Ne);
         let e = run(l.from, l.to, Ties::E);
-        assert_eq!(e.pixels, line_pixels(l.from, l.to, Ties::E));
+        assert_eq!(
+            e.pixels,
+            line_pixels(l.from, l.to, Ties::E).expect("in range")
+        );
         let tie = ties_in_table(&ne) > 0;
         assert_eq!(
             e.pixels != l.pixels,
@@ -173,7 +176,10 @@ fn all_octants_against_skimage() {
     let (mut reversed_with_tie, mut with_ties) = (0, 0);
     for l in &r.octants {
         let b = run(l.from, l.to, Ties::Ne);
-        assert_eq!(b.pixels, line_pixels(l.from, l.to, Ties::Ne));
+        assert_eq!(
+            b.pixels,
+            line_pixels(l.from, l.to, Ties::Ne).expect("in range")
+        );
         let tie = ties_in_table(&b) > 0;
         with_ties += usize::from(tie);
         if b.reduction.reversed {

@@ -711,6 +711,14 @@ pub fn homogeneous_presets() -> Vec<(&'static str, HomogeneousInput)> {
             ])),
         ),
         (
+            "clip.preset.hom.triangle_near",
+            mk(Primitive::Triangle([
+                v("0", "0", "0", "2"),
+                v("0.5", "0", "-3", "1"),
+                v("0", "0.5", "-2", "1"),
+            ])),
+        ),
+        (
             "clip.preset.hom.triangle_behind",
             mk(Primitive::Triangle([
                 v("0", "0", "0", "1"),
@@ -724,6 +732,7 @@ pub fn homogeneous_presets() -> Vec<(&'static str, HomogeneousInput)> {
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
+    use super::super::polygon::ShCase;
     use super::*;
 
     fn v(x: &str, y: &str, z: &str, w: &str) -> Point4 {
@@ -848,6 +857,50 @@ mod tests {
             assert!(c.clip[3] > Rational::ZERO);
             assert!(in_cube(&c.ndc.unwrap()));
         }
+    }
+
+    /// Worked by hand: A = (0, 0, 0, 2), B = (0.5, 0, −3, 1), C = (0, 0.5, −2, 1) cross the near
+    /// plane. L, R, B, T, F keep every vertex; N (w + z: A 2, B −2, C −1): (C, A) out → in,
+    /// α = −1/(−1 − 2) = 1/3, I = (0, 1/3, −4/3, 4/3); (A, B) in → out, α = 2/(2 + 2) = 1/2,
+    /// I = (0.25, 0, −1.5, 1.5); (B, C) out → out. After the divide: (0, 1/4, −1), (0, 0, 0),
+    /// (1/6, 0, −1): both new vertices lie on the near plane z = −1.
+    #[test]
+    fn hand_worked_triangle_through_the_near_plane() {
+        let (_, input) = homogeneous_presets()
+            .into_iter()
+            .find(|(k, _)| *k == "clip.preset.hom.triangle_near")
+            .unwrap();
+        let h = clip_homogeneous(&input).unwrap();
+        assert_eq!(h.wec[1], [q("1.5"), q("0.5"), q("1"), q("1"), q("-2"), q("4")]);
+        assert_eq!(
+            h.outcodes[2].bits(BitOrder::Lrbt, &Edge::CLIP_SPACE),
+            "000010"
+        );
+        let n = &h.stages[4];
+        assert_eq!(
+            n.pairs.iter().map(|p| p.case).collect::<Vec<_>>(),
+            vec![ShCase::OutIn, ShCase::InOut, ShCase::OutOut]
+        );
+        assert_eq!(n.pairs[0].alpha, Some(q("1/3")));
+        assert_eq!(n.pairs[1].alpha, Some(q("1/2")));
+        let clip: Vec<Point4> = h.clipped.iter().map(|c| c.clip).collect();
+        assert_eq!(
+            clip,
+            vec![
+                v("0", "1/3", "-4/3", "4/3"),
+                v("0", "0", "0", "2"),
+                v("0.25", "0", "-1.5", "1.5"),
+            ]
+        );
+        let ndc: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.unwrap()).collect();
+        assert_eq!(
+            ndc,
+            vec![
+                [q("0"), q("1/4"), q("-1")],
+                [q("0"), q("0"), q("0")],
+                [q("1/6"), q("0"), q("-1")],
+            ]
+        );
     }
 
     #[test]

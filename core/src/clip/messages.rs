@@ -4,6 +4,72 @@ use crate::i18n::{Entry, e};
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    // Errors (the English text is the `Display` text of `ClipError`).
+    e(
+        "clip.err.degenerate_window",
+        "window: {axis}_max ({max}) must be greater than {axis}_min ({min})",
+        "Fenster: {axis}_max ({max}) muss größer als {axis}_min ({min}) sein",
+    ),
+    e(
+        "clip.err.too_few.polygon",
+        "the polygon needs at least three vertices, got {count}",
+        "das Polygon braucht mindestens drei Eckpunkte, es hat {count}",
+    ),
+    e(
+        "clip.err.too_few.clip",
+        "the clip polygon needs at least three vertices, got {count}",
+        "das Clip-Polygon braucht mindestens drei Eckpunkte, es hat {count}",
+    ),
+    e(
+        "clip.err.too_many.polygon",
+        "the polygon has {count} vertices; at most {max} are accepted",
+        "das Polygon hat {count} Eckpunkte; höchstens {max} sind erlaubt",
+    ),
+    e(
+        "clip.err.too_many.clip",
+        "the clip polygon has {count} vertices; at most {max} are accepted",
+        "das Clip-Polygon hat {count} Eckpunkte; höchstens {max} sind erlaubt",
+    ),
+    e(
+        "clip.err.out_of_range",
+        "coordinate {c} is outside the range ±{max}",
+        "die Koordinate {c} liegt außerhalb des Bereichs ±{max}",
+    ),
+    e(
+        "clip.err.repeated",
+        "the clip polygon is degenerate: Q{first} and Q{second} are the same point {point}; give each vertex once",
+        "das Clip-Polygon ist entartet: Q{first} und Q{second} sind derselbe Punkt {point}; jeden Eckpunkt nur einmal angeben",
+    ),
+    e(
+        "clip.err.collinear",
+        "the clip polygon is degenerate: its vertices lie on one line (area 0)",
+        "das Clip-Polygon ist entartet: seine Eckpunkte liegen auf einer Geraden (Fläche 0)",
+    ),
+    e(
+        "clip.err.not_convex",
+        "the clip polygon is not convex: Q{vertex} lies outside the line through its edge Q{edge_from}Q{edge_to}; Sutherland–Hodgman needs a convex clip polygon",
+        "das Clip-Polygon ist nicht konvex: Q{vertex} liegt außerhalb der Geraden durch seine Kante Q{edge_from}Q{edge_to}; Sutherland–Hodgman braucht ein konvexes Clip-Polygon",
+    ),
+    e(
+        "clip.err.zero_homogeneous",
+        "vertex {i} is (0, 0, 0, 0), which is no point in homogeneous coordinates",
+        "Eckpunkt {i} ist (0, 0, 0, 0), das ist kein Punkt in homogenen Koordinaten",
+    ),
+    e(
+        "clip.err.division_by_zero",
+        "division by zero",
+        "Division durch null",
+    ),
+    e(
+        "clip.err.overflow",
+        "the numbers are too large for exact arithmetic",
+        "die Zahlen sind zu groß für exakte Arithmetik",
+    ),
+    e(
+        "clip.err.parse",
+        "'{text}' is not a number",
+        "'{text}' ist keine Zahl",
+    ),
     // Edges and columns.
     e("clip.edge.l", "left", "links"),
     e("clip.edge.r", "right", "rechts"),
@@ -735,6 +801,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "clip.preset.hom.triangle_outside",
         "A triangle outside R",
         "Ein Dreieck außerhalb von R",
+    ),
+    e(
+        "clip.preset.hom.triangle_near",
+        "A triangle through the near plane",
+        "Ein Dreieck durch die vordere Ebene",
     ),
     e(
         "clip.preset.hom.triangle_behind",

@@ -44,6 +44,7 @@ pub use polygon::{
     ShPair, ShStage, clip_polygon, polygon_presets,
 };
 
+use crate::i18n::Message;
 use crate::rational::{Rational, RationalError};
 use crate::trace::Value;
 use serde::{Deserialize, Serialize};
@@ -275,6 +276,63 @@ pub enum ClipError {
     /// Exact arithmetic failed.
     #[error(transparent)]
     Arithmetic(#[from] RationalError),
+}
+
+impl ClipError {
+    /// The error as a catalogue message, so the app can show it in German or English; its
+    /// English text is the `Display` text.
+    pub fn message(&self) -> Message {
+        let what = |what: &str| if what == "polygon" { "polygon" } else { "clip" };
+        match self {
+            ClipError::DegenerateWindow { axis, min, max } => {
+                Message::new("clip.err.degenerate_window")
+                    .arg("axis", *axis)
+                    .arg("min", min.as_str())
+                    .arg("max", max.as_str())
+            }
+            ClipError::TooFewVertices { what: w, count } => {
+                Message::new(&format!("clip.err.too_few.{}", what(w))).arg("count", *count)
+            }
+            ClipError::TooManyVertices { what: w, count } => {
+                Message::new(&format!("clip.err.too_many.{}", what(w)))
+                    .arg("count", *count)
+                    .arg("max", MAX_VERTICES)
+            }
+            ClipError::OutOfRange(c) => Message::new("clip.err.out_of_range")
+                .arg("c", c.as_str())
+                .arg("max", MAX_COORD),
+            ClipError::RepeatedClipVertex {
+                first,
+                second,
+                point,
+            } => Message::new("clip.err.repeated")
+                .arg("first", *first)
+                .arg("second", *second)
+                .arg("point", point.as_str()),
+            ClipError::CollinearClipPolygon => Message::new("clip.err.collinear"),
+            ClipError::NotConvex {
+                vertex,
+                edge_from,
+                edge_to,
+            } => Message::new("clip.err.not_convex")
+                .arg("vertex", *vertex)
+                .arg("edge_from", *edge_from)
+                .arg("edge_to", *edge_to),
+            ClipError::ZeroHomogeneous(i) => Message::new("clip.err.zero_homogeneous").arg("i", *i),
+            ClipError::Arithmetic(e) => Message::new(match e {
+                RationalError::DivisionByZero => "clip.err.division_by_zero",
+                RationalError::Overflow => "clip.err.overflow",
+                RationalError::Parse(_) => "clip.err.parse",
+            })
+            .arg(
+                "text",
+                match e {
+                    RationalError::Parse(t) => t.as_str(),
+                    _ => "",
+                },
+            ),
+        }
+    }
 }
 
 /// A window `[x_min, x_max] × [y_min, y_max]`.
@@ -681,6 +739,69 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The catalogue message of every error renders, in English, exactly the `Display` text,
+    /// and has a German text of its own.
+    #[test]
+    fn error_messages_match_display_and_are_translated() {
+        let errors = [
+            ClipError::DegenerateWindow {
+                axis: "x",
+                min: "1".into(),
+                max: "0".into(),
+            },
+            ClipError::TooFewVertices {
+                what: "polygon",
+                count: 2,
+            },
+            ClipError::TooFewVertices {
+                what: "clip polygon",
+                count: 1,
+            },
+            ClipError::TooManyVertices {
+                what: "polygon",
+                count: 1001,
+            },
+            ClipError::TooManyVertices {
+                what: "clip polygon",
+                count: 1002,
+            },
+            ClipError::OutOfRange("10000000".into()),
+            ClipError::RepeatedClipVertex {
+                first: 2,
+                second: 3,
+                point: "(1, 0)".into(),
+            },
+            ClipError::CollinearClipPolygon,
+            ClipError::NotConvex {
+                vertex: 4,
+                edge_from: 2,
+                edge_to: 3,
+            },
+            ClipError::ZeroHomogeneous(1),
+            ClipError::Arithmetic(RationalError::DivisionByZero),
+            ClipError::Arithmetic(RationalError::Overflow),
+            ClipError::Arithmetic(RationalError::Parse("x".into())),
+        ];
+        for e in errors {
+            let m = e.message();
+            assert_eq!(m.render(crate::Lang::En), e.to_string());
+            let de = m.render(crate::Lang::De);
+            assert_ne!(de, e.to_string(), "{de}");
+            assert!(!de.contains('{'), "{de}");
+        }
+        let de = ClipError::NotConvex {
+            vertex: 4,
+            edge_from: 2,
+            edge_to: 3,
+        }
+        .message()
+        .render(crate::Lang::De);
+        assert_eq!(
+            de,
+            "das Clip-Polygon ist nicht konvex: Q4 liegt außerhalb der Geraden durch seine Kante Q2Q3; Sutherland–Hodgman braucht ein konvexes Clip-Polygon"
+        );
     }
 
     #[test]

@@ -1298,6 +1298,74 @@ mod tests {
         );
     }
 
+    /// Sutherland–Hodgman against NDC in doubles, with the edge's coordinate set exactly after
+    /// each intersection (the lesson's snapping pitfall).
+    fn sh_f64(poly: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        let edges: [(fn([f64; 2]) -> f64, usize, f64); 4] = [
+            (|p| p[0] + 1.0, 0, -1.0),
+            (|p| 1.0 - p[0], 0, 1.0),
+            (|p| p[1] + 1.0, 1, -1.0),
+            (|p| 1.0 - p[1], 1, 1.0),
+        ];
+        let mut list = poly.to_vec();
+        for (wec, axis, value) in edges {
+            let n = list.len();
+            let mut out = Vec::new();
+            for i in 0..n {
+                let (s, e) = (list[(i + n - 1) % n], list[i]);
+                let (ws, we) = (wec(s), wec(e));
+                let cut = || {
+                    let a = ws / (ws - we);
+                    let mut p = [s[0] + a * (e[0] - s[0]), s[1] + a * (e[1] - s[1])];
+                    p[axis] = value;
+                    p
+                };
+                match (ws >= 0.0, we >= 0.0) {
+                    (true, true) => out.push(e),
+                    (false, true) => {
+                        if we != 0.0 {
+                            out.push(cut());
+                        }
+                        out.push(e);
+                    }
+                    (true, false) => {
+                        if ws != 0.0 {
+                            out.push(cut());
+                        }
+                    }
+                    (false, false) => {}
+                }
+            }
+            list = out;
+        }
+        list
+    }
+
+    /// The numbers of the lesson's pitfall "snapping after α-clipping".
+    #[test]
+    #[allow(clippy::float_cmp)]
+    fn snapping_pitfall_in_doubles() {
+        // (−0.9, −0.5) → (1.2, −0.5) against R: I lands outside R without the assignment.
+        let (ws, we) = (1.0 - -0.9_f64, 1.0 - 1.2_f64);
+        let a = ws / (ws - we);
+        assert_eq!(a, 0.904_761_904_761_904_9);
+        assert_eq!(-0.9 + a * (1.2 - -0.9), 1.000_000_000_000_000_4);
+        // The triangle through the corner (1, 1): 4 vertices exactly, 5 in doubles.
+        let exact = run(vec![p("-1", "-0.7"), p("3", "2.7"), p("-0.5", "-0.8")], ndc());
+        assert_eq!(
+            exact.polygon,
+            vec![p("-1", "-0.7"), p("1", "1"), p("1", "0.7"), p("-0.5", "-0.8")]
+        );
+        assert_eq!(exact.stages[1].output[1], p("1", "1"));
+        // At T the corner has wec 0: inside, nothing new.
+        let t = &exact.stages[3].pairs[1];
+        assert_eq!((t.e, t.wec_e, t.case), (p("1", "1"), Rational::ZERO, ShCase::InIn));
+        let doubles = sh_f64(&[[-1.0, -0.7], [3.0, 2.7], [-0.5, -0.8]]);
+        assert_eq!(doubles.len(), 5);
+        assert_eq!(doubles[1], [0.999_999_999_999_999_8, 1.0]);
+        assert_eq!(doubles[2], [1.0, 1.0]);
+    }
+
     #[test]
     fn formulas() {
         assert_eq!(

@@ -3,7 +3,9 @@
 
 use crate::commands::{self, Command};
 use crate::panels::bresenham::BresenhamPanel;
+use crate::panels::clip_homogeneous::ClipHomogeneousPanel;
 use crate::panels::clip_line::ClipLinePanel;
+use crate::panels::clip_polygon::ClipPolygonPanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -56,6 +58,10 @@ pub struct Saved {
     pub wtv: WtvPanel,
     /// The line clipping panel's inputs.
     pub clip_line: ClipLinePanel,
+    /// The polygon clipping panel's inputs.
+    pub clip_polygon: ClipPolygonPanel,
+    /// The homogeneous clipping panel's inputs.
+    pub clip_homogeneous: ClipHomogeneousPanel,
 }
 
 /// A message shown for a while in the corner.
@@ -83,6 +89,10 @@ pub struct WorkbenchApp {
     pub wtv: WtvPanel,
     /// Panel 7.1.
     pub clip_line: ClipLinePanel,
+    /// Panel 7.1, polygons.
+    pub clip_polygon: ClipPolygonPanel,
+    /// Panel 7.1, clip space.
+    pub clip_homogeneous: ClipHomogeneousPanel,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -105,6 +115,8 @@ impl WorkbenchApp {
             bresenham: saved.bresenham,
             wtv: saved.wtv,
             clip_line: saved.clip_line,
+            clip_polygon: saved.clip_polygon,
+            clip_homogeneous: saved.clip_homogeneous,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -153,12 +165,16 @@ impl WorkbenchApp {
             bresenham: &'a BresenhamPanel,
             wtv: &'a WtvPanel,
             clip_line: &'a ClipLinePanel,
+            clip_polygon: &'a ClipPolygonPanel,
+            clip_homogeneous: &'a ClipHomogeneousPanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
             bresenham: &self.bresenham,
             wtv: &self.wtv,
             clip_line: &self.clip_line,
+            clip_polygon: &self.clip_polygon,
+            clip_homogeneous: &self.clip_homogeneous,
         })
         .unwrap_or_default()
     }
@@ -176,6 +192,8 @@ impl WorkbenchApp {
             PanelId::Bresenham => &mut self.bresenham,
             PanelId::Wtv => &mut self.wtv,
             PanelId::ClipLine => &mut self.clip_line,
+            PanelId::ClipPolygon => &mut self.clip_polygon,
+            PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
         }
     }
 
@@ -184,6 +202,8 @@ impl WorkbenchApp {
             PanelId::Bresenham => &self.bresenham,
             PanelId::Wtv => &self.wtv,
             PanelId::ClipLine => &self.clip_line,
+            PanelId::ClipPolygon => &self.clip_polygon,
+            PanelId::ClipHomogeneous => &self.clip_homogeneous,
         }
     }
 

@@ -3,7 +3,10 @@
 //! pseudocode, the variables, the explanation, the player and the trace table in their places.
 
 pub mod bresenham;
+mod clip_draw;
+pub mod clip_homogeneous;
 pub mod clip_line;
+pub mod clip_polygon;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -16,6 +19,10 @@ use serde::{Deserialize, Serialize};
 pub enum PanelId {
     /// 7.1 Line clipping.
     ClipLine,
+    /// 7.1 Polygon clipping (Sutherland–Hodgman).
+    ClipPolygon,
+    /// 7.1 Clipping in homogeneous clip space.
+    ClipHomogeneous,
     /// 7.2 Window-to-viewport mapping.
     Wtv,
     /// 7.3 Line rasterisation.
@@ -25,12 +32,22 @@ pub enum PanelId {
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 3] = [PanelId::ClipLine, PanelId::Wtv, PanelId::Bresenham];
+    pub const ALL: [PanelId; 5] = [
+        PanelId::ClipLine,
+        PanelId::ClipPolygon,
+        PanelId::ClipHomogeneous,
+        PanelId::Wtv,
+        PanelId::Bresenham,
+    ];
 
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
-            PanelId::ClipLine | PanelId::Wtv | PanelId::Bresenham => {
+            PanelId::ClipLine
+            | PanelId::ClipPolygon
+            | PanelId::ClipHomogeneous
+            | PanelId::Wtv
+            | PanelId::Bresenham => {
                 (7, "Raster algorithms", "Rasteralgorithmen")
             }
         }
@@ -39,7 +56,7 @@ impl PanelId {
     /// The section number.
     pub fn section(self) -> &'static str {
         match self {
-            PanelId::ClipLine => "7.1",
+            PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
             PanelId::Wtv => "7.2",
             PanelId::Bresenham => "7.3",
         }
@@ -49,6 +66,8 @@ impl PanelId {
     pub fn title(self, lang: Lang) -> &'static str {
         match self {
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
+            PanelId::ClipPolygon => lang.pick("Polygon clipping", "Polygon-Clipping"),
+            PanelId::ClipHomogeneous => lang.pick("Homogeneous clipping", "Homogenes Clipping"),
             PanelId::Wtv => lang.pick("Window to viewport", "Fenster → Sichtbereich"),
             PanelId::Bresenham => lang.pick("Bresenham line", "Bresenham-Linie"),
         }
@@ -58,6 +77,7 @@ impl PanelId {
     pub fn lesson(self) -> &'static str {
         match self {
             PanelId::ClipLine => "clipping-lines",
+            PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",
             PanelId::Wtv => "window-viewport",
             PanelId::Bresenham => "bresenham",
         }
@@ -135,6 +155,14 @@ pub fn layout(
                 return;
             };
             let current_row = t.steps.get(step).and_then(|s| s.row);
+            // The tables live in exactly the rest of the panel: a panel takes the height of its
+            // content, so a table that is taller for one frame (a new table's sizing pass) would
+            // grow the panel for good and shrink the canvas from step to step.
+            let rect = ui.available_rect_before_wrap();
+            let mut tables_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+            tables_ui.shrink_clip_rect(rect);
+            ui.advance_cursor_after_rect(rect);
+            let ui = &mut tables_ui;
             egui::ScrollArea::horizontal()
                 .id_salt(format!("{salt}-tables-h"))
                 .show(ui, |ui| {
@@ -193,6 +221,12 @@ pub fn layout(
         .default_size(420.0)
         .min_size(300.0)
         .show(ui, |ui| {
+            // As with the tables: a long value must not widen the panel for good.
+            let rect = ui.available_rect_before_wrap();
+            let mut trace_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+            trace_ui.shrink_clip_rect(rect);
+            ui.advance_cursor_after_rect(rect);
+            let ui = &mut trace_ui;
             egui::ScrollArea::vertical()
                 .id_salt(format!("{salt}-trace-scroll"))
                 .show(ui, |ui| {

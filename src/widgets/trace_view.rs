@@ -61,20 +61,26 @@ pub fn variables_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, decimals: usi
         return;
     };
     let prev = step.checked_sub(1).and_then(|p| trace.steps.get(p));
+    // Long values (lists of points) wrap inside the panel.
+    let width = (ui.available_width() - 90.0).max(120.0);
     egui::Grid::new("vars")
         .num_columns(2)
         .spacing([12.0, 4.0])
+        .max_col_width(width)
         .striped(true)
         .show(ui, |ui| {
             for v in &s.vars {
                 let changed = prev.and_then(|p| p.get(&v.name)) != Some(&v.value);
                 ui.label(egui::RichText::new(&v.name).monospace());
                 let value = egui::RichText::new(v.value.format(decimals)).monospace();
-                ui.label(if changed {
-                    value.strong().color(ui.visuals().warn_fg_color)
-                } else {
-                    value
-                });
+                ui.add(
+                    egui::Label::new(if changed {
+                        value.strong().color(ui.visuals().warn_fg_color)
+                    } else {
+                        value
+                    })
+                    .wrap(),
+                );
                 ui.end_row();
             }
         });

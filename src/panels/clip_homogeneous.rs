@@ -1,0 +1,899 @@
+//! Panel 7.1 (clip space): clipping a point, a segment or a triangle in homogeneous clip
+//! coordinates before the divide. Left the x–w plane (or y–w, z–w) with the wedge
+//! `−w ≤ x ≤ w`, right the same after the divide in the NDC square, below the WEC of every
+//! vertex; every plane and every pair is a step.
+
+use super::clip_draw::{
+    Labels, badge, f, grid, nice_step, show_point, subscript,
+};
+use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
+use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use crate::widgets::number::rational_edit;
+use crate::widgets::player::Player;
+use cg_core::clip::{
+    self, BitOrder, ClipError, Edge, HomogeneousClip, HomogeneousInput, Point4, Primitive,
+};
+use cg_core::i18n::text;
+use cg_core::{Lang, Rational, Trace};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// What is clipped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum PrimitiveKind {
+    /// One point.
+    Point,
+    /// A segment P1 P2.
+    Segment,
+    /// A triangle A B C.
+    #[default]
+    Triangle,
+}
+
+/// Which plane of clip space the left view shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum ViewAxis {
+    /// The plane of the current step's clipping plane (x–w for L and R, ...).
+    #[default]
+    Follow,
+    /// The x–w plane (L, R).
+    X,
+    /// The y–w plane (B, T).
+    Y,
+    /// The z–w plane (N, F).
+    Z,
+}
+
+/// The homogeneous clipping panel.
+#[derive(Serialize, Deserialize)]
+#[serde(default)]
+pub struct ClipHomogeneousPanel {
+    /// Point, segment or triangle.
+    pub kind: PrimitiveKind,
+    /// Up to three vertices `(x, y, z, w)`; a point uses the first, a segment two.
+    pub vertices: [Point4; 3],
+    /// How the six-bit outcodes are written.
+    pub bits: BitOrder,
+    /// The plane shown on the left.
+    pub axis: ViewAxis,
+    /// The step shown.
+    pub player: Player,
+    #[serde(skip)]
+    run: Option<Result<Arc<HomogeneousClip>, ClipError>>,
+    #[serde(skip)]
+    run_for: Option<HomogeneousInput>,
+    #[serde(skip)]
+    canvas: CanvasTexture,
+    #[serde(skip)]
+    pending_step: Option<usize>,
+    #[serde(skip)]
+    lang: Lang,
+}
+
+impl Default for ClipHomogeneousPanel {
+    fn default() -> Self {
+        let mut panel = Self {
+            kind: PrimitiveKind::Triangle,
+            vertices: [[Rational::ZERO; 4]; 3],
+            bits: BitOrder::Lrbt,
+            axis: ViewAxis::Follow,
+            player: Player::default(),
+            run: None,
+            run_for: None,
+            canvas: CanvasTexture::default(),
+            pending_step: None,
+            lang: Lang::De,
+        };
+        panel.set_input(&HomogeneousInput::default());
+        panel
+    }
+}
+
+/// The plane letters of a view axis: the one with `w + c` and the one with `w − c`.
+fn planes_of(axis: usize) -> (Edge, Edge) {
+    match axis {
+        0 => (Edge::L, Edge::R),
+        1 => (Edge::B, Edge::T),
+        _ => (Edge::N, Edge::F),
+    }
+}
+
+fn axis_of(plane: Edge) -> usize {
+    match plane {
+        Edge::L | Edge::R => 0,
+        Edge::B | Edge::T => 1,
+        Edge::N | Edge::F => 2,
+    }
+}
+
+fn plane_index(plane: Edge) -> usize {
+    Edge::CLIP_SPACE
+        .iter()
+        .position(|e| *e == plane)
+        .unwrap_or(0)
+}
+
+impl ClipHomogeneousPanel {
+    /// The input of the core run.
+    pub fn input(&self) -> HomogeneousInput {
+        let v = self.vertices;
+        HomogeneousInput {
+            primitive: match self.kind {
+                PrimitiveKind::Point => Primitive::Point(v[0]),
+                PrimitiveKind::Segment => Primitive::Segment([v[0], v[1]]),
+                PrimitiveKind::Triangle => Primitive::Triangle(v),
+            },
+            bits: self.bits,
+        }
+    }
+
+    /// Takes over a core input (a preset).
+    pub fn set_input(&mut self, input: &HomogeneousInput) {
+        match input.primitive {
+            Primitive::Point(p) => {
+                self.kind = PrimitiveKind::Point;
+                self.vertices[0] = p;
+            }
+            Primitive::Segment(s) => {
+                self.kind = PrimitiveKind::Segment;
+                self.vertices[..2].copy_from_slice(&s);
+            }
+            Primitive::Triangle(t) => {
+                self.kind = PrimitiveKind::Triangle;
+                self.vertices = t;
+            }
+        }
+        self.bits = input.bits;
+    }
+
+    fn update(&mut self) {
+        let input = self.input();
+        if self.run_for != Some(input) {
+            self.run = Some(clip::clip_homogeneous(&input).map(Arc::new));
+            self.run_for = Some(input);
+        }
+    }
+
+    /// The current run, if the input is valid.
+    pub fn run(&self) -> Option<&HomogeneousClip> {
+        self.run
+            .as_ref()
+            .and_then(|r| r.as_ref().ok())
+            .map(|r| &**r)
+    }
+
+    fn names(&self) -> &'static [&'static str] {
+        match self.kind {
+            PrimitiveKind::Point => &["P"],
+            PrimitiveKind::Segment => &["P1", "P2"],
+            PrimitiveKind::Triangle => &["A", "B", "C"],
+        }
+    }
+
+    /// The axis shown on the left at `step`: 0 = x, 1 = y, 2 = z.
+    pub fn shown_axis(&self, step: usize) -> usize {
+        match self.axis {
+            ViewAxis::X => 0,
+            ViewAxis::Y => 1,
+            ViewAxis::Z => 2,
+            ViewAxis::Follow => self
+                .run()
+                .and_then(|r| r.frames.get(step))
+                .and_then(|fr| fr.plane)
+                .map_or(0, axis_of),
+        }
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let before = self.input();
+        ui.vertical(|ui| {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(egui::RichText::new(lang.pick("Primitive", "Primitiv")).strong());
+                ui.radio_value(&mut self.kind, PrimitiveKind::Point, lang.pick("Point", "Punkt"));
+                ui.radio_value(
+                    &mut self.kind,
+                    PrimitiveKind::Segment,
+                    lang.pick("Segment", "Strecke"),
+                );
+                ui.radio_value(
+                    &mut self.kind,
+                    PrimitiveKind::Triangle,
+                    lang.pick("Triangle", "Dreieck"),
+                );
+                ui.add_space(12.0);
+                ui.label(lang.pick("Bit order:", "Bitreihenfolge:"));
+                ui.radio_value(&mut self.bits, BitOrder::Lrbt, "LRBTNF")
+                    .on_hover_text(lang.pick("left bit first: L", "linkes Bit zuerst: L"));
+                ui.radio_value(&mut self.bits, BitOrder::Tbrl, "FNTBRL")
+                    .on_hover_text(lang.pick("left bit first: F", "linkes Bit zuerst: F"));
+                ui.add_space(12.0);
+                let presets = clip::homogeneous_presets();
+                let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
+                if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, lang) {
+                    let bits = self.bits;
+                    self.set_input(&presets[i].1);
+                    self.bits = bits;
+                }
+            });
+            let names = self.names();
+            let warn = ui.visuals().warn_fg_color;
+            egui::Grid::new("clip-hom-vertices")
+                .spacing([6.0, 3.0])
+                .show(ui, |ui| {
+                    for (i, name) in names.iter().enumerate() {
+                        ui.label(egui::RichText::new(format!("{name} =")).strong().monospace());
+                        for (c, axis) in ["x", "y", "z", "w"].iter().enumerate() {
+                            rational_edit(
+                                ui,
+                                egui::Id::unique(("clip-hom-v", i, c)),
+                                &mut self.vertices[i][c],
+                                &format!("{axis}{}", subscript(i + 1)),
+                            );
+                        }
+                        let w = self.vertices[i][3];
+                        if w <= Rational::ZERO {
+                            ui.label(egui::RichText::new(lang.pick(
+                                "w ≤ 0: behind the eye",
+                                "w ≤ 0: hinter dem Auge",
+                            ))
+                            .color(warn));
+                        } else {
+                            ui.label("");
+                        }
+                        ui.end_row();
+                    }
+                });
+            ui.horizontal_wrapped(|ui| {
+                ui.label(lang.pick("Left view:", "Linke Ansicht:"));
+                ui.radio_value(
+                    &mut self.axis,
+                    ViewAxis::Follow,
+                    lang.pick("plane of the step", "Ebene des Schritts"),
+                );
+                ui.radio_value(&mut self.axis, ViewAxis::X, "x–w (L, R)");
+                ui.radio_value(&mut self.axis, ViewAxis::Y, "y–w (B, T)");
+                ui.radio_value(&mut self.axis, ViewAxis::Z, "z–w (N, F)");
+            });
+        });
+        if self.input() != before {
+            self.pending_step = Some(0);
+        }
+    }
+
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
+        // The controls may have changed the input during this frame.
+        self.update();
+        let full = ui.available_rect_before_wrap();
+        let n = self.names().len() as f32;
+        let strip_h = if self.run().is_some() {
+            (34.0 + 21.0 * (n + 1.0)).min(full.height() * 0.4)
+        } else {
+            0.0
+        };
+        let rect = egui::Rect::from_min_max(full.min, egui::pos2(full.max.x, full.max.y - strip_h));
+        let strip = egui::Rect::from_min_max(egui::pos2(full.min.x, rect.max.y), full.max);
+        ui.allocate_rect(rect, egui::Sense::hover());
+        let dark = ui.visuals().dark_mode;
+        let axis = self.shown_axis(step);
+        let input = self.input();
+        let key = hash_of(&(&input, step, axis, dark, lang), 83);
+        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let scene = Scene {
+            run: run.as_deref(),
+            vertices: &self.vertices[..self.names().len()],
+            names: self.names(),
+            step,
+            axis,
+            lang,
+        };
+        self.canvas.show(ui, rect, key, |p| draw(p, &scene, dark));
+        if strip_h > 0.0 {
+            ui.scope_builder(
+                egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))),
+                |ui| self.wec_ui(ui, step, lang),
+            );
+        }
+    }
+
+    /// The WEC table: one row per vertex, the current plane's column highlighted.
+    fn wec_ui(&self, ui: &mut egui::Ui, step: usize, lang: Lang) {
+        let Some(run) = self.run() else {
+            return;
+        };
+        let frame = run.frames.get(step).copied();
+        let plane = frame.and_then(|fr| fr.plane);
+        // The first steps compute one vertex's WEC each.
+        let vertex_step = (step < run.vertices.len()).then_some(step);
+        let hl = if ui.visuals().dark_mode {
+            egui::Color32::from_rgb(70, 62, 20)
+        } else {
+            egui::Color32::from_rgb(255, 240, 170)
+        };
+        let bad = ui.visuals().error_fg_color;
+        let warn = ui.visuals().warn_fg_color;
+        ui.separator();
+        ui.label(
+            egui::RichText::new(lang.pick(
+                "Window edge coordinates in clip space (inside: all ≥ 0)",
+                "Fensterkantenkoordinaten im Clip-Raum (innen: alle ≥ 0)",
+            ))
+            .strong(),
+        );
+        egui::ScrollArea::horizontal()
+            .id_salt("clip-hom-wec")
+            .show(ui, |ui| {
+                egui::Grid::new("clip-hom-wec-grid")
+                    .striped(true)
+                    .spacing([12.0, 2.0])
+                    .show(ui, |ui| {
+                        ui.label(egui::RichText::new(lang.pick("vertex", "Eckpunkt")).weak());
+                        ui.label(egui::RichText::new("(x, y, z, w)").weak());
+                        for e in Edge::CLIP_SPACE {
+                            let t = egui::RichText::new(format!(
+                                "{} {}",
+                                e.symbol(),
+                                e.clip_space_formula()
+                            ))
+                            .monospace();
+                            ui.label(if plane == Some(e) {
+                                t.strong().background_color(hl)
+                            } else {
+                                t.weak()
+                            });
+                        }
+                        ui.label(egui::RichText::new(format!(
+                            "{} {}",
+                            lang.pick("outcode", "Outcode"),
+                            run.bits.letters(&Edge::CLIP_SPACE)
+                        ))
+                        .weak());
+                        ui.label(egui::RichText::new(lang.pick("÷ w first", "zuerst ÷ w")).weak());
+                        ui.end_row();
+                        for (i, name) in self.names().iter().enumerate() {
+                            let (Some(v), Some(w), Some(oc)) =
+                                (run.vertices.get(i), run.wec.get(i), run.outcodes.get(i))
+                            else {
+                                continue;
+                            };
+                            let on = vertex_step == Some(i);
+                            let mono = |s: String| {
+                                let t = egui::RichText::new(s).monospace();
+                                if on { t.strong().background_color(hl) } else { t }
+                            };
+                            ui.label(mono((*name).to_string()));
+                            ui.label(mono(show_point(v)));
+                            for (k, val) in w.iter().enumerate() {
+                                let mut t = egui::RichText::new(display_exact(*val)).monospace();
+                                if *val < Rational::ZERO {
+                                    t = t.color(bad).strong();
+                                }
+                                if plane.is_some_and(|p| plane_index(p) == k) || on {
+                                    t = t.background_color(hl);
+                                }
+                                ui.label(t);
+                            }
+                            ui.label(mono(oc.bits(run.bits, &Edge::CLIP_SPACE)));
+                            let first = run.divided_first.get(i).copied().flatten();
+                            let cube = first.is_some_and(|d| {
+                                d.iter().all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
+                            });
+                            let misleading = cube && !oc.is_zero();
+                            let s = first.map_or_else(
+                                || lang.pick("w = 0: no divide", "w = 0: keine Division").to_string(),
+                                |d| show_point(&d),
+                            );
+                            let t = egui::RichText::new(if misleading {
+                                format!(
+                                    "{s}  {}",
+                                    lang.pick("⚠ in the cube, yet outside", "⚠ im Würfel, aber außen")
+                                )
+                            } else {
+                                s
+                            })
+                            .monospace();
+                            ui.label(if misleading { t.color(warn) } else { t.weak() });
+                            ui.end_row();
+                        }
+                    });
+            });
+    }
+}
+
+fn display_exact(r: Rational) -> String {
+    cg_core::Value::exact(r).to_string()
+}
+
+/// What the canvas shows.
+struct Scene<'a> {
+    run: Option<&'a HomogeneousClip>,
+    vertices: &'a [Point4],
+    names: &'static [&'static str],
+    step: usize,
+    axis: usize,
+    lang: Lang,
+}
+
+/// `(c, w)` of a clip-space point for the view of axis `c`.
+fn cw(p: &Point4, axis: usize) -> [f64; 2] {
+    [f(p[axis]), f(p[3])]
+}
+
+fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
+    let (dx, dy) = (at[0] - from[0], at[1] - from[1]);
+    let len = dx.hypot(dy);
+    if len < 1e-3 {
+        return [at[0], at[1] - d];
+    }
+    [at[0] + dx / len * d, at[1] + dy / len * d]
+}
+
+fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
+    let n = pts.len().max(1) as f32;
+    let s = pts
+        .iter()
+        .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
+    [s[0] / n, s[1] / n]
+}
+
+fn lerp4(a: &Point4, b: &Point4, t: Rational) -> Option<Point4> {
+    let mut out = *a;
+    for i in 0..4 {
+        out[i] = a[i].checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?).ok()?;
+    }
+    Some(out)
+}
+
+#[allow(clippy::too_many_lines)]
+fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
+    let pal = Palette::new(dark);
+    let lang = sc.lang;
+    let gap = 14.0 * p.ppp;
+    let half = (p.width() - gap) / 2.0;
+    let h = p.height();
+    let run = sc.run;
+    let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
+    let plane = frame.and_then(|fr| fr.plane);
+    let axis = sc.axis;
+    let c_name = ["x", "y", "z"][axis];
+    let done = frame.is_some_and(|fr| fr.done);
+
+    // ---- Left: the c–w plane. ----
+    let r_max = sc
+        .vertices
+        .iter()
+        .flat_map(|v| v.iter().map(|c| f(*c).abs()))
+        .fold(1.0_f64, f64::max);
+    let w_min = sc
+        .vertices
+        .iter()
+        .map(|v| f(v[3]))
+        .fold(0.0_f64, f64::min);
+    let lo = [-r_max * 1.1, w_min - 0.25 * r_max];
+    let hi = [r_max * 1.1, r_max * 1.15];
+    let top = 30.0 * p.ppp;
+    let view = View::fit(lo, hi, [half, h - top], 26.0 * p.ppp, false).offset_px(0.0, top);
+    let vlo = view.from_px([0.0, h]);
+    let vhi = view.from_px([half, 0.0]);
+    grid(
+        p,
+        &view,
+        vlo,
+        [vhi[0], vhi[1]],
+        nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
+        &pal,
+    );
+    let mut labels = Labels::new([0.0, top, half, h]);
+    // Behind the eye.
+    if vlo[1] < 0.0 {
+        p.rect(
+            view.to_px([vlo[0], 0.0]),
+            view.to_px([vhi[0], vlo[1]]),
+            with_alpha(pal.muted, 0.12),
+        );
+        labels.put(
+            p,
+            [half - 8.0 * p.ppp, view.to_px([0.0, 0.0])[1] + 14.0 * p.ppp],
+            lang.pick("w < 0: behind the eye", "w < 0: hinter dem Auge"),
+            11.0,
+            pal.muted,
+            with_alpha(pal.bg, 0.6),
+            Align::Right,
+        );
+    }
+    // The wedge −w ≤ c ≤ w.
+    let big = vhi[1].max(1.0) * 4.0;
+    let wedge = [
+        view.to_px([0.0, 0.0]),
+        view.to_px([big, big]),
+        view.to_px([-big, big]),
+    ];
+    p.fill_polygon(&wedge, with_alpha(pal.chosen, 0.10));
+    let (minus_plane, plus_plane) = planes_of(axis);
+    for (sign, e) in [(-1.0, minus_plane), (1.0, plus_plane)] {
+        let a = view.to_px([0.0, 0.0]);
+        let b = view.to_px([sign * big, big]);
+        let current = plane == Some(e);
+        p.line(
+            a,
+            b,
+            if current { pal.current } else { pal.accent },
+            if current { 4.0 } else { 2.0 },
+            None,
+        );
+        // Label where the line leaves the view at the top.
+        let y = vhi[1] * 0.92;
+        let at = view.to_px([sign * y, y]);
+        let s = format!(
+            "{}: {} = 0  ({c_name} = {}w)",
+            e.symbol(),
+            e.clip_space_formula(),
+            if sign < 0.0 { "−" } else { "" }
+        );
+        labels.put(
+            p,
+            [at[0] - sign as f32 * 8.0 * p.ppp, at[1] + 8.0 * p.ppp],
+            &s,
+            11.5,
+            pal.text,
+            if current {
+                with_alpha(pal.current, 0.45)
+            } else {
+                with_alpha(pal.bg, 0.85)
+            },
+            if sign < 0.0 { Align::Left } else { Align::Right },
+        );
+    }
+    // w = 1, where the divide puts every point.
+    p.line(
+        view.to_px([vlo[0], 1.0]),
+        view.to_px([vhi[0], 1.0]),
+        with_alpha(pal.muted, 0.9),
+        1.0,
+        Some(3.0),
+    );
+    labels.put(
+        p,
+        [6.0 * p.ppp, view.to_px([0.0, 1.0])[1] - 9.0 * p.ppp],
+        "w = 1",
+        10.5,
+        pal.muted,
+        with_alpha(pal.bg, 0.7),
+        Align::Left,
+    );
+    p.text(
+        [8.0 * p.ppp, 14.0 * p.ppp],
+        &format!(
+            "{} {c_name}–w",
+            lang.pick("Clip space, plane", "Clip-Raum, Ebene")
+        ),
+        13.0,
+        pal.text,
+        Align::Left,
+    );
+
+    let names = sc.names;
+    let in_px: Vec<[f32; 2]> = sc.vertices.iter().map(|v| view.to_px(cw(v, axis))).collect();
+    let in_c = centroid(&in_px);
+    // The primitive as given.
+    if in_px.len() >= 2 {
+        p.polyline(
+            &in_px,
+            in_px.len() >= 3,
+            with_alpha(pal.handle, 0.8),
+            1.5,
+            if done { Some(5.0) } else { None },
+        );
+    }
+    if let Some(r) = run {
+        // Triangle: the stage's input list and the output so far.
+        if let Some(pf) = frame.and_then(|fr| fr.polygon)
+            && let Some(st) = pf.stage.and_then(|s| r.stages.get(s))
+        {
+            let list: Vec<[f32; 2]> = st.input.iter().map(|v| view.to_px(cw(v, axis))).collect();
+            if list.len() >= 2 && pf.stage.unwrap_or(0) > 0 {
+                p.polyline(&list, true, with_alpha(pal.handle, 0.9), 1.6, None);
+            }
+            let k = pf.emitted.min(st.output.len());
+            let out: Vec<[f32; 2]> = st.output[..k]
+                .iter()
+                .map(|v| view.to_px(cw(v, axis)))
+                .collect();
+            let closed = pf.pair.is_none() && k == st.output.len() && k > 0;
+            if out.len() >= 3 && closed {
+                p.fill_polygon(&out, with_alpha(pal.chosen, 0.18));
+            }
+            if out.len() >= 2 {
+                p.polyline(&out, closed, pal.chosen, 3.0, None);
+            }
+            if let Some(pair) = pf.pair.and_then(|i| st.pairs.get(i)) {
+                let s = view.to_px(cw(&pair.s, axis));
+                let e = view.to_px(cw(&pair.e, axis));
+                p.arrow(s, e, pal.current, 2.5);
+                for (name, at, w) in [("S", s, pair.wec_s), ("E", e, pair.wec_e)] {
+                    p.circle(at, 9.0, pal.current, 2.5);
+                    labels.reserve_point(at, 10.0 * p.ppp);
+                    labels.put(
+                        p,
+                        [at[0] + 12.0 * p.ppp, at[1] + if name == "S" { -18.0 } else { 18.0 } * p.ppp],
+                        &format!("{name}: {} = {}", plane.map_or("", |e| e.clip_space_formula()), display_exact(w)),
+                        11.5,
+                        pal.text,
+                        with_alpha(pal.bg, 0.9),
+                        Align::Left,
+                    );
+                }
+                if let (Some(ip), Some(a)) = (pair.intersection, pair.alpha) {
+                    let at = view.to_px(cw(&ip, axis));
+                    p.circle(at, 7.0, pal.current, 2.5);
+                    p.disc(at, 3.5, pal.current);
+                    labels.reserve_point(at, 9.0 * p.ppp);
+                    labels.put(
+                        p,
+                        [at[0] - 10.0 * p.ppp, at[1] - 18.0 * p.ppp],
+                        &format!("I, α = {}", display_exact(a)),
+                        11.5,
+                        pal.text,
+                        with_alpha(pal.current, 0.3),
+                        Align::Right,
+                    );
+                }
+            }
+            for (i, at) in out.iter().enumerate() {
+                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+            }
+        }
+        // Segment: the parameter interval.
+        if let (Some([ai, ao]), [p1, p2]) = (frame.and_then(|fr| fr.alpha_range), sc.vertices)
+            && !done
+            && ai <= ao
+            && let (Some(a), Some(b)) = (lerp4(p1, p2, ai), lerp4(p1, p2, ao))
+        {
+            let (a, b) = (view.to_px(cw(&a, axis)), view.to_px(cw(&b, axis)));
+            p.line(a, b, pal.current, 4.0, None);
+            for (name, at, t) in [("α_in", a, ai), ("α_out", b, ao)] {
+                p.disc(at, 4.0, pal.current);
+                labels.put(
+                    p,
+                    [at[0] + 10.0 * p.ppp, at[1]],
+                    &format!("{name} = {}", display_exact(t)),
+                    11.0,
+                    pal.text,
+                    with_alpha(pal.bg, 0.85),
+                    Align::Left,
+                );
+            }
+        }
+        // The result, with the divide as a ray through the eye onto w = 1.
+        if done && !r.clipped.is_empty() {
+            let pts: Vec<[f32; 2]> = r.clipped.iter().map(|c| view.to_px(cw(&c.clip, axis))).collect();
+            if pts.len() >= 3 {
+                p.fill_polygon(&pts, with_alpha(pal.chosen, 0.3));
+                p.polyline(&pts, true, pal.chosen, 3.0, None);
+            } else if pts.len() == 2 {
+                p.line(pts[0], pts[1], pal.chosen, 4.0, None);
+            }
+            let origin = view.to_px([0.0, 0.0]);
+            for (i, c) in r.clipped.iter().enumerate() {
+                if let Some(ndc) = c.ndc {
+                    let on_w1 = view.to_px([f(ndc[axis]), 1.0]);
+                    p.line(origin, pts[i], with_alpha(pal.chosen, 0.6), 1.0, Some(3.0));
+                    p.disc(on_w1, 3.0, pal.chosen);
+                }
+                badge(p, [pts[i][0] + 10.0 * p.ppp, pts[i][1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+            }
+        }
+    }
+    // Vertices with w ≤ 0: dividing first sends them through the eye to the other side.
+    let origin = view.to_px([0.0, 0.0]);
+    for (i, v) in sc.vertices.iter().enumerate() {
+        let at = in_px[i];
+        let w = v[3];
+        if w < Rational::ZERO {
+            let c = f(v[axis]) / f(w);
+            let to = view.to_px([c, 1.0]);
+            p.line(at, origin, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
+            p.line(origin, to, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
+            p.circle(to, 5.0, pal.warn, 2.0);
+            labels.put(
+                p,
+                [to[0], to[1] - 14.0 * p.ppp],
+                &format!("{} ÷ w", names[i]),
+                11.0,
+                pal.warn,
+                with_alpha(pal.bg, 0.85),
+                Align::Center,
+            );
+        }
+        p.disc(at, 4.0, if w <= Rational::ZERO { pal.warn } else { pal.handle });
+        labels.reserve_point(at, 8.0 * p.ppp);
+        labels.put(
+            p,
+            away(at, in_c, 16.0 * p.ppp),
+            names[i],
+            12.5,
+            pal.text,
+            with_alpha(pal.bg, 0.85),
+            Align::Center,
+        );
+    }
+
+    // ---- Right: after the divide, the NDC square. ----
+    let x0 = half + gap;
+    p.line(
+        [half + gap / 2.0, 8.0 * p.ppp],
+        [half + gap / 2.0, h - 8.0 * p.ppp],
+        pal.grid,
+        1.0,
+        None,
+    );
+    let mut ext = 1.25_f64;
+    if let Some(r) = run {
+        for d in r.divided_first.iter().flatten() {
+            ext = ext.max(f(d[0]).abs().max(f(d[1]).abs()) * 1.1).min(6.0);
+        }
+    }
+    let nview = View::fit([-ext, -ext], [ext, ext], [half, h - top], 26.0 * p.ppp, false)
+        .offset_px(x0, top);
+    let nlo = nview.from_px([x0, h]);
+    let nhi = nview.from_px([x0 + half, top]);
+    grid(p, &nview, nlo, nhi, nice_step(2.0 * ext), &pal);
+    let mut nlabels = Labels::new([x0, top, x0 + half, h]);
+    let sq = [
+        nview.to_px([-1.0, -1.0]),
+        nview.to_px([1.0, -1.0]),
+        nview.to_px([1.0, 1.0]),
+        nview.to_px([-1.0, 1.0]),
+    ];
+    p.fill_polygon(&sq, with_alpha(pal.accent, 0.07));
+    p.polyline(&sq, true, pal.accent, 2.0, None);
+    p.text(
+        [x0 + 4.0 * p.ppp, 14.0 * p.ppp],
+        lang.pick(
+            "After the divide: NDC (x/w, y/w)",
+            "Nach der Division: NDC (x/w, y/w)",
+        ),
+        13.0,
+        pal.text,
+        Align::Left,
+    );
+    nlabels.put(
+        p,
+        [sq[2][0], sq[2][1] - 10.0 * p.ppp],
+        "(1, 1)",
+        10.5,
+        pal.accent,
+        with_alpha(pal.bg, 0.8),
+        Align::Right,
+    );
+    if let Some(r) = run {
+        // Dividing first: correct only when every w > 0.
+        let any_behind = sc.vertices.iter().any(|v| v[3] <= Rational::ZERO);
+        let first: Vec<[f32; 2]> = r
+            .divided_first
+            .iter()
+            .flatten()
+            .map(|d| nview.to_px([f(d[0]), f(d[1])]))
+            .collect();
+        let color = if any_behind { pal.warn } else { pal.muted };
+        if first.len() == r.divided_first.len() && first.len() >= 2 {
+            p.polyline(&first, first.len() >= 3, with_alpha(color, 0.9), 1.4, Some(5.0));
+        }
+        for (i, d) in r.divided_first.iter().enumerate() {
+            let Some(d) = d else { continue };
+            let at = nview.to_px([f(d[0]), f(d[1])]);
+            p.circle(at, 4.5, color, 1.8);
+            nlabels.reserve_point(at, 7.0 * p.ppp);
+            let name = names.get(i).copied().unwrap_or("?");
+            let s = if r.vertices.get(i).is_some_and(|v| v[3] < Rational::ZERO) {
+                format!("{name} ÷ w ({})", lang.pick("wrong", "falsch"))
+            } else {
+                format!("{name}′")
+            };
+            nlabels.put(
+                p,
+                [at[0] + 8.0 * p.ppp, at[1] - 12.0 * p.ppp],
+                &s,
+                11.0,
+                color,
+                with_alpha(pal.bg, 0.85),
+                Align::Left,
+            );
+        }
+        if done {
+            let pts: Vec<[f32; 2]> = r
+                .clipped
+                .iter()
+                .filter_map(|c| c.ndc)
+                .map(|d| nview.to_px([f(d[0]), f(d[1])]))
+                .collect();
+            if pts.len() >= 3 {
+                p.fill_polygon(&pts, with_alpha(pal.chosen, 0.32));
+                p.polyline(&pts, true, pal.chosen, 3.0, None);
+            } else if pts.len() == 2 {
+                p.line(pts[0], pts[1], pal.chosen, 4.0, None);
+            }
+            for (i, at) in pts.iter().enumerate() {
+                p.disc(*at, 4.0, pal.chosen);
+                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+            }
+            let verdict = if r.visible {
+                format!(
+                    "{} {}",
+                    r.clipped.len(),
+                    lang.pick("vertices inside, divided by w", "Eckpunkte innen, durch w dividiert")
+                )
+            } else {
+                lang.pick("nothing inside the view volume", "nichts im Sichtvolumen").to_string()
+            };
+            p.label(
+                [x0 + 4.0 * p.ppp, h - 14.0 * p.ppp],
+                &verdict,
+                12.5,
+                pal.text,
+                with_alpha(if r.visible { pal.chosen } else { pal.ideal }, 0.25),
+                Align::Left,
+            );
+        } else {
+            p.text(
+                [x0 + 4.0 * p.ppp, h - 14.0 * p.ppp],
+                lang.pick(
+                    "dashed: the vertices divided without clipping",
+                    "gestrichelt: die Eckpunkte ohne Clipping dividiert",
+                ),
+                11.0,
+                pal.muted,
+                Align::Left,
+            );
+        }
+    }
+}
+
+impl Panel for ClipHomogeneousPanel {
+    fn id(&self) -> PanelId {
+        PanelId::ClipHomogeneous
+    }
+
+    fn trace(&self) -> Option<&Trace> {
+        self.run().map(|r| &r.trace)
+    }
+
+    fn player(&mut self) -> &mut Player {
+        &mut self.player
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        self.lang = env.lang;
+        stepped_ui(self, ui, "clip-homogeneous", env);
+    }
+
+    fn canvas_png(&self) -> Option<&[u8]> {
+        self.canvas.last_png.as_deref()
+    }
+}
+
+impl Stepped for ClipHomogeneousPanel {
+    type Run = HomogeneousClip;
+
+    fn current(&mut self) -> Option<Result<Arc<HomogeneousClip>, String>> {
+        self.update();
+        let lang = self.lang;
+        self.run
+            .clone()
+            .map(|r| r.map_err(|e| e.message().render(lang)))
+    }
+
+    fn trace_of(run: &HomogeneousClip) -> &Trace {
+        &run.trace
+    }
+
+    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
+        (&mut self.player, &mut self.pending_step)
+    }
+
+    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
+        match region {
+            Region::Controls => self.controls_ui(ui, lang),
+            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
+        }
+    }
+}

@@ -516,6 +516,17 @@ impl ScanlineFill {
         self.rows.get(i)
     }
 
+    /// The events of the scanline at index `row` of [`ScanlineFill::rows`] in the order the
+    /// loop runs them (take in, remove, sort, each pair, next row, each update), each with its
+    /// pseudocode line (0-based, as [`Step::line`]); empty for an index past the end.
+    pub fn events(&self, row: usize) -> Vec<(usize, Message)> {
+        let Some(r) = self.rows.get(row) else {
+            return Vec::new();
+        };
+        let (_, lines) = pseudocode(&self.input);
+        row_events(&self.input, &self.edge_table, r, lines)
+    }
+
     /// The Gouraud colour of pixel `(x, y)`; none when the pixel is not set or there are no
     /// colours.
     pub fn colour_at(&self, x: i64, y: i64) -> Option<[f64; 3]> {
@@ -2561,6 +2572,39 @@ mod tests {
             assert!(!m.render(crate::Lang::De).contains('{'), "{m:?}");
         }
         Trace::from_json(&f.trace.to_json()).unwrap();
+    }
+
+    /// The events of one scanline, by hand for row 3 of the exam polygon, and as the trace
+    /// stores them in the step's data.
+    #[test]
+    fn events_of_a_scanline() {
+        let f = run(&EXAM_POLYGON, Rule::HalfOpen, Removal::BeforeDrawing);
+        let ev = f.events(2);
+        let lines: Vec<usize> = ev.iter().map(|(l, _)| *l).collect();
+        // Take in 4, 3; nothing ends; sort; pairs (5, 4) and (3, 2); y = 4; the updates of
+        // 5, 4, 3 (k + rx < Δy) and 2 (k + rx = 2 + 3 ≥ 4, the carry).
+        assert_eq!(lines, vec![4, 5, 6, 7, 7, 8, 9, 9, 9, 10]);
+        assert_eq!(
+            ev[3].1.render(crate::Lang::En),
+            "Pair 5, 4: set ⌈2 + 2/6⌉ = 3 … ⌈6⌉ − 1 = 5."
+        );
+        assert_eq!(
+            ev[9].1.render(crate::Lang::En),
+            "Edge 2: k + rx = 2 + 3 = 5 ≥ Δy = 4: x = 9 + 0 + 1 = 10, k = 5 − 4 = 1."
+        );
+        let stored = f.trace.steps[2].data["events"].clone();
+        let as_json: Vec<serde_json::Value> = ev
+            .iter()
+            .map(|(line, m)| serde_json::json!({ "line": line, "message": m }))
+            .collect();
+        assert_eq!(stored, serde_json::Value::Array(as_json));
+        // Teaching mode: the removal comes after the pairs, on its own line.
+        let wrong = run(&PITFALL_QUAD, Rule::HalfOpen, Removal::AfterDrawing);
+        let i = wrong.rows.iter().position(|r| r.y == 6).unwrap();
+        let lines: Vec<usize> = wrong.events(i).iter().map(|(l, _)| *l).collect();
+        assert_eq!(&lines[..2], &[4, 5]);
+        assert!(lines.contains(&7));
+        assert!(wrong.events(99).is_empty());
     }
 
     #[test]

@@ -129,53 +129,70 @@ pub fn layout(
         .min_size(120.0)
         .show(ui, |ui| {
             ui.add_space(4.0);
+            let before = player.step;
             ui.horizontal(|ui| player.ui(ui, len, env.lang));
+            if player.step != before {
+                // The views above were drawn for the old step.
+                ui.ctx().request_repaint();
+            }
             ui.separator();
             let Some(t) = trace else {
                 return;
             };
             let current_row = t.steps.get(step).and_then(|s| s.row);
+            let step_tables = t
+                .steps
+                .get(step)
+                .map(|s| s.tables.as_slice())
+                .unwrap_or_default();
             egui::ScrollArea::horizontal()
                 .id_salt(format!("{salt}-tables-h"))
                 .show(ui, |ui| {
                     ui.horizontal_top(|ui| {
                         ui.vertical(|ui| {
-                            ui.label(
-                                egui::RichText::new(cg_core::i18n::text(&t.table.title, env.lang))
+                            // Titles never wrap: a table's own width decides the column's.
+                            ui.add(
+                                egui::Label::new(
+                                    egui::RichText::new(cg_core::i18n::text(
+                                        &t.table.title,
+                                        env.lang,
+                                    ))
                                     .strong(),
+                                )
+                                .extend(),
                             );
-                            if let Some(s) = trace_view::table_ui(
+                            if let Some(s) = trace_view::table_ui_fill(
                                 ui,
                                 &t.table,
                                 current_row,
                                 env.decimals,
                                 env.lang,
                                 player.playing,
+                                step_tables.is_empty(),
                             ) {
                                 jump = Some(s);
                             }
                         });
-                        let step_tables = t
-                            .steps
-                            .get(step)
-                            .map(|s| s.tables.as_slice())
-                            .unwrap_or_default();
                         for table in step_tables {
                             ui.separator();
                             ui.vertical(|ui| {
-                                ui.label(
-                                    egui::RichText::new(cg_core::i18n::text(
-                                        &table.title,
-                                        env.lang,
-                                    ))
-                                    .strong(),
+                                ui.add(
+                                    egui::Label::new(
+                                        egui::RichText::new(cg_core::i18n::text(
+                                            &table.title,
+                                            env.lang,
+                                        ))
+                                        .strong(),
+                                    )
+                                    .extend(),
                                 );
-                                trace_view::table_ui(
+                                trace_view::table_ui_fill(
                                     ui,
                                     table,
                                     None,
                                     env.decimals,
                                     env.lang,
+                                    false,
                                     false,
                                 );
                             });
@@ -186,6 +203,7 @@ pub fn layout(
     if let Some(s) = jump {
         player.step = s;
         player.playing = false;
+        ui.ctx().request_repaint();
     }
 
     egui::Panel::right(format!("{salt}-trace"))
@@ -211,7 +229,7 @@ pub fn layout(
                     trace_view::pseudocode_ui(ui, t, step, env.lang);
                     ui.add_space(6.0);
                     ui.label(egui::RichText::new(env.lang.pick("Variables", "Variablen")).strong());
-                    trace_view::variables_ui(ui, t, step, env.decimals);
+                    trace_view::variables_in_ui(ui, t, step, env.decimals, Some(env.lang));
                     if !t.summary.is_empty() {
                         ui.add_space(6.0);
                         ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
@@ -256,6 +274,7 @@ pub fn stepped_ui<P: Stepped>(panel: &mut P, ui: &mut egui::Ui, salt: &str, env:
     if let Some(s) = pending.take() {
         player.step = s;
         player.playing = false;
+        ui.ctx().request_repaint();
     }
     *slot = player;
 }
@@ -266,6 +285,8 @@ pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -
     let _ = salt;
     egui::ComboBox::from_label(lang.pick("Presets", "Beispiele"))
         .selected_text(lang.pick("choose…", "wählen…"))
+        // Room for a dozen presets without scrolling.
+        .height(420.0)
         .show_ui(ui, |ui| {
             for (i, n) in names.iter().enumerate() {
                 if ui.selectable_label(false, n).clicked() {

@@ -57,6 +57,17 @@ pub fn explanation_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang)
 
 /// The variables of the current step as a grid `name = value`.
 pub fn variables_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, decimals: usize) {
+    variables_in_ui(ui, trace, step, decimals, None);
+}
+
+/// [`variables_ui`] with the names that are message keys (`scanline.var.pixels`) in `lang`.
+pub fn variables_in_ui(
+    ui: &mut egui::Ui,
+    trace: &Trace,
+    step: usize,
+    decimals: usize,
+    lang: Option<Lang>,
+) {
     let Some(s) = trace.steps.get(step) else {
         return;
     };
@@ -68,7 +79,8 @@ pub fn variables_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, decimals: usi
         .show(ui, |ui| {
             for v in &s.vars {
                 let changed = prev.and_then(|p| p.get(&v.name)) != Some(&v.value);
-                ui.label(egui::RichText::new(&v.name).monospace());
+                let name = lang.map_or_else(|| v.name.clone(), |l| text(&v.name, l));
+                ui.label(egui::RichText::new(name).monospace());
                 let value = egui::RichText::new(v.value.format(decimals)).monospace();
                 ui.label(if changed {
                     value.strong().color(ui.visuals().warn_fg_color)
@@ -89,6 +101,28 @@ pub fn table_ui(
     lang: Lang,
     scroll_to_current: bool,
 ) -> Option<usize> {
+    table_ui_fill(
+        ui,
+        table,
+        current_row,
+        decimals,
+        lang,
+        scroll_to_current,
+        true,
+    )
+}
+
+/// [`table_ui`], filling the width that is left only when `fill` is set (a table with others
+/// beside it keeps its own width, so they stay in view).
+pub fn table_ui_fill(
+    ui: &mut egui::Ui,
+    table: &Table,
+    current_row: Option<usize>,
+    decimals: usize,
+    lang: Lang,
+    scroll_to_current: bool,
+    fill: bool,
+) -> Option<usize> {
     let mut clicked = None;
     let hl = highlight(ui);
     let row_height = ui.text_style_height(&egui::TextStyle::Monospace) + 6.0;
@@ -102,7 +136,11 @@ pub fn table_ui(
         for _ in &table.columns {
             builder = builder.column(Column::auto().at_least(36.0));
         }
-        builder = builder.column(Column::remainder());
+        builder = builder.column(if fill {
+            Column::remainder()
+        } else {
+            Column::exact(0.0)
+        });
         if let (true, Some(r)) = (scroll_to_current, current_row) {
             builder = builder.scroll_to_row(r, Some(egui::Align::Center));
         }

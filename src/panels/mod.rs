@@ -4,6 +4,7 @@
 
 pub mod bresenham;
 pub mod clip_line;
+pub mod scanline;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -21,16 +22,23 @@ pub enum PanelId {
     /// 7.3 Line rasterisation.
     #[default]
     Bresenham,
+    /// 7.4 Scanline polygon fill.
+    Scanline,
 }
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 3] = [PanelId::ClipLine, PanelId::Wtv, PanelId::Bresenham];
+    pub const ALL: [PanelId; 4] = [
+        PanelId::ClipLine,
+        PanelId::Wtv,
+        PanelId::Bresenham,
+        PanelId::Scanline,
+    ];
 
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
-            PanelId::ClipLine | PanelId::Wtv | PanelId::Bresenham => {
+            PanelId::ClipLine | PanelId::Wtv | PanelId::Bresenham | PanelId::Scanline => {
                 (7, "Raster algorithms", "Rasteralgorithmen")
             }
         }
@@ -42,6 +50,7 @@ impl PanelId {
             PanelId::ClipLine => "7.1",
             PanelId::Wtv => "7.2",
             PanelId::Bresenham => "7.3",
+            PanelId::Scanline => "7.4",
         }
     }
 
@@ -51,6 +60,7 @@ impl PanelId {
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
             PanelId::Wtv => lang.pick("Window to viewport", "Fenster → Sichtbereich"),
             PanelId::Bresenham => lang.pick("Bresenham line", "Bresenham-Linie"),
+            PanelId::Scanline => lang.pick("Scanline polygon fill", "Scanline-Polygonfüllung"),
         }
     }
 
@@ -60,6 +70,7 @@ impl PanelId {
             PanelId::ClipLine => "clipping-lines",
             PanelId::Wtv => "window-viewport",
             PanelId::Bresenham => "bresenham",
+            PanelId::Scanline => "scanline",
         }
     }
 }

@@ -6,6 +6,7 @@ use crate::panels::bresenham::BresenhamPanel;
 use crate::panels::clip_homogeneous::ClipHomogeneousPanel;
 use crate::panels::clip_line::ClipLinePanel;
 use crate::panels::clip_polygon::ClipPolygonPanel;
+use crate::panels::scanline::ScanlinePanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -62,6 +63,8 @@ pub struct Saved {
     pub clip_polygon: ClipPolygonPanel,
     /// The homogeneous clipping panel's inputs.
     pub clip_homogeneous: ClipHomogeneousPanel,
+    /// The scanline fill panel's inputs.
+    pub scanline: ScanlinePanel,
 }
 
 /// A message shown for a while in the corner.
@@ -93,6 +96,8 @@ pub struct WorkbenchApp {
     pub clip_polygon: ClipPolygonPanel,
     /// Panel 7.1, clip space.
     pub clip_homogeneous: ClipHomogeneousPanel,
+    /// Panel 7.4.
+    pub scanline: ScanlinePanel,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -117,6 +122,7 @@ impl WorkbenchApp {
             clip_line: saved.clip_line,
             clip_polygon: saved.clip_polygon,
             clip_homogeneous: saved.clip_homogeneous,
+            scanline: saved.scanline,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -167,6 +173,7 @@ impl WorkbenchApp {
             clip_line: &'a ClipLinePanel,
             clip_polygon: &'a ClipPolygonPanel,
             clip_homogeneous: &'a ClipHomogeneousPanel,
+            scanline: &'a ScanlinePanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
@@ -175,6 +182,7 @@ impl WorkbenchApp {
             clip_line: &self.clip_line,
             clip_polygon: &self.clip_polygon,
             clip_homogeneous: &self.clip_homogeneous,
+            scanline: &self.scanline,
         })
         .unwrap_or_default()
     }
@@ -194,6 +202,7 @@ impl WorkbenchApp {
             PanelId::ClipLine => &mut self.clip_line,
             PanelId::ClipPolygon => &mut self.clip_polygon,
             PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
+            PanelId::Scanline => &mut self.scanline,
         }
     }
 
@@ -204,6 +213,7 @@ impl WorkbenchApp {
             PanelId::ClipLine => &self.clip_line,
             PanelId::ClipPolygon => &self.clip_polygon,
             PanelId::ClipHomogeneous => &self.clip_homogeneous,
+            PanelId::Scanline => &self.scanline,
         }
     }
 

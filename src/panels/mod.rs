@@ -7,6 +7,7 @@ mod clip_draw;
 pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;
+pub mod scanline;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -28,16 +29,19 @@ pub enum PanelId {
     /// 7.3 Line rasterisation.
     #[default]
     Bresenham,
+    /// 7.4 Scanline polygon fill.
+    Scanline,
 }
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 5] = [
+    pub const ALL: [PanelId; 6] = [
         PanelId::ClipLine,
         PanelId::ClipPolygon,
         PanelId::ClipHomogeneous,
         PanelId::Wtv,
         PanelId::Bresenham,
+        PanelId::Scanline,
     ];
 
     /// The chapter the panel belongs to (course numbering).
@@ -47,7 +51,8 @@ impl PanelId {
             | PanelId::ClipPolygon
             | PanelId::ClipHomogeneous
             | PanelId::Wtv
-            | PanelId::Bresenham => {
+            | PanelId::Bresenham
+            | PanelId::Scanline => {
                 (7, "Raster algorithms", "Rasteralgorithmen")
             }
         }
@@ -59,6 +64,7 @@ impl PanelId {
             PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
             PanelId::Wtv => "7.2",
             PanelId::Bresenham => "7.3",
+            PanelId::Scanline => "7.4",
         }
     }
 
@@ -70,6 +76,7 @@ impl PanelId {
             PanelId::ClipHomogeneous => lang.pick("Homogeneous clipping", "Homogenes Clipping"),
             PanelId::Wtv => lang.pick("Window to viewport", "Fenster → Sichtbereich"),
             PanelId::Bresenham => lang.pick("Bresenham line", "Bresenham-Linie"),
+            PanelId::Scanline => lang.pick("Scanline polygon fill", "Scanline-Polygonfüllung"),
         }
     }
 
@@ -80,6 +87,7 @@ impl PanelId {
             PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",
             PanelId::Wtv => "window-viewport",
             PanelId::Bresenham => "bresenham",
+            PanelId::Scanline => "scanline",
         }
     }
 }
@@ -149,7 +157,12 @@ pub fn layout(
         .min_size(120.0)
         .show(ui, |ui| {
             ui.add_space(4.0);
+            let before = player.step;
             ui.horizontal(|ui| player.ui(ui, len, env.lang));
+            if player.step != before {
+                // The views above were drawn for the old step.
+                ui.ctx().request_repaint();
+            }
             ui.separator();
             let Some(t) = trace else {
                 return;
@@ -163,47 +176,59 @@ pub fn layout(
             tables_ui.shrink_clip_rect(rect);
             ui.advance_cursor_after_rect(rect);
             let ui = &mut tables_ui;
+            let step_tables = t
+                .steps
+                .get(step)
+                .map(|s| s.tables.as_slice())
+                .unwrap_or_default();
             egui::ScrollArea::horizontal()
                 .id_salt(format!("{salt}-tables-h"))
                 .show(ui, |ui| {
                     ui.horizontal_top(|ui| {
                         ui.vertical(|ui| {
-                            ui.label(
-                                egui::RichText::new(cg_core::i18n::text(&t.table.title, env.lang))
+                            // Titles never wrap: a table's own width decides the column's.
+                            ui.add(
+                                egui::Label::new(
+                                    egui::RichText::new(cg_core::i18n::text(
+                                        &t.table.title,
+                                        env.lang,
+                                    ))
                                     .strong(),
+                                )
+                                .extend(),
                             );
-                            if let Some(s) = trace_view::table_ui(
+                            if let Some(s) = trace_view::table_ui_fill(
                                 ui,
                                 &t.table,
                                 current_row,
                                 env.decimals,
                                 env.lang,
                                 player.playing,
+                                step_tables.is_empty(),
                             ) {
                                 jump = Some(s);
                             }
                         });
-                        let step_tables = t
-                            .steps
-                            .get(step)
-                            .map(|s| s.tables.as_slice())
-                            .unwrap_or_default();
                         for table in step_tables {
                             ui.separator();
                             ui.vertical(|ui| {
-                                ui.label(
-                                    egui::RichText::new(cg_core::i18n::text(
-                                        &table.title,
-                                        env.lang,
-                                    ))
-                                    .strong(),
+                                ui.add(
+                                    egui::Label::new(
+                                        egui::RichText::new(cg_core::i18n::text(
+                                            &table.title,
+                                            env.lang,
+                                        ))
+                                        .strong(),
+                                    )
+                                    .extend(),
                                 );
-                                trace_view::table_ui(
+                                trace_view::table_ui_fill(
                                     ui,
                                     table,
                                     None,
                                     env.decimals,
                                     env.lang,
+                                    false,
                                     false,
                                 );
                             });
@@ -214,6 +239,7 @@ pub fn layout(
     if let Some(s) = jump {
         player.step = s;
         player.playing = false;
+        ui.ctx().request_repaint();
     }
 
     egui::Panel::right(format!("{salt}-trace"))
@@ -245,7 +271,7 @@ pub fn layout(
                     trace_view::pseudocode_ui(ui, t, step, env.lang);
                     ui.add_space(6.0);
                     ui.label(egui::RichText::new(env.lang.pick("Variables", "Variablen")).strong());
-                    trace_view::variables_ui(ui, t, step, env.decimals);
+                    trace_view::variables_in_ui(ui, t, step, env.decimals, Some(env.lang));
                     if !t.summary.is_empty() {
                         ui.add_space(6.0);
                         ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
@@ -290,6 +316,7 @@ pub fn stepped_ui<P: Stepped>(panel: &mut P, ui: &mut egui::Ui, salt: &str, env:
     if let Some(s) = pending.take() {
         player.step = s;
         player.playing = false;
+        ui.ctx().request_repaint();
     }
     *slot = player;
 }
@@ -300,6 +327,8 @@ pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -
     let _ = salt;
     egui::ComboBox::from_label(lang.pick("Presets", "Beispiele"))
         .selected_text(lang.pick("choose…", "wählen…"))
+        // Room for a dozen presets without scrolling.
+        .height(420.0)
         .show_ui(ui, |ui| {
             for (i, n) in names.iter().enumerate() {
                 if ui.selectable_label(false, n).clicked() {

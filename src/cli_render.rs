@@ -111,7 +111,7 @@ pub struct RenderArgs {
     /// A mesh file (.obj with its .mtl, or .off), centred and scaled to extent 2.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
-    /// A built-in scene: cube, sphere, icosphere, torus, plane, table, bench.
+    /// A built-in scene: cube, sphere, icosphere, torus, plane, table, teapot, bench.
     #[arg(long, value_name = "NAME")]
     pub scene: Option<String>,
     /// Image width in pixels.

@@ -281,3 +281,38 @@ fn bench_json_keys() {
     );
     assert!(v["p50_ms"].as_f64().unwrap() >= v["min_ms"].as_f64().unwrap());
 }
+
+#[test]
+fn render_draws_the_utah_teapot() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("teapot.png");
+    let (code, _, err) = run(&[
+        "render",
+        "--scene",
+        "teapot",
+        "--width",
+        "80",
+        "--height",
+        "60",
+        "--shading",
+        "unlit",
+        "--background",
+        "0,0,1",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let png = read_png(&out);
+    // Unlit: the body at the centre in the default Kd (0.8, 0.6, 0.5); the corner is the
+    // background.
+    let c = png.pixel(40, 30).unwrap();
+    assert_eq!((c.red(), c.green(), c.blue()), (204, 153, 128));
+    let b = png.pixel(0, 0).unwrap();
+    assert_eq!((b.red(), b.green(), b.blue()), (0, 0, 255));
+    let covered = (0..60)
+        .flat_map(|y| (0..80).map(move |x| (x, y)))
+        .filter(|&(x, y)| png.pixel(x, y).is_some_and(|p| p.blue() != 255))
+        .count();
+    // The teapot (extent 2, seen from distance 3.6) covers a good part of the image.
+    assert!(covered > 800, "{covered}");
+}

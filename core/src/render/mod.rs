@@ -4,17 +4,21 @@
 //!   OpenGL's glOrtho / glFrustum / gluPerspective.
 //! - [`scene`]: a scene graph (DAG) walked with a matrix stack.
 //! - [`mesh`]: OBJ + MTL, OFF and procedural meshes.
+//! - [`teapot`]: Newell's teapot, 32 bicubic Bézier patches tessellated into a mesh.
 //! - [`pipeline`]: vertex stage, homogeneous clipping, divide, viewport, culling, z-buffer
 //!   rasterisation, shading, framebuffer.
 //! - [`trace`]: one vertex through every space; one pixel through every test.
+//! - [`overlay`]: wireframe, near-plane cuts and the view volume, for panels to draw.
 //!
 //! The small entry point for panels is [`render_mesh`]: a mesh, a model matrix, a light and a
 //! camera give an RGBA8 [`Framebuffer`].
 
 pub mod bench;
 pub mod mesh;
+pub mod overlay;
 pub mod pipeline;
 pub mod scene;
+pub mod teapot;
 pub mod trace;
 pub mod transform;
 
@@ -304,6 +308,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "render.preset.table",
         "Table (scene graph, shared leg)",
         "Tisch (Szenengraph, gemeinsames Bein)",
+    ),
+    e(
+        "render.preset.teapot",
+        "Utah teapot (Newell)",
+        "Utah-Teapot (Newell)",
     ),
     e(
         "render.preset.bench",

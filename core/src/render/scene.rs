@@ -420,13 +420,14 @@ impl Walker<'_> {
 }
 
 /// The names of the built-in scenes of `render --scene`.
-pub const PRESET_NAMES: [&str; 7] = [
+pub const PRESET_NAMES: [&str; 8] = [
     "cube",
     "sphere",
     "icosphere",
     "torus",
     "plane",
     "table",
+    "teapot",
     "bench",
 ];
 
@@ -439,6 +440,7 @@ pub fn presets() -> Vec<(&'static str, &'static str)> {
         ("render.preset.torus", "torus"),
         ("render.preset.plane", "plane"),
         ("render.preset.table", "table"),
+        ("render.preset.teapot", "teapot"),
         ("render.preset.bench", "bench"),
     ]
 }
@@ -457,6 +459,9 @@ pub fn preset_scene(name: &str) -> Result<Scene, SceneError> {
         "icosphere" => Mesh::icosphere(3).unwrap_or_else(|_| Mesh::cube()),
         "torus" => Mesh::torus(1.0, 0.4, 64, 32).unwrap_or_else(|_| Mesh::cube()),
         "plane" => Mesh::plane(8).unwrap_or_else(|_| Mesh::cube()),
+        "teapot" => {
+            Mesh::teapot(super::teapot::PRESET_SUBDIVISIONS).unwrap_or_else(|_| Mesh::cube())
+        }
         "bench" => Mesh::bench_default(),
         "table" => {
             let (scene, _) = SceneGraph::table_example().to_scene(vec![default_light()])?;

@@ -21,13 +21,19 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("colour", Lang::De) => include_str!("../lessons/colour/de.md"),
         ("pipeline", Lang::En) => include_str!("../lessons/pipeline/en.md"),
         ("pipeline", Lang::De) => include_str!("../lessons/pipeline/de.md"),
+        ("transformations", Lang::En) => include_str!("../lessons/transformations/en.md"),
+        ("transformations", Lang::De) => include_str!("../lessons/transformations/de.md"),
+        ("viewing", Lang::En) => include_str!("../lessons/viewing/en.md"),
+        ("viewing", Lang::De) => include_str!("../lessons/viewing/de.md"),
+        ("shading", Lang::En) => include_str!("../lessons/shading/en.md"),
+        ("shading", Lang::De) => include_str!("../lessons/shading/de.md"),
         _ => return None,
     };
     Some(text)
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 8] = [
+pub const LESSONS: [&str; 11] = [
     "bresenham",
     "window-viewport",
     "clipping-lines",
@@ -36,6 +42,9 @@ pub const LESSONS: [&str; 8] = [
     "scanline",
     "colour",
     "pipeline",
+    "transformations",
+    "viewing",
+    "shading",
 ];
 
 #[cfg(test)]

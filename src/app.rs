@@ -4,6 +4,7 @@
 use crate::commands::{self, Command};
 use crate::panels::bresenham::BresenhamPanel;
 use crate::panels::clip_line::ClipLinePanel;
+use crate::panels::pipeline::PipelinePanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -56,6 +57,8 @@ pub struct Saved {
     pub wtv: WtvPanel,
     /// The line clipping panel's inputs.
     pub clip_line: ClipLinePanel,
+    /// The pipeline panel's inputs.
+    pub pipeline: PipelinePanel,
 }
 
 /// A message shown for a while in the corner.
@@ -83,6 +86,10 @@ pub struct WorkbenchApp {
     pub wtv: WtvPanel,
     /// Panel 7.1.
     pub clip_line: ClipLinePanel,
+    /// Panel 4.1.
+    pub pipeline: PipelinePanel,
+    /// The lesson tab chosen for a panel with several lessons.
+    lesson_tab: Option<(PanelId, &'static str)>,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -105,6 +112,8 @@ impl WorkbenchApp {
             bresenham: saved.bresenham,
             wtv: saved.wtv,
             clip_line: saved.clip_line,
+            pipeline: saved.pipeline,
+            lesson_tab: None,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -153,12 +162,14 @@ impl WorkbenchApp {
             bresenham: &'a BresenhamPanel,
             wtv: &'a WtvPanel,
             clip_line: &'a ClipLinePanel,
+            pipeline: &'a PipelinePanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
             bresenham: &self.bresenham,
             wtv: &self.wtv,
             clip_line: &self.clip_line,
+            pipeline: &self.pipeline,
         })
         .unwrap_or_default()
     }
@@ -176,6 +187,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &mut self.bresenham,
             PanelId::Wtv => &mut self.wtv,
             PanelId::ClipLine => &mut self.clip_line,
+            PanelId::Pipeline => &mut self.pipeline,
         }
     }
 
@@ -184,6 +196,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &self.bresenham,
             PanelId::Wtv => &self.wtv,
             PanelId::ClipLine => &self.clip_line,
+            PanelId::Pipeline => &self.pipeline,
         }
     }
 
@@ -341,7 +354,26 @@ impl WorkbenchApp {
 
     fn lesson_ui(&mut self, ui: &mut egui::Ui) {
         let lang = self.settings.lang;
-        let name = self.settings.panel.lesson();
+        let panel = self.settings.panel;
+        let mut name = match self.lesson_tab {
+            Some((p, n)) if p == panel => n,
+            _ => panel.lesson(),
+        };
+        if !panel.lessons().is_empty() {
+            ui.add_space(4.0);
+            ui.horizontal_wrapped(|ui| {
+                for &n in panel.lessons() {
+                    let title = crate::lessons::lesson(n, lang)
+                        .and_then(|md| md.lines().next())
+                        .map_or(n, |l| l.trim_start_matches("# "));
+                    if ui.selectable_label(name == n, title).clicked() {
+                        name = n;
+                        self.lesson_tab = Some((panel, n));
+                    }
+                }
+            });
+            ui.separator();
+        }
         egui::ScrollArea::vertical()
             .id_salt("lesson-scroll")
             .show(ui, |ui| {

@@ -1,0 +1,308 @@
+//! UI tests of the 3D pipeline panel with `egui_kittest`: the live render, the projection
+//! switch and its matrices, orbiting by dragging, picking a vertex and a pixel by clicking,
+//! the culling switch, the language switch; snapshots.
+
+use cg_core::Lang;
+use cg_core::render::trace::{VertexInput, trace_vertex};
+use cg_workbench::WorkbenchApp;
+use cg_workbench::panels::PanelId;
+use cg_workbench::panels::pipeline::{Orbit, TraceKind};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use glam::{DVec3, Vec3};
+
+fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
+    let mut h = Harness::builder()
+        .with_size([1500.0, 940.0])
+        .wgpu()
+        .build_ui_state(|ui, app: &mut WorkbenchApp| app.frame_ui(ui), app);
+    h.run_steps(3);
+    h
+}
+
+fn app(lang: Lang) -> WorkbenchApp {
+    let mut app = WorkbenchApp::default();
+    app.settings.lang = lang;
+    app.settings.panel = PanelId::Pipeline;
+    app
+}
+
+/// The cube straight from the front: eye (0, 0, 4), so `T_V = T(0, 0, −4)`.
+fn cube_app(lang: Lang) -> WorkbenchApp {
+    let mut app = app(lang);
+    app.pipeline.input.scene = "cube".into();
+    app.pipeline.input.orbit = Orbit {
+        yaw: 0.0,
+        pitch: 0.0,
+        distance: 4.0,
+        target: [0.0; 3],
+    };
+    app
+}
+
+fn click_at(h: &mut Harness<'static, WorkbenchApp>, pos: egui::Pos2) {
+    h.hover_at(pos);
+    h.run_steps(1);
+    h.drag_at(pos);
+    h.run_steps(1);
+    h.drop_at(pos);
+    h.run_steps(3);
+}
+
+fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
+    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
+        .click();
+    h.run_steps(3);
+}
+
+/// Whether some widget shows exactly `label`.
+fn shown(h: &Harness<'static, WorkbenchApp>, label: &str) -> bool {
+    h.query_all_by_label(label).next().is_some()
+}
+
+fn viewport(h: &Harness<'static, WorkbenchApp>) -> [u32; 2] {
+    let fb = h.state().pipeline.framebuffer().expect("a frame");
+    [fb.width(), fb.height()]
+}
+
+#[test]
+fn pipeline_renders_the_teapot() {
+    let h = harness(app(Lang::En));
+    let p = &h.state().pipeline;
+    assert_eq!(p.error(), None);
+    let frame = p.frame().expect("a frame");
+    // Newell's teapot with n = 10: 32·2·10² − 8·10 triangles.
+    assert_eq!(frame.stats.triangles, 6320);
+    assert!(frame.stats.covered_pixels > 10_000, "{:?}", frame.stats);
+    // The image fills the central area: wider than 400 points at 1500 × 940.
+    let [w, hh] = viewport(&h);
+    assert!(w > 400 && hh > 300, "{w} × {hh}");
+    // The teapot's clay colour, not the background, at the centre.
+    let fb = p.framebuffer().expect("a frame");
+    let c = fb.pixel(w / 2, hh / 2).expect("inside");
+    let bg = fb.pixel(0, 0).expect("inside");
+    assert_ne!(c, bg);
+}
+
+#[test]
+fn pipeline_projection_switch_changes_the_matrices() {
+    let mut h = harness(app(Lang::En));
+    let m = h.state().pipeline.matrices().expect("matrices");
+    let rows = cg_core::render::transform::rows;
+    // T_P with n = 0.5, f = 20: (n+f)/(n(n−f)) = 20.5/(−9.75) = −2.1026, 2f/(n−f) = −2.0513,
+    // and the last row (0, 0, −1/n, 0).
+    let tp = rows(&m.clip_from_view);
+    assert!((tp[2][2] + 2.102_564).abs() < 1e-5);
+    assert!((tp[2][3] + 2.051_282).abs() < 1e-5);
+    assert_eq!(tp[3], [0.0, 0.0, -2.0, 0.0]);
+    assert!(shown(&h, "-2.1026"));
+    assert!(shown(&h, "-2.0513"));
+    let tv = m.view_from_world;
+
+    click_radio(&mut h, "Orthographic");
+    let m = h.state().pipeline.matrices().expect("matrices");
+    let to = rows(&m.clip_from_view);
+    // T_O of the box [−b/2, b/2] × [−1.5, 1.5] × [−20, −0.5]: the corrected z row
+    // (0, 0, −2/Δz, 2z_min/Δz + 1) = (0, 0, −0.1026, −1.0513), and w = 1.
+    let [w, hh] = m.viewport;
+    let b = 3.0 * f64::from(w) / f64::from(hh);
+    assert!((to[0][0] - 2.0 / b).abs() < 1e-12);
+    assert!((to[1][1] - 2.0 / 3.0).abs() < 1e-12);
+    assert!((to[2][2] + 2.0 / 19.5).abs() < 1e-12);
+    assert!((to[2][3] - (2.0 * -20.0 / 19.5 + 1.0)).abs() < 1e-12);
+    assert_eq!(to[3], [0.0, 0.0, 0.0, 1.0]);
+    assert!(shown(&h, "-0.1026"));
+    assert!(shown(&h, "-1.0513"));
+    assert!(!shown(&h, "-2.1026"));
+    assert!(shown(&h, "0.6667"));
+    // The viewing transform does not depend on the projection.
+    assert_eq!(m.view_from_world, tv);
+    // The frame is still drawn, orthographically.
+    assert!(
+        h.state()
+            .pipeline
+            .frame()
+            .is_some_and(|f| f.stats.covered_pixels > 0)
+    );
+}
+
+#[test]
+fn pipeline_drag_orbits_the_camera() {
+    let mut h = harness(app(Lang::En));
+    let before = h.state().pipeline.input.orbit;
+    let eye_before = h.state().pipeline.input.camera().eye;
+    let tv_before = h
+        .state()
+        .pipeline
+        .matrices()
+        .expect("matrices")
+        .view_from_world;
+    let [w, hh] = viewport(&h);
+    let from = h
+        .state()
+        .pipeline
+        .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
+        .expect("a view");
+    h.hover_at(from);
+    h.run_steps(1);
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=5 {
+        h.hover_at(from + egui::vec2(20.0 * k as f32, -6.0 * k as f32));
+        h.run_steps(1);
+    }
+    h.drop_at(from + egui::vec2(100.0, -30.0));
+    h.run_steps(3);
+    let after = h.state().pipeline.input.orbit;
+    // 0.01 rad per point: about 100 points to the right turn the camera by about −1 rad.
+    assert!(
+        (after.yaw - before.yaw + 1.0).abs() < 0.15,
+        "{before:?} → {after:?}"
+    );
+    assert!(after.pitch < before.pitch);
+    assert_eq!(after.distance, before.distance);
+    let eye = h.state().pipeline.input.camera().eye;
+    assert!((eye.length() - eye_before.length()).abs() < 1e-9);
+    assert!(eye.distance(eye_before) > 1.0);
+    let tv = h
+        .state()
+        .pipeline
+        .matrices()
+        .expect("matrices")
+        .view_from_world;
+    assert_ne!(tv, tv_before);
+    // No click: nothing was picked.
+    assert!(h.state().pipeline.pick().is_none());
+}
+
+#[test]
+fn pipeline_click_traces_a_vertex_and_a_pixel() {
+    let mut h = harness(cube_app(Lang::En));
+    let [w, hh] = viewport(&h);
+    let cam = h.state().pipeline.input.camera();
+    // Where the cube's corner (1, 1, 1) lands; click a little inside the front face.
+    let corner = trace_vertex(&VertexInput {
+        point: DVec3::ONE,
+        camera: cam,
+        viewport: [w, hh],
+        ..VertexInput::default()
+    })
+    .expect("a trace")
+    .raster
+    .expect("in front");
+    let (px, py) = ((corner.x - 6.0).floor(), (corner.y + 6.0).floor());
+    let pos = h.state().pipeline.screen_of_pixel(px, py).expect("a view");
+    click_at(&mut h, pos);
+
+    let p = &h.state().pipeline;
+    let pick = p.pick().expect("a pick");
+    assert_eq!(pick.pixel, [px as u32, py as u32]);
+    // The nearest vertex of the front face is the corner (1, 1, 1).
+    let (item, v) = pick.vertex.expect("a vertex");
+    let scene = p.scene().expect("a scene");
+    assert_eq!(
+        scene.meshes[scene.items[item].mesh].positions[v as usize],
+        Vec3::ONE
+    );
+    let vt = p.vertex_trace().expect("a vertex trace");
+    // WC = MC (the cube needs no fitting), VC = (1, 1, 1 − 4), w = −z_VC/n = 3/0.5 = 6.
+    assert!(vt.world.abs_diff_eq(DVec3::ONE, 1e-12));
+    assert!(vt.view.abs_diff_eq(DVec3::new(1.0, 1.0, -3.0), 1e-12));
+    assert!((vt.clip.w - 6.0).abs() < 1e-12);
+    let r = vt.raster.expect("in front");
+    assert!((r.x - corner.x).abs() < 1e-9 && (r.y - corner.y).abs() < 1e-9);
+    assert_eq!(vt.trace.table.rows.len(), 6);
+
+    // The pixel trace: its colour and depth are the framebuffer's, the winner lies on the
+    // front face (triangles 8 and 9 of the cube).
+    let pt = p.pixel_trace().expect("a pixel trace");
+    let fb = p.framebuffer().expect("a frame");
+    let (x, y) = (px as u32, py as u32);
+    assert_eq!(Some(pt.colour), fb.pixel(x, y));
+    assert_eq!(pt.depth, fb.depth[(y * w + x) as usize]);
+    let win = &pt.fragments[pt.winner.expect("covered")];
+    assert!([8, 9].contains(&win.triangle), "{win:?}");
+    assert!(win.passed);
+
+    // The bottom area shows the vertex trace; step through it, then switch to the pixel.
+    assert_eq!(p.input.trace_kind, TraceKind::Vertex);
+    let steps = vt.trace.steps.len();
+    h.key_press(egui::Key::End);
+    h.run_steps(2);
+    assert_eq!(h.state().pipeline.player.step, steps - 1);
+    click_radio(&mut h, "pixel");
+    assert_eq!(h.state().pipeline.input.trace_kind, TraceKind::Pixel);
+    assert_eq!(h.state().pipeline.player.step, 0);
+    assert!(shown(&h, "Fragments at the pixel"));
+}
+
+#[test]
+fn pipeline_culling_switch() {
+    let mut h = harness(cube_app(Lang::En));
+    let stats = h.state().pipeline.frame().expect("a frame").stats;
+    // From the front only the +z face of the cube faces the eye: 10 of 12 triangles are back
+    // faces or edge-on; culling drops the back faces.
+    assert!(stats.culled >= 6, "{stats:?}");
+    h.get_by_label("back-face culling").click();
+    h.run_steps(3);
+    assert!(!h.state().pipeline.input.cull);
+    let off = h.state().pipeline.frame().expect("a frame").stats;
+    assert_eq!(off.culled, 0);
+    // The hidden back face is now rasterised too and loses the depth test.
+    assert!(off.fragments > stats.fragments, "{stats:?} vs {off:?}");
+    assert_eq!(off.covered_pixels, stats.covered_pixels);
+}
+
+#[test]
+fn pipeline_language_switch_and_snapshots() {
+    let mut h = harness(app(Lang::De));
+    assert!(shown(&h, "4.1  3D-Pipeline"));
+    assert!(shown(&h, "Projektion"));
+    assert!(shown(&h, "Matrizen"));
+    let [w, hh] = viewport(&h);
+    let pos = h
+        .state()
+        .pipeline
+        .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
+        .expect("a view");
+    click_at(&mut h, pos);
+    assert!(h.state().pipeline.vertex_trace().is_some());
+    assert!(shown(&h, "Koordinaten in jedem Raum"));
+    h.key_press(egui::Key::ArrowRight);
+    h.key_press(egui::Key::ArrowRight);
+    h.run_steps(3);
+    h.snapshot("pipeline_de");
+    h.get_by_label("EN").click();
+    h.run_steps(3);
+    assert_eq!(h.state().settings.lang, Lang::En);
+    assert!(shown(&h, "4.1  3D pipeline"));
+    assert!(shown(&h, "Projection"));
+    assert!(shown(&h, "Coordinates in each space"));
+    click_radio(&mut h, "pixel");
+    h.run_steps(3);
+    h.snapshot("pipeline_en");
+}
+
+#[test]
+fn pipeline_scene_choice() {
+    let mut h = harness(app(Lang::En));
+    h.state_mut().pipeline.input.orbit.yaw = 2.0;
+    h.run_steps(2);
+    h.get_by_role(egui::accesskit::Role::ComboBox).click();
+    h.run_steps(3);
+    h.get_by_label("Cube").click();
+    h.run_steps(3);
+    let p = &h.state().pipeline;
+    assert_eq!(p.input.scene, "cube");
+    // A new scene starts from the default camera.
+    assert_eq!(p.input.orbit, Orbit::default());
+    assert_eq!(p.frame().expect("a frame").stats.triangles, 12);
+    // The teapot's grid: n = 3 gives 32·2·9 − 24 triangles.
+    h.state_mut().pipeline.input.scene = "teapot".into();
+    h.state_mut().pipeline.input.teapot_subdivisions = 3;
+    h.run_steps(3);
+    assert_eq!(
+        h.state().pipeline.frame().expect("a frame").stats.triangles,
+        552
+    );
+}

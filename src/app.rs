@@ -7,6 +7,7 @@ use crate::panels::clip_homogeneous::ClipHomogeneousPanel;
 use crate::panels::clip_line::ClipLinePanel;
 use crate::panels::clip_polygon::ClipPolygonPanel;
 use crate::panels::scanline::ScanlinePanel;
+use crate::panels::pipeline::PipelinePanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -65,6 +66,8 @@ pub struct Saved {
     pub clip_homogeneous: ClipHomogeneousPanel,
     /// The scanline fill panel's inputs.
     pub scanline: ScanlinePanel,
+    /// The pipeline panel's inputs.
+    pub pipeline: PipelinePanel,
 }
 
 /// A message shown for a while in the corner.
@@ -98,6 +101,10 @@ pub struct WorkbenchApp {
     pub clip_homogeneous: ClipHomogeneousPanel,
     /// Panel 7.4.
     pub scanline: ScanlinePanel,
+    /// Panel 4.1.
+    pub pipeline: PipelinePanel,
+    /// The lesson tab chosen for a panel with several lessons.
+    lesson_tab: Option<(PanelId, &'static str)>,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -123,6 +130,8 @@ impl WorkbenchApp {
             clip_polygon: saved.clip_polygon,
             clip_homogeneous: saved.clip_homogeneous,
             scanline: saved.scanline,
+            pipeline: saved.pipeline,
+            lesson_tab: None,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -174,6 +183,7 @@ impl WorkbenchApp {
             clip_polygon: &'a ClipPolygonPanel,
             clip_homogeneous: &'a ClipHomogeneousPanel,
             scanline: &'a ScanlinePanel,
+            pipeline: &'a PipelinePanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
@@ -183,6 +193,7 @@ impl WorkbenchApp {
             clip_polygon: &self.clip_polygon,
             clip_homogeneous: &self.clip_homogeneous,
             scanline: &self.scanline,
+            pipeline: &self.pipeline,
         })
         .unwrap_or_default()
     }
@@ -203,6 +214,7 @@ impl WorkbenchApp {
             PanelId::ClipPolygon => &mut self.clip_polygon,
             PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
             PanelId::Scanline => &mut self.scanline,
+            PanelId::Pipeline => &mut self.pipeline,
         }
     }
 
@@ -214,6 +226,7 @@ impl WorkbenchApp {
             PanelId::ClipPolygon => &self.clip_polygon,
             PanelId::ClipHomogeneous => &self.clip_homogeneous,
             PanelId::Scanline => &self.scanline,
+            PanelId::Pipeline => &self.pipeline,
         }
     }
 
@@ -371,7 +384,26 @@ impl WorkbenchApp {
 
     fn lesson_ui(&mut self, ui: &mut egui::Ui) {
         let lang = self.settings.lang;
-        let name = self.settings.panel.lesson();
+        let panel = self.settings.panel;
+        let mut name = match self.lesson_tab {
+            Some((p, n)) if p == panel => n,
+            _ => panel.lesson(),
+        };
+        if !panel.lessons().is_empty() {
+            ui.add_space(4.0);
+            ui.horizontal_wrapped(|ui| {
+                for &n in panel.lessons() {
+                    let title = crate::lessons::lesson(n, lang)
+                        .and_then(|md| md.lines().next())
+                        .map_or(n, |l| l.trim_start_matches("# "));
+                    if ui.selectable_label(name == n, title).clicked() {
+                        name = n;
+                        self.lesson_tab = Some((panel, n));
+                    }
+                }
+            });
+            ui.separator();
+        }
         egui::ScrollArea::vertical()
             .id_salt("lesson-scroll")
             .show(ui, |ui| {

@@ -8,6 +8,7 @@ pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;
 pub mod scanline;
+pub mod pipeline;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -18,6 +19,8 @@ use serde::{Deserialize, Serialize};
 /// The panels, in the order of the course.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum PanelId {
+    /// 4.1 The 3D pipeline.
+    Pipeline,
     /// 7.1 Line clipping.
     ClipLine,
     /// 7.1 Polygon clipping (Sutherland–Hodgman).
@@ -35,7 +38,8 @@ pub enum PanelId {
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 6] = [
+    pub const ALL: [PanelId; 7] = [
+        PanelId::Pipeline,
         PanelId::ClipLine,
         PanelId::ClipPolygon,
         PanelId::ClipHomogeneous,
@@ -47,6 +51,11 @@ impl PanelId {
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
+            PanelId::Pipeline => (
+                4,
+                "Transformations, viewing, hierarchies",
+                "Transformationen, Betrachtung, Hierarchien",
+            ),
             PanelId::ClipLine
             | PanelId::ClipPolygon
             | PanelId::ClipHomogeneous
@@ -61,6 +70,7 @@ impl PanelId {
     /// The section number.
     pub fn section(self) -> &'static str {
         match self {
+            PanelId::Pipeline => "4.1",
             PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
             PanelId::Wtv => "7.2",
             PanelId::Bresenham => "7.3",
@@ -71,6 +81,7 @@ impl PanelId {
     /// The title in `lang`.
     pub fn title(self, lang: Lang) -> &'static str {
         match self {
+            PanelId::Pipeline => lang.pick("3D pipeline", "3D-Pipeline"),
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
             PanelId::ClipPolygon => lang.pick("Polygon clipping", "Polygon-Clipping"),
             PanelId::ClipHomogeneous => lang.pick("Homogeneous clipping", "Homogenes Clipping"),
@@ -83,11 +94,21 @@ impl PanelId {
     /// The lesson folder.
     pub fn lesson(self) -> &'static str {
         match self {
+            PanelId::Pipeline => "pipeline",
             PanelId::ClipLine => "clipping-lines",
             PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",
             PanelId::Wtv => "window-viewport",
             PanelId::Bresenham => "bresenham",
             PanelId::Scanline => "scanline",
+        }
+    }
+
+    /// Further lessons of the panel besides [`PanelId::lesson`], all in course order (the
+    /// lesson pane offers them as tabs); empty when the panel has one lesson.
+    pub fn lessons(self) -> &'static [&'static str] {
+        match self {
+            PanelId::Pipeline => &["transformations", "viewing", "pipeline", "shading"],
+            _ => &[],
         }
     }
 }

@@ -3,7 +3,7 @@
 //! - [`transform`]: translation, scaling, rotations, the normal matrix, `T_V`, `T_O`, `T_P` and
 //!   OpenGL's glOrtho / glFrustum / gluPerspective.
 //! - [`scene`]: a scene graph (DAG) walked with a matrix stack.
-//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes.
+//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes; [`solids`]: the colour solids.
 //! - [`pipeline`]: vertex stage, homogeneous clipping, divide, viewport, culling, z-buffer
 //!   rasterisation, shading, framebuffer.
 //! - [`trace`]: one vertex through every space; one pixel through every test.
@@ -15,6 +15,7 @@ pub mod bench;
 pub mod mesh;
 pub mod pipeline;
 pub mod scene;
+pub mod solids;
 pub mod trace;
 pub mod transform;
 

@@ -874,6 +874,42 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "λ = {nm} nm: (x, y) = {xy}, CIE RGB weights (r̄, ḡ, b̄) = {rgb}.",
         "λ = {nm} nm: (x, y) = {xy}, CIE-RGB-Gewichte (r̄, ḡ, b̄) = {rgb}.",
     ),
+    // Input errors.
+    e(
+        "colour.err.wrong_count",
+        "{model} takes {expected} values ({components}), got {got}",
+        "{model} hat {expected} Werte ({components}), eingegeben: {got}",
+    ),
+    e(
+        "colour.err.not_finite",
+        "{model}: {component} is not a finite number",
+        "{model}: {component} ist keine endliche Zahl",
+    ),
+    e(
+        "colour.err.out_of_range",
+        "{model}: {component} = {value} is outside {range}",
+        "{model}: {component} = {value} liegt außerhalb von {range}",
+    ),
+    e(
+        "colour.err.zero_y",
+        "xyY: y = 0 with Y = {big_y} > 0 has no XYZ (X = x·Y/y divides by 0)",
+        "xyY: y = 0 bei Y = {big_y} > 0 hat kein XYZ (X = x·Y/y teilt durch 0)",
+    ),
+    e(
+        "colour.err.singular",
+        "the matrix is singular (det = {det}), so it has no inverse: it is refused",
+        "die Matrix ist singulär (det = {det}), hat also keine Inverse: sie wird abgelehnt",
+    ),
+    e(
+        "colour.err.out_of_gamut",
+        "{component} = {value} lies outside [0, 1] (the colour is outside the RGB gamut), so it has no {next} value; clip it or convert to RGB",
+        "{component} = {value} liegt außerhalb von [0, 1] (die Farbe liegt außerhalb des RGB-Gamuts), daher gibt es keinen {next}-Wert; abschneiden oder nach RGB umrechnen",
+    ),
+    e(
+        "colour.err.wavelength",
+        "wavelength {nm} nm is outside the colour matching table (380–780 nm)",
+        "die Wellenlänge {nm} nm liegt außerhalb der Normspektralwert-Tabelle (380–780 nm)",
+    ),
     // Presets.
     e(
         "colour.preset.exam_hls",

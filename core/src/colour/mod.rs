@@ -298,6 +298,65 @@ fn fmt(x: f64) -> String {
     crate::trace::format_decimal(x, 6)
 }
 
+impl ColourError {
+    /// The error as a catalogue message, for a panel in either language (the `Display` form
+    /// is the English line of the command line, which names its options).
+    pub fn message(&self) -> Message {
+        match self {
+            ColourError::WrongCount {
+                model,
+                expected,
+                components,
+                got,
+            } => Message::new("colour.err.wrong_count")
+                .arg("model", *model)
+                .arg("expected", *expected)
+                .arg("components", components.as_str())
+                .arg("got", *got),
+            ColourError::NotFinite { model, component } => Message::new("colour.err.not_finite")
+                .arg("model", *model)
+                .arg("component", component.as_str()),
+            ColourError::OutOfRange {
+                model,
+                component,
+                value,
+                range,
+            } => Message::new("colour.err.out_of_range")
+                .arg("model", *model)
+                .arg("component", component.as_str())
+                .arg("value", value.as_str())
+                .arg("range", *range),
+            ColourError::ZeroY { big_y } => {
+                Message::new("colour.err.zero_y").arg("big_y", big_y.as_str())
+            }
+            ColourError::Singular { det } => {
+                Message::new("colour.err.singular").arg("det", det.as_str())
+            }
+            ColourError::OutOfGamut {
+                component,
+                value,
+                next,
+            } => Message::new("colour.err.out_of_gamut")
+                .arg("component", *component)
+                .arg("value", value.as_str())
+                .arg("next", *next),
+            ColourError::Wavelength(nm) => {
+                Message::new("colour.err.wavelength").arg("nm", nm.as_str())
+            }
+        }
+    }
+
+    /// The component of the input the error is about, where it names one (`R`, `H`, `C + K`).
+    pub fn component(&self) -> Option<&str> {
+        match self {
+            ColourError::NotFinite { component, .. }
+            | ColourError::OutOfRange { component, .. } => Some(component),
+            ColourError::ZeroY { .. } => Some("y"),
+            _ => None,
+        }
+    }
+}
+
 /// The colour in every model (absent where it has no value there), for the panel.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct AllModels {

@@ -287,10 +287,56 @@ pub fn negative_ranges() -> [Vec<[f64; 2]>; 3] {
     out
 }
 
+/// An approximate screen colour (sRGB 0–255) for the chromaticity `xy`, to fill the diagram:
+/// the linear sRGB of `(x/y, 1, (1 − x − y)/y)`, desaturated toward white until no channel is
+/// negative (the screen cannot show the rest), scaled so the largest channel is 1, then
+/// gamma-encoded. `None` for `y ≤ 0` or `x + y > 1`. Only the hue and rough saturation are
+/// right; every chromaticity outside the sRGB triangle is shown too pale.
+pub fn approx_screen_colour(xy: [f64; 2]) -> Option<[u8; 3]> {
+    // Called for every pixel of the diagram: the matrix is computed once.
+    static SRGB_FROM_XYZ: OnceLock<Option<Mat3>> = OnceLock::new();
+    let [x, y] = xy;
+    if !(y > 0.0 && x >= 0.0 && x + y <= 1.0) {
+        return None;
+    }
+    let rgb_from_xyz = SRGB_FROM_XYZ
+        .get_or_init(|| {
+            matrix::inverse(&matrix::xyz_from_rgb_of_primaries(
+                matrix::SRGB_PRIMARIES,
+                matrix::D65,
+            )?)
+        })
+        .as_ref()?;
+    let mut lin = matrix::mul(rgb_from_xyz, [x / y, 1.0, (1.0 - x - y) / y]);
+    let lo = lin[0].min(lin[1]).min(lin[2]);
+    if lo < 0.0 {
+        lin = lin.map(|c| c - lo);
+    }
+    let hi = lin[0].max(lin[1]).max(lin[2]);
+    if !(hi > 0.0 && hi.is_finite()) {
+        return None;
+    }
+    Some(lin.map(|c| (matrix::srgb_encode(c / hi) * 255.0).round() as u8))
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used, clippy::float_cmp)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn screen_colours_of_the_srgb_primaries_and_white() {
+        // Independent: the sRGB primaries are pure channels, D65 is white.
+        assert_eq!(approx_screen_colour([0.64, 0.33]), Some([255, 0, 0]));
+        assert_eq!(approx_screen_colour([0.30, 0.60]), Some([0, 255, 0]));
+        assert_eq!(approx_screen_colour([0.15, 0.06]), Some([0, 0, 255]));
+        assert_eq!(approx_screen_colour(matrix::D65), Some([255, 255, 255]));
+        // 520 nm is a green beyond sRGB: shown as a paler green, green the largest channel.
+        let g = approx_screen_colour(wavelength_xy(520.0).unwrap()).unwrap();
+        assert!(g[1] == 255 && g[0] < 200 && g[2] < 200, "{g:?}");
+        assert_eq!(approx_screen_colour([0.3, 0.0]), None);
+        assert_eq!(approx_screen_colour([0.7, 0.5]), None);
+    }
 
     #[test]
     fn table_has_401_rows_and_known_values() {

@@ -733,3 +733,57 @@ fn the_panel_gets_everything_it_draws() {
     assert_eq!(s.display, Some([255, 128, 0]));
     assert!(!s.display_clipped);
 }
+
+/// Every input error has a message in both languages that names the same facts as the
+/// command line's English line.
+#[test]
+fn errors_have_bilingual_messages() {
+    let input = |from, value: &[f64]| ColourInput {
+        from,
+        to: Model::Hls,
+        value: value.to_vec(),
+        ..ColourInput::default()
+    };
+    let singular = ColourInput {
+        matrix: MatrixChoice::Custom {
+            matrix: [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]],
+            direction: MatrixDirection::XyzToRgb,
+        },
+        ..ColourInput::default()
+    };
+    let errors = [
+        convert(&input(Model::Rgb, &[1.2, 0.5, 0.5])).unwrap_err(),
+        convert(&input(Model::Rgb, &[0.5, 0.5])).unwrap_err(),
+        convert(&input(Model::Hls, &[f64::NAN, 0.5, 0.5])).unwrap_err(),
+        convert(&input(Model::Xyy, &[0.3, 0.0, 0.5])).unwrap_err(),
+        convert(&input(Model::Xyy, &[0.0082, 0.5384, 0.3230])).unwrap_err(),
+        convert(&singular).unwrap_err(),
+        spectral_colour(900.0).unwrap_err(),
+    ];
+    assert!(matches!(errors[0], ColourError::OutOfRange { .. }));
+    assert!(matches!(errors[4], ColourError::OutOfGamut { .. }));
+    assert!(matches!(errors[5], ColourError::Singular { .. }));
+    for e in &errors {
+        let m = e.message();
+        for lang in [Lang::En, Lang::De] {
+            let text = m.render(lang);
+            assert!(!text.contains('{') && text != m.key, "{text}");
+        }
+    }
+    // The input checks read exactly as on the command line.
+    for e in &errors[..4] {
+        assert_eq!(e.message().render(Lang::En), e.to_string());
+    }
+    assert_eq!(
+        errors[0].message().render(Lang::De),
+        "RGB: R = 1.2 liegt außerhalb von [0, 1]"
+    );
+    assert_eq!(errors[0].component(), Some("R"));
+    assert_eq!(errors[3].component(), Some("y"));
+    assert!(
+        errors[5]
+            .message()
+            .render(Lang::De)
+            .starts_with("die Matrix ist singulär (det = 0)")
+    );
+}

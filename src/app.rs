@@ -6,8 +6,9 @@ use crate::panels::bresenham::BresenhamPanel;
 use crate::panels::clip_homogeneous::ClipHomogeneousPanel;
 use crate::panels::clip_line::ClipLinePanel;
 use crate::panels::clip_polygon::ClipPolygonPanel;
-use crate::panels::scanline::ScanlinePanel;
+use crate::panels::colour::ColourPanel;
 use crate::panels::pipeline::PipelinePanel;
+use crate::panels::scanline::ScanlinePanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -68,6 +69,8 @@ pub struct Saved {
     pub scanline: ScanlinePanel,
     /// The pipeline panel's inputs.
     pub pipeline: PipelinePanel,
+    /// The colour models panel's inputs.
+    pub colour: ColourPanel,
 }
 
 /// A message shown for a while in the corner.
@@ -95,6 +98,8 @@ pub struct WorkbenchApp {
     pub wtv: WtvPanel,
     /// Panel 7.1.
     pub clip_line: ClipLinePanel,
+    /// Panel 1.2.
+    pub colour: ColourPanel,
     /// Panel 7.1, polygons.
     pub clip_polygon: ClipPolygonPanel,
     /// Panel 7.1, clip space.
@@ -132,6 +137,7 @@ impl WorkbenchApp {
             scanline: saved.scanline,
             pipeline: saved.pipeline,
             lesson_tab: None,
+            colour: saved.colour,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -184,6 +190,7 @@ impl WorkbenchApp {
             clip_homogeneous: &'a ClipHomogeneousPanel,
             scanline: &'a ScanlinePanel,
             pipeline: &'a PipelinePanel,
+            colour: &'a ColourPanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
@@ -194,6 +201,7 @@ impl WorkbenchApp {
             clip_homogeneous: &self.clip_homogeneous,
             scanline: &self.scanline,
             pipeline: &self.pipeline,
+            colour: &self.colour,
         })
         .unwrap_or_default()
     }
@@ -211,6 +219,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &mut self.bresenham,
             PanelId::Wtv => &mut self.wtv,
             PanelId::ClipLine => &mut self.clip_line,
+            PanelId::Colour => &mut self.colour,
             PanelId::ClipPolygon => &mut self.clip_polygon,
             PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
             PanelId::Scanline => &mut self.scanline,
@@ -223,6 +232,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &self.bresenham,
             PanelId::Wtv => &self.wtv,
             PanelId::ClipLine => &self.clip_line,
+            PanelId::Colour => &self.colour,
             PanelId::ClipPolygon => &self.clip_polygon,
             PanelId::ClipHomogeneous => &self.clip_homogeneous,
             PanelId::Scanline => &self.scanline,

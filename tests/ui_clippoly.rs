@@ -241,7 +241,8 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Beispiele")
         .click();
     h.run_steps(2);
-    h.get_by_label("Ein Dreieck durch die vordere Ebene").click();
+    h.get_by_label("Ein Dreieck durch die vordere Ebene")
+        .click();
     h.run_steps(3);
     let panel = &h.state().clip_homogeneous;
     assert_eq!(panel.kind, PrimitiveKind::Triangle);
@@ -266,9 +267,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     let target = run
         .frames
         .iter()
-        .position(|fr| {
-            fr.plane == Some(Edge::N) && fr.polygon.is_some_and(|pf| pf.pair == Some(0))
-        })
+        .position(|fr| fr.plane == Some(Edge::N) && fr.polygon.is_some_and(|pf| pf.pair == Some(0)))
         .expect("a step of N");
     assert_eq!(run.stages[4].pairs[0].alpha, Some(q("1/3")));
     press(&mut h, egui::Key::ArrowRight, target);
@@ -290,7 +289,8 @@ fn clip_homogeneous_vertex_behind_the_eye() {
     h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Presets")
         .click();
     h.run_steps(2);
-    h.get_by_label("A triangle with a vertex behind the eye").click();
+    h.get_by_label("A triangle with a vertex behind the eye")
+        .click();
     h.run_steps(3);
     assert!(has_label(&h, "w ≤ 0: behind the eye"));
     press(&mut h, egui::Key::End, 1);

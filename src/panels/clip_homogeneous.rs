@@ -3,9 +3,7 @@
 //! `−w ≤ x ≤ w`, right the same after the divide in the NDC square, below the WEC of every
 //! vertex; every plane and every pair is a step.
 
-use super::clip_draw::{
-    Labels, badge, f, grid, nice_step, show_point, subscript,
-};
+use super::clip_draw::{Labels, badge, f, grid, nice_step, show_point, subscript};
 use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
@@ -189,7 +187,11 @@ impl ClipHomogeneousPanel {
         ui.vertical(|ui| {
             ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(lang.pick("Primitive", "Primitiv")).strong());
-                ui.radio_value(&mut self.kind, PrimitiveKind::Point, lang.pick("Point", "Punkt"));
+                ui.radio_value(
+                    &mut self.kind,
+                    PrimitiveKind::Point,
+                    lang.pick("Point", "Punkt"),
+                );
                 ui.radio_value(
                     &mut self.kind,
                     PrimitiveKind::Segment,
@@ -221,7 +223,11 @@ impl ClipHomogeneousPanel {
                 .spacing([6.0, 3.0])
                 .show(ui, |ui| {
                     for (i, name) in names.iter().enumerate() {
-                        ui.label(egui::RichText::new(format!("{name} =")).strong().monospace());
+                        ui.label(
+                            egui::RichText::new(format!("{name} ="))
+                                .strong()
+                                .monospace(),
+                        );
                         for (c, axis) in ["x", "y", "z", "w"].iter().enumerate() {
                             rational_edit(
                                 ui,
@@ -232,11 +238,12 @@ impl ClipHomogeneousPanel {
                         }
                         let w = self.vertices[i][3];
                         if w <= Rational::ZERO {
-                            ui.label(egui::RichText::new(lang.pick(
-                                "w ≤ 0: behind the eye",
-                                "w ≤ 0: hinter dem Auge",
-                            ))
-                            .color(warn));
+                            ui.label(
+                                egui::RichText::new(
+                                    lang.pick("w ≤ 0: behind the eye", "w ≤ 0: hinter dem Auge"),
+                                )
+                                .color(warn),
+                            );
                         } else {
                             ui.label("");
                         }
@@ -341,12 +348,14 @@ impl ClipHomogeneousPanel {
                                 t.weak()
                             });
                         }
-                        ui.label(egui::RichText::new(format!(
-                            "{} {}",
-                            lang.pick("outcode", "Outcode"),
-                            run.bits.letters(&Edge::CLIP_SPACE)
-                        ))
-                        .weak());
+                        ui.label(
+                            egui::RichText::new(format!(
+                                "{} {}",
+                                lang.pick("outcode", "Outcode"),
+                                run.bits.letters(&Edge::CLIP_SPACE)
+                            ))
+                            .weak(),
+                        );
                         ui.label(egui::RichText::new(lang.pick("÷ w first", "zuerst ÷ w")).weak());
                         ui.end_row();
                         for (i, name) in self.names().iter().enumerate() {
@@ -358,7 +367,11 @@ impl ClipHomogeneousPanel {
                             let on = vertex_step == Some(i);
                             let mono = |s: String| {
                                 let t = egui::RichText::new(s).monospace();
-                                if on { t.strong().background_color(hl) } else { t }
+                                if on {
+                                    t.strong().background_color(hl)
+                                } else {
+                                    t
+                                }
                             };
                             ui.label(mono((*name).to_string()));
                             ui.label(mono(show_point(v)));
@@ -375,17 +388,24 @@ impl ClipHomogeneousPanel {
                             ui.label(mono(oc.bits(run.bits, &Edge::CLIP_SPACE)));
                             let first = run.divided_first.get(i).copied().flatten();
                             let cube = first.is_some_and(|d| {
-                                d.iter().all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
+                                d.iter()
+                                    .all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
                             });
                             let misleading = cube && !oc.is_zero();
                             let s = first.map_or_else(
-                                || lang.pick("w = 0: no divide", "w = 0: keine Division").to_string(),
+                                || {
+                                    lang.pick("w = 0: no divide", "w = 0: keine Division")
+                                        .to_string()
+                                },
                                 |d| show_point(&d),
                             );
                             let t = egui::RichText::new(if misleading {
                                 format!(
                                     "{s}  {}",
-                                    lang.pick("⚠ in the cube, yet outside", "⚠ im Würfel, aber außen")
+                                    lang.pick(
+                                        "⚠ in the cube, yet outside",
+                                        "⚠ im Würfel, aber außen"
+                                    )
                                 )
                             } else {
                                 s
@@ -438,7 +458,9 @@ fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
 fn lerp4(a: &Point4, b: &Point4, t: Rational) -> Option<Point4> {
     let mut out = *a;
     for i in 0..4 {
-        out[i] = a[i].checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?).ok()?;
+        out[i] = a[i]
+            .checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?)
+            .ok()?;
     }
     Some(out)
 }
@@ -463,11 +485,7 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         .iter()
         .flat_map(|v| v.iter().map(|c| f(*c).abs()))
         .fold(1.0_f64, f64::max);
-    let w_min = sc
-        .vertices
-        .iter()
-        .map(|v| f(v[3]))
-        .fold(0.0_f64, f64::min);
+    let w_min = sc.vertices.iter().map(|v| f(v[3])).fold(0.0_f64, f64::min);
     let lo = [-r_max * 1.1, w_min - 0.25 * r_max];
     let hi = [r_max * 1.1, r_max * 1.15];
     let top = 30.0 * p.ppp;
@@ -540,7 +558,11 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             } else {
                 with_alpha(pal.bg, 0.85)
             },
-            if sign < 0.0 { Align::Left } else { Align::Right },
+            if sign < 0.0 {
+                Align::Left
+            } else {
+                Align::Right
+            },
         );
     }
     // w = 1, where the divide puts every point.
@@ -572,7 +594,11 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
     );
 
     let names = sc.names;
-    let in_px: Vec<[f32; 2]> = sc.vertices.iter().map(|v| view.to_px(cw(v, axis))).collect();
+    let in_px: Vec<[f32; 2]> = sc
+        .vertices
+        .iter()
+        .map(|v| view.to_px(cw(v, axis)))
+        .collect();
     let in_c = centroid(&in_px);
     // The primitive as given.
     if in_px.len() >= 2 {
@@ -614,8 +640,15 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                     labels.reserve_point(at, 10.0 * p.ppp);
                     labels.put(
                         p,
-                        [at[0] + 12.0 * p.ppp, at[1] + if name == "S" { -18.0 } else { 18.0 } * p.ppp],
-                        &format!("{name}: {} = {}", plane.map_or("", |e| e.clip_space_formula()), display_exact(w)),
+                        [
+                            at[0] + 12.0 * p.ppp,
+                            at[1] + if name == "S" { -18.0 } else { 18.0 } * p.ppp,
+                        ],
+                        &format!(
+                            "{name}: {} = {}",
+                            plane.map_or("", |e| e.clip_space_formula()),
+                            display_exact(w)
+                        ),
                         11.5,
                         pal.text,
                         with_alpha(pal.bg, 0.9),
@@ -639,7 +672,13 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 }
             }
             for (i, at) in out.iter().enumerate() {
-                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+                badge(
+                    p,
+                    [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp],
+                    i + 1,
+                    pal.chosen,
+                    Palette::new(false).bg,
+                );
             }
         }
         // Segment: the parameter interval.
@@ -665,7 +704,11 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         }
         // The result, with the divide as a ray through the eye onto w = 1.
         if done && !r.clipped.is_empty() {
-            let pts: Vec<[f32; 2]> = r.clipped.iter().map(|c| view.to_px(cw(&c.clip, axis))).collect();
+            let pts: Vec<[f32; 2]> = r
+                .clipped
+                .iter()
+                .map(|c| view.to_px(cw(&c.clip, axis)))
+                .collect();
             if pts.len() >= 3 {
                 p.fill_polygon(&pts, with_alpha(pal.chosen, 0.3));
                 p.polyline(&pts, true, pal.chosen, 3.0, None);
@@ -679,7 +722,13 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                     p.line(origin, pts[i], with_alpha(pal.chosen, 0.6), 1.0, Some(3.0));
                     p.disc(on_w1, 3.0, pal.chosen);
                 }
-                badge(p, [pts[i][0] + 10.0 * p.ppp, pts[i][1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+                badge(
+                    p,
+                    [pts[i][0] + 10.0 * p.ppp, pts[i][1] + 10.0 * p.ppp],
+                    i + 1,
+                    pal.chosen,
+                    Palette::new(false).bg,
+                );
             }
         }
     }
@@ -704,7 +753,15 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 Align::Center,
             );
         }
-        p.disc(at, 4.0, if w <= Rational::ZERO { pal.warn } else { pal.handle });
+        p.disc(
+            at,
+            4.0,
+            if w <= Rational::ZERO {
+                pal.warn
+            } else {
+                pal.handle
+            },
+        );
         labels.reserve_point(at, 8.0 * p.ppp);
         labels.put(
             p,
@@ -732,8 +789,14 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             ext = ext.max(f(d[0]).abs().max(f(d[1]).abs()) * 1.1).min(6.0);
         }
     }
-    let nview = View::fit([-ext, -ext], [ext, ext], [half, h - top], 26.0 * p.ppp, false)
-        .offset_px(x0, top);
+    let nview = View::fit(
+        [-ext, -ext],
+        [ext, ext],
+        [half, h - top],
+        26.0 * p.ppp,
+        false,
+    )
+    .offset_px(x0, top);
     let nlo = nview.from_px([x0, h]);
     let nhi = nview.from_px([x0 + half, top]);
     grid(p, &nview, nlo, nhi, nice_step(2.0 * ext), &pal);
@@ -776,7 +839,13 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             .collect();
         let color = if any_behind { pal.warn } else { pal.muted };
         if first.len() == r.divided_first.len() && first.len() >= 2 {
-            p.polyline(&first, first.len() >= 3, with_alpha(color, 0.9), 1.4, Some(5.0));
+            p.polyline(
+                &first,
+                first.len() >= 3,
+                with_alpha(color, 0.9),
+                1.4,
+                Some(5.0),
+            );
         }
         for (i, d) in r.divided_first.iter().enumerate() {
             let Some(d) = d else { continue };
@@ -814,16 +883,26 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             }
             for (i, at) in pts.iter().enumerate() {
                 p.disc(*at, 4.0, pal.chosen);
-                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+                badge(
+                    p,
+                    [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp],
+                    i + 1,
+                    pal.chosen,
+                    Palette::new(false).bg,
+                );
             }
             let verdict = if r.visible {
                 format!(
                     "{} {}",
                     r.clipped.len(),
-                    lang.pick("vertices inside, divided by w", "Eckpunkte innen, durch w dividiert")
+                    lang.pick(
+                        "vertices inside, divided by w",
+                        "Eckpunkte innen, durch w dividiert"
+                    )
                 )
             } else {
-                lang.pick("nothing inside the view volume", "nichts im Sichtvolumen").to_string()
+                lang.pick("nothing inside the view volume", "nichts im Sichtvolumen")
+                    .to_string()
             };
             p.label(
                 [x0 + 4.0 * p.ppp, h - 14.0 * p.ppp],

@@ -522,7 +522,14 @@ impl ClipPolygonPanel {
         let dark = ui.visuals().dark_mode;
         let input = self.input();
         let key = hash_of(
-            &(&input, self.edit, step, dark, lang, [view.x0, view.y_top, view.scale]),
+            &(
+                &input,
+                self.edit,
+                step,
+                dark,
+                lang,
+                [view.x0, view.y_top, view.scale],
+            ),
             71,
         );
         let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
@@ -536,12 +543,16 @@ impl ClipPolygonPanel {
             step,
             lang,
         };
-        self.canvas.show(ui, rect, key, |p| draw(p, &view, &scene, dark));
+        self.canvas
+            .show(ui, rect, key, |p| draw(p, &view, &scene, dark));
 
         if strip_h > 0.0 {
-            ui.scope_builder(egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))), |ui| {
-                self.lists_ui(ui, step, lang);
-            });
+            ui.scope_builder(
+                egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))),
+                |ui| {
+                    self.lists_ui(ui, step, lang);
+                },
+            );
         }
     }
 
@@ -568,7 +579,9 @@ impl ClipPolygonPanel {
         };
         let phase = phase_of(run, step);
         let frame = run.frames.get(step).copied();
-        let stage = frame.and_then(|fr| fr.stage).and_then(|s| run.stages.get(s));
+        let stage = frame
+            .and_then(|fr| fr.stage)
+            .and_then(|s| run.stages.get(s));
         let hl = if ui.visuals().dark_mode {
             egui::Color32::from_rgb(70, 62, 20)
         } else {
@@ -582,7 +595,11 @@ impl ClipPolygonPanel {
         };
         let mono = |s: String| egui::RichText::new(s).monospace();
         let cell = |ui: &mut egui::Ui, s: egui::RichText, on: bool| {
-            let s = if on { s.strong().background_color(hl) } else { s };
+            let s = if on {
+                s.strong().background_color(hl)
+            } else {
+                s
+            };
             ui.label(s);
         };
         ui.separator();
@@ -612,7 +629,13 @@ impl ClipPolygonPanel {
                         });
                     }
                     (Phase::Result, Some(last)) => {
-                        list_grid(ui, "clip-poly-last", &lang.pick("last output list", "letzte Ausgabeliste"), &last.output, &[]);
+                        list_grid(
+                            ui,
+                            "clip-poly-last",
+                            &lang.pick("last output list", "letzte Ausgabeliste"),
+                            &last.output,
+                            &[],
+                        );
                         ui.separator();
                         list_grid(
                             ui,
@@ -633,7 +656,8 @@ impl ClipPolygonPanel {
                             Phase::Pair(p) => Some(p),
                             _ => None,
                         };
-                        let (s_idx, e_idx) = pair.map_or((None, None), |p| (Some((p + n - 1) % n), Some(p)));
+                        let (s_idx, e_idx) =
+                            pair.map_or((None, None), |p| (Some((p + n - 1) % n), Some(p)));
                         ui.vertical(|ui| {
                             ui.label(
                                 egui::RichText::new(format!(
@@ -700,14 +724,22 @@ impl ClipPolygonPanel {
                                 .strong(),
                             );
                             if shown == 0 {
-                                ui.label(egui::RichText::new(lang.pick("(empty so far)", "(noch leer)")).weak());
+                                ui.label(
+                                    egui::RichText::new(lang.pick("(empty so far)", "(noch leer)"))
+                                        .weak(),
+                                );
                             }
                             egui::Grid::new("clip-poly-output")
                                 .striped(true)
                                 .spacing([14.0, 2.0])
                                 .show(ui, |ui| {
                                     if shown > 0 {
-                                        for h in ["i", lang.pick("vertex", "Eckpunkt"), "", lang.pick("from pair", "aus Paar")] {
+                                        for h in [
+                                            "i",
+                                            lang.pick("vertex", "Eckpunkt"),
+                                            "",
+                                            lang.pick("from pair", "aus Paar"),
+                                        ] {
                                             ui.label(egui::RichText::new(h).weak());
                                         }
                                         ui.end_row();
@@ -716,10 +748,13 @@ impl ClipPolygonPanel {
                                         let on = pair == Some(*pi);
                                         cell(ui, mono((i + 1).to_string()), on);
                                         cell(ui, mono(show_point(q)), on);
-                                        ui.label(egui::RichText::new(match k {
-                                            ShEmit::I => "I",
-                                            ShEmit::E => "E",
-                                        }).strong());
+                                        ui.label(
+                                            egui::RichText::new(match k {
+                                                ShEmit::I => "I",
+                                                ShEmit::E => "E",
+                                            })
+                                            .strong(),
+                                        );
                                         let s = (pi + n - 1) % n + 1;
                                         ui.label(mono(format!("({s}, {})", pi + 1)).weak());
                                         ui.end_row();
@@ -739,13 +774,16 @@ fn display_exact(r: Rational) -> String {
 fn list_grid(ui: &mut egui::Ui, id: &str, title: &str, pts: &[Point], _hl: &[usize]) {
     ui.vertical(|ui| {
         ui.label(egui::RichText::new(title).strong());
-        egui::Grid::new(id).striped(true).spacing([14.0, 2.0]).show(ui, |ui| {
-            for (i, p) in pts.iter().enumerate() {
-                ui.label(egui::RichText::new((i + 1).to_string()).monospace());
-                ui.label(egui::RichText::new(show_point(p)).monospace());
-                ui.end_row();
-            }
-        });
+        egui::Grid::new(id)
+            .striped(true)
+            .spacing([14.0, 2.0])
+            .show(ui, |ui| {
+                for (i, p) in pts.iter().enumerate() {
+                    ui.label(egui::RichText::new((i + 1).to_string()).monospace());
+                    ui.label(egui::RichText::new(show_point(p)).monospace());
+                    ui.end_row();
+                }
+            });
     });
 }
 
@@ -841,7 +879,10 @@ fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
         ),
         ShCase::OutIn if on_edge => (
             lang.pick("out → in", "außen → innen"),
-            lang.pick("E on the edge: output E once", "E auf der Kante: E einmal ausgeben"),
+            lang.pick(
+                "E on the edge: output E once",
+                "E auf der Kante: E einmal ausgeben",
+            ),
         ),
         ShCase::OutIn => (
             lang.pick("out → in", "außen → innen"),
@@ -849,7 +890,10 @@ fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
         ),
         ShCase::InOut if on_edge => (
             lang.pick("in → out", "innen → außen"),
-            lang.pick("S on the edge: nothing new", "S auf der Kante: nichts Neues"),
+            lang.pick(
+                "S on the edge: nothing new",
+                "S auf der Kante: nichts Neues",
+            ),
         ),
         ShCase::InOut => (
             lang.pick("in → out", "innen → außen"),
@@ -936,7 +980,13 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         || phase == Phase::Result;
     if subject_px.len() >= 2 {
         if later {
-            p.polyline(&subject_px, true, with_alpha(pal.muted, 0.8), 1.2, Some(5.0));
+            p.polyline(
+                &subject_px,
+                true,
+                with_alpha(pal.muted, 0.8),
+                1.2,
+                Some(5.0),
+            );
         } else {
             if subject_px.len() >= 3 {
                 p.fill_polygon(&subject_px, with_alpha(pal.handle, 0.05));
@@ -1180,7 +1230,10 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 lang.pick("Clip edge", "Clip-Kante"),
                 r.edges[st.edge].label,
                 st.input.len(),
-                lang.pick("vertices in the input list", "Eckpunkte in der Eingabeliste"),
+                lang.pick(
+                    "vertices in the input list",
+                    "Eckpunkte in der Eingabeliste"
+                ),
             )
         }),
         (Phase::Pair(pi), Some(r)) => stage.and_then(|st| {
@@ -1212,7 +1265,8 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
             .to_string(),
         ),
         (Phase::Result, Some(r)) => Some(if r.polygon.is_empty() {
-            lang.pick("Nothing is left", "Nichts bleibt übrig").to_string()
+            lang.pick("Nothing is left", "Nichts bleibt übrig")
+                .to_string()
         } else {
             format!(
                 "{}: {} {}, {} {}",

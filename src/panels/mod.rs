@@ -7,8 +7,9 @@ mod clip_draw;
 pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;
-pub mod scanline;
+pub mod colour;
 pub mod pipeline;
+pub mod scanline;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -19,6 +20,8 @@ use serde::{Deserialize, Serialize};
 /// The panels, in the order of the course.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum PanelId {
+    /// 1.2 Colour models.
+    Colour,
     /// 4.1 The 3D pipeline.
     Pipeline,
     /// 7.1 Line clipping.
@@ -38,7 +41,8 @@ pub enum PanelId {
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 7] = [
+    pub const ALL: [PanelId; 8] = [
+        PanelId::Colour,
         PanelId::Pipeline,
         PanelId::ClipLine,
         PanelId::ClipPolygon,
@@ -51,6 +55,7 @@ impl PanelId {
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
+            PanelId::Colour => (1, "Foundations", "Grundlagen"),
             PanelId::Pipeline => (
                 4,
                 "Transformations, viewing, hierarchies",
@@ -61,15 +66,14 @@ impl PanelId {
             | PanelId::ClipHomogeneous
             | PanelId::Wtv
             | PanelId::Bresenham
-            | PanelId::Scanline => {
-                (7, "Raster algorithms", "Rasteralgorithmen")
-            }
+            | PanelId::Scanline => (7, "Raster algorithms", "Rasteralgorithmen"),
         }
     }
 
     /// The section number.
     pub fn section(self) -> &'static str {
         match self {
+            PanelId::Colour => "1.2",
             PanelId::Pipeline => "4.1",
             PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
             PanelId::Wtv => "7.2",
@@ -81,6 +85,7 @@ impl PanelId {
     /// The title in `lang`.
     pub fn title(self, lang: Lang) -> &'static str {
         match self {
+            PanelId::Colour => lang.pick("Colour models", "Farbmodelle"),
             PanelId::Pipeline => lang.pick("3D pipeline", "3D-Pipeline"),
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
             PanelId::ClipPolygon => lang.pick("Polygon clipping", "Polygon-Clipping"),
@@ -94,6 +99,7 @@ impl PanelId {
     /// The lesson folder.
     pub fn lesson(self) -> &'static str {
         match self {
+            PanelId::Colour => "colour",
             PanelId::Pipeline => "pipeline",
             PanelId::ClipLine => "clipping-lines",
             PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",

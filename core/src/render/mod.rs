@@ -3,7 +3,7 @@
 //! - [`transform`]: translation, scaling, rotations, the normal matrix, `T_V`, `T_O`, `T_P` and
 //!   OpenGL's glOrtho / glFrustum / gluPerspective.
 //! - [`scene`]: a scene graph (DAG) walked with a matrix stack.
-//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes.
+//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes; [`solids`]: the colour solids.
 //! - [`teapot`]: Newell's teapot, 32 bicubic Bézier patches tessellated into a mesh.
 //! - [`pipeline`]: vertex stage, homogeneous clipping, divide, viewport, culling, z-buffer
 //!   rasterisation, shading, framebuffer.
@@ -18,6 +18,7 @@ pub mod mesh;
 pub mod overlay;
 pub mod pipeline;
 pub mod scene;
+pub mod solids;
 pub mod teapot;
 pub mod trace;
 pub mod transform;

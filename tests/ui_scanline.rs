@@ -260,3 +260,24 @@ fn scanline_language_switch_and_snapshots() {
     h.run_steps(3);
     h.snapshot("scanline_en");
 }
+
+#[test]
+fn scanline_export_holds_the_edited_tables() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let mut a = app(Lang::En);
+    a.settings.export_dir = dir.path().display().to_string();
+    let mut h = harness(a);
+    // Insert (13, 2) into edge 2: the new edge 2 runs (8,1)–(13,2), Δx = 5, Δy = 1.
+    click_grid(&mut h, [13, 2], egui::PointerButton::Primary);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "💾 Export")
+        .click();
+    h.run_steps(3);
+    h.get_by_label("Save trace").click();
+    h.run_steps(3);
+    let md = std::fs::read_to_string(dir.path().join("scanline.md")).expect("the export");
+    assert!(md.contains("Edge table (ET)"), "{md}");
+    // ID, x, k, y_min, y_max, dx, rx, Δy in the course's order.
+    assert!(md.contains("| 2 | 8 | 0 | 1 | 2 | 5 | 0 | 1 |"), "{md}");
+    assert!(md.contains("| 6 | 2 | 0 | 1 | 7 | 0 | 1 | 6 |"), "{md}");
+    assert!(md.contains("Active edge table (AET) per scanline"), "{md}");
+}

@@ -565,7 +565,7 @@ impl ScanlinePanel {
                     .get(step)
                     .map_or((0, 0), |row| (row.aet.len(), row.removed.len()));
                 let et = r.edge_table.len() as f32 + 1.0 + 0.85 * r.dropped.len() as f32;
-                let aet = (aet + removed).max(1) as f32 + 1.0;
+                let aet = (aet.max(1) + usize::from(removed > 0)) as f32 + 1.0;
                 let line = ui.text_style_height(&egui::TextStyle::Monospace) + 4.0;
                 30.0 + line * (1.0 + et.max(aet)) + 14.0
             });
@@ -1127,30 +1127,6 @@ fn aet_table_ui(
             }
         })
         .collect();
-    if !after {
-        for id in &row.removed {
-            rows.push(TableRow {
-                cells: vec![
-                    id.to_string(),
-                    String::new(),
-                    String::new(),
-                    format!("{} (y_max = {})", lang.pick("removed", "entfernt"), row.y),
-                    String::new(),
-                    String::new(),
-                ],
-                fill: None,
-                muted: true,
-                warn: false,
-                hover: Some(
-                    lang.pick(
-                        "removed before drawing: its top vertex is the end of the next edge",
-                        "vor dem Zeichnen entfernt: ihr oberer Endpunkt ist das Ende der nächsten Kante",
-                    )
-                    .to_string(),
-                ),
-            });
-        }
-    }
     if !with_pairs {
         for r in &mut rows {
             r.cells.truncate(5);
@@ -1162,6 +1138,22 @@ fn aet_table_ui(
     }
     if !rows.is_empty() {
         simple_table(ui, "scanline-aet", &header, &rows);
+    }
+    if !after && !row.removed.is_empty() {
+        let ids: Vec<String> = row.removed.iter().map(ToString::to_string).collect();
+        ui.label(
+            egui::RichText::new(format!(
+                "{} {} (y_max = {})",
+                lang.pick("removed before drawing:", "vor dem Zeichnen entfernt:"),
+                ids.join(", "),
+                row.y
+            ))
+            .weak(),
+        )
+        .on_hover_text(lang.pick(
+            "their top vertex is the bottom end of the next edge: it counts once",
+            "ihr oberer Endpunkt ist das untere Ende der nächsten Kante: er zählt einmal",
+        ));
     }
     let spans: Vec<String> = row
         .spans

@@ -313,6 +313,8 @@ fn render_draws_the_utah_teapot() {
         .flat_map(|y| (0..80).map(move |x| (x, y)))
         .filter(|&(x, y)| png.pixel(x, y).is_some_and(|p| p.blue() != 255))
         .count();
-    // The teapot (extent 2, seen from distance 3.6) covers a good part of the image.
-    assert!(covered > 800, "{covered}");
+    // The teapot, 2 wide and 0.98 high after fitting, seen from distance 3.6 with fovy 45°:
+    // the visible height is 2·3.6·tan(22.5°) = 2.98, so its box is about 40 × 20 = 800 pixels,
+    // of which the teapot fills a good half.
+    assert!((300..800).contains(&covered), "{covered}");
 }

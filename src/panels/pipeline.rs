@@ -89,6 +89,7 @@ impl Orbit {
 }
 
 /// What the student chose, persisted.
+#[allow(clippy::struct_excessive_bools)] // independent view switches, as in the renderer
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct PipelineInput {
@@ -261,7 +262,7 @@ fn count(n: u64) -> String {
     let s = n.to_string();
     let mut out = String::new();
     for (i, c) in s.chars().enumerate() {
-        if i > 0 && (s.len() - i) % 3 == 0 {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
             out.push('\u{202f}');
         }
         out.push(c);

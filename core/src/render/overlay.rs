@@ -50,7 +50,7 @@ pub fn frustum_corners(camera: &Camera, aspect: f64) -> Result<[DVec3; 8], Trans
 /// The raster position `(x, y, depth)` of a point in clip coordinates with `w > 0`: the divide,
 /// then window to viewport (`y` down, depth `(z+1)/2`).
 pub fn raster_of_clip(clip: DVec4, width: u32, height: u32) -> Option<DVec3> {
-    if !(clip.w > 0.0) || !clip.is_finite() {
+    if !clip.is_finite() || clip.w <= 0.0 {
         return None;
     }
     let ndc = clip.truncate() / clip.w;

@@ -2,6 +2,9 @@
 //! switch and its matrices, orbiting by dragging, picking a vertex and a pixel by clicking,
 //! the culling switch, the language switch; snapshots.
 
+// Exact on purpose: the trace must equal the framebuffer, and the matrix entries are exact.
+#![allow(clippy::float_cmp)]
+
 use cg_core::Lang;
 use cg_core::render::trace::{VertexInput, trace_vertex};
 use cg_workbench::WorkbenchApp;

@@ -1,6 +1,7 @@
 //! Panel 7.1: line clipping against a window, with the outcode algorithm (Cohen–Sutherland)
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
+use super::clip_draw::{f, grid, nice_step, overlaps, show_point, snap, snap_step};
 use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
@@ -37,47 +38,6 @@ pub struct ClipLinePanel {
     pending_step: Option<usize>,
     #[serde(skip)]
     last_view: Option<(egui::Rect, View, f32)>,
-}
-
-fn f(r: Rational) -> f64 {
-    r.to_f64()
-}
-
-fn show_point(p: [Rational; 2]) -> String {
-    format!("({}, {})", display(p[0]), display(p[1]))
-}
-
-/// A "nice" snapping step for a span: 1, 0.5, 0.25, 0.1, ... of about a twentieth.
-fn snap_step(span: f64) -> Rational {
-    let target = span / 20.0;
-    let mut best = Rational::ONE;
-    for (num, den) in [
-        (100, 1),
-        (50, 1),
-        (25, 1),
-        (10, 1),
-        (5, 1),
-        (1, 1),
-        (1, 2),
-        (1, 4),
-        (1, 10),
-        (1, 20),
-        (1, 100),
-    ] {
-        let r = Rational::new(num, den).unwrap_or(Rational::ONE);
-        best = r;
-        if r.to_f64() <= target * 1.5 {
-            break;
-        }
-    }
-    best
-}
-
-fn snap(x: f64, step: Rational) -> Rational {
-    let n = (x / step.to_f64()).round() as i128;
-    Rational::new(n, 1)
-        .and_then(|n| n.checked_mul(step))
-        .unwrap_or(Rational::ZERO)
 }
 
 impl ClipLinePanel {
@@ -280,54 +240,6 @@ impl ClipLinePanel {
     }
 }
 
-fn grid(p: &mut Painter, view: &View, lo: [f64; 2], hi: [f64; 2], step: f64, pal: &Palette) {
-    if step <= 0.0 {
-        return;
-    }
-    let i0 = (lo[0] / step).ceil() as i64;
-    let i1 = (hi[0] / step).floor() as i64;
-    for i in i0..=i1.min(i0 + 200) {
-        let x = i as f64 * step;
-        let color = if i == 0 { pal.axis } else { pal.grid };
-        p.line(
-            view.to_px([x, lo[1]]),
-            view.to_px([x, hi[1]]),
-            color,
-            1.0,
-            None,
-        );
-    }
-    let j0 = (lo[1] / step).ceil() as i64;
-    let j1 = (hi[1] / step).floor() as i64;
-    for j in j0..=j1.min(j0 + 200) {
-        let y = j as f64 * step;
-        let color = if j == 0 { pal.axis } else { pal.grid };
-        p.line(
-            view.to_px([lo[0], y]),
-            view.to_px([hi[0], y]),
-            color,
-            1.0,
-            None,
-        );
-    }
-}
-
-fn nice_step(span: f64) -> f64 {
-    let raw = (span / 10.0).max(1e-9);
-    let mag = 10f64.powf(raw.log10().floor());
-    let n = raw / mag;
-    let k = if n < 1.5 {
-        1.0
-    } else if n < 3.5 {
-        2.0
-    } else if n < 7.5 {
-        5.0
-    } else {
-        10.0
-    };
-    k * mag
-}
-
 fn lerp(a: [f64; 2], b: [f64; 2], t: f64) -> [f64; 2] {
     [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
 }
@@ -397,7 +309,7 @@ fn draw(
     {
         let at = view.to_px(q.map(f));
         let oc = ocs.map(|o| format!("  oc = {}", o[i].bits4(bits)));
-        let s = format!("{name} {}{}", show_point(q), oc.unwrap_or_default());
+        let s = format!("{name} {}{}", show_point(&q), oc.unwrap_or_default());
         let above = (i == 0) == p1_above;
         let dy = if above { -18.0 } else { 18.0 } * p.ppp;
         let (pos, rect) = label_box(p, [at[0], at[1] + dy], &s, 12.0, Align::Center);
@@ -497,14 +409,14 @@ fn draw(
     corner(
         p,
         wa,
-        &show_point([input.window[0], input.window[1]]),
+        &show_point(&[input.window[0], input.window[1]]),
         Align::Right,
         12.0,
     );
     corner(
         p,
         wb,
-        &show_point([input.window[2], input.window[3]]),
+        &show_point(&[input.window[2], input.window[3]]),
         Align::Left,
         -12.0,
     );
@@ -639,7 +551,7 @@ fn draw(
             p.circle(at, 7.0, pal.current, 2.5);
             p.disc(at, 3.5, if is_new { pal.chosen } else { pal.current });
             let name = if is_new {
-                format!("P{}′ = {}", i + 1, show_point(q))
+                format!("P{}′ = {}", i + 1, show_point(&q))
             } else {
                 format!("P(α), α = {}", alpha_here.map(display).unwrap_or_default())
             };
@@ -685,8 +597,8 @@ fn draw(
                 format!(
                     "{} {} – {}",
                     lang.pick("visible:", "sichtbar:"),
-                    show_point(fr.from),
-                    show_point(fr.to)
+                    show_point(&fr.from),
+                    show_point(&fr.to)
                 ),
                 pal.chosen,
             )
@@ -734,10 +646,6 @@ fn label_box(p: &Painter, pos: [f32; 2], s: &str, size: f32, align: Align) -> ([
         [left, y],
         [left - pad, y - h / 2.0, left + w + pad, y + h / 2.0],
     )
-}
-
-fn overlaps(a: [f32; 4], b: [f32; 4]) -> bool {
-    a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3]
 }
 
 /// A label kept inside the canvas.

@@ -1,5 +1,5 @@
 //! The renderer's matrices against reference vectors computed independently with numpy from
-//! Mesa's and GLU's formulas (scripts/render_reference.py → core/tests/data/render_reference.json).
+//! Mesa's and GLU's formulas (`scripts/render_reference.py` → `core/tests/data/render_reference.json`).
 
 #![allow(clippy::unwrap_used)] // tests may unwrap
 

@@ -44,8 +44,8 @@ pub enum EditTarget {
 enum Handle {
     Subject(usize),
     Clip(usize),
-    /// A window corner: 0 = (x_min, y_min), 1 = (x_max, y_min), 2 = (x_max, y_max),
-    /// 3 = (x_min, y_max).
+    /// A window corner: 0 = `(x_min, y_min)`, 1 = `(x_max, y_min)`, 2 = `(x_max, y_max)`,
+    /// 3 = `(x_min, y_max)`.
     Corner(usize),
 }
 
@@ -632,7 +632,7 @@ impl ClipPolygonPanel {
                         list_grid(
                             ui,
                             "clip-poly-last",
-                            &lang.pick("last output list", "letzte Ausgabeliste"),
+                            lang.pick("last output list", "letzte Ausgabeliste"),
                             &last.output,
                             &[],
                         );

@@ -836,6 +836,7 @@ pub(crate) fn power(x: f32, n: f32) -> f32 {
 fn nrm3(x: f32, y: f32, z: f32) -> (f32, f32, f32) {
     let rcp = 1.0 / (x * x + y * y + z * z).sqrt();
     // `&`, not `&&`: no branch, so the batch loops vectorise (selects per lane).
+    #[allow(clippy::needless_bitwise_bool)]
     let ok = rcp.is_finite() & (rcp > 0.0);
     (
         if ok { x * rcp } else { 0.0 },

@@ -92,7 +92,8 @@ fn clip_polygon_steps_through_edges_and_pairs() {
         assert_eq!(pair.intersection, Some(p("1", "-0.2")));
     }
     // The lists below the canvas: R's input list and two of its four output vertices.
-    assert!(has_label(&h, "Eingabeliste von R  (wec = 1 − x)"));
+    assert!(has_label(&h, "Eingabeliste von R"));
+    assert!(has_label(&h, "wec = 1 − x"));
     assert!(has_label(&h, "Ausgabeliste von R (2 / 4)"));
     // One more: (B, C) out → in writes I = (1, 1) and C.
     press(&mut h, egui::Key::ArrowRight, 1);
@@ -241,7 +242,8 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Beispiele")
         .click();
     h.run_steps(2);
-    h.get_by_label("Ein Dreieck durch die vordere Ebene").click();
+    h.get_by_label("Ein Dreieck durch die vordere Ebene")
+        .click();
     h.run_steps(3);
     let panel = &h.state().clip_homogeneous;
     assert_eq!(panel.kind, PrimitiveKind::Triangle);
@@ -266,16 +268,14 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     let target = run
         .frames
         .iter()
-        .position(|fr| {
-            fr.plane == Some(Edge::N) && fr.polygon.is_some_and(|pf| pf.pair == Some(0))
-        })
+        .position(|fr| fr.plane == Some(Edge::N) && fr.polygon.is_some_and(|pf| pf.pair == Some(0)))
         .expect("a step of N");
     assert_eq!(run.stages[4].pairs[0].alpha, Some(q("1/3")));
     press(&mut h, egui::Key::ArrowRight, target);
     assert_eq!(h.state().clip_homogeneous.player.step, target);
     assert_eq!(h.state().clip_homogeneous.shown_axis(target), 2);
     // The WEC table: its N column, and B divided first, outside the cube.
-    assert!(h.query_by_label("N w+z").is_some());
+    assert!(has_label(&h, "w+z"));
     assert!(h.query_by_label("(0.5, 0, -3)").is_some());
     // A segment instead: six Liang–Barsky rows, then the divide.
     click_radio(&mut h, "Strecke");
@@ -290,7 +290,8 @@ fn clip_homogeneous_vertex_behind_the_eye() {
     h.get_by_role_and_label(egui::accesskit::Role::ComboBox, "Presets")
         .click();
     h.run_steps(2);
-    h.get_by_label("A triangle with a vertex behind the eye").click();
+    h.get_by_label("A triangle with a vertex behind the eye")
+        .click();
     h.run_steps(3);
     assert!(has_label(&h, "w ≤ 0: behind the eye"));
     press(&mut h, egui::Key::End, 1);
@@ -324,7 +325,7 @@ fn clip_polygon_and_homogeneous_language_switch_and_snapshots() {
     h.get_by_label("7.1  Homogeneous clipping").click();
     h.run_steps(3);
     assert_eq!(h.state().settings.panel, PanelId::ClipHomogeneous);
-    // The worked example at R's second pair (B, C).
+    // The worked example at R's second pair (A, B): in → out.
     let target = h
         .state()
         .clip_homogeneous

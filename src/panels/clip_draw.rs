@@ -170,7 +170,8 @@ impl Labels {
 
     /// Marks a box around a point (a handle) as taken.
     pub fn reserve_point(&mut self, at: [f32; 2], r: f32) {
-        self.taken.push([at[0] - r, at[1] - r, at[0] + r, at[1] + r]);
+        self.taken
+            .push([at[0] - r, at[1] - r, at[0] + r, at[1] + r]);
     }
 
     /// Draws a label near `pos`, moved out of the way of earlier labels.
@@ -211,7 +212,12 @@ impl Labels {
 
 /// The part of the rectangle `lo`–`hi` where `a · p + c ≥ 0` (a half-plane), as a polygon.
 pub fn half_plane_in_rect(lo: [f64; 2], hi: [f64; 2], a: [f64; 2], c: f64) -> Vec<[f64; 2]> {
-    let rect = [[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]];
+    let rect = [
+        [lo[0], lo[1]],
+        [hi[0], lo[1]],
+        [hi[0], hi[1]],
+        [lo[0], hi[1]],
+    ];
     let val = |p: [f64; 2]| a[0] * p[0] + a[1] * p[1] + c;
     let mut out = Vec::with_capacity(6);
     for i in 0..4 {
@@ -257,7 +263,13 @@ pub fn line_in_rect(lo: [f64; 2], hi: [f64; 2], a: [f64; 2], c: f64) -> Option<[
 }
 
 /// A numbered disc (the output list's numbering).
-pub fn badge(p: &mut Painter, at: [f32; 2], n: usize, fill: tiny_skia::Color, fg: tiny_skia::Color) {
+pub fn badge(
+    p: &mut Painter,
+    at: [f32; 2],
+    n: usize,
+    fill: tiny_skia::Color,
+    fg: tiny_skia::Color,
+) {
     let s = n.to_string();
     let r = if s.len() > 1 { 9.0 } else { 7.5 };
     p.disc(at, r, fill);

@@ -3,9 +3,7 @@
 //! `−w ≤ x ≤ w`, right the same after the divide in the NDC square, below the WEC of every
 //! vertex; every plane and every pair is a step.
 
-use super::clip_draw::{
-    Labels, badge, f, grid, nice_step, show_point, subscript,
-};
+use super::clip_draw::{Labels, badge, f, grid, nice_step, show_point, subscript};
 use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
@@ -186,42 +184,19 @@ impl ClipHomogeneousPanel {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = self.input();
-        ui.vertical(|ui| {
-            ui.horizontal_wrapped(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Primitive", "Primitiv")).strong());
-                ui.radio_value(&mut self.kind, PrimitiveKind::Point, lang.pick("Point", "Punkt"));
-                ui.radio_value(
-                    &mut self.kind,
-                    PrimitiveKind::Segment,
-                    lang.pick("Segment", "Strecke"),
-                );
-                ui.radio_value(
-                    &mut self.kind,
-                    PrimitiveKind::Triangle,
-                    lang.pick("Triangle", "Dreieck"),
-                );
-                ui.add_space(12.0);
-                ui.label(lang.pick("Bit order:", "Bitreihenfolge:"));
-                ui.radio_value(&mut self.bits, BitOrder::Lrbt, "LRBTNF")
-                    .on_hover_text(lang.pick("left bit first: L", "linkes Bit zuerst: L"));
-                ui.radio_value(&mut self.bits, BitOrder::Tbrl, "FNTBRL")
-                    .on_hover_text(lang.pick("left bit first: F", "linkes Bit zuerst: F"));
-                ui.add_space(12.0);
-                let presets = clip::homogeneous_presets();
-                let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, lang) {
-                    let bits = self.bits;
-                    self.set_input(&presets[i].1);
-                    self.bits = bits;
-                }
-            });
+        // Two columns: the clip coordinates on the left, the settings on the right.
+        ui.horizontal_top(|ui| {
             let names = self.names();
             let warn = ui.visuals().warn_fg_color;
             egui::Grid::new("clip-hom-vertices")
-                .spacing([6.0, 3.0])
+                .spacing([5.0, 3.0])
                 .show(ui, |ui| {
                     for (i, name) in names.iter().enumerate() {
-                        ui.label(egui::RichText::new(format!("{name} =")).strong().monospace());
+                        ui.label(
+                            egui::RichText::new(format!("{name} ="))
+                                .strong()
+                                .monospace(),
+                        );
                         for (c, axis) in ["x", "y", "z", "w"].iter().enumerate() {
                             rational_edit(
                                 ui,
@@ -230,43 +205,90 @@ impl ClipHomogeneousPanel {
                                 &format!("{axis}{}", subscript(i + 1)),
                             );
                         }
-                        let w = self.vertices[i][3];
-                        if w <= Rational::ZERO {
-                            ui.label(egui::RichText::new(lang.pick(
-                                "w ≤ 0: behind the eye",
-                                "w ≤ 0: hinter dem Auge",
-                            ))
-                            .color(warn));
+                        if self.vertices[i][3] <= Rational::ZERO {
+                            ui.label(
+                                egui::RichText::new(
+                                    lang.pick("w ≤ 0: behind the eye", "w ≤ 0: hinter dem Auge"),
+                                )
+                                .color(warn),
+                            );
                         } else {
                             ui.label("");
                         }
                         ui.end_row();
                     }
                 });
-            ui.horizontal_wrapped(|ui| {
-                ui.label(lang.pick("Left view:", "Linke Ansicht:"));
-                ui.radio_value(
-                    &mut self.axis,
-                    ViewAxis::Follow,
-                    lang.pick("plane of the step", "Ebene des Schritts"),
-                );
-                ui.radio_value(&mut self.axis, ViewAxis::X, "x–w (L, R)");
-                ui.radio_value(&mut self.axis, ViewAxis::Y, "y–w (B, T)");
-                ui.radio_value(&mut self.axis, ViewAxis::Z, "z–w (N, F)");
+            ui.add_space(12.0);
+            ui.separator();
+            ui.vertical(|ui| {
+                ui.horizontal(|ui| {
+                    ui.label(egui::RichText::new(lang.pick("Primitive", "Primitiv")).strong());
+                    ui.radio_value(
+                        &mut self.kind,
+                        PrimitiveKind::Point,
+                        lang.pick("Point", "Punkt"),
+                    );
+                    ui.radio_value(
+                        &mut self.kind,
+                        PrimitiveKind::Segment,
+                        lang.pick("Segment", "Strecke"),
+                    );
+                    ui.radio_value(
+                        &mut self.kind,
+                        PrimitiveKind::Triangle,
+                        lang.pick("Triangle", "Dreieck"),
+                    );
+                });
+                ui.horizontal(|ui| {
+                    ui.label(lang.pick("Bit order:", "Bitreihenfolge:"));
+                    ui.radio_value(&mut self.bits, BitOrder::Lrbt, "LRBTNF")
+                        .on_hover_text(lang.pick("left bit first: L", "linkes Bit zuerst: L"));
+                    ui.radio_value(&mut self.bits, BitOrder::Tbrl, "FNTBRL")
+                        .on_hover_text(lang.pick("left bit first: F", "linkes Bit zuerst: F"));
+                });
+                ui.horizontal(|ui| {
+                    let presets = clip::homogeneous_presets();
+                    let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
+                    if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, lang) {
+                        let bits = self.bits;
+                        self.set_input(&presets[i].1);
+                        self.bits = bits;
+                    }
+                    ui.add_space(8.0);
+                    let follow = lang.pick("plane of the step", "Ebene des Schritts");
+                    let shown = match self.axis {
+                        ViewAxis::Follow => follow,
+                        ViewAxis::X => "x–w (L, R)",
+                        ViewAxis::Y => "y–w (B, T)",
+                        ViewAxis::Z => "z–w (N, F)",
+                    };
+                    egui::ComboBox::from_label(lang.pick("left view", "linke Ansicht"))
+                        .selected_text(shown)
+                        .show_ui(ui, |ui| {
+                            ui.selectable_value(&mut self.axis, ViewAxis::Follow, follow);
+                            ui.selectable_value(&mut self.axis, ViewAxis::X, "x–w (L, R)");
+                            ui.selectable_value(&mut self.axis, ViewAxis::Y, "y–w (B, T)");
+                            ui.selectable_value(&mut self.axis, ViewAxis::Z, "z–w (N, F)");
+                        });
+                });
             });
         });
         if self.input() != before {
             self.pending_step = Some(0);
+            // The trace views were drawn for the old input: draw again at once.
+            ui.ctx().request_repaint();
         }
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
-        // The controls may have changed the input during this frame.
+        // The controls may have changed the input during this frame: show its new run at the
+        // step asked for.
         self.update();
+        let step = self.pending_step.unwrap_or(step);
         let full = ui.available_rect_before_wrap();
         let n = self.names().len() as f32;
         let strip_h = if self.run().is_some() {
-            (34.0 + 21.0 * (n + 1.0)).min(full.height() * 0.4)
+            (34.0 + 21.0 * (n + 2.0)).min(full.height() * 0.4)
         } else {
             0.0
         };
@@ -324,29 +346,38 @@ impl ClipHomogeneousPanel {
             .show(ui, |ui| {
                 egui::Grid::new("clip-hom-wec-grid")
                     .striped(true)
-                    .spacing([12.0, 2.0])
+                    .spacing([10.0, 2.0])
+                    .min_col_width(0.0)
                     .show(ui, |ui| {
-                        ui.label(egui::RichText::new(lang.pick("vertex", "Eckpunkt")).weak());
-                        ui.label(egui::RichText::new("(x, y, z, w)").weak());
+                        // Two header rows: the plane, then its WEC.
+                        ui.label("");
+                        ui.label("");
                         for e in Edge::CLIP_SPACE {
-                            let t = egui::RichText::new(format!(
-                                "{} {}",
-                                e.symbol(),
-                                e.clip_space_formula()
-                            ))
-                            .monospace();
+                            let t = egui::RichText::new(e.symbol()).monospace();
                             ui.label(if plane == Some(e) {
                                 t.strong().background_color(hl)
                             } else {
                                 t.weak()
                             });
                         }
-                        ui.label(egui::RichText::new(format!(
-                            "{} {}",
-                            lang.pick("outcode", "Outcode"),
-                            run.bits.letters(&Edge::CLIP_SPACE)
-                        ))
-                        .weak());
+                        ui.label(egui::RichText::new(lang.pick("outcode", "Outcode")).weak());
+                        ui.label("");
+                        ui.end_row();
+                        ui.label(egui::RichText::new(lang.pick("vertex", "Eckpunkt")).weak());
+                        ui.label(egui::RichText::new("(x, y, z, w)").weak());
+                        for e in Edge::CLIP_SPACE {
+                            let t = egui::RichText::new(e.clip_space_formula()).monospace();
+                            ui.label(if plane == Some(e) {
+                                t.strong().background_color(hl)
+                            } else {
+                                t.weak()
+                            });
+                        }
+                        ui.label(
+                            egui::RichText::new(run.bits.letters(&Edge::CLIP_SPACE))
+                                .monospace()
+                                .weak(),
+                        );
                         ui.label(egui::RichText::new(lang.pick("÷ w first", "zuerst ÷ w")).weak());
                         ui.end_row();
                         for (i, name) in self.names().iter().enumerate() {
@@ -358,7 +389,11 @@ impl ClipHomogeneousPanel {
                             let on = vertex_step == Some(i);
                             let mono = |s: String| {
                                 let t = egui::RichText::new(s).monospace();
-                                if on { t.strong().background_color(hl) } else { t }
+                                if on {
+                                    t.strong().background_color(hl)
+                                } else {
+                                    t
+                                }
                             };
                             ui.label(mono((*name).to_string()));
                             ui.label(mono(show_point(v)));
@@ -375,17 +410,24 @@ impl ClipHomogeneousPanel {
                             ui.label(mono(oc.bits(run.bits, &Edge::CLIP_SPACE)));
                             let first = run.divided_first.get(i).copied().flatten();
                             let cube = first.is_some_and(|d| {
-                                d.iter().all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
+                                d.iter()
+                                    .all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
                             });
                             let misleading = cube && !oc.is_zero();
                             let s = first.map_or_else(
-                                || lang.pick("w = 0: no divide", "w = 0: keine Division").to_string(),
+                                || {
+                                    lang.pick("w = 0: no divide", "w = 0: keine Division")
+                                        .to_string()
+                                },
                                 |d| show_point(&d),
                             );
                             let t = egui::RichText::new(if misleading {
                                 format!(
                                     "{s}  {}",
-                                    lang.pick("⚠ in the cube, yet outside", "⚠ im Würfel, aber außen")
+                                    lang.pick(
+                                        "⚠ in the cube, yet outside",
+                                        "⚠ im Würfel, aber außen"
+                                    )
                                 )
                             } else {
                                 s
@@ -438,112 +480,217 @@ fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
 fn lerp4(a: &Point4, b: &Point4, t: Rational) -> Option<Point4> {
     let mut out = *a;
     for i in 0..4 {
-        out[i] = a[i].checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?).ok()?;
+        out[i] = a[i]
+            .checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?)
+            .ok()?;
     }
     Some(out)
 }
 
-#[allow(clippy::too_many_lines)]
+/// The model region of the clip-space view: every coordinate of every vertex (so switching
+/// between x–w, y–w and z–w keeps the scale), the origin and the slice w = 1, −1 ≤ c ≤ 1.
+fn clip_space_bounds(vertices: &[Point4]) -> ([f64; 2], [f64; 2]) {
+    let mut lo = [-1.0_f64, 0.0_f64];
+    let mut hi = [1.0_f64, 1.0_f64];
+    for v in vertices {
+        for c in &v[..3] {
+            lo[0] = lo[0].min(f(*c));
+            hi[0] = hi[0].max(f(*c));
+        }
+        lo[1] = lo[1].min(f(v[3]));
+        hi[1] = hi[1].max(f(v[3]));
+    }
+    let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let pad = 0.14 * span;
+    // A strip below w = 0 always shows where "behind the eye" begins.
+    let below = (lo[1] - pad).min(-0.18 * span);
+    ([lo[0] - pad, below], [hi[0] + pad, hi[1] + pad])
+}
+
+/// The half-width of the NDC view: the square and every vertex divided first, within reason.
+fn ndc_extent(run: Option<&HomogeneousClip>) -> f64 {
+    let mut ext = 1.0_f64;
+    if let Some(r) = run {
+        for d in r.divided_first.iter().flatten() {
+            ext = ext.max(f(d[0]).abs()).max(f(d[1]).abs());
+        }
+    }
+    (ext * 1.15).clamp(1.2, 8.0)
+}
+
+/// Pixels per unit of a region shown in `size` pixels below a title of `top` pixels.
+fn fit_scale(size: [f32; 2], top: f32, margin: f32, lo: [f64; 2], hi: [f64; 2]) -> f64 {
+    let w = f64::from((size[0] - 2.0 * margin).max(1.0)) / (hi[0] - lo[0]).max(1e-9);
+    let h = f64::from((size[1] - top - 2.0 * margin).max(1.0)) / (hi[1] - lo[1]).max(1e-9);
+    w.min(h)
+}
+
+/// Both views, side by side or one above the other, whichever shows them larger; each drawn
+/// into its own pixmap so nothing spills into the other.
 fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
     let pal = Palette::new(dark);
+    let ppp = p.ppp;
+    let (w, h) = (p.width(), p.height());
+    let gap = 12.0 * ppp;
+    let top = 28.0 * ppp;
+    let margin = 22.0 * ppp;
+    let (lo, hi) = clip_space_bounds(sc.vertices);
+    let ext = ndc_extent(sc.run);
+    let (nlo, nhi) = ([-ext, -ext], [ext, ext]);
+    let side = [(w - gap) / 2.0, h];
+    let stacked = [w, (h - gap) / 2.0];
+    let score = |size: [f32; 2]| {
+        fit_scale(size, top, margin, lo, hi) * fit_scale(size, top, margin, nlo, nhi)
+    };
+    let (size, offset) = if score(side) >= score(stacked) {
+        (side, [side[0] + gap, 0.0])
+    } else {
+        (stacked, [0.0, stacked[1] + gap])
+    };
+    let (pw, ph) = (size[0].max(1.0) as u32, size[1].max(1.0) as u32);
+    if let Some(mut a) = Painter::new(pw, ph, ppp, pal.bg) {
+        draw_clip_space(&mut a, sc, lo, hi, &pal);
+        p.pixmap.draw_pixmap(
+            0,
+            0,
+            a.pixmap.as_ref(),
+            &tiny_skia::PixmapPaint::default(),
+            tiny_skia::Transform::identity(),
+            None,
+        );
+    }
+    if let Some(mut b) = Painter::new(pw, ph, ppp, pal.bg) {
+        draw_ndc(&mut b, sc, ext, &pal);
+        p.pixmap.draw_pixmap(
+            offset[0] as i32,
+            offset[1] as i32,
+            b.pixmap.as_ref(),
+            &tiny_skia::PixmapPaint::default(),
+            tiny_skia::Transform::identity(),
+            None,
+        );
+    }
+    let (a, b) = if offset[0] > 0.0 {
+        let x = offset[0] - gap / 2.0;
+        ([x, 8.0 * ppp], [x, h - 8.0 * ppp])
+    } else {
+        let y = offset[1] - gap / 2.0;
+        ([8.0 * ppp, y], [w - 8.0 * ppp, y])
+    };
+    p.line(a, b, pal.axis, 1.0, None);
+}
+
+/// The clip-space view: the plane c–w with the wedge −w ≤ c ≤ w.
+#[allow(clippy::too_many_lines)]
+fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], pal: &Palette) {
     let lang = sc.lang;
-    let gap = 14.0 * p.ppp;
-    let half = (p.width() - gap) / 2.0;
-    let h = p.height();
+    let ppp = p.ppp;
+    let (w, h) = (p.width(), p.height());
+    let top = 28.0 * ppp;
     let run = sc.run;
     let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
     let plane = frame.and_then(|fr| fr.plane);
     let axis = sc.axis;
     let c_name = ["x", "y", "z"][axis];
     let done = frame.is_some_and(|fr| fr.done);
-
-    // ---- Left: the c–w plane. ----
-    let r_max = sc
-        .vertices
-        .iter()
-        .flat_map(|v| v.iter().map(|c| f(*c).abs()))
-        .fold(1.0_f64, f64::max);
-    let w_min = sc
-        .vertices
-        .iter()
-        .map(|v| f(v[3]))
-        .fold(0.0_f64, f64::min);
-    let lo = [-r_max * 1.1, w_min - 0.25 * r_max];
-    let hi = [r_max * 1.1, r_max * 1.15];
-    let top = 30.0 * p.ppp;
-    let view = View::fit(lo, hi, [half, h - top], 26.0 * p.ppp, false).offset_px(0.0, top);
+    let view = View::fit(lo, hi, [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
     let vlo = view.from_px([0.0, h]);
-    let vhi = view.from_px([half, 0.0]);
+    let vhi = view.from_px([w, top]);
     grid(
         p,
         &view,
         vlo,
-        [vhi[0], vhi[1]],
+        vhi,
         nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
-        &pal,
+        pal,
     );
-    let mut labels = Labels::new([0.0, top, half, h]);
+    let mut labels = Labels::new([0.0, top, w, h]);
+    let origin = view.to_px([0.0, 0.0]);
     // Behind the eye.
-    if vlo[1] < 0.0 {
-        p.rect(
-            view.to_px([vlo[0], 0.0]),
-            view.to_px([vhi[0], vlo[1]]),
-            with_alpha(pal.muted, 0.12),
-        );
-        labels.put(
-            p,
-            [half - 8.0 * p.ppp, view.to_px([0.0, 0.0])[1] + 14.0 * p.ppp],
-            lang.pick("w < 0: behind the eye", "w < 0: hinter dem Auge"),
-            11.0,
-            pal.muted,
-            with_alpha(pal.bg, 0.6),
-            Align::Right,
-        );
-    }
+    p.rect(
+        view.to_px([vlo[0], 0.0]),
+        view.to_px([vhi[0], vlo[1]]),
+        with_alpha(pal.muted, 0.13),
+    );
+    labels.put(
+        p,
+        [w - 6.0 * ppp, f32::midpoint(origin[1], h)],
+        lang.pick("w < 0: behind the eye", "w < 0: hinter dem Auge"),
+        11.0,
+        pal.muted,
+        with_alpha(pal.bg, 0.6),
+        Align::Right,
+    );
     // The wedge −w ≤ c ≤ w.
-    let big = vhi[1].max(1.0) * 4.0;
-    let wedge = [
-        view.to_px([0.0, 0.0]),
-        view.to_px([big, big]),
-        view.to_px([-big, big]),
-    ];
-    p.fill_polygon(&wedge, with_alpha(pal.chosen, 0.10));
+    let big = (vhi[1].abs() + vhi[0].abs() + vlo[0].abs()) * 2.0 + 1.0;
+    p.fill_polygon(
+        &[origin, view.to_px([big, big]), view.to_px([-big, big])],
+        with_alpha(pal.chosen, 0.10),
+    );
     let (minus_plane, plus_plane) = planes_of(axis);
-    for (sign, e) in [(-1.0, minus_plane), (1.0, plus_plane)] {
-        let a = view.to_px([0.0, 0.0]);
-        let b = view.to_px([sign * big, big]);
+    for (k, (sign, e)) in [(-1.0_f64, minus_plane), (1.0, plus_plane)]
+        .into_iter()
+        .enumerate()
+    {
         let current = plane == Some(e);
+        let color = if current { pal.current } else { pal.accent };
         p.line(
-            a,
-            b,
-            if current { pal.current } else { pal.accent },
+            origin,
+            view.to_px([sign * big, big]),
+            color,
             if current { 4.0 } else { 2.0 },
             None,
         );
-        // Label where the line leaves the view at the top.
-        let y = vhi[1] * 0.92;
-        let at = view.to_px([sign * y, y]);
+        // The plane's letter where its line leaves the view …
+        let t = if sign > 0.0 {
+            vhi[1].min(vhi[0])
+        } else {
+            vhi[1].min(-vlo[0])
+        } * 0.94;
+        let at = view.to_px([sign * t, t]);
+        labels.put(
+            p,
+            [at[0] - sign as f32 * 12.0 * ppp, at[1]],
+            e.symbol(),
+            12.0,
+            color,
+            with_alpha(pal.bg, 0.85),
+            Align::Center,
+        );
+        // … and its equation in the legend under the title.
         let s = format!(
             "{}: {} = 0  ({c_name} = {}w)",
             e.symbol(),
             e.clip_space_formula(),
             if sign < 0.0 { "−" } else { "" }
         );
-        labels.put(
-            p,
-            [at[0] - sign as f32 * 8.0 * p.ppp, at[1] + 8.0 * p.ppp],
+        let y = top + (10.0 + 16.0 * k as f32) * ppp;
+        let x = 10.0 * ppp;
+        p.line(
+            [x, y],
+            [x + 14.0 * ppp, y],
+            color,
+            if current { 4.0 } else { 2.0 },
+            None,
+        );
+        let tw = p.text_width(&s, 11.0);
+        p.label(
+            [x + 20.0 * ppp, y],
             &s,
-            11.5,
+            11.0,
             pal.text,
             if current {
                 with_alpha(pal.current, 0.45)
             } else {
                 with_alpha(pal.bg, 0.85)
             },
-            if sign < 0.0 { Align::Left } else { Align::Right },
+            Align::Left,
         );
+        labels
+            .taken
+            .push([0.0, y - 8.0 * ppp, x + 24.0 * ppp + tw, y + 8.0 * ppp]);
     }
-    // w = 1, where the divide puts every point.
+    // w = 1: where the divide puts every point, the slice −1 ≤ c ≤ 1 is the NDC range.
     p.line(
         view.to_px([vlo[0], 1.0]),
         view.to_px([vhi[0], 1.0]),
@@ -551,9 +698,19 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         1.0,
         Some(3.0),
     );
+    for c in [-1.0, 1.0] {
+        let at = view.to_px([c, 1.0]);
+        p.line(
+            [at[0], at[1] - 4.0 * ppp],
+            [at[0], at[1] + 4.0 * ppp],
+            pal.muted,
+            1.5,
+            None,
+        );
+    }
     labels.put(
         p,
-        [6.0 * p.ppp, view.to_px([0.0, 1.0])[1] - 9.0 * p.ppp],
+        [6.0 * ppp, view.to_px([0.0, 1.0])[1] - 9.0 * ppp],
         "w = 1",
         10.5,
         pal.muted,
@@ -561,7 +718,7 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         Align::Left,
     );
     p.text(
-        [8.0 * p.ppp, 14.0 * p.ppp],
+        [8.0 * ppp, 14.0 * ppp],
         &format!(
             "{} {c_name}–w",
             lang.pick("Clip space, plane", "Clip-Raum, Ebene")
@@ -572,9 +729,16 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
     );
 
     let names = sc.names;
-    let in_px: Vec<[f32; 2]> = sc.vertices.iter().map(|v| view.to_px(cw(v, axis))).collect();
+    let in_px: Vec<[f32; 2]> = sc
+        .vertices
+        .iter()
+        .map(|v| view.to_px(cw(v, axis)))
+        .collect();
     let in_c = centroid(&in_px);
-    // The primitive as given.
+    for (i, at) in in_px.iter().enumerate() {
+        labels.reserve_point(*at, 8.0 * ppp);
+        let _ = i;
+    }
     if in_px.len() >= 2 {
         p.polyline(
             &in_px,
@@ -584,6 +748,7 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             if done { Some(5.0) } else { None },
         );
     }
+    let fg = Palette::new(false).bg;
     if let Some(r) = run {
         // Triangle: the stage's input list and the output so far.
         if let Some(pf) = frame.and_then(|fr| fr.polygon)
@@ -609,13 +774,15 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 let s = view.to_px(cw(&pair.s, axis));
                 let e = view.to_px(cw(&pair.e, axis));
                 p.arrow(s, e, pal.current, 2.5);
-                for (name, at, w) in [("S", s, pair.wec_s), ("E", e, pair.wec_e)] {
+                let formula = plane.map_or("", |e| e.clip_space_formula());
+                for (name, at, wv, dy) in [("S", s, pair.wec_s, -18.0), ("E", e, pair.wec_e, 18.0)]
+                {
                     p.circle(at, 9.0, pal.current, 2.5);
-                    labels.reserve_point(at, 10.0 * p.ppp);
+                    labels.reserve_point(at, 10.0 * ppp);
                     labels.put(
                         p,
-                        [at[0] + 12.0 * p.ppp, at[1] + if name == "S" { -18.0 } else { 18.0 } * p.ppp],
-                        &format!("{name}: {} = {}", plane.map_or("", |e| e.clip_space_formula()), display_exact(w)),
+                        [at[0] + 12.0 * ppp, at[1] + dy * ppp],
+                        &format!("{name}: {formula} = {}", display_exact(wv)),
                         11.5,
                         pal.text,
                         with_alpha(pal.bg, 0.9),
@@ -626,10 +793,10 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                     let at = view.to_px(cw(&ip, axis));
                     p.circle(at, 7.0, pal.current, 2.5);
                     p.disc(at, 3.5, pal.current);
-                    labels.reserve_point(at, 9.0 * p.ppp);
+                    labels.reserve_point(at, 9.0 * ppp);
                     labels.put(
                         p,
-                        [at[0] - 10.0 * p.ppp, at[1] - 18.0 * p.ppp],
+                        [at[0] - 10.0 * ppp, at[1] - 16.0 * ppp],
                         &format!("I, α = {}", display_exact(a)),
                         11.5,
                         pal.text,
@@ -639,7 +806,13 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 }
             }
             for (i, at) in out.iter().enumerate() {
-                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+                badge(
+                    p,
+                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
+                    i + 1,
+                    pal.chosen,
+                    fg,
+                );
             }
         }
         // Segment: the parameter interval.
@@ -650,11 +823,11 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         {
             let (a, b) = (view.to_px(cw(&a, axis)), view.to_px(cw(&b, axis)));
             p.line(a, b, pal.current, 4.0, None);
-            for (name, at, t) in [("α_in", a, ai), ("α_out", b, ao)] {
+            for (name, at, t, dy) in [("α_in", a, ai, 14.0), ("α_out", b, ao, -14.0)] {
                 p.disc(at, 4.0, pal.current);
                 labels.put(
                     p,
-                    [at[0] + 10.0 * p.ppp, at[1]],
+                    [at[0] + 10.0 * ppp, at[1] + dy * ppp],
                     &format!("{name} = {}", display_exact(t)),
                     11.0,
                     pal.text,
@@ -663,40 +836,50 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 );
             }
         }
-        // The result, with the divide as a ray through the eye onto w = 1.
+        // The result, and the divide as the ray through the eye onto w = 1.
         if done && !r.clipped.is_empty() {
-            let pts: Vec<[f32; 2]> = r.clipped.iter().map(|c| view.to_px(cw(&c.clip, axis))).collect();
+            let pts: Vec<[f32; 2]> = r
+                .clipped
+                .iter()
+                .map(|c| view.to_px(cw(&c.clip, axis)))
+                .collect();
             if pts.len() >= 3 {
                 p.fill_polygon(&pts, with_alpha(pal.chosen, 0.3));
                 p.polyline(&pts, true, pal.chosen, 3.0, None);
             } else if pts.len() == 2 {
                 p.line(pts[0], pts[1], pal.chosen, 4.0, None);
             }
-            let origin = view.to_px([0.0, 0.0]);
-            for (i, c) in r.clipped.iter().enumerate() {
+            for (c, at) in r.clipped.iter().zip(&pts) {
                 if let Some(ndc) = c.ndc {
                     let on_w1 = view.to_px([f(ndc[axis]), 1.0]);
-                    p.line(origin, pts[i], with_alpha(pal.chosen, 0.6), 1.0, Some(3.0));
+                    p.line(origin, *at, with_alpha(pal.chosen, 0.7), 1.0, Some(3.0));
                     p.disc(on_w1, 3.0, pal.chosen);
                 }
-                badge(p, [pts[i][0] + 10.0 * p.ppp, pts[i][1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
+            }
+            for (i, at) in pts.iter().enumerate() {
+                badge(
+                    p,
+                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
+                    i + 1,
+                    pal.chosen,
+                    fg,
+                );
             }
         }
     }
-    // Vertices with w ≤ 0: dividing first sends them through the eye to the other side.
-    let origin = view.to_px([0.0, 0.0]);
+    // Vertices with w < 0: dividing first sends them through the eye to the other side.
     for (i, v) in sc.vertices.iter().enumerate() {
         let at = in_px[i];
-        let w = v[3];
-        if w < Rational::ZERO {
-            let c = f(v[axis]) / f(w);
+        let wv = v[3];
+        if wv < Rational::ZERO {
+            let c = f(v[axis]) / f(wv);
             let to = view.to_px([c, 1.0]);
             p.line(at, origin, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
             p.line(origin, to, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
             p.circle(to, 5.0, pal.warn, 2.0);
             labels.put(
                 p,
-                [to[0], to[1] - 14.0 * p.ppp],
+                [to[0], to[1] - 14.0 * ppp],
                 &format!("{} ÷ w", names[i]),
                 11.0,
                 pal.warn,
@@ -704,11 +887,18 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
                 Align::Center,
             );
         }
-        p.disc(at, 4.0, if w <= Rational::ZERO { pal.warn } else { pal.handle });
-        labels.reserve_point(at, 8.0 * p.ppp);
+        p.disc(
+            at,
+            4.0,
+            if wv <= Rational::ZERO {
+                pal.warn
+            } else {
+                pal.handle
+            },
+        );
         labels.put(
             p,
-            away(at, in_c, 16.0 * p.ppp),
+            away(at, in_c, 16.0 * ppp),
             names[i],
             12.5,
             pal.text,
@@ -716,38 +906,34 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
             Align::Center,
         );
     }
+}
 
-    // ---- Right: after the divide, the NDC square. ----
-    let x0 = half + gap;
-    p.line(
-        [half + gap / 2.0, 8.0 * p.ppp],
-        [half + gap / 2.0, h - 8.0 * p.ppp],
-        pal.grid,
-        1.0,
-        None,
-    );
-    let mut ext = 1.25_f64;
-    if let Some(r) = run {
-        for d in r.divided_first.iter().flatten() {
-            ext = ext.max(f(d[0]).abs().max(f(d[1]).abs()) * 1.1).min(6.0);
-        }
-    }
-    let nview = View::fit([-ext, -ext], [ext, ext], [half, h - top], 26.0 * p.ppp, false)
-        .offset_px(x0, top);
-    let nlo = nview.from_px([x0, h]);
-    let nhi = nview.from_px([x0 + half, top]);
-    grid(p, &nview, nlo, nhi, nice_step(2.0 * ext), &pal);
-    let mut nlabels = Labels::new([x0, top, x0 + half, h]);
+/// The view after the divide: the NDC square, x/w against y/w.
+#[allow(clippy::too_many_lines)]
+fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
+    let lang = sc.lang;
+    let ppp = p.ppp;
+    let (w, h) = (p.width(), p.height());
+    let top = 28.0 * ppp;
+    let run = sc.run;
+    let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
+    let done = frame.is_some_and(|fr| fr.done);
+    let view =
+        View::fit([-ext, -ext], [ext, ext], [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
+    let vlo = view.from_px([0.0, h]);
+    let vhi = view.from_px([w, top]);
+    grid(p, &view, vlo, vhi, nice_step(5.0 * ext), pal);
+    let mut labels = Labels::new([0.0, top, w, h]);
     let sq = [
-        nview.to_px([-1.0, -1.0]),
-        nview.to_px([1.0, -1.0]),
-        nview.to_px([1.0, 1.0]),
-        nview.to_px([-1.0, 1.0]),
+        view.to_px([-1.0, -1.0]),
+        view.to_px([1.0, -1.0]),
+        view.to_px([1.0, 1.0]),
+        view.to_px([-1.0, 1.0]),
     ];
     p.fill_polygon(&sq, with_alpha(pal.accent, 0.07));
     p.polyline(&sq, true, pal.accent, 2.0, None);
     p.text(
-        [x0 + 4.0 * p.ppp, 14.0 * p.ppp],
+        [8.0 * ppp, 14.0 * ppp],
         lang.pick(
             "After the divide: NDC (x/w, y/w)",
             "Nach der Division: NDC (x/w, y/w)",
@@ -756,95 +942,152 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
         pal.text,
         Align::Left,
     );
-    nlabels.put(
-        p,
-        [sq[2][0], sq[2][1] - 10.0 * p.ppp],
-        "(1, 1)",
-        10.5,
-        pal.accent,
-        with_alpha(pal.bg, 0.8),
-        Align::Right,
-    );
-    if let Some(r) = run {
-        // Dividing first: correct only when every w > 0.
-        let any_behind = sc.vertices.iter().any(|v| v[3] <= Rational::ZERO);
-        let first: Vec<[f32; 2]> = r
-            .divided_first
-            .iter()
-            .flatten()
-            .map(|d| nview.to_px([f(d[0]), f(d[1])]))
-            .collect();
-        let color = if any_behind { pal.warn } else { pal.muted };
-        if first.len() == r.divided_first.len() && first.len() >= 2 {
-            p.polyline(&first, first.len() >= 3, with_alpha(color, 0.9), 1.4, Some(5.0));
+    for (at, s, align) in [
+        (sq[2], "(1, 1)", Align::Left),
+        (sq[0], "(−1, −1)", Align::Right),
+    ] {
+        labels.put(
+            p,
+            [
+                at[0] + if align == Align::Left { 4.0 } else { -4.0 } * ppp,
+                at[1] + if align == Align::Left { -10.0 } else { 10.0 } * ppp,
+            ],
+            s,
+            10.5,
+            pal.accent,
+            with_alpha(pal.bg, 0.8),
+            align,
+        );
+    }
+    let Some(r) = run else {
+        return;
+    };
+    let to = |d: &[Rational; 3]| view.to_px([f(d[0]), f(d[1])]);
+    let fg = Palette::new(false).bg;
+    // The list of this step, divided (while every w > 0).
+    if !done
+        && let Some(pf) = frame.and_then(|fr| fr.polygon)
+        && let Some(st) = pf.stage.and_then(|s| r.stages.get(s))
+    {
+        let k = pf.emitted.min(st.output.len());
+        let divided = |list: &[Point4]| -> Option<Vec<[f32; 2]>> {
+            list.iter()
+                .map(|v| {
+                    (v[3] > Rational::ZERO)
+                        .then(|| view.to_px([f(v[0]) / f(v[3]), f(v[1]) / f(v[3])]))
+                })
+                .collect()
+        };
+        if let Some(input) = divided(&st.input)
+            && input.len() >= 2
+        {
+            p.polyline(&input, true, with_alpha(pal.handle, 0.7), 1.4, None);
         }
-        for (i, d) in r.divided_first.iter().enumerate() {
-            let Some(d) = d else { continue };
-            let at = nview.to_px([f(d[0]), f(d[1])]);
-            p.circle(at, 4.5, color, 1.8);
-            nlabels.reserve_point(at, 7.0 * p.ppp);
-            let name = names.get(i).copied().unwrap_or("?");
-            let s = if r.vertices.get(i).is_some_and(|v| v[3] < Rational::ZERO) {
-                format!("{name} ÷ w ({})", lang.pick("wrong", "falsch"))
-            } else {
-                format!("{name}′")
-            };
-            nlabels.put(
-                p,
-                [at[0] + 8.0 * p.ppp, at[1] - 12.0 * p.ppp],
-                &s,
-                11.0,
-                color,
-                with_alpha(pal.bg, 0.85),
-                Align::Left,
-            );
+        if let Some(out) = divided(&st.output[..k]) {
+            let closed = pf.pair.is_none() && k == st.output.len();
+            if out.len() >= 2 {
+                p.polyline(&out, closed, pal.chosen, 3.0, None);
+            }
+            for (i, at) in out.iter().enumerate() {
+                badge(
+                    p,
+                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
+                    i + 1,
+                    pal.chosen,
+                    fg,
+                );
+            }
         }
-        if done {
-            let pts: Vec<[f32; 2]> = r
-                .clipped
-                .iter()
-                .filter_map(|c| c.ndc)
-                .map(|d| nview.to_px([f(d[0]), f(d[1])]))
-                .collect();
-            if pts.len() >= 3 {
-                p.fill_polygon(&pts, with_alpha(pal.chosen, 0.32));
-                p.polyline(&pts, true, pal.chosen, 3.0, None);
-            } else if pts.len() == 2 {
-                p.line(pts[0], pts[1], pal.chosen, 4.0, None);
-            }
-            for (i, at) in pts.iter().enumerate() {
-                p.disc(*at, 4.0, pal.chosen);
-                badge(p, [at[0] + 10.0 * p.ppp, at[1] + 10.0 * p.ppp], i + 1, pal.chosen, Palette::new(false).bg);
-            }
-            let verdict = if r.visible {
-                format!(
-                    "{} {}",
-                    r.clipped.len(),
-                    lang.pick("vertices inside, divided by w", "Eckpunkte innen, durch w dividiert")
-                )
-            } else {
-                lang.pick("nothing inside the view volume", "nichts im Sichtvolumen").to_string()
-            };
-            p.label(
-                [x0 + 4.0 * p.ppp, h - 14.0 * p.ppp],
-                &verdict,
-                12.5,
-                pal.text,
-                with_alpha(if r.visible { pal.chosen } else { pal.ideal }, 0.25),
-                Align::Left,
-            );
+    }
+    // Dividing first: right only when every w > 0.
+    let any_behind = sc.vertices.iter().any(|v| v[3] <= Rational::ZERO);
+    let first: Vec<[f32; 2]> = r.divided_first.iter().flatten().map(to).collect();
+    let color = if any_behind { pal.warn } else { pal.muted };
+    if first.len() == r.divided_first.len() && first.len() >= 2 {
+        p.polyline(
+            &first,
+            first.len() >= 3,
+            with_alpha(color, 0.9),
+            1.4,
+            Some(5.0),
+        );
+    }
+    for (i, d) in r.divided_first.iter().enumerate() {
+        let Some(d) = d else { continue };
+        let at = to(d);
+        p.circle(at, 4.5, color, 1.8);
+        labels.reserve_point(at, 7.0 * ppp);
+        let name = sc.names.get(i).copied().unwrap_or("?");
+        let s = if r.vertices.get(i).is_some_and(|v| v[3] < Rational::ZERO) {
+            format!("{name} ÷ w ({})", lang.pick("wrong", "falsch"))
         } else {
-            p.text(
-                [x0 + 4.0 * p.ppp, h - 14.0 * p.ppp],
-                lang.pick(
-                    "dashed: the vertices divided without clipping",
-                    "gestrichelt: die Eckpunkte ohne Clipping dividiert",
-                ),
-                11.0,
-                pal.muted,
-                Align::Left,
+            format!("{name} ÷ w")
+        };
+        labels.put(
+            p,
+            [at[0] + 8.0 * ppp, at[1] - 12.0 * ppp],
+            &s,
+            11.0,
+            color,
+            with_alpha(pal.bg, 0.85),
+            Align::Left,
+        );
+    }
+    if done {
+        let pts: Vec<[f32; 2]> = r
+            .clipped
+            .iter()
+            .filter_map(|c| c.ndc)
+            .map(|d| to(&d))
+            .collect();
+        if pts.len() >= 3 {
+            p.fill_polygon(&pts, with_alpha(pal.chosen, 0.32));
+            p.polyline(&pts, true, pal.chosen, 3.0, None);
+        } else if pts.len() == 2 {
+            p.line(pts[0], pts[1], pal.chosen, 4.0, None);
+        }
+        for (i, at) in pts.iter().enumerate() {
+            p.disc(*at, 4.0, pal.chosen);
+            badge(
+                p,
+                [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
+                i + 1,
+                pal.chosen,
+                fg,
             );
         }
+        let verdict = if r.visible {
+            format!(
+                "{} {}",
+                r.clipped.len(),
+                lang.pick(
+                    "vertices inside, divided by w",
+                    "Eckpunkte innen, durch w dividiert"
+                )
+            )
+        } else {
+            lang.pick("nothing inside the view volume", "nichts im Sichtvolumen")
+                .to_string()
+        };
+        p.label(
+            [8.0 * ppp, h - 14.0 * ppp],
+            &verdict,
+            12.5,
+            pal.text,
+            with_alpha(if r.visible { pal.chosen } else { pal.ideal }, 0.25),
+            Align::Left,
+        );
+    } else {
+        p.text(
+            [8.0 * ppp, h - 12.0 * ppp],
+            lang.pick(
+                "dashed: the vertices divided without clipping",
+                "gestrichelt: die Eckpunkte ohne Clipping dividiert",
+            ),
+            10.5,
+            pal.muted,
+            Align::Left,
+        );
     }
 }
 

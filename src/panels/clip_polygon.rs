@@ -44,8 +44,7 @@ pub enum EditTarget {
 enum Handle {
     Subject(usize),
     Clip(usize),
-    /// A window corner: 0 = (x_min, y_min), 1 = (x_max, y_min), 2 = (x_max, y_max),
-    /// 3 = (x_min, y_max).
+    /// A window corner, counter-clockwise from the bottom left.
     Corner(usize),
 }
 
@@ -328,6 +327,8 @@ impl ClipPolygonPanel {
             if self.dragging.is_none() {
                 self.bounds = None;
             }
+            // The trace views were drawn for the old input: draw again at once.
+            ui.ctx().request_repaint();
         }
     }
 
@@ -418,8 +419,10 @@ impl ClipPolygonPanel {
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
-        // The controls may have changed the input during this frame.
+        // The controls may have changed the input during this frame: show its new run at the
+        // step asked for.
         self.update();
+        let step = self.pending_step.unwrap_or(step);
         let full = ui.available_rect_before_wrap();
         let strip_h = match (self.dragging, self.strip_h) {
             (Some(_), Some(h)) => h,
@@ -522,7 +525,14 @@ impl ClipPolygonPanel {
         let dark = ui.visuals().dark_mode;
         let input = self.input();
         let key = hash_of(
-            &(&input, self.edit, step, dark, lang, [view.x0, view.y_top, view.scale]),
+            &(
+                &input,
+                self.edit,
+                step,
+                dark,
+                lang,
+                [view.x0, view.y_top, view.scale],
+            ),
             71,
         );
         let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
@@ -535,13 +545,18 @@ impl ClipPolygonPanel {
             edit: self.edit,
             step,
             lang,
+            error: self.run.as_ref().and_then(|r| r.as_ref().err()),
         };
-        self.canvas.show(ui, rect, key, |p| draw(p, &view, &scene, dark));
+        self.canvas
+            .show(ui, rect, key, |p| draw(p, &view, &scene, dark));
 
         if strip_h > 0.0 {
-            ui.scope_builder(egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))), |ui| {
-                self.lists_ui(ui, step, lang);
-            });
+            ui.scope_builder(
+                egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))),
+                |ui| {
+                    self.lists_ui(ui, step, lang);
+                },
+            );
         }
     }
 
@@ -555,10 +570,10 @@ impl ClipPolygonPanel {
             .stages
             .iter()
             .map(|s| s.input.len().max(s.output.len()))
-            .chain([r.subject.len(), r.polygon.len()])
+            .chain([r.subject.len(), r.polygon.len(), r.edges.len() + 1])
             .max()
             .unwrap_or(0);
-        26.0 + 19.0 * (rows.clamp(3, 9) as f32 + 1.0)
+        50.0 + 20.0 * (rows.clamp(3, 9) as f32 + 1.0)
     }
 
     /// The input list (with wec against the current edge) and the output list so far.
@@ -568,7 +583,9 @@ impl ClipPolygonPanel {
         };
         let phase = phase_of(run, step);
         let frame = run.frames.get(step).copied();
-        let stage = frame.and_then(|fr| fr.stage).and_then(|s| run.stages.get(s));
+        let stage = frame
+            .and_then(|fr| fr.stage)
+            .and_then(|s| run.stages.get(s));
         let hl = if ui.visuals().dark_mode {
             egui::Color32::from_rgb(70, 62, 20)
         } else {
@@ -582,11 +599,15 @@ impl ClipPolygonPanel {
         };
         let mono = |s: String| egui::RichText::new(s).monospace();
         let cell = |ui: &mut egui::Ui, s: egui::RichText, on: bool| {
-            let s = if on { s.strong().background_color(hl) } else { s };
+            let s = if on {
+                s.strong().background_color(hl)
+            } else {
+                s
+            };
             ui.label(s);
         };
         ui.separator();
-        egui::ScrollArea::vertical()
+        egui::ScrollArea::both()
             .id_salt("clip-poly-lists")
             .auto_shrink([false, false])
             .show(ui, |ui| {
@@ -610,9 +631,49 @@ impl ClipPolygonPanel {
                                     }
                                 });
                         });
+                        ui.separator();
+                        // The clip edges in processing order, with their outward normals.
+                        ui.vertical(|ui| {
+                            ui.label(
+                                egui::RichText::new(lang.pick(
+                                    "Clip edges, in this order",
+                                    "Clip-Kanten, in dieser Reihenfolge",
+                                ))
+                                .strong(),
+                            );
+                            egui::Grid::new("clip-poly-edges")
+                                .striped(true)
+                                .spacing([10.0, 2.0])
+                                .min_col_width(0.0)
+                                .show(ui, |ui| {
+                                    for h in [
+                                        "",
+                                        lang.pick("from", "von"),
+                                        lang.pick("to", "bis"),
+                                        "n",
+                                        "wec(P)",
+                                    ] {
+                                        ui.label(egui::RichText::new(h).weak());
+                                    }
+                                    ui.end_row();
+                                    for e in &run.edges {
+                                        ui.label(egui::RichText::new(&e.label).strong());
+                                        ui.label(mono(show_point(&e.segment[0])));
+                                        ui.label(mono(show_point(&e.segment[1])));
+                                        ui.label(mono(show_point(&e.normal)));
+                                        ui.label(mono(e.formula.clone()));
+                                        ui.end_row();
+                                    }
+                                });
+                        });
                     }
                     (Phase::Result, Some(last)) => {
-                        list_grid(ui, "clip-poly-last", &lang.pick("last output list", "letzte Ausgabeliste"), &last.output, &[]);
+                        list_grid(
+                            ui,
+                            "clip-poly-last",
+                            lang.pick("last output list", "letzte Ausgabeliste"),
+                            &last.output,
+                        );
                         ui.separator();
                         list_grid(
                             ui,
@@ -620,10 +681,9 @@ impl ClipPolygonPanel {
                             &format!(
                                 "{} (A = {})",
                                 lang.pick("clipped polygon", "geclipptes Polygon"),
-                                display_exact(run.area)
+                                exact_approx(run.area)
                             ),
                             &run.polygon,
-                            &[],
                         );
                     }
                     (_, Some(st)) => {
@@ -633,22 +693,34 @@ impl ClipPolygonPanel {
                             Phase::Pair(p) => Some(p),
                             _ => None,
                         };
-                        let (s_idx, e_idx) = pair.map_or((None, None), |p| (Some((p + n - 1) % n), Some(p)));
+                        let (s_idx, e_idx) =
+                            pair.map_or((None, None), |p| (Some((p + n - 1) % n), Some(p)));
                         ui.vertical(|ui| {
-                            ui.label(
-                                egui::RichText::new(format!(
-                                    "{} {}  (wec = {})",
-                                    lang.pick("Input list of", "Eingabeliste von"),
-                                    edge.label,
-                                    edge.formula
-                                ))
-                                .strong(),
+                            ui.add(
+                                egui::Label::new(
+                                    egui::RichText::new(format!(
+                                        "{} {}",
+                                        lang.pick("Input list of", "Eingabeliste von"),
+                                        edge.label,
+                                    ))
+                                    .strong(),
+                                )
+                                .extend(),
+                            );
+                            ui.add(
+                                egui::Label::new(
+                                    egui::RichText::new(format!("wec = {}", edge.formula))
+                                        .monospace()
+                                        .weak(),
+                                )
+                                .extend(),
                             );
                             egui::Grid::new("clip-poly-input")
                                 .striped(true)
-                                .spacing([14.0, 2.0])
+                                .spacing([10.0, 2.0])
+                                .min_col_width(0.0)
                                 .show(ui, |ui| {
-                                    for h in ["i", lang.pick("vertex", "Eckpunkt"), "wec", "", ""] {
+                                    for h in ["i", lang.pick("vertex", "Eckpunkt"), "wec", ""] {
                                         ui.label(egui::RichText::new(h).weak());
                                     }
                                     ui.end_row();
@@ -660,14 +732,6 @@ impl ClipPolygonPanel {
                                         let ws = w.map(display_exact).unwrap_or_default();
                                         let inside = w.is_some_and(|w| w >= Rational::ZERO);
                                         ui.label(mono(ws).color(if inside { good } else { bad }));
-                                        ui.label(
-                                            egui::RichText::new(if inside {
-                                                lang.pick("in", "innen")
-                                            } else {
-                                                lang.pick("out", "außen")
-                                            })
-                                            .color(if inside { good } else { bad }),
-                                        );
                                         let role = match (s_idx == Some(i), e_idx == Some(i)) {
                                             (true, true) => "S = E",
                                             (true, false) => "S",
@@ -689,37 +753,53 @@ impl ClipPolygonPanel {
                             }
                         }
                         ui.vertical(|ui| {
-                            ui.label(
-                                egui::RichText::new(format!(
-                                    "{} {} ({} / {})",
-                                    lang.pick("Output list of", "Ausgabeliste von"),
-                                    edge.label,
-                                    shown.min(rows.len()),
-                                    rows.len()
-                                ))
-                                .strong(),
+                            ui.add(
+                                egui::Label::new(
+                                    egui::RichText::new(format!(
+                                        "{} {} ({} / {})",
+                                        lang.pick("Output list of", "Ausgabeliste von"),
+                                        edge.label,
+                                        shown.min(rows.len()),
+                                        rows.len()
+                                    ))
+                                    .strong(),
+                                )
+                                .extend(),
                             );
                             if shown == 0 {
-                                ui.label(egui::RichText::new(lang.pick("(empty so far)", "(noch leer)")).weak());
+                                ui.label(
+                                    egui::RichText::new(lang.pick("(empty so far)", "(noch leer)"))
+                                        .weak(),
+                                );
                             }
                             egui::Grid::new("clip-poly-output")
                                 .striped(true)
-                                .spacing([14.0, 2.0])
+                                .spacing([10.0, 2.0])
+                                .min_col_width(0.0)
                                 .show(ui, |ui| {
                                     if shown > 0 {
-                                        for h in ["i", lang.pick("vertex", "Eckpunkt"), "", lang.pick("from pair", "aus Paar")] {
+                                        for h in
+                                            ["i", "", lang.pick("vertex", "Eckpunkt"), "(S, E)"]
+                                        {
                                             ui.label(egui::RichText::new(h).weak());
                                         }
                                         ui.end_row();
                                     }
                                     for (i, (pi, k, q)) in rows.iter().enumerate().take(shown) {
                                         let on = pair == Some(*pi);
+                                        // Which point, and the pair (S, E) by input index.
                                         cell(ui, mono((i + 1).to_string()), on);
+                                        ui.label(
+                                            mono(
+                                                match k {
+                                                    ShEmit::I => "I",
+                                                    ShEmit::E => "E",
+                                                }
+                                                .to_string(),
+                                            )
+                                            .strong(),
+                                        );
                                         cell(ui, mono(show_point(q)), on);
-                                        ui.label(egui::RichText::new(match k {
-                                            ShEmit::I => "I",
-                                            ShEmit::E => "E",
-                                        }).strong());
                                         let s = (pi + n - 1) % n + 1;
                                         ui.label(mono(format!("({s}, {})", pi + 1)).weak());
                                         ui.end_row();
@@ -736,16 +816,30 @@ fn display_exact(r: Rational) -> String {
     cg_core::Value::exact(r).to_string()
 }
 
-fn list_grid(ui: &mut egui::Ui, id: &str, title: &str, pts: &[Point], _hl: &[usize]) {
+/// An exact number, with its decimal where the fraction does not terminate.
+fn exact_approx(r: Rational) -> String {
+    let exact = display_exact(r);
+    if exact.contains('/') {
+        format!("{exact} ≈ {}", cg_core::Value::Num(r.to_f64()).format(4))
+    } else {
+        exact
+    }
+}
+
+fn list_grid(ui: &mut egui::Ui, id: &str, title: &str, pts: &[Point]) {
     ui.vertical(|ui| {
-        ui.label(egui::RichText::new(title).strong());
-        egui::Grid::new(id).striped(true).spacing([14.0, 2.0]).show(ui, |ui| {
-            for (i, p) in pts.iter().enumerate() {
-                ui.label(egui::RichText::new((i + 1).to_string()).monospace());
-                ui.label(egui::RichText::new(show_point(p)).monospace());
-                ui.end_row();
-            }
-        });
+        ui.add(egui::Label::new(egui::RichText::new(title).strong()).extend());
+        egui::Grid::new(id)
+            .striped(true)
+            .spacing([10.0, 2.0])
+            .min_col_width(0.0)
+            .show(ui, |ui| {
+                for (i, p) in pts.iter().enumerate() {
+                    ui.label(egui::RichText::new((i + 1).to_string()).monospace());
+                    ui.label(egui::RichText::new(show_point(p)).monospace());
+                    ui.end_row();
+                }
+            });
     });
 }
 
@@ -809,6 +903,8 @@ struct Scene<'a> {
     edit: EditTarget,
     step: usize,
     lang: Lang,
+    /// Why the input is refused, to mark the offending vertices on the canvas.
+    error: Option<&'a ClipError>,
 }
 
 fn px_of(view: &View, pts: &[Point]) -> Vec<[f32; 2]> {
@@ -841,7 +937,10 @@ fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
         ),
         ShCase::OutIn if on_edge => (
             lang.pick("out → in", "außen → innen"),
-            lang.pick("E on the edge: output E once", "E auf der Kante: E einmal ausgeben"),
+            lang.pick(
+                "E on the edge: output E once",
+                "E auf der Kante: E einmal ausgeben",
+            ),
         ),
         ShCase::OutIn => (
             lang.pick("out → in", "außen → innen"),
@@ -849,7 +948,10 @@ fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
         ),
         ShCase::InOut if on_edge => (
             lang.pick("in → out", "innen → außen"),
-            lang.pick("S on the edge: nothing new", "S auf der Kante: nichts Neues"),
+            lang.pick(
+                "S on the edge: nothing new",
+                "S auf der Kante: nichts Neues",
+            ),
         ),
         ShCase::InOut => (
             lang.pick("in → out", "innen → außen"),
@@ -879,6 +981,13 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     );
     let area = [0.0, 0.0, p.width(), p.height()];
     let mut labels = Labels::new(area);
+    // Every handle first, so that no label covers one.
+    for q in sc.subject.iter().chain(match sc.kind {
+        ClipKind::Window => &[][..],
+        ClipKind::Convex => sc.clip_polygon,
+    }) {
+        labels.reserve_point(view.to_px(q.map(f)), 9.0 * p.ppp);
+    }
     let run = sc.run;
     let phase = run.map_or(Phase::Setup, |r| phase_of(r, sc.step));
     let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
@@ -887,6 +996,108 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         Phase::Setup | Phase::Result | Phase::Empty => None,
         _ => stage.and_then(|st| run.and_then(|r| r.edges.get(st.edge))),
     };
+
+    // The banner: edge, pair and case.
+    let banner = match (phase, run) {
+        (Phase::Setup, Some(r)) => Some(match (sc.kind, r.orientation) {
+            (ClipKind::Window, _) => lang
+                .pick(
+                    "Window: the edges L, R, B, T are processed in this order",
+                    "Fenster: die Kanten L, R, B, T werden in dieser Reihenfolge bearbeitet",
+                )
+                .to_string(),
+            (_, Some(Orientation::Clockwise)) => lang
+                .pick(
+                    "Q is clockwise: outward normals n_i = (−Δy, Δx)",
+                    "Q läuft im Uhrzeigersinn: Normalen nach außen n_i = (−Δy, Δx)",
+                )
+                .to_string(),
+            _ => lang
+                .pick(
+                    "Q is counter-clockwise: outward normals n_i = (Δy, −Δx)",
+                    "Q läuft gegen den Uhrzeigersinn: Normalen nach außen n_i = (Δy, −Δx)",
+                )
+                .to_string(),
+        }),
+        (Phase::StageStart, Some(r)) => stage.map(|st| {
+            format!(
+                "{} {}: {} {}",
+                lang.pick("Clip edge", "Clip-Kante"),
+                r.edges[st.edge].label,
+                st.input.len(),
+                lang.pick(
+                    "vertices in the input list",
+                    "Eckpunkte in der Eingabeliste"
+                ),
+            )
+        }),
+        (Phase::Pair(pi), Some(r)) => stage.and_then(|st| {
+            st.pairs.get(pi).map(|pair| {
+                format!(
+                    "{} · {} {}/{} · {}",
+                    r.edges[st.edge].label,
+                    lang.pick("pair", "Paar"),
+                    pi + 1,
+                    st.pairs.len(),
+                    case_text(pair.case, pair.vertex_on_edge, lang)
+                )
+            })
+        }),
+        (Phase::StageEnd, Some(r)) => stage.map(|st| {
+            format!(
+                "{} {}: {} {}",
+                lang.pick("Output list of", "Ausgabeliste von"),
+                r.edges[st.edge].label,
+                st.output.len(),
+                lang.pick("vertices", "Eckpunkte")
+            )
+        }),
+        (Phase::Empty, _) => Some(
+            lang.pick(
+                "The list is empty: nothing is left",
+                "Die Liste ist leer: nichts bleibt übrig",
+            )
+            .to_string(),
+        ),
+        (Phase::Result, Some(r)) => Some(if r.polygon.is_empty() {
+            lang.pick("Nothing is left", "Nichts bleibt übrig")
+                .to_string()
+        } else {
+            format!(
+                "{}: {} {}, {} {}",
+                lang.pick("Clipped polygon", "Geclipptes Polygon"),
+                r.polygon.len(),
+                lang.pick("vertices", "Eckpunkte"),
+                lang.pick("area", "Fläche"),
+                exact_approx(r.area)
+            )
+        }),
+        _ => None,
+    };
+    // The banner and the hint first, so that no label covers them.
+    if let Some(b) = &banner {
+        let w = p.text_width(b, 13.0);
+        labels
+            .taken
+            .push([0.0, 0.0, w + 24.0 * p.ppp, 28.0 * p.ppp]);
+    }
+    let target = match (sc.kind, sc.edit) {
+        (ClipKind::Convex, EditTarget::Clip) => format!("Q{}", sc.clip_polygon.len() + 1),
+        _ => format!("P{}", sc.subject.len() + 1),
+    };
+    let hint = format!(
+        "{} {target} · {} · {}",
+        lang.pick("click: add", "Klick: neuer Punkt"),
+        lang.pick("drag: move", "ziehen: verschieben"),
+        lang.pick("right-click: delete", "Rechtsklick: löschen"),
+    );
+    let hint_w = p.text_width(&hint, 11.0);
+    labels.taken.push([
+        p.width() - hint_w - 16.0 * p.ppp,
+        p.height() - 24.0 * p.ppp,
+        p.width(),
+        p.height(),
+    ]);
 
     // The inside half-plane of the current edge.
     if let Some(e) = current_edge {
@@ -936,7 +1147,13 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         || phase == Phase::Result;
     if subject_px.len() >= 2 {
         if later {
-            p.polyline(&subject_px, true, with_alpha(pal.muted, 0.8), 1.2, Some(5.0));
+            p.polyline(
+                &subject_px,
+                true,
+                with_alpha(pal.muted, 0.8),
+                1.2,
+                Some(5.0),
+            );
         } else {
             if subject_px.len() >= 3 {
                 p.fill_polygon(&subject_px, with_alpha(pal.handle, 0.05));
@@ -997,26 +1214,63 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
             ];
             if is_current {
                 p.line(a, b, pal.current, 4.5, None);
-                p.arrow(mid, tip, pal.current, 2.0);
+                // The outward normal, a little off the middle (the pair's arrow may cross there).
+                let at = [a[0] + (b[0] - a[0]) * 0.72, a[1] + (b[1] - a[1]) * 0.72];
+                let to = [
+                    at[0] + nx / len * 30.0 * p.ppp,
+                    at[1] + ny / len * 30.0 * p.ppp,
+                ];
+                p.arrow(at, to, pal.accent, 2.0);
+                labels.put(
+                    p,
+                    [
+                        to[0] + nx / len * 9.0 * p.ppp,
+                        to[1] + ny / len * 9.0 * p.ppp,
+                    ],
+                    "n",
+                    11.0,
+                    pal.accent,
+                    with_alpha(pal.bg, 0.8),
+                    Align::Center,
+                );
             } else if sc.kind == ClipKind::Convex {
                 p.arrow(mid, tip, with_alpha(pal.accent, 0.45), 1.2);
             }
-            let name = format!("{}. {}", i + 1, e.label);
-            let lpos = [
-                mid[0] + nx / len * 46.0 * p.ppp,
-                mid[1] + ny / len * 46.0 * p.ppp,
-            ];
             if is_current {
+                // At the top (or right) end of the extended edge, clear of the polygons.
+                let n = e.normal.map(f);
+                let q = e.segment[0].map(f);
+                let ends = line_in_rect(vlo, vhi, [-n[0], -n[1]], n[0] * q[0] + n[1] * q[1]);
+                let pos = ends.map_or(tip, |[l0, l1]| {
+                    let (a, b) = if (l0[1], l0[0]) >= (l1[1], l1[0]) {
+                        (l0, l1)
+                    } else {
+                        (l1, l0)
+                    };
+                    let (a, b) = (view.to_px(a), view.to_px(b));
+                    let d = (b[0] - a[0]).hypot(b[1] - a[1]).max(1.0);
+                    let k = 30.0 * p.ppp / d;
+                    [a[0] + (b[0] - a[0]) * k, a[1] + (b[1] - a[1]) * k]
+                });
                 labels.put(
                     p,
-                    lpos,
-                    &format!("{name}: wec = {}", e.formula),
+                    pos,
+                    &format!("{}. {}: wec = {}", i + 1, e.label, e.formula),
                     12.5,
                     pal.text,
                     with_alpha(pal.current, 0.5),
                     Align::Center,
                 );
             } else {
+                // The processing order; the window's edges also by name.
+                let name = match sc.kind {
+                    ClipKind::Window => format!("{}. {}", i + 1, e.label),
+                    ClipKind::Convex => format!("{}", i + 1),
+                };
+                let lpos = [
+                    mid[0] + nx / len * 42.0 * p.ppp,
+                    mid[1] + ny / len * 42.0 * p.ppp,
+                ];
                 labels.put(
                     p,
                     lpos,
@@ -1075,6 +1329,51 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 with_alpha(pal.current, 0.3),
                 Align::Right,
             );
+        }
+    }
+
+    // A refused clip polygon: the vertex outside the line of an edge, or the repeated vertex.
+    if sc.kind == ClipKind::Convex {
+        let q = |i: usize| sc.clip_polygon.get(i.wrapping_sub(1)).map(|p| p.map(f));
+        match sc.error {
+            Some(ClipError::NotConvex {
+                vertex,
+                edge_from,
+                edge_to,
+            }) => {
+                if let (Some(a), Some(b), Some(v)) = (q(*edge_from), q(*edge_to), q(*vertex)) {
+                    // The line through the edge: a · P + c = 0 with a ⟂ (b − a).
+                    let n = [b[1] - a[1], a[0] - b[0]];
+                    let c = -(n[0] * a[0] + n[1] * a[1]);
+                    if let Some([l0, l1]) = line_in_rect(vlo, vhi, n, c) {
+                        p.line(view.to_px(l0), view.to_px(l1), pal.ideal, 1.5, Some(5.0));
+                    }
+                    p.line(view.to_px(a), view.to_px(b), pal.ideal, 3.5, None);
+                    let at = view.to_px(v);
+                    p.circle(at, 11.0, pal.ideal, 2.5);
+                    labels.put(
+                        p,
+                        [at[0] + 16.0 * p.ppp, at[1] + 16.0 * p.ppp],
+                        &format!(
+                            "Q{vertex} {} Q{edge_from}Q{edge_to}",
+                            lang.pick("outside the line of", "außerhalb der Geraden durch")
+                        ),
+                        11.5,
+                        pal.ideal,
+                        with_alpha(pal.bg, 0.9),
+                        Align::Left,
+                    );
+                }
+            }
+            Some(ClipError::RepeatedClipVertex { first, .. }) => {
+                if let Some(v) = q(*first) {
+                    p.circle(view.to_px(v), 11.0, pal.ideal, 2.5);
+                }
+            }
+            Some(ClipError::CollinearClipPolygon) => {
+                p.polyline(&region_px, true, pal.ideal, 2.5, Some(5.0));
+            }
+            _ => {}
         }
     }
 
@@ -1152,79 +1451,6 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         badge(p, pos, i + 1, pal.chosen, fg);
     }
 
-    // The banner: edge, pair and case.
-    let banner = match (phase, run) {
-        (Phase::Setup, Some(r)) => Some(match (sc.kind, r.orientation) {
-            (ClipKind::Window, _) => lang
-                .pick(
-                    "Window: the edges L, R, B, T are processed in this order",
-                    "Fenster: die Kanten L, R, B, T werden in dieser Reihenfolge bearbeitet",
-                )
-                .to_string(),
-            (_, Some(Orientation::Clockwise)) => lang
-                .pick(
-                    "Q is clockwise: outward normals n_i = (−Δy, Δx)",
-                    "Q läuft im Uhrzeigersinn: Normalen nach außen n_i = (−Δy, Δx)",
-                )
-                .to_string(),
-            _ => lang
-                .pick(
-                    "Q is counter-clockwise: outward normals n_i = (Δy, −Δx)",
-                    "Q läuft gegen den Uhrzeigersinn: Normalen nach außen n_i = (Δy, −Δx)",
-                )
-                .to_string(),
-        }),
-        (Phase::StageStart, Some(r)) => stage.map(|st| {
-            format!(
-                "{} {}: {} {}",
-                lang.pick("Clip edge", "Clip-Kante"),
-                r.edges[st.edge].label,
-                st.input.len(),
-                lang.pick("vertices in the input list", "Eckpunkte in der Eingabeliste"),
-            )
-        }),
-        (Phase::Pair(pi), Some(r)) => stage.and_then(|st| {
-            st.pairs.get(pi).map(|pair| {
-                format!(
-                    "{} · {} {}/{} · {}",
-                    r.edges[st.edge].label,
-                    lang.pick("pair", "Paar"),
-                    pi + 1,
-                    st.pairs.len(),
-                    case_text(pair.case, pair.vertex_on_edge, lang)
-                )
-            })
-        }),
-        (Phase::StageEnd, Some(r)) => stage.map(|st| {
-            format!(
-                "{} {}: {} {}",
-                lang.pick("Output list of", "Ausgabeliste von"),
-                r.edges[st.edge].label,
-                st.output.len(),
-                lang.pick("vertices", "Eckpunkte")
-            )
-        }),
-        (Phase::Empty, _) => Some(
-            lang.pick(
-                "The list is empty: nothing is left",
-                "Die Liste ist leer: nichts bleibt übrig",
-            )
-            .to_string(),
-        ),
-        (Phase::Result, Some(r)) => Some(if r.polygon.is_empty() {
-            lang.pick("Nothing is left", "Nichts bleibt übrig").to_string()
-        } else {
-            format!(
-                "{}: {} {}, {} {}",
-                lang.pick("Clipped polygon", "Geclipptes Polygon"),
-                r.polygon.len(),
-                lang.pick("vertices", "Eckpunkte"),
-                lang.pick("area", "Fläche"),
-                display_exact(r.area)
-            )
-        }),
-        _ => None,
-    };
     if let Some(b) = banner {
         let color = if phase == Phase::Result {
             with_alpha(pal.chosen, 0.25)
@@ -1240,18 +1466,9 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
             Align::Left,
         );
     }
-    let target = match (sc.kind, sc.edit) {
-        (ClipKind::Convex, EditTarget::Clip) => format!("Q{}", sc.clip_polygon.len() + 1),
-        _ => format!("P{}", sc.subject.len() + 1),
-    };
     p.text(
         [p.width() - 8.0 * p.ppp, p.height() - 12.0 * p.ppp],
-        &format!(
-            "{} {target} · {} · {}",
-            lang.pick("click: add", "Klick: neuer Punkt"),
-            lang.pick("drag: move", "ziehen: verschieben"),
-            lang.pick("right-click: delete", "Rechtsklick: löschen"),
-        ),
+        &hint,
         11.0,
         pal.muted,
         Align::Right,

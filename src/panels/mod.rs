@@ -47,9 +47,7 @@ impl PanelId {
             | PanelId::ClipPolygon
             | PanelId::ClipHomogeneous
             | PanelId::Wtv
-            | PanelId::Bresenham => {
-                (7, "Raster algorithms", "Rasteralgorithmen")
-            }
+            | PanelId::Bresenham => (7, "Raster algorithms", "Rasteralgorithmen"),
         }
     }
 

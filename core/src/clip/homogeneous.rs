@@ -871,7 +871,10 @@ mod tests {
             .find(|(k, _)| *k == "clip.preset.hom.triangle_near")
             .unwrap();
         let h = clip_homogeneous(&input).unwrap();
-        assert_eq!(h.wec[1], [q("1.5"), q("0.5"), q("1"), q("1"), q("-2"), q("4")]);
+        assert_eq!(
+            h.wec[1],
+            [q("1.5"), q("0.5"), q("1"), q("1"), q("-2"), q("4")]
+        );
         assert_eq!(
             h.outcodes[2].bits(BitOrder::Lrbt, &Edge::CLIP_SPACE),
             "000010"

@@ -1351,15 +1351,26 @@ mod tests {
         assert_eq!(a, 0.904_761_904_761_904_9);
         assert_eq!(-0.9 + a * (1.2 - -0.9), 1.000_000_000_000_000_4);
         // The triangle through the corner (1, 1): 4 vertices exactly, 5 in doubles.
-        let exact = run(vec![p("-1", "-0.7"), p("3", "2.7"), p("-0.5", "-0.8")], ndc());
+        let exact = run(
+            vec![p("-1", "-0.7"), p("3", "2.7"), p("-0.5", "-0.8")],
+            ndc(),
+        );
         assert_eq!(
             exact.polygon,
-            vec![p("-1", "-0.7"), p("1", "1"), p("1", "0.7"), p("-0.5", "-0.8")]
+            vec![
+                p("-1", "-0.7"),
+                p("1", "1"),
+                p("1", "0.7"),
+                p("-0.5", "-0.8")
+            ]
         );
         assert_eq!(exact.stages[1].output[1], p("1", "1"));
         // At T the corner has wec 0: inside, nothing new.
         let t = &exact.stages[3].pairs[1];
-        assert_eq!((t.e, t.wec_e, t.case), (p("1", "1"), Rational::ZERO, ShCase::InIn));
+        assert_eq!(
+            (t.e, t.wec_e, t.case),
+            (p("1", "1"), Rational::ZERO, ShCase::InIn)
+        );
         let doubles = sh_f64(&[[-1.0, -0.7], [3.0, 2.7], [-0.5, -0.8]]);
         assert_eq!(doubles.len(), 5);
         assert_eq!(doubles[1], [0.999_999_999_999_999_8, 1.0]);

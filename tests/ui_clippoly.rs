@@ -92,7 +92,8 @@ fn clip_polygon_steps_through_edges_and_pairs() {
         assert_eq!(pair.intersection, Some(p("1", "-0.2")));
     }
     // The lists below the canvas: R's input list and two of its four output vertices.
-    assert!(has_label(&h, "Eingabeliste von R  (wec = 1 − x)"));
+    assert!(has_label(&h, "Eingabeliste von R"));
+    assert!(has_label(&h, "wec = 1 − x"));
     assert!(has_label(&h, "Ausgabeliste von R (2 / 4)"));
     // One more: (B, C) out → in writes I = (1, 1) and C.
     press(&mut h, egui::Key::ArrowRight, 1);
@@ -274,7 +275,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     assert_eq!(h.state().clip_homogeneous.player.step, target);
     assert_eq!(h.state().clip_homogeneous.shown_axis(target), 2);
     // The WEC table: its N column, and B divided first, outside the cube.
-    assert!(h.query_by_label("N w+z").is_some());
+    assert!(has_label(&h, "w+z"));
     assert!(h.query_by_label("(0.5, 0, -3)").is_some());
     // A segment instead: six Liang–Barsky rows, then the divide.
     click_radio(&mut h, "Strecke");
@@ -324,7 +325,7 @@ fn clip_polygon_and_homogeneous_language_switch_and_snapshots() {
     h.get_by_label("7.1  Homogeneous clipping").click();
     h.run_steps(3);
     assert_eq!(h.state().settings.panel, PanelId::ClipHomogeneous);
-    // The worked example at R's second pair (B, C).
+    // The worked example at R's second pair (A, B): in → out.
     let target = h
         .state()
         .clip_homogeneous

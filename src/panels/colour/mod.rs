@@ -86,6 +86,9 @@ pub struct ColourPanel {
     solids: solids::SolidViews,
     #[serde(skip)]
     pending_step: Option<usize>,
+    /// The step the hand computation last scrolled to.
+    #[serde(skip)]
+    followed: Option<usize>,
 }
 
 impl Default for ColourPanel {
@@ -108,6 +111,7 @@ impl Default for ColourPanel {
             diagram: diagram::DiagramCanvas::default(),
             solids: solids::SolidViews::default(),
             pending_step: None,
+            followed: None,
         }
     }
 }
@@ -209,7 +213,9 @@ pub(super) fn number_edit(
     if parsed.is_none() || flagged {
         edit = edit.text_color(ui.visuals().error_fg_color);
     }
-    let resp = ui.add(edit).labelled_by(label);
+    let resp = ui
+        .add_sized([width, ui.spacing().interact_size.y], edit)
+        .labelled_by(label);
     if flagged {
         ui.painter().rect_stroke(
             resp.rect.expand(1.0),
@@ -394,7 +400,6 @@ impl ColourPanel {
                 .iter()
                 .map(|m| m.label())
                 .collect();
-            let legs = chain.len().saturating_sub(1);
             ui.label(
                 egui::RichText::new(format!(
                     "{}: {}",
@@ -403,21 +408,6 @@ impl ColourPanel {
                 ))
                 .monospace()
                 .strong(),
-            );
-            ui.label(
-                egui::RichText::new(match legs {
-                    0 => lang
-                        .pick("(no conversion)", "(keine Umrechnung)")
-                        .to_string(),
-                    1 => lang
-                        .pick("(one conversion)", "(eine Umrechnung)")
-                        .to_string(),
-                    n => format!(
-                        "({n} {})",
-                        lang.pick("conversions: a chain", "Umrechnungen: eine Kette")
-                    ),
-                })
-                .weak(),
             );
         });
     }
@@ -488,7 +478,7 @@ impl ColourPanel {
                         egui::Id::unique(("colour-value", from.name(), i)),
                         &mut self.input.value[i],
                         name.id,
-                        64.0,
+                        76.0,
                         flagged.iter().any(|f| f == c),
                     );
                     let mut hint = range_text(from, i).to_string();
@@ -790,7 +780,11 @@ impl ColourPanel {
                 egui::CentralPanel::default().show(ui, |ui| {
                     ui.label(egui::RichText::new(text(&t.table.title, lang)).strong());
                     let current = t.steps.get(step).and_then(|s| s.row);
-                    jump = paper_ui(ui, t, current, env, player.playing);
+                    // Follow the current line while playing and after a step by key or button
+                    // (not after a click on a line, which is in view already).
+                    let follow = player.playing || self.followed != Some(step);
+                    self.followed = Some(step);
+                    jump = paper_ui(ui, t, current, env, follow);
                 });
             });
         if let Some(s) = jump {
@@ -843,13 +837,6 @@ impl ColourPanel {
                 ColourView::Solids => {
                     ui.radio_value(&mut self.cone, Cone::Hls, "HLS");
                     ui.radio_value(&mut self.cone, Cone::Hsv, "HSV");
-                    if ui
-                        .button("⟲")
-                        .on_hover_text(lang.pick("reset the view", "Ansicht zurücksetzen"))
-                        .clicked()
-                    {
-                        self.orbit = [0.0, 0.0];
-                    }
                 }
                 ColourView::Matrix => {}
             }
@@ -1036,7 +1023,7 @@ fn paper_ui(
     trace: &Trace,
     current_row: Option<usize>,
     env: Env,
-    playing: bool,
+    follow: bool,
 ) -> Option<usize> {
     let mut jump = None;
     let hl = if ui.visuals().dark_mode {
@@ -1083,9 +1070,13 @@ fn paper_ui(
                 if resp.clicked() {
                     jump = row.step;
                 }
-                if current && playing {
+                if current && follow {
                     resp.scroll_to_me(Some(egui::Align::Center));
                 }
+            }
+            // The result step has no line of its own: show the end.
+            if follow && current_row.is_none() {
+                ui.scroll_to_cursor(Some(egui::Align::BOTTOM));
             }
         });
     jump

@@ -188,7 +188,8 @@ fn cone(d: &SolidData, orbit: [f32; 2]) -> Solid {
         world_from_model: DMat4::IDENTITY,
         camera: orbit_camera(
             hue.unwrap_or(0.0) + 45.0 + orbit[0],
-            22.0 + orbit[1],
+            // HSV: higher, so the top disc (V = 1) shows.
+            if d.cone == Cone::Hsv { 32.0 } else { 22.0 } + orbit[1],
             2f64.sqrt(),
         ),
         marker,
@@ -408,11 +409,20 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
     let centre = proj
         .at(Vec3::ZERO)
         .map_or([p.width() / 2.0, p.height() / 2.0], |c| [c[0], c[1]]);
+    let marker_px = s
+        .marker
+        .as_ref()
+        .and_then(|(m, _)| proj.at(*m))
+        .map(|q| [q[0], q[1]]);
     for (at, text) in &s.labels {
         let Some(q) = proj.at(*at) else {
             continue;
         };
         let vis = seen(&fb, q);
+        // A hidden corner right behind the colour's point would only clutter its label.
+        if !vis && marker_px.is_some_and(|m| (m[0] - q[0]).hypot(m[1] - q[1]) < 40.0 * p.ppp) {
+            continue;
+        }
         let (dx, dy) = (q[0] - centre[0], q[1] - centre[1]);
         let l = dx.hypot(dy).max(1.0);
         let off = 10.0 * p.ppp;
@@ -485,13 +495,6 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
             Align::Left,
         );
     }
-    p.text(
-        [p.width() - 6.0 * p.ppp, p.height() - 10.0 * p.ppp],
-        d.lang.pick("drag to orbit", "ziehen zum Drehen"),
-        10.0,
-        pal.muted,
-        Align::Right,
-    );
 }
 
 impl SolidViews {
@@ -550,6 +553,9 @@ impl SolidViews {
                         orbit[0] -= delta.x * 0.5;
                         orbit[1] = (orbit[1] + delta.y * 0.4).clamp(-60.0, 40.0);
                     }
+                    if resp.double_clicked() {
+                        *orbit = [0.0, 0.0];
+                    }
                     if resp.hovered() {
                         ui.ctx().set_cursor_icon(if resp.dragged() {
                             egui::CursorIcon::Grabbing
@@ -566,7 +572,15 @@ impl SolidViews {
                     let key = hash_of(&(k, d, *orbit), 0x50_11D5);
                     let renderer = &mut self.renderer;
                     self.textures[k].show(ui, rect, key, |p| draw(p, &solid, renderer, d));
-                    ui.label(egui::RichText::new(*note).small().weak());
+                    ui.label(egui::RichText::new(*note).small());
+                    ui.label(
+                        egui::RichText::new(lang.pick(
+                            "Drag to orbit, double-click to reset.",
+                            "Ziehen zum Drehen, Doppelklick stellt zurück.",
+                        ))
+                        .small()
+                        .weak(),
+                    );
                 });
                 if k == 0 {
                     ui.add_space(8.0);

@@ -10,6 +10,7 @@ pub mod colour;
 pub mod export;
 pub mod i18n;
 pub mod phong;
+pub mod phong_scene;
 pub mod rational;
 pub mod render;
 pub mod scanline;

@@ -17,7 +17,7 @@
 //! [`phong`] traces the hand computation; [`lighting`] and [`shade`] compute the same intensity
 //! without a trace, for the renderer.
 
-use crate::i18n::{Entry, Message, e};
+use crate::i18n::{Entry, Lang, Message, e};
 use crate::trace::{Step, Table, Trace, Value};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -292,6 +292,77 @@ pub enum PhongError {
     /// More than [`MAX_LIGHTS`].
     #[error("{0} lights given; at most {MAX_LIGHTS} are accepted")]
     TooManyLights(usize),
+}
+
+impl PhongError {
+    /// The error in `lang`: English is the `Display` text, German uses the course terms.
+    pub fn text(&self, lang: Lang) -> String {
+        if lang == Lang::En {
+            return self.to_string();
+        }
+        match self {
+            PhongError::ZeroNormal => {
+                "die Normale n ist der Nullvektor und hat keine Richtung".into()
+            }
+            PhongError::LightAtPoint { light } => {
+                format!("Lichtquelle {light} liegt im Punkt P selbst: l = L − P ist der Nullvektor")
+            }
+            PhongError::ZeroLightDirection { light } => {
+                format!("Lichtquelle {light}: die Richtung zum Licht ist der Nullvektor")
+            }
+            PhongError::ZeroSpotDirection { light } => {
+                format!("Lichtquelle {light}: die Spotrichtung ist der Nullvektor")
+            }
+            PhongError::ViewerAtPoint => {
+                "der Betrachter V liegt im Punkt P selbst: v = V − P ist der Nullvektor".into()
+            }
+            PhongError::NegativeShininess(n) => {
+                format!("der Glanzexponent n = {n} ist negativ; er muss mindestens 0 sein")
+            }
+            PhongError::NegativeSpotExponent { light, value } => format!(
+                "Lichtquelle {light}: der Spot-Exponent {value} ist negativ; er muss mindestens 0 sein"
+            ),
+            PhongError::SpotCutoff { light, value } => {
+                format!("Lichtquelle {light}: der Grenzwinkel {value}° liegt nicht in [0°, 90°]")
+            }
+            PhongError::NotFinite { what } => {
+                format!("{} ist keine endliche Zahl", what_de(what))
+            }
+            PhongError::TooLarge { what, value } => format!(
+                "{} = {value} ist zu groß; Beträge bis {MAX_MAGNITUDE:e} sind erlaubt",
+                what_de(what)
+            ),
+            PhongError::NegativeTerm { what, value } => format!(
+                "{} = {value} ist negativ; Koeffizienten und Intensitäten müssen mindestens 0 sein",
+                what_de(what)
+            ),
+            PhongError::NoLight => "es gibt keine Lichtquelle; mindestens eine ist nötig".into(),
+            PhongError::TooManyLights(n) => {
+                format!("{n} Lichtquellen angegeben; höchstens {MAX_LIGHTS} sind erlaubt")
+            }
+        }
+    }
+}
+
+/// The German name of an input named in an error (`"L_a of light 2"` → `"L_a von
+/// Lichtquelle 2"`).
+fn what_de(what: &str) -> String {
+    let (name, light) = match what.split_once(" of light ") {
+        Some((name, j)) => (name, Some(j)),
+        None => (what, None),
+    };
+    let name = match name {
+        "n (shininess)" => "n (Glanzexponent)",
+        "direction" => "die Richtung",
+        "spot direction" => "die Spotrichtung",
+        "spot exponent" => "der Spot-Exponent",
+        "spot cut-off" => "der Grenzwinkel",
+        other => other,
+    };
+    match light {
+        Some(j) => format!("{name} von Lichtquelle {j}"),
+        None => name.to_string(),
+    }
 }
 
 /// The three terms of one light or of a sum of lights, each per channel.
@@ -1338,6 +1409,17 @@ pub fn presets() -> Vec<(&'static str, PhongInput)> {
             },
         ),
         (
+            "phong.preset.sharp",
+            PhongInput {
+                viewer: v(-3.0, 0.0, 4.0),
+                material: Material {
+                    shininess: 50.0,
+                    ..Material::default()
+                },
+                ..grey.clone()
+            },
+        ),
+        (
             "phong.preset.light_behind",
             PhongInput {
                 normal: v(0.0, 0.0, 1.0),
@@ -1688,6 +1770,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Betrachter in Spiegelrichtung: cos α = 1",
     ),
     e(
+        "phong.preset.sharp",
+        "Sharp highlight at P (n = 50): Gouraud shading misses it",
+        "Scharfes Glanzlicht in P (n = 50): Gouraud-Shading verfehlt es",
+    ),
+    e(
         "phong.preset.light_behind",
         "Light behind the surface: n̂·l̂ < 0 but l̂·r̂_v > 0",
         "Licht hinter der Fläche: n̂·l̂ < 0, aber l̂·r̂_v > 0",
@@ -1829,6 +1916,10 @@ mod tests {
         });
         close3(b.lights[0].h.expect("defined"), [0.0, 0.0, 1.0]);
         close3(b.total, [0.9; 3]);
+        // cos α = 1 and 1⁵⁰ = 1: the sharp preset has the same I, but its highlight is narrow.
+        let sharp = run(&preset("phong.preset.sharp"));
+        close(sharp.lights[0].power, 1.0);
+        close3(sharp.total, [0.9; 3]);
     }
 
     // l̂ = (−24,0,−7)/25 = (−0.96,0,−0.28), v̂ = (0.8,0,0.6), r̂_v = (−0.8,0,0.6):
@@ -2177,6 +2268,36 @@ mod tests {
     }
 
     // Tiny and large (but accepted) vectors normalise without underflow or overflow.
+    #[test]
+    fn errors_in_german() {
+        let bad = PhongInput {
+            normal: DVec3::ZERO,
+            ..PhongInput::default()
+        };
+        let e = phong(&bad).expect_err("invalid");
+        assert_eq!(e.text(Lang::En), e.to_string());
+        assert_eq!(
+            e.text(Lang::De),
+            "die Normale n ist der Nullvektor und hat keine Richtung"
+        );
+        let mut neg = PhongInput::default();
+        neg.lights[0].diffuse = Term::Grey(-1.0);
+        let e = phong(&neg).expect_err("invalid");
+        assert_eq!(
+            e.text(Lang::De),
+            "L_d von Lichtquelle 1 = -1 ist negativ; Koeffizienten und Intensitäten müssen mindestens 0 sein"
+        );
+        let mut spot = preset("phong.preset.spot");
+        if let LightKind::Spot { exponent, .. } = &mut spot.lights[0].kind {
+            *exponent = f64::NAN;
+        }
+        let e = phong(&spot).expect_err("invalid");
+        assert_eq!(
+            e.text(Lang::De),
+            "der Spot-Exponent von Lichtquelle 1 ist keine endliche Zahl"
+        );
+    }
+
     #[test]
     fn extreme_magnitudes_stay_finite() {
         let input = PhongInput {

@@ -268,10 +268,29 @@ pub fn tex_escape(s: &str) -> String {
             '—' => out.push_str("---"),
             '∞' => out.push_str("$\\infty$"),
             '√' => out.push_str("$\\surd$"),
+            'Σ' => out.push_str("$\\Sigma$"),
+            '∠' => out.push_str("$\\angle$"),
+            '°' => out.push_str("$^\\circ$"),
+            '≈' => out.push_str("$\\approx$"),
+            '|' => out.push_str("$|$"),
+            'ĥ' => out.push_str("$\\hat{h}$"),
+            '₀'..='₉' => {
+                let _ = write!(out, "$_{}$", ch as u32 - '₀' as u32);
+            }
+            '⁰' => out.push_str("$^0$"),
+            // A combining hat on the letter before it (n̂ is `n` + U+0302).
+            '\u{302}' => match out.pop() {
+                Some(c) if c.is_ascii_alphabetic() => {
+                    let _ = write!(out, "$\\hat{{{c}}}$");
+                }
+                Some(c) => out.push(c),
+                None => {}
+            },
             _ => out.push(ch),
         }
     }
-    out
+    // Adjacent formulas become one (`$\hat{d}$$_0$` would open display maths).
+    out.replace("$$", "")
 }
 
 fn tex_value(v: &Value, decimals: usize) -> String {
@@ -391,6 +410,9 @@ mod tests {
         assert!(s.contains("1 & $-\\frac{1}{2}$ & --- \\\\"), "{s}");
         assert!(s.contains("\\bottomrule\n\\end{tabular}"), "{s}");
         assert_eq!(tex_escape("Δy_1 & 50%"), "$\\Delta$y\\_1 \\& 50\\%");
+        assert_eq!(tex_escape("n̂·l̂ ≤ 0"), "$\\hat{n}\\cdot\\hat{l}$ $\\le$ 0");
+        assert_eq!(tex_escape("d̂₀ |n|"), "$\\hat{d}_0$ $|$n$|$");
+        assert_eq!(tex_escape("ĥ, 30°"), "$\\hat{h}$, 30$^\\circ$");
     }
 
     #[test]

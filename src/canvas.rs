@@ -351,14 +351,25 @@ impl Painter {
         let baseline = pos[1] + f32::midpoint(scaled.ascent(), scaled.descent());
         let (pw, ph) = (self.pixmap.width() as i64, self.pixmap.height() as i64);
         let c = color.to_color_u8();
+        let mut prev: Option<ab_glyph::Rect> = None;
         for ch in text.chars() {
             let id = font.glyph_id(ch);
-            let glyph = id.with_scale_and_position(px, ab_glyph::point(x, baseline));
+            let mut glyph = id.with_scale_and_position(px, ab_glyph::point(x, baseline));
             x += scaled.h_advance(id);
+            // A combining hat (n̂): centred over the letter before it, above tall letters.
+            if ch == '\u{302}'
+                && let (Some(pb), Some(o)) = (prev, font.outline_glyph(glyph.clone()))
+            {
+                let hb = o.px_bounds();
+                let dx = (pb.min.x + pb.max.x - hb.min.x - hb.max.x) / 2.0;
+                let dy = (pb.min.y - 0.06 * px - hb.max.y).min(0.0);
+                glyph.position = ab_glyph::point(glyph.position.x + dx, glyph.position.y + dy);
+            }
             let Some(outline) = font.outline_glyph(glyph) else {
                 continue;
             };
             let bounds = outline.px_bounds();
+            prev = Some(bounds);
             let data = self.pixmap.pixels_mut();
             outline.draw(|gx, gy, cov| {
                 let xx = bounds.min.x as i64 + i64::from(gx);

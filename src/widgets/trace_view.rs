@@ -42,8 +42,8 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
     });
 }
 
-/// The explanation of the current step.
-pub fn explanation_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) {
+/// The explanation of the current step, decimals with at most `decimals` places.
+pub fn explanation_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang, decimals: usize) {
     let Some(s) = trace.steps.get(step) else {
         return;
     };
@@ -51,7 +51,7 @@ pub fn explanation_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang)
         .fill(ui.visuals().faint_bg_color)
         .show(ui, |ui| {
             ui.set_min_width(ui.available_width());
-            ui.label(egui::RichText::new(s.message.render(lang)).size(15.0));
+            ui.label(egui::RichText::new(s.message.render_with(lang, decimals)).size(15.0));
         });
 }
 

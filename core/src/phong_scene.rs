@@ -30,7 +30,7 @@ pub const RADIUS_FRACTION: f64 = 0.4;
 /// Subdivisions of the coarse icosphere: 320 triangles.
 pub const COARSE_SUBDIVISIONS: u32 = 2;
 /// Half the image height as a multiple of the sphere's apparent radius.
-const FRAME: f64 = 1.55;
+const FRAME: f64 = 1.75;
 
 /// The sphere of the view: centre C and radius r, with `P = C + r·n̂`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -108,7 +108,7 @@ impl LitSphere {
 }
 
 /// The camera of the view: the eye at V looking at the sphere's centre, z up (y when looking
-/// along z), the sphere filling about two thirds of the image height.
+/// along z), the sphere filling a bit more than half the image height (room for the arrows).
 pub fn camera(input: &PhongInput, sphere: &LitSphere) -> Option<Camera> {
     let (dist, dir) = phong::normalise(input.viewer - sphere.centre)?;
     if dist <= sphere.radius {
@@ -341,6 +341,8 @@ pub fn pick(sphere: &LitSphere, projector: &Projector, x: f64, y: f64) -> Option
 }
 
 #[cfg(test)]
+// Round radii and centres are exact by construction.
+#[allow(clippy::float_cmp)]
 mod tests {
     use super::*;
     use crate::render::{Framebuffer, Renderer, Workers};

@@ -4,6 +4,7 @@
 use crate::commands::{self, Command};
 use crate::panels::bresenham::BresenhamPanel;
 use crate::panels::clip_line::ClipLinePanel;
+use crate::panels::phong::PhongPanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -56,6 +57,8 @@ pub struct Saved {
     pub wtv: WtvPanel,
     /// The line clipping panel's inputs.
     pub clip_line: ClipLinePanel,
+    /// The Phong panel's inputs.
+    pub phong: PhongPanel,
 }
 
 /// A message shown for a while in the corner.
@@ -83,6 +86,8 @@ pub struct WorkbenchApp {
     pub wtv: WtvPanel,
     /// Panel 7.1.
     pub clip_line: ClipLinePanel,
+    /// Panel 3.
+    pub phong: PhongPanel,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -105,6 +110,7 @@ impl WorkbenchApp {
             bresenham: saved.bresenham,
             wtv: saved.wtv,
             clip_line: saved.clip_line,
+            phong: saved.phong,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -153,12 +159,14 @@ impl WorkbenchApp {
             bresenham: &'a BresenhamPanel,
             wtv: &'a WtvPanel,
             clip_line: &'a ClipLinePanel,
+            phong: &'a PhongPanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
             bresenham: &self.bresenham,
             wtv: &self.wtv,
             clip_line: &self.clip_line,
+            phong: &self.phong,
         })
         .unwrap_or_default()
     }
@@ -176,6 +184,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &mut self.bresenham,
             PanelId::Wtv => &mut self.wtv,
             PanelId::ClipLine => &mut self.clip_line,
+            PanelId::Phong => &mut self.phong,
         }
     }
 
@@ -184,6 +193,7 @@ impl WorkbenchApp {
             PanelId::Bresenham => &self.bresenham,
             PanelId::Wtv => &self.wtv,
             PanelId::ClipLine => &self.clip_line,
+            PanelId::Phong => &self.phong,
         }
     }
 

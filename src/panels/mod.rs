@@ -4,6 +4,7 @@
 
 pub mod bresenham;
 pub mod clip_line;
+pub mod phong;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -14,6 +15,8 @@ use serde::{Deserialize, Serialize};
 /// The panels, in the order of the course.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum PanelId {
+    /// 3 Phong lighting, the hand computation.
+    Phong,
     /// 7.1 Line clipping.
     ClipLine,
     /// 7.2 Window-to-viewport mapping.
@@ -25,11 +28,17 @@ pub enum PanelId {
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 3] = [PanelId::ClipLine, PanelId::Wtv, PanelId::Bresenham];
+    pub const ALL: [PanelId; 4] = [
+        PanelId::Phong,
+        PanelId::ClipLine,
+        PanelId::Wtv,
+        PanelId::Bresenham,
+    ];
 
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
+            PanelId::Phong => (3, "Lighting", "Beleuchtung"),
             PanelId::ClipLine | PanelId::Wtv | PanelId::Bresenham => {
                 (7, "Raster algorithms", "Rasteralgorithmen")
             }
@@ -39,6 +48,7 @@ impl PanelId {
     /// The section number.
     pub fn section(self) -> &'static str {
         match self {
+            PanelId::Phong => "3",
             PanelId::ClipLine => "7.1",
             PanelId::Wtv => "7.2",
             PanelId::Bresenham => "7.3",
@@ -48,6 +58,7 @@ impl PanelId {
     /// The title in `lang`.
     pub fn title(self, lang: Lang) -> &'static str {
         match self {
+            PanelId::Phong => lang.pick("Phong lighting", "Phong-Beleuchtung"),
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
             PanelId::Wtv => lang.pick("Window to viewport", "Fenster → Sichtbereich"),
             PanelId::Bresenham => lang.pick("Bresenham line", "Bresenham-Linie"),
@@ -57,6 +68,7 @@ impl PanelId {
     /// The lesson folder.
     pub fn lesson(self) -> &'static str {
         match self {
+            PanelId::Phong => "phong",
             PanelId::ClipLine => "clipping-lines",
             PanelId::Wtv => "window-viewport",
             PanelId::Bresenham => "bresenham",
@@ -203,7 +215,7 @@ pub fn layout(
                     ui.label(
                         egui::RichText::new(env.lang.pick("Explanation", "Erklärung")).strong(),
                     );
-                    trace_view::explanation_ui(ui, t, step, env.lang);
+                    trace_view::explanation_ui(ui, t, step, env.lang, env.decimals);
                     ui.add_space(6.0);
                     ui.label(
                         egui::RichText::new(env.lang.pick("Pseudocode", "Pseudocode")).strong(),
@@ -216,7 +228,7 @@ pub fn layout(
                         ui.add_space(6.0);
                         ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
                         for m in &t.summary {
-                            ui.label(format!("• {}", m.render(env.lang)));
+                            ui.label(format!("• {}", m.render_with(env.lang, env.decimals)));
                         }
                     }
                 });

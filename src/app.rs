@@ -9,6 +9,7 @@ use crate::panels::clip_polygon::ClipPolygonPanel;
 use crate::panels::colour::ColourPanel;
 use crate::panels::pipeline::PipelinePanel;
 use crate::panels::scanline::ScanlinePanel;
+use crate::panels::phong::PhongPanel;
 use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
@@ -71,6 +72,8 @@ pub struct Saved {
     pub pipeline: PipelinePanel,
     /// The colour models panel's inputs.
     pub colour: ColourPanel,
+    /// The Phong panel's inputs.
+    pub phong: PhongPanel,
 }
 
 /// A message shown for a while in the corner.
@@ -110,6 +113,8 @@ pub struct WorkbenchApp {
     pub pipeline: PipelinePanel,
     /// The lesson tab chosen for a panel with several lessons.
     lesson_tab: Option<(PanelId, &'static str)>,
+    /// Panel 3.
+    pub phong: PhongPanel,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -138,6 +143,7 @@ impl WorkbenchApp {
             pipeline: saved.pipeline,
             lesson_tab: None,
             colour: saved.colour,
+            phong: saved.phong,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -191,6 +197,7 @@ impl WorkbenchApp {
             scanline: &'a ScanlinePanel,
             pipeline: &'a PipelinePanel,
             colour: &'a ColourPanel,
+            phong: &'a PhongPanel,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
@@ -202,6 +209,7 @@ impl WorkbenchApp {
             scanline: &self.scanline,
             pipeline: &self.pipeline,
             colour: &self.colour,
+            phong: &self.phong,
         })
         .unwrap_or_default()
     }
@@ -224,6 +232,7 @@ impl WorkbenchApp {
             PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
             PanelId::Scanline => &mut self.scanline,
             PanelId::Pipeline => &mut self.pipeline,
+            PanelId::Phong => &mut self.phong,
         }
     }
 
@@ -237,6 +246,7 @@ impl WorkbenchApp {
             PanelId::ClipHomogeneous => &self.clip_homogeneous,
             PanelId::Scanline => &self.scanline,
             PanelId::Pipeline => &self.pipeline,
+            PanelId::Phong => &self.phong,
         }
     }
 

@@ -10,6 +10,7 @@ pub mod clip_polygon;
 pub mod colour;
 pub mod pipeline;
 pub mod scanline;
+pub mod phong;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -22,6 +23,8 @@ use serde::{Deserialize, Serialize};
 pub enum PanelId {
     /// 1.2 Colour models.
     Colour,
+    /// 3 Phong lighting, the hand computation.
+    Phong,
     /// 4.1 The 3D pipeline.
     Pipeline,
     /// 7.1 Line clipping.
@@ -41,8 +44,9 @@ pub enum PanelId {
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 8] = [
+    pub const ALL: [PanelId; 9] = [
         PanelId::Colour,
+        PanelId::Phong,
         PanelId::Pipeline,
         PanelId::ClipLine,
         PanelId::ClipPolygon,
@@ -56,6 +60,7 @@ impl PanelId {
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
         match self {
             PanelId::Colour => (1, "Foundations", "Grundlagen"),
+            PanelId::Phong => (3, "Lighting", "Beleuchtung"),
             PanelId::Pipeline => (
                 4,
                 "Transformations, viewing, hierarchies",
@@ -74,6 +79,7 @@ impl PanelId {
     pub fn section(self) -> &'static str {
         match self {
             PanelId::Colour => "1.2",
+            PanelId::Phong => "3",
             PanelId::Pipeline => "4.1",
             PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
             PanelId::Wtv => "7.2",
@@ -87,6 +93,7 @@ impl PanelId {
         match self {
             PanelId::Colour => lang.pick("Colour models", "Farbmodelle"),
             PanelId::Pipeline => lang.pick("3D pipeline", "3D-Pipeline"),
+            PanelId::Phong => lang.pick("Phong lighting", "Phong-Beleuchtung"),
             PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
             PanelId::ClipPolygon => lang.pick("Polygon clipping", "Polygon-Clipping"),
             PanelId::ClipHomogeneous => lang.pick("Homogeneous clipping", "Homogenes Clipping"),
@@ -101,6 +108,7 @@ impl PanelId {
         match self {
             PanelId::Colour => "colour",
             PanelId::Pipeline => "pipeline",
+            PanelId::Phong => "phong",
             PanelId::ClipLine => "clipping-lines",
             PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",
             PanelId::Wtv => "window-viewport",
@@ -290,7 +298,7 @@ pub fn layout(
                     ui.label(
                         egui::RichText::new(env.lang.pick("Explanation", "Erklärung")).strong(),
                     );
-                    trace_view::explanation_ui(ui, t, step, env.lang);
+                    trace_view::explanation_ui(ui, t, step, env.lang, env.decimals);
                     ui.add_space(6.0);
                     ui.label(
                         egui::RichText::new(env.lang.pick("Pseudocode", "Pseudocode")).strong(),
@@ -303,7 +311,7 @@ pub fn layout(
                         ui.add_space(6.0);
                         ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
                         for m in &t.summary {
-                            ui.label(format!("• {}", m.render(env.lang)));
+                            ui.label(format!("• {}", m.render_with(env.lang, env.decimals)));
                         }
                     }
                 });

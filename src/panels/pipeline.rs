@@ -1108,7 +1108,7 @@ impl PipelinePanel {
                         .max_height(height)
                         .show(ui, |ui| {
                             ui.label(egui::RichText::new(trace.title_text(lang)).strong());
-                            trace_view::explanation_ui(ui, trace, step, lang);
+                            trace_view::explanation_ui(ui, trace, step, lang, env.decimals);
                             ui.add_space(4.0);
                             trace_view::pseudocode_ui(ui, trace, step, lang);
                             ui.add_space(4.0);

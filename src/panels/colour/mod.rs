@@ -755,7 +755,7 @@ impl ColourPanel {
                                     egui::RichText::new(lang.pick("Explanation", "Erklärung"))
                                         .strong(),
                                 );
-                                trace_view::explanation_ui(ui, t, step, lang);
+                                trace_view::explanation_ui(ui, t, step, lang, env.decimals);
                                 if !t.summary.is_empty() {
                                     ui.add_space(4.0);
                                     ui.label(

@@ -22,5 +22,9 @@ fn main() {
         }
     }
     let ms = start.elapsed().as_secs_f64() * 1000.0 / frames as f64;
-    println!("distance {distance}: {ms:.2} ms/frame (mean), covered {covered}");
+    // FNV-1a of the last frame's colour buffer: the same bits on every build and machine.
+    let hash = fb.colour.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    println!("distance {distance}: {ms:.2} ms/frame (mean), covered {covered}, colour hash {hash:016x}");
 }

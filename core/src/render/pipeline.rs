@@ -764,6 +764,21 @@ fn channel(x: f32) -> u8 {
     (x.clamp(0.0, 1.0) * 255.0 + 0.5) as i32 as u8
 }
 
+/// [`channel`] widened to `u32`, for packing pixels four bytes at a time.
+#[inline(always)]
+fn channel32(x: f32) -> u32 {
+    // `max` and `min` take the number when one side is NaN, so NaN becomes 0 as in `channel`.
+    let y = x.max(0.0).min(1.0) * 255.0 + 0.5;
+    // trunc(y) for y in [0.5, 255.5] without the saturating cast, which does not vectorise:
+    // y + 2^23 lies in [2^23, 2^24), where the spacing is 1, so the sum is y rounded to the
+    // nearest integer, whose value sits in the low mantissa bits; one less where that
+    // rounded up. Every step is exact.
+    const MAGIC: f32 = 8_388_608.0;
+    let t = y + MAGIC;
+    let rounded = t.to_bits().wrapping_sub(MAGIC.to_bits());
+    rounded.wrapping_sub(u32::from(t - MAGIC > y))
+}
+
 // ---------------------------------------------------------------------------------------------
 // Lighting
 
@@ -960,17 +975,43 @@ impl Batch {
         }
     }
 
-    /// Adds a pixel with its planes' values (still divided by w).
+    /// Adds a pixel with its planes' values (still divided by w), given the row part
+    /// `row[c] = a + b_y·dy` of each plane ([`RowPlanes`]): the same operations as
+    /// [`eval_plane`], so the same bits.
     #[inline]
-    pub(crate) fn push(&mut self, target: u32, pl: &AttrPlanes, dx: f32, dy: f32) {
+    pub(crate) fn push(&mut self, target: u32, row: &RowPlanes, dx: f32) {
         let i = self.n;
         self.target[i] = target;
-        self.q[i] = eval_plane(&pl[0], dx, dy);
+        self.q[i] = row.at(0, dx);
         for c in 0..3 {
-            self.p[c][i] = eval_plane(&pl[1 + c], dx, dy);
-            self.nrm[c][i] = eval_plane(&pl[4 + c], dx, dy);
+            self.p[c][i] = row.at(1 + c, dx);
+            self.nrm[c][i] = row.at(4 + c, dx);
         }
         self.n += 1;
+    }
+}
+
+/// The attribute planes of one triangle on one row: `a + b_y·dy` computed once for the run of
+/// pixels of the triangle on that row, and `b_x`.
+#[derive(Clone, Copy)]
+pub(crate) struct RowPlanes {
+    base: [f32; 7],
+    bx: [f32; 7],
+}
+
+impl RowPlanes {
+    #[inline]
+    pub(crate) fn new(pl: &AttrPlanes, dy: f32) -> Self {
+        Self {
+            base: pl.map(|p| p[0] + p[2] * dy),
+            bx: pl.map(|p| p[1]),
+        }
+    }
+
+    /// Plane `c` at `dx`, as [`eval_plane`]: `(a + b_y·dy) + b_x·dx`.
+    #[inline(always)]
+    fn at(&self, c: usize, dx: f32) -> f32 {
+        self.base[c] + self.bx[c] * dx
     }
 }
 
@@ -2070,14 +2111,13 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
         }
         let mat = &ctx.materials[(batch.material as usize).min(ctx.materials.len() - 1)];
         light_batch(batch, ctx.eye, mat, &ctx.scene.lights, &ctx.settings);
+        // Packed as RGBA8 in a loop that vectorises (each channel as `channel` gives it).
         let mut rgba = [0u32; BATCH];
         for (k, px) in rgba.iter_mut().enumerate() {
-            *px = u32::from_le_bytes([
-                channel(batch.out[0][k]),
-                channel(batch.out[1][k]),
-                channel(batch.out[2][k]),
-                255,
-            ]);
+            *px = channel32(batch.out[0][k])
+                | (channel32(batch.out[1][k]) << 8)
+                | (channel32(batch.out[2][k]) << 16)
+                | 0xff00_0000;
         }
         for (&target, px) in batch.target[..batch.n].iter().zip(&rgba) {
             let t = 4 * target as usize;
@@ -2089,6 +2129,7 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
     for py in s.rows.clone() {
         let mut last = NO_FACE;
         let mut cur: Option<(&ChunkOut, usize, &SetupTri)> = None;
+        let mut row_planes: Option<RowPlanes> = None;
         for px in 0..width as u32 {
             let id = s.ids[i];
             if id == NO_FACE {
@@ -2101,7 +2142,9 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
             if id != last || cur.is_none() {
                 let chunk = &chunks[(id >> CHUNK_SHIFT) as usize];
                 let ti = (id & TRI_MASK) as usize;
-                cur = Some((chunk, ti, &chunk.tris[ti]));
+                let tri = &chunk.tris[ti];
+                cur = Some((chunk, ti, tri));
+                row_planes = phong.then(|| RowPlanes::new(&chunk.planes[ti], tri.offset(px, py).1));
                 last = id;
             }
             let Some((chunk, ti, tri)) = cur else {
@@ -2114,8 +2157,9 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
                     flush(&mut batch, s.colour);
                     batch.material = tri.material;
                 }
-                let (dx, dy) = tri.offset(px, py);
-                batch.push(i as u32, &chunk.planes[ti], dx, dy);
+                if let Some(row) = &row_planes {
+                    batch.push(i as u32, row, tri.offset(px, py).0);
+                }
                 if batch.n == BATCH {
                     flush(&mut batch, s.colour);
                 }
@@ -2147,4 +2191,28 @@ pub fn render_mesh(
     let scene = Scene::single(mesh.clone(), world_from_model, light);
     Renderer::new(Workers::new(0)).render(&scene, camera, settings, &mut fb)?;
     Ok(fb)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{channel, channel32};
+
+    #[test]
+    fn packed_channel_equals_the_saturating_cast() {
+        // Every f32 between −0.5 and 1.5 at a stride, the exact ties k/255 ± 0.5/255 around
+        // every level, and the special values.
+        let mut xs: Vec<f32> = vec![f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 0.0, 1.0];
+        let (lo, hi) = ((-0.5f32).to_bits(), 1.5f32.to_bits());
+        xs.extend((0..hi).step_by(97).map(f32::from_bits));
+        xs.extend((0x8000_0000..lo).step_by(997).map(f32::from_bits));
+        for k in 0..=255 {
+            let t = (k as f32 + 0.5) / 255.0;
+            for b in t.to_bits() - 4..=t.to_bits() + 4 {
+                xs.push(f32::from_bits(b));
+            }
+        }
+        for x in xs {
+            assert_eq!(channel32(x), u32::from(channel(x)), "x = {x:e}");
+        }
+    }
 }

@@ -344,3 +344,37 @@ fn clip_polygon_and_homogeneous_language_switch_and_snapshots() {
     press(&mut h, egui::Key::End, 1);
     h.snapshot("clip_homogeneous_de");
 }
+
+#[test]
+fn clip_homogeneous_switching_the_primitive_at_the_last_step() {
+    // Each switch happens at the last step of the previous primitive, whose run has a
+    // different number of vertices, steps and table rows: the panel must draw the new run.
+    let mut h = harness(app(Lang::En, PanelId::ClipHomogeneous));
+    for (label, kind, vertices) in [
+        ("Point", PrimitiveKind::Point, 1),
+        ("Triangle", PrimitiveKind::Triangle, 3),
+        ("Segment", PrimitiveKind::Segment, 2),
+        ("Point", PrimitiveKind::Point, 1),
+        ("Segment", PrimitiveKind::Segment, 2),
+        ("Triangle", PrimitiveKind::Triangle, 3),
+    ] {
+        press(&mut h, egui::Key::End, 1);
+        assert!(h.state().clip_homogeneous.player.step > 0, "at the end before {label}");
+        click_radio(&mut h, label);
+        let panel = &h.state().clip_homogeneous;
+        assert_eq!(panel.kind, kind);
+        assert_eq!(panel.player.step, 0, "a new primitive starts at step 0");
+        let run = panel.run().expect("a valid run");
+        assert_eq!(run.vertices.len(), vertices);
+        assert_eq!(run.wec.len(), vertices);
+        // The WEC strip shows a row per vertex of the new primitive.
+        let names: &[&str] = match kind {
+            PrimitiveKind::Point => &["P"],
+            PrimitiveKind::Segment => &["P1", "P2"],
+            PrimitiveKind::Triangle => &["A", "B", "C"],
+        };
+        for name in names {
+            assert!(has_label(&h, name), "row {name} for {label}");
+        }
+    }
+}

@@ -1816,7 +1816,7 @@ pub(crate) fn rasterise(
     let (x0, x1) = (i64::from(tri.x0), i64::from(tri.x1));
     let wide = x1 - x0 > 12;
     let dzdx = tri.edges[1].a as f32 * tri.kz1 + tri.edges[2].a as f32 * tri.kz2;
-    for py in y0..=y1 {
+    for py in y0..y1 + 1 {
         let py64 = i64::from(py);
         let (mut lo, mut hi) = (x0, x1);
         if wide {
@@ -1838,7 +1838,7 @@ pub(crate) fn rasterise(
         }
         let mut e = tri.edge_values(lo, py64);
         let mut z = tri.depth(&e);
-        for px in lo..=hi {
+        for px in lo..hi + 1 {
             if (e[0] | e[1] | e[2]) >= 0 {
                 visit(px as u32, py, &e, z);
             }

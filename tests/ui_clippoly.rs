@@ -359,7 +359,10 @@ fn clip_homogeneous_switching_the_primitive_at_the_last_step() {
         ("Triangle", PrimitiveKind::Triangle, 3),
     ] {
         press(&mut h, egui::Key::End, 1);
-        assert!(h.state().clip_homogeneous.player.step > 0, "at the end before {label}");
+        assert!(
+            h.state().clip_homogeneous.player.step > 0,
+            "at the end before {label}"
+        );
         click_radio(&mut h, label);
         let panel = &h.state().clip_homogeneous;
         assert_eq!(panel.kind, kind);

@@ -26,5 +26,7 @@ fn main() {
     let hash = fb.colour.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
         (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
     });
-    println!("distance {distance}: {ms:.2} ms/frame (mean), covered {covered}, colour hash {hash:016x}");
+    println!(
+        "distance {distance}: {ms:.2} ms/frame (mean), covered {covered}, colour hash {hash:016x}"
+    );
 }

@@ -8,9 +8,9 @@ pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;
 pub mod colour;
+pub mod phong;
 pub mod pipeline;
 pub mod scanline;
-pub mod phong;
 pub mod wtv;
 
 use crate::widgets::player::Player;

@@ -766,14 +766,16 @@ fn channel(x: f32) -> u8 {
 
 /// [`channel`] widened to `u32`, for packing pixels four bytes at a time.
 #[inline(always)]
+// Not `clamp`: it keeps NaN, which the bit trick below must not see.
+#[allow(clippy::manual_clamp)]
 fn channel32(x: f32) -> u32 {
+    const MAGIC: f32 = 8_388_608.0;
     // `max` and `min` take the number when one side is NaN, so NaN becomes 0 as in `channel`.
     let y = x.max(0.0).min(1.0) * 255.0 + 0.5;
     // trunc(y) for y in [0.5, 255.5] without the saturating cast, which does not vectorise:
     // y + 2^23 lies in [2^23, 2^24), where the spacing is 1, so the sum is y rounded to the
     // nearest integer, whose value sits in the low mantissa bits; one less where that
     // rounded up. Every step is exact.
-    const MAGIC: f32 = 8_388_608.0;
     let t = y + MAGIC;
     let rounded = t.to_bits().wrapping_sub(MAGIC.to_bits());
     rounded.wrapping_sub(u32::from(t - MAGIC > y))
@@ -1816,6 +1818,8 @@ pub(crate) fn rasterise(
     let (x0, x1) = (i64::from(tri.x0), i64::from(tri.x1));
     let wide = x1 - x0 > 12;
     let dzdx = tri.edges[1].a as f32 * tri.kz1 + tri.edges[2].a as f32 * tri.kz2;
+    // Half-open ranges: `RangeInclusive` costs an extra check per step in these hot loops.
+    #[allow(clippy::range_plus_one)]
     for py in y0..y1 + 1 {
         let py64 = i64::from(py);
         let (mut lo, mut hi) = (x0, x1);
@@ -1838,6 +1842,7 @@ pub(crate) fn rasterise(
         }
         let mut e = tri.edge_values(lo, py64);
         let mut z = tri.depth(&e);
+        #[allow(clippy::range_plus_one)]
         for px in lo..hi + 1 {
             if (e[0] | e[1] | e[2]) >= 0 {
                 visit(px as u32, py, &e, z);

@@ -11,7 +11,7 @@ use cg_workbench::WorkbenchApp;
 use cg_workbench::panels::PanelId;
 use cg_workbench::panels::pipeline::{Orbit, TraceKind};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 use glam::{DVec3, Vec3};
 
 fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
@@ -308,4 +308,35 @@ fn pipeline_scene_choice() {
         h.state().pipeline.frame().expect("a frame").stats.triangles,
         552
     );
+}
+
+#[test]
+fn pipeline_view_hover_tells_the_render_time() {
+    let mut h = harness(app(Lang::En));
+    let [w, hh] = viewport(&h);
+    let at = h
+        .state()
+        .pipeline
+        .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
+        .expect("a view");
+    h.hover_at(at);
+    // Past the tooltip delay of half a second.
+    for _ in 0..50 {
+        h.run_steps(1);
+    }
+    let want = format!("ms for {w} × {hh} px on ");
+    let tip = h
+        .query_all(By::new().label_contains(&want))
+        .next()
+        .and_then(|n| n.accesskit_node().label())
+        .expect("the render time on hover");
+    assert!(tip.starts_with("core render "), "{tip}");
+    assert!(tip.contains(", overlay "), "{tip}");
+    // The figure itself: a positive number of milliseconds.
+    let ms: f64 = tip["core render ".len()..]
+        .split(' ')
+        .next()
+        .and_then(|x| x.parse().ok())
+        .expect("a number");
+    assert!(ms >= 0.0, "{tip}");
 }

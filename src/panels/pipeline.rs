@@ -225,6 +225,10 @@ pub struct PipelinePanel {
     fb: Option<Framebuffer>,
     #[serde(skip)]
     frame: Option<Frame>,
+    /// How long the last core render and the last overlay composition took, for the view's
+    /// hover text.
+    #[serde(skip)]
+    timing: Timing,
     #[serde(skip)]
     error: Option<String>,
     #[serde(skip)]
@@ -268,6 +272,37 @@ fn count(n: u64) -> String {
         out.push(c);
     }
     out
+}
+
+/// Wall-clock times of the view's last frame: the core render (with the image size) and the
+/// overlay drawn on it.
+#[derive(Debug, Clone, Copy, Default)]
+struct Timing {
+    render: Option<(std::time::Duration, [u32; 2])>,
+    compose: Option<std::time::Duration>,
+}
+
+impl Timing {
+    /// The hover text, e.g. "core render 6.1 ms for 1015 × 540 px on 2 threads, overlay 1.2 ms".
+    fn text(&self, threads: usize, lang: Lang) -> Option<String> {
+        let (render, [w, h]) = self.render?;
+        let ms = |d: std::time::Duration| format_decimal(d.as_secs_f64() * 1000.0, 1);
+        let mut s = format!(
+            "{} {} ms {} {w} × {h} px {} {threads} {}",
+            lang.pick("core render", "Rendern im Kern"),
+            ms(render),
+            lang.pick("for", "für"),
+            lang.pick("on", "mit"),
+            lang.pick(
+                if threads == 1 { "thread" } else { "threads" },
+                if threads == 1 { "Thread" } else { "Threads" }
+            ),
+        );
+        if let Some(c) = self.compose {
+            s = format!("{s}, {} {} ms", lang.pick("overlay", "Overlay"), ms(c));
+        }
+        Some(s)
+    }
 }
 
 impl PipelinePanel {
@@ -410,7 +445,10 @@ impl PipelinePanel {
         let Some(fb) = self.fb.as_mut() else {
             return;
         };
-        match self.renderer.render(&scene, &cam, &settings, fb) {
+        let start = std::time::Instant::now();
+        let result = self.renderer.render(&scene, &cam, &settings, fb);
+        self.timing.render = Some((start.elapsed(), size));
+        match result {
             Ok(frame) => {
                 self.frame = Some(frame);
                 self.error = None;
@@ -682,7 +720,10 @@ impl PipelinePanel {
             self.pick_at(x, y);
         }
         self.update_traces(dark);
-        self.compose(ui, ppp, dark, lang);
+        let start = std::time::Instant::now();
+        if self.compose(ui, ppp, dark, lang) {
+            self.timing.compose = Some(start.elapsed());
+        }
         if let Some(t) = &self.texture {
             ui.painter().image(
                 t.id(),
@@ -691,13 +732,17 @@ impl PipelinePanel {
                 egui::Color32::WHITE,
             );
         }
+        if let Some(text) = self.timing.text(self.renderer.workers().threads(), lang) {
+            response.on_hover_text(text);
+        }
     }
 
     /// Draws the framebuffer (or its depth) and the overlays into a pixmap and uploads it.
-    fn compose(&mut self, ui: &egui::Ui, ppp: f32, dark: bool, lang: Lang) {
+    /// Returns whether a new image was drawn.
+    fn compose(&mut self, ui: &egui::Ui, ppp: f32, dark: bool, lang: Lang) -> bool {
         let (Some(fb), Some(scene)) = (self.fb.as_ref(), self.scene.as_ref().map(|s| s.2.clone()))
         else {
-            return;
+            return false;
         };
         let scene = &*scene;
         let key = hash_of(
@@ -716,11 +761,11 @@ impl PipelinePanel {
             43,
         );
         if self.image_key == Some(key) && self.texture.is_some() {
-            return;
+            return false;
         }
         let pal = Palette::new(dark);
         let Some(mut p) = Painter::new(fb.width(), fb.height(), ppp, pal.bg) else {
-            return;
+            return false;
         };
         let (w, h) = (fb.width(), fb.height());
         let mut depth_range = None;
@@ -843,6 +888,7 @@ impl PipelinePanel {
         self.image = Some(p.pixmap);
         self.png = std::cell::OnceCell::new();
         self.image_key = Some(key);
+        true
     }
 
     fn side_ui(&mut self, ui: &mut egui::Ui, env: Env) {

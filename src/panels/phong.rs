@@ -1610,6 +1610,11 @@ fn draw_caption(p: &mut Painter, layout: &ViewsLayout, sc: &SceneOverlay<'_>, pa
         "Gouraud: light at the corners only",
         "Gouraud: Licht nur an den Ecken",
     );
+    // Why a view's "P:" differs a little from the hand computation.
+    let pixel = lang.pick(
+        "P: the pixel there, 8 bit, normal from the mesh",
+        "P: das Pixel dort, 8 Bit, Normale vom Netz",
+    );
     let [x, y, w, h] = layout.caption;
     let pp = p.ppp;
     if layout.narrow {
@@ -1628,6 +1633,7 @@ fn draw_caption(p: &mut Painter, layout: &ViewsLayout, sc: &SceneOverlay<'_>, pa
             (sphere.as_str(), 10.5, pal.muted),
             (camera, 10.5, pal.muted),
             (hint, 10.5, pal.muted),
+            (pixel, 10.5, pal.muted),
         ]);
         let step = 16.0 * pp;
         let top = y + (h - step * lines.len() as f32) / 2.0 + step / 2.0;
@@ -1642,14 +1648,15 @@ fn draw_caption(p: &mut Painter, layout: &ViewsLayout, sc: &SceneOverlay<'_>, pa
         }
     } else {
         let cx = x + w / 2.0;
-        p.text([cx, y + h * 0.3], &hand, 12.5, pal.text, Align::Center);
+        p.text([cx, y + h * 0.25], &hand, 12.5, pal.text, Align::Center);
         p.text(
-            [cx, y + h * 0.78],
+            [cx, y + h * 0.6],
             &format!("{sphere}  ·  {camera}  ·  {hint}"),
             10.5,
             pal.muted,
             Align::Center,
         );
+        p.text([cx, y + h * 0.85], pixel, 10.5, pal.muted, Align::Center);
     }
 }
 

@@ -6,6 +6,7 @@
 #![allow(clippy::float_cmp)]
 
 use cg_core::Lang;
+use cg_core::render::Light;
 use cg_core::render::trace::{VertexInput, trace_vertex};
 use cg_workbench::WorkbenchApp;
 use cg_workbench::panels::PanelId;
@@ -339,4 +340,50 @@ fn pipeline_view_hover_tells_the_render_time() {
         .and_then(|x| x.parse().ok())
         .expect("a number");
     assert!(ms >= 0.0, "{tip}");
+}
+
+#[test]
+fn pipeline_headlight_lights_the_side_in_view() {
+    // The sphere seen from the side away from the fixed light at (3, 3, 3): the centre of the
+    // image gets ambient light only. With the light at the camera it is lit.
+    let mut app = app(Lang::En);
+    app.pipeline.input.scene = "sphere".into();
+    app.pipeline.input.orbit = Orbit {
+        yaw: -0.75 * std::f64::consts::PI,
+        pitch: 0.0,
+        distance: 4.0,
+        target: [0.0; 3],
+    };
+    let mut h = harness(app);
+    let centre = |h: &Harness<'static, WorkbenchApp>| {
+        let fb = h.state().pipeline.framebuffer().expect("a frame");
+        let [r, g, b, _] = fb.pixel(fb.width() / 2, fb.height() / 2).expect("inside");
+        u32::from(r) + u32::from(g) + u32::from(b)
+    };
+    let fixed = centre(&h);
+    let light_before = h.state().pipeline.scene().expect("a scene").lights.clone();
+    assert_eq!(
+        light_before[0].kind,
+        Light::white_point(Vec3::splat(3.0)).kind
+    );
+    h.get_by_role_and_label(egui::accesskit::Role::CheckBox, "light at the camera")
+        .click();
+    h.run_steps(3);
+    assert!(h.state().pipeline.input.headlight);
+    let lit = centre(&h);
+    assert!(lit > fixed + 150, "headlight {lit}, fixed light {fixed}");
+    // The scene's light is where the panel says, and the pixel trace sees the same light.
+    let at = h.state().pipeline.input.headlight_position().expect("on");
+    let lights = &h.state().pipeline.scene().expect("a scene").lights;
+    assert_eq!(lights.len(), 1);
+    assert_eq!(lights[0].kind, Light::white_point(at.as_vec3()).kind);
+    // Off again: the scene's own light is back.
+    h.get_by_role_and_label(egui::accesskit::Role::CheckBox, "light at the camera")
+        .click();
+    h.run_steps(3);
+    assert_eq!(
+        h.state().pipeline.scene().expect("a scene").lights,
+        light_before
+    );
+    assert_eq!(centre(&h), fixed);
 }

@@ -16,7 +16,8 @@ use cg_core::render::pipeline::NO_FACE;
 use cg_core::render::trace::{PixelTrace, VertexInput, VertexTrace, trace_pixel, trace_vertex};
 use cg_core::render::transform::{self, rows};
 use cg_core::render::{
-    Camera, Frame, Framebuffer, Mesh, Projection, RenderSettings, Renderer, Scene, Shading, scene,
+    Camera, Frame, Framebuffer, Light, Mesh, Projection, RenderSettings, Renderer, Scene, Shading,
+    scene,
 };
 use cg_core::trace::format_decimal;
 use cg_core::{Lang, Trace};
@@ -117,6 +118,9 @@ pub struct PipelineInput {
     pub wireframe: bool,
     /// Highlight the triangles cut by the near plane.
     pub near_cuts: bool,
+    /// The point light moves with the camera (above and to the right of the eye) instead of
+    /// staying at the scene's place in the world.
+    pub headlight: bool,
     /// The camera.
     pub orbit: Orbit,
     /// The second view.
@@ -140,6 +144,7 @@ impl Default for PipelineInput {
             depth_view: false,
             wireframe: false,
             near_cuts: true,
+            headlight: false,
             orbit: Orbit::default(),
             side_view: SideView::Top,
             trace_kind: TraceKind::Vertex,
@@ -169,6 +174,19 @@ impl PipelineInput {
             near: self.near,
             far: self.far,
         }
+    }
+
+    /// Where the headlight is, when it is on: a quarter of the distance above and to the right
+    /// of the eye, so that highlights and shadows still show the shape.
+    pub fn headlight_position(&self) -> Option<DVec3> {
+        if !self.headlight {
+            return None;
+        }
+        let eye = self.orbit.eye();
+        let forward = (DVec3::from_array(self.orbit.target) - eye).normalize_or_zero();
+        let right = forward.cross(DVec3::Y).normalize_or_zero();
+        let up = right.cross(forward);
+        Some(eye + 0.25 * self.orbit.distance * (right + up))
     }
 
     /// The pipeline's switches (the background follows the theme).
@@ -219,6 +237,9 @@ pub struct PipelinePanel {
     pub player: Player,
     #[serde(skip)]
     scene: Option<(String, u32, Arc<Scene>)>,
+    /// The lights of the scene as built, for switching the headlight off again.
+    #[serde(skip)]
+    base_lights: Vec<Light>,
     #[serde(skip)]
     renderer: Renderer,
     #[serde(skip)]
@@ -387,12 +408,28 @@ impl PipelinePanel {
         } else {
             scene::preset_scene(&name).map_err(|e| e.to_string())?
         };
+        self.base_lights.clone_from(&built.lights);
         let sc = Arc::new(built);
         self.scene = Some((name, subdiv, sc.clone()));
         self.pick = None;
         self.vertex_trace = None;
         self.pixel_trace = None;
         Ok(sc)
+    }
+
+    /// Puts the lights where the switches say (the headlight follows the camera) and returns
+    /// the scene to render. The scene is changed in place: nothing else holds it between
+    /// frames, so its meshes are not copied.
+    fn place_lights(&mut self) -> Option<Arc<Scene>> {
+        let want = match self.input.headlight_position() {
+            Some(at) => vec![Light::white_point(at.as_vec3())],
+            None => self.base_lights.clone(),
+        };
+        let (_, _, sc) = self.scene.as_mut()?;
+        if sc.lights != want {
+            Arc::make_mut(sc).lights = want;
+        }
+        Some(sc.clone())
     }
 
     /// Renders when the scene, camera, settings or size changed.
@@ -406,6 +443,7 @@ impl PipelinePanel {
                 cam,
                 settings,
                 size,
+                self.input.headlight,
             ),
             41,
         );
@@ -413,12 +451,12 @@ impl PipelinePanel {
             return;
         }
         self.render_key = Some(key);
-        let scene = match self.ensure_scene() {
-            Ok(s) => s,
-            Err(e) => {
-                self.error = Some(e);
-                return;
-            }
+        if let Err(e) = self.ensure_scene() {
+            self.error = Some(e);
+            return;
+        }
+        let Some(scene) = self.place_lights() else {
+            return;
         };
         let fresh = self
             .fb
@@ -574,6 +612,16 @@ impl PipelinePanel {
                 &mut self.input.near_cuts,
                 lang.pick("near-plane cuts", "Schnitte an der Near-Ebene"),
             );
+            ui.checkbox(
+                &mut self.input.headlight,
+                lang.pick("light at the camera", "Licht an der Kamera"),
+            )
+            .on_hover_text(lang.pick(
+                "The point light moves with the camera, so the side you look at is lit. Off: \
+                 the light stays at (3, 3, 3) in the world.",
+                "Die Punktlichtquelle bewegt sich mit der Kamera, die betrachtete Seite ist \
+                 beleuchtet. Aus: das Licht bleibt in der Welt bei (3, 3, 3).",
+            ));
             ui.separator();
             if ui
                 .button(lang.pick("Reset camera", "Kamera zurücksetzen"))

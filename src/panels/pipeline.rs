@@ -16,8 +16,8 @@ use cg_core::render::pipeline::NO_FACE;
 use cg_core::render::trace::{PixelTrace, VertexInput, VertexTrace, trace_pixel, trace_vertex};
 use cg_core::render::transform::{self, rows};
 use cg_core::render::{
-    Camera, Frame, Framebuffer, Light, Mesh, Projection, RenderSettings, Renderer, Scene, Shading,
-    scene,
+    Camera, Frame, Framebuffer, Light, LightKind, Mesh, Projection, RenderSettings, Renderer,
+    Scene, Shading, scene,
 };
 use cg_core::trace::format_decimal;
 use cg_core::{Lang, Trace};
@@ -972,7 +972,10 @@ impl PipelinePanel {
                 let view = self.input.side_view;
                 // The scene as built (it is rebuilt by the view, after this panel).
                 let built = self.scene.as_ref().map(|s| (&s.0, s.1));
-                let key = hash_of(&(cam, aspect, built, view, dark, lang), 47);
+                let key = hash_of(
+                    &(cam, aspect, built, view, dark, lang, self.input.headlight),
+                    47,
+                );
                 let scene = self.scene.as_ref().map(|s| s.2.clone());
                 self.side_canvas.show(ui, rect, key, |p| {
                     draw_second_view(p, scene.as_deref(), &cam, aspect, view, dark, lang);
@@ -1434,6 +1437,20 @@ fn draw_second_view(
             }
         }
     }
+    // Lights with a place (point and spot lights).
+    let lights: Vec<[f64; 2]> = scene
+        .map(|s| {
+            s.lights
+                .iter()
+                .filter_map(|l| match l.kind {
+                    LightKind::Point { position } | LightKind::Spot { position, .. } => {
+                        Some(to2(position.as_dvec3()))
+                    }
+                    LightKind::Directional { .. } => None,
+                })
+                .collect()
+        })
+        .unwrap_or_default();
     let corners = overlay::frustum_corners(cam, aspect).ok();
     let eye = to2(cam.eye);
     let mut lo = [eye[0], eye[1]];
@@ -1442,7 +1459,7 @@ fn draw_second_view(
         lo = [lo[0].min(q[0]), lo[1].min(q[1])];
         hi = [hi[0].max(q[0]), hi[1].max(q[1])];
     };
-    for q in &pts {
+    for q in pts.iter().chain(&lights) {
         grow(*q);
     }
     if let Some(c) = &corners {
@@ -1559,6 +1576,26 @@ fn draw_second_view(
         let len = span * 0.25;
         let tip = to2(cam.eye + dir * len);
         p.arrow(v.to_px(eye), v.to_px(tip), pal.current, 2.0);
+    }
+    // The lights as small suns.
+    let sun = tiny_skia::Color::from_rgba8(236, 178, 20, 255);
+    for q in &lights {
+        let at = v.to_px(*q);
+        for k in 0..8 {
+            let a = k as f32 * std::f32::consts::FRAC_PI_4;
+            let (sa, ca) = a.sin_cos();
+            let r = |d: f32| [at[0] + ca * d * p.ppp, at[1] + sa * d * p.ppp];
+            p.line(r(7.0), r(11.0), sun, 1.5, None);
+        }
+        p.disc(at, 5.0, sun);
+        p.label(
+            [at[0] + 13.0 * p.ppp, at[1] - 9.0 * p.ppp],
+            lang.pick("light", "Licht"),
+            11.0,
+            pal.text,
+            with_alpha(pal.bg, 0.8),
+            Align::Left,
+        );
     }
     p.disc(v.to_px(eye), 5.0, pal.ideal);
     p.label(

@@ -1,4 +1,5 @@
-//! Drawing and editing helpers shared by the polygon and the homogeneous clipping panels.
+//! Drawing and editing helpers shared by the clipping panels (and the snapping of dragged handles
+//! by the window-to-viewport panel).
 
 use crate::canvas::{Align, Painter, Palette, View};
 use crate::widgets::number::display;

@@ -1,5 +1,6 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
+use super::clip_draw::{snap, snap_step};
 use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
@@ -52,40 +53,6 @@ impl Default for WtvPanel {
 
 fn f(r: Rational) -> f64 {
     r.to_f64()
-}
-
-/// A "nice" snapping step for a span: 1, 0.5, 0.25, 0.1, ... of about a twentieth.
-fn snap_step(span: f64) -> Rational {
-    let target = span / 20.0;
-    let mut best = Rational::ONE;
-    for (num, den) in [
-        (100, 1),
-        (50, 1),
-        (25, 1),
-        (10, 1),
-        (5, 1),
-        (1, 1),
-        (1, 2),
-        (1, 4),
-        (1, 10),
-        (1, 20),
-        (1, 100),
-    ] {
-        let r = Rational::new(num, den).unwrap_or(Rational::ONE);
-        if r.to_f64() <= target * 1.5 {
-            best = r;
-            break;
-        }
-        best = r;
-    }
-    best
-}
-
-fn snap(x: f64, step: Rational) -> Rational {
-    let n = (x / step.to_f64()).round() as i128;
-    Rational::new(n, 1)
-        .and_then(|n| n.checked_mul(step))
-        .unwrap_or(Rational::ZERO)
 }
 
 impl WtvPanel {

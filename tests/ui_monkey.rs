@@ -9,16 +9,13 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 
+mod common;
+
 fn harness(panel: PanelId, lang: Lang) -> Harness<'static, WorkbenchApp> {
     let mut app = WorkbenchApp::default();
     app.settings.lang = lang;
     app.settings.panel = panel;
-    let mut h = Harness::builder()
-        .with_size([1500.0, 940.0])
-        .wgpu()
-        .build_ui_state(|ui, app: &mut WorkbenchApp| app.frame_ui(ui), app);
-    h.run_steps(3);
-    h
+    common::harness(app)
 }
 
 /// Labels that leave the panel or change the whole app; the other tests cover them.

@@ -15,14 +15,8 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 use glam::{DVec3, Vec3};
 
-fn harness(app: WorkbenchApp) -> Harness<'static, WorkbenchApp> {
-    let mut h = Harness::builder()
-        .with_size([1500.0, 940.0])
-        .wgpu()
-        .build_ui_state(|ui, app: &mut WorkbenchApp| app.frame_ui(ui), app);
-    h.run_steps(3);
-    h
-}
+mod common;
+use common::harness;
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

@@ -449,6 +449,31 @@ fn pixel_trace_matches_the_framebuffer_in_every_shading_model() {
             }
         }
     }
+    // Per-fragment Phong shades runs of pixels in batches and writes them in blocks of eight:
+    // every pixel of a frame whose width is not a multiple of eight, against its own trace.
+    for reflection in [
+        cg_core::render::Reflection::Phong,
+        cg_core::render::Reflection::BlinnPhong,
+    ] {
+        let settings = RenderSettings {
+            shading: Shading::Phong,
+            reflection,
+            ..RenderSettings::default()
+        };
+        let (w, h) = (45, 37);
+        let (fb, _) = render(&scene, &camera, &settings, w, h);
+        let mut lit = 0;
+        for y in 0..h {
+            for x in 0..w {
+                let t = trace_pixel(&scene, &camera, &settings, w, h, x, y).unwrap();
+                assert_eq!(Some(t.colour), fb.pixel(x, y), "{reflection:?} ({x}, {y})");
+                let face = t.winner.map_or(NO_FACE, |w| t.fragments[w].face);
+                assert_eq!(face, fb.face[(y * w + x) as usize]);
+                lit += usize::from(face != NO_FACE);
+            }
+        }
+        assert!(lit > 300 && lit < 45 * 37 - 300, "{lit}");
+    }
     // Behind the cube the sphere's fragment fails the depth test.
     let settings = RenderSettings {
         cull_back_faces: false,

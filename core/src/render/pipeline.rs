@@ -81,35 +81,41 @@ impl Workers {
     }
 
     /// Calls `f` once for every item. With one worker (or one item) it runs on the calling
-    /// thread; otherwise scoped threads take items from a queue. If a thread cannot be
-    /// started, the calling thread does the work.
+    /// thread; otherwise the items go one by one to a pool of `threads` threads that lives as
+    /// long as the program (so the workers' caches and scratch buffers stay warm from frame to
+    /// frame). If the pool cannot be started, the calling thread does the work.
     pub fn for_each<T: Send>(&self, items: &mut [T], f: impl Fn(&mut T) + Sync) {
+        use rayon::prelude::*;
         if self.threads <= 1 || items.len() <= 1 {
             items.iter_mut().for_each(f);
             return;
         }
-        let queue = Mutex::new(items.iter_mut());
-        let work = || {
-            loop {
-                let next = match queue.lock() {
-                    Ok(mut q) => q.next(),
-                    Err(_) => None,
-                };
-                let Some(item) = next else { break };
-                f(item);
+        match pool(self.threads) {
+            Some(pool) => {
+                let f = &f;
+                pool.install(|| items.par_iter_mut().with_max_len(1).for_each(f));
             }
-        };
-        std::thread::scope(|s| {
-            for _ in 1..self.threads.min(items_len_hint(&queue)) {
-                let _ = std::thread::Builder::new().spawn_scoped(s, work);
-            }
-            work();
-        });
+            None => items.iter_mut().for_each(f),
+        }
     }
 }
 
-fn items_len_hint<I: ExactSizeIterator>(q: &Mutex<I>) -> usize {
-    q.lock().map_or(1, |q| q.len())
+/// The thread pool with `threads` threads, started on first use.
+fn pool(threads: usize) -> Option<std::sync::Arc<rayon::ThreadPool>> {
+    static POOLS: Mutex<Vec<(usize, std::sync::Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
+    let mut pools = POOLS.lock().ok()?;
+    if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
+        return Some(p.clone());
+    }
+    let p = std::sync::Arc::new(
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("cg-render-{i}"))
+            .build()
+            .ok()?,
+    );
+    pools.push((threads, p.clone()));
+    Some(p)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -957,39 +963,107 @@ pub(crate) const BATCH: usize = 64;
 pub(crate) struct Batch {
     pub(crate) n: usize,
     pub(crate) material: u32,
-    pub(crate) target: [u32; BATCH],
-    pub(crate) q: [f32; BATCH],
-    pub(crate) p: [[f32; BATCH]; 3],
-    pub(crate) nrm: [[f32; BATCH]; 3],
+    /// Runs of consecutive pixels in the order they were found, written when the batch is
+    /// flushed: `(first pixel, first lane, length)`; lane [`BACKGROUND_RUN`] for a run of
+    /// background pixels.
+    runs: [(u32, u32, u32); RUNS],
+    n_runs: usize,
+    /// The planes' values per lane (`1/w`, position/w, normal/w), with `PAD` spare lanes so
+    /// that runs are written in whole blocks of `PAD` lanes.
+    pub(crate) q: [f32; LANES],
+    pub(crate) p: [[f32; LANES]; 3],
+    pub(crate) nrm: [[f32; LANES]; 3],
     pub(crate) out: [[f32; BATCH]; 3],
 }
+
+/// Lanes written at once by [`Batch::push_run`] (a run's last block may spill into the
+/// following lanes, which the next run overwrites or nothing reads).
+const PAD: usize = 8;
+const LANES: usize = BATCH + PAD;
+/// Runs a batch holds (pixel runs use a lane or more; background runs use none).
+const RUNS: usize = 2 * BATCH;
+/// The lane of a background run.
+const BACKGROUND_RUN: u32 = u32::MAX;
+
+/// `0, 1, 2, …` as `f32` (exact).
+const IOTA: [f32; LANES] = {
+    let mut a = [0.0; LANES];
+    let mut i = 0;
+    while i < LANES {
+        #[allow(clippy::cast_precision_loss)]
+        {
+            a[i] = i as f32;
+        }
+        i += 1;
+    }
+    a
+};
 
 impl Batch {
     pub(crate) fn new() -> Self {
         Self {
             n: 0,
             material: u32::MAX,
-            target: [0; BATCH],
-            q: [1.0; BATCH],
-            p: [[0.0; BATCH]; 3],
-            nrm: [[0.0; BATCH]; 3],
+            runs: [(0, 0, 0); RUNS],
+            n_runs: 0,
+            q: [1.0; LANES],
+            p: [[0.0; LANES]; 3],
+            nrm: [[0.0; LANES]; 3],
             out: [[0.0; BATCH]; 3],
         }
     }
 
-    /// Adds a pixel with its planes' values (still divided by w), given the row part
-    /// `row[c] = a + b_y·dy` of each plane ([`RowPlanes`]): the same operations as
-    /// [`eval_plane`], so the same bits.
+    /// Room left in the batch.
     #[inline]
-    pub(crate) fn push(&mut self, target: u32, row: &RowPlanes, dx: f32) {
-        let i = self.n;
-        self.target[i] = target;
-        self.q[i] = row.at(0, dx);
-        for c in 0..3 {
-            self.p[c][i] = row.at(1 + c, dx);
-            self.nrm[c][i] = row.at(4 + c, dx);
+    pub(crate) fn room(&self) -> usize {
+        BATCH - self.n
+    }
+
+    /// Whether the run list is full (flush before adding a run).
+    #[inline]
+    fn runs_full(&self) -> bool {
+        self.n_runs == RUNS
+    }
+
+    /// Adds a run of `len` background pixels from pixel index `target`.
+    #[inline]
+    fn push_background(&mut self, target: u32, len: usize) {
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            self.runs[self.n_runs] = (target, BACKGROUND_RUN, len as u32);
         }
-        self.n += 1;
+        self.n_runs += 1;
+    }
+
+    /// Adds `len ≤ room()` consecutive pixels of one triangle on one row, the first at pixel
+    /// index `target` and column offset `dx0` from the triangle's corner, given the row part
+    /// `row[c] = a + b_y·dy` of each plane ([`RowPlanes`]). Each lane gets the planes' values
+    /// (still divided by w) by the same operations as [`eval_plane`], so the same bits; the
+    /// loops run over whole lanes and vectorise.
+    #[inline]
+    pub(crate) fn push_run(&mut self, target: u32, row: &RowPlanes, dx0: i32, len: usize) {
+        let n = self.n;
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            self.runs[self.n_runs] = (target, n as u32, len as u32);
+        }
+        self.n_runs += 1;
+        // `(dx0 + k) as f32` as the sum of two exact integers in f32: the same value.
+        #[allow(clippy::cast_precision_loss)]
+        let x0 = dx0 as f32;
+        let [p0, p1, p2] = &mut self.p;
+        let [n0, n1, n2] = &mut self.nrm;
+        let mut planes = [&mut self.q, p0, p1, p2, n0, n1, n2];
+        for o in (0..len).step_by(PAD) {
+            let k = &IOTA[o..o + PAD];
+            for (c, dst) in planes.iter_mut().enumerate() {
+                let (a, b) = (row.base[c], row.bx[c]);
+                for (d, &k) in dst[n + o..n + o + PAD].iter_mut().zip(k) {
+                    *d = a + b * (x0 + k);
+                }
+            }
+        }
+        self.n += len;
     }
 }
 
@@ -1008,12 +1082,6 @@ impl RowPlanes {
             base: pl.map(|p| p[0] + p[2] * dy),
             bx: pl.map(|p| p[1]),
         }
-    }
-
-    /// Plane `c` at `dx`, as [`eval_plane`]: `(a + b_y·dy) + b_x·dx`.
-    #[inline(always)]
-    fn at(&self, c: usize, dx: f32) -> f32 {
-        self.base[c] + self.bx[c] * dx
     }
 }
 
@@ -1901,8 +1969,15 @@ struct Strip<'a> {
     colour: &'a mut [u8],
     depth: &'a mut [f32],
     face: &'a mut [u32],
-    ids: &'a mut [u32],
     stats: FrameStats,
+}
+
+thread_local! {
+    /// Each worker's depth and front-triangle buffers for the strip it draws: small enough to
+    /// stay in its cache, so the raster pass does not stream the whole frame's buffers through
+    /// memory. The depth is copied to the framebuffer when the strip is done.
+    static STRIP_SCRATCH: std::cell::RefCell<(Vec<f32>, Vec<u32>)> =
+        const { std::cell::RefCell::new((Vec::new(), Vec::new())) };
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1916,7 +1991,6 @@ pub struct Renderer {
     proj: Vec<Projected>,
     vary: Vec<Varying>,
     chunks: Vec<ChunkOut>,
-    ids: Vec<u32>,
 }
 
 impl Default for Renderer {
@@ -1933,7 +2007,6 @@ impl Renderer {
             proj: Vec::new(),
             vary: Vec::new(),
             chunks: Vec::new(),
-            ids: Vec::new(),
         }
     }
 
@@ -2028,8 +2101,6 @@ impl Renderer {
         }
 
         // Raster and shade, strip by strip.
-        let n = width as usize * height as usize;
-        self.ids.resize(n, NO_FACE);
         let row = width as usize;
         let rows = STRIP_ROWS as usize;
         let mut strip_tasks: Vec<Strip<'_>> = target
@@ -2037,16 +2108,14 @@ impl Renderer {
             .chunks_mut(4 * row * rows)
             .zip(target.depth.chunks_mut(row * rows))
             .zip(target.face.chunks_mut(row * rows))
-            .zip(self.ids.chunks_mut(row * rows))
             .enumerate()
-            .map(|(i, (((colour, depth), face), ids))| {
+            .map(|(i, ((colour, depth), face))| {
                 let y0 = i as u32 * STRIP_ROWS;
                 Strip {
                     rows: y0..(y0 + STRIP_ROWS).min(height),
                     colour,
                     depth,
                     face,
-                    ids,
                     stats: FrameStats::default(),
                 }
             })
@@ -2074,9 +2143,62 @@ impl Renderer {
     }
 }
 
+/// Writes `len` pixels from pixel `t` of `colour` (RGBA8) in whole blocks of `PAD` pixels,
+/// block `o` (its first pixel's offset in the run) from `block(o)`; exactly `len` pixels where
+/// a last block would pass the end of the buffer.
+#[inline]
+fn put_run<'b>(
+    colour: &mut [u8],
+    t: usize,
+    len: usize,
+    block: impl Fn(usize) -> &'b [[u8; 4]; PAD],
+) {
+    if 4 * (t + len.div_ceil(PAD) * PAD) <= colour.len() {
+        for o in (0..len).step_by(PAD) {
+            let d = 4 * (t + o);
+            colour[d..d + 4 * PAD].copy_from_slice(block(o).as_flattened());
+        }
+    } else {
+        for k in 0..len {
+            let src = block(k - k % PAD)[k % PAD];
+            colour[4 * (t + k)..4 * (t + k) + 4].copy_from_slice(&src);
+        }
+    }
+}
+
+/// `buf[a..a + len].fill(v)` in whole blocks of `PAD` (spilling past the run, as [`put_run`]).
+#[inline]
+fn fill_run(buf: &mut [u32], a: usize, len: usize, v: u32) {
+    if a + len.div_ceil(PAD) * PAD <= buf.len() {
+        for o in (0..len).step_by(PAD) {
+            buf[a + o..a + o + PAD].fill(v);
+        }
+    } else {
+        buf[a..a + len].fill(v);
+    }
+}
+
 fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
-    s.depth.fill(1.0);
-    s.ids.fill(NO_FACE);
+    STRIP_SCRATCH.with_borrow_mut(|(depth, ids)| {
+        let n = s.depth.len();
+        depth.clear();
+        depth.resize(n, 1.0);
+        ids.clear();
+        ids.resize(n, NO_FACE);
+        draw_strip_in(ctx, chunks, s, depth, ids);
+        s.depth.copy_from_slice(depth);
+    });
+}
+
+/// [`draw_strip`] with the strip's depth buffer `depth_buf` (cleared to 1) and front
+/// triangles `ids` (cleared to [`NO_FACE`]).
+fn draw_strip_in(
+    ctx: &FrameCtx<'_>,
+    chunks: &[ChunkOut],
+    s: &mut Strip<'_>,
+    depth_buf: &mut [f32],
+    ids_buf: &mut [u32],
+) {
     let strip = (s.rows.start / STRIP_ROWS) as usize;
     let width = ctx.width as usize;
     let y_base = s.rows.start as usize;
@@ -2090,8 +2212,8 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
         for &ti in bin {
             let tri = &chunk.tris[ti as usize];
             let id = ((ci as u32) << CHUNK_SHIFT) | ti;
-            let depth = &mut *s.depth;
-            let ids = &mut *s.ids;
+            let depth = &mut *depth_buf;
+            let ids = &mut *ids_buf;
             rasterise(tri, s.rows.clone(), |px, py, _, z| {
                 fragments += 1;
                 let i = (py as usize - y_base) * width + px as usize;
@@ -2106,73 +2228,103 @@ fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
             });
         }
     }
-    // Shading pass: each pixel once. Phong lights batches of pixels of one material.
+    // Shading pass: each pixel once, run by run (a run: consecutive pixels of one row with the
+    // same front triangle). Phong lights batches of pixels of one material.
     let mut covered = 0u64;
     let phong = ctx.settings.shading == Shading::Phong;
     let mut batch = Batch::new();
+    let background = [ctx.background; PAD];
     let flush = |batch: &mut Batch, colour: &mut [u8]| {
-        if batch.n == 0 {
-            return;
+        let mut rgba = [[0u8; 4]; LANES];
+        if batch.n > 0 {
+            let mat = &ctx.materials[(batch.material as usize).min(ctx.materials.len() - 1)];
+            light_batch(batch, ctx.eye, mat, &ctx.scene.lights, &ctx.settings);
+            // Packed as RGBA8 in a loop that vectorises (each channel as `channel` gives it).
+            for (k, px) in rgba[..BATCH].iter_mut().enumerate() {
+                *px = (channel32(batch.out[0][k])
+                    | (channel32(batch.out[1][k]) << 8)
+                    | (channel32(batch.out[2][k]) << 16)
+                    | 0xff00_0000)
+                    .to_le_bytes();
+            }
         }
-        let mat = &ctx.materials[(batch.material as usize).min(ctx.materials.len() - 1)];
-        light_batch(batch, ctx.eye, mat, &ctx.scene.lights, &ctx.settings);
-        // Packed as RGBA8 in a loop that vectorises (each channel as `channel` gives it).
-        let mut rgba = [0u32; BATCH];
-        for (k, px) in rgba.iter_mut().enumerate() {
-            *px = channel32(batch.out[0][k])
-                | (channel32(batch.out[1][k]) << 8)
-                | (channel32(batch.out[2][k]) << 16)
-                | 0xff00_0000;
-        }
-        for (&target, px) in batch.target[..batch.n].iter().zip(&rgba) {
-            let t = 4 * target as usize;
-            colour[t..t + 4].copy_from_slice(&px.to_le_bytes());
+        // The runs in the order they were found, each in whole blocks of PAD pixels: a block
+        // that spills past its run is overwritten by the runs that follow.
+        for &(target, lane, len) in &batch.runs[..batch.n_runs] {
+            let (t, len) = (target as usize, len as usize);
+            if lane == BACKGROUND_RUN {
+                put_run(colour, t, len, |_| &background);
+            } else {
+                let l = lane as usize;
+                put_run(colour, t, len, |o| {
+                    let lanes = &rgba[l + o..l + o + PAD];
+                    lanes.try_into().unwrap_or(&background)
+                });
+            }
         }
         batch.n = 0;
+        batch.n_runs = 0;
     };
-    let mut i = 0;
     for py in s.rows.clone() {
-        let mut last = NO_FACE;
-        let mut cur: Option<(&ChunkOut, usize, &SetupTri)> = None;
-        let mut row_planes: Option<RowPlanes> = None;
-        for px in 0..width as u32 {
-            let id = s.ids[i];
+        let base = (py - s.rows.start) as usize * width;
+        let mut px = 0;
+        while px < width {
+            let id = ids_buf[base + px];
+            let run = ids_buf[base + px + 1..base + width]
+                .iter()
+                .position(|&j| j != id)
+                .map_or(width - px, |k| k + 1);
+            let a = base + px;
+            if phong && batch.runs_full() {
+                flush(&mut batch, s.colour);
+            }
             if id == NO_FACE {
-                s.colour[4 * i..4 * i + 4].copy_from_slice(&ctx.background);
-                s.face[i] = NO_FACE;
-                i += 1;
+                if phong {
+                    #[allow(clippy::cast_possible_truncation)]
+                    batch.push_background(a as u32, run);
+                } else {
+                    for c in s.colour[4 * a..4 * (a + run)].chunks_exact_mut(4) {
+                        c.copy_from_slice(&ctx.background);
+                    }
+                }
+                fill_run(s.face, a, run, NO_FACE);
+                px += run;
                 continue;
             }
-            covered += 1;
-            if id != last || cur.is_none() {
-                let chunk = &chunks[(id >> CHUNK_SHIFT) as usize];
-                let ti = (id & TRI_MASK) as usize;
-                let tri = &chunk.tris[ti];
-                cur = Some((chunk, ti, tri));
-                row_planes = phong.then(|| RowPlanes::new(&chunk.planes[ti], tri.offset(px, py).1));
-                last = id;
-            }
-            let Some((chunk, ti, tri)) = cur else {
-                i += 1;
-                continue;
-            };
-            s.face[i] = tri.face;
+            covered += run as u64;
+            let chunk = &chunks[(id >> CHUNK_SHIFT) as usize];
+            let ti = (id & TRI_MASK) as usize;
+            let tri = &chunk.tris[ti];
+            fill_run(s.face, a, run, tri.face);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+            let (px32, py32) = (px as u32, py);
             if phong {
                 if batch.material != tri.material {
                     flush(&mut batch, s.colour);
                     batch.material = tri.material;
                 }
-                if let Some(row) = &row_planes {
-                    batch.push(i as u32, row, tri.offset(px, py).0);
-                }
-                if batch.n == BATCH {
-                    flush(&mut batch, s.colour);
+                let (_, dy) = tri.offset(px32, py32);
+                let row = RowPlanes::new(&chunk.planes[ti], dy);
+                #[allow(clippy::cast_possible_wrap)]
+                let dx0 = px32 as i32 - i32::from(tri.x0);
+                let mut done = 0;
+                while done < run {
+                    let take = (run - done).min(batch.room());
+                    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+                    batch.push_run((a + done) as u32, &row, dx0 + done as i32, take);
+                    done += take;
+                    if batch.room() == 0 || batch.runs_full() {
+                        flush(&mut batch, s.colour);
+                    }
                 }
             } else {
-                let c = shade_fragment(ctx, chunk, ti, px, py, &mut NoRecord);
-                s.colour[4 * i..4 * i + 4].copy_from_slice(&c);
+                for k in 0..run {
+                    #[allow(clippy::cast_possible_truncation)]
+                    let c = shade_fragment(ctx, chunk, ti, px32 + k as u32, py32, &mut NoRecord);
+                    s.colour[4 * (a + k)..4 * (a + k) + 4].copy_from_slice(&c);
+                }
             }
-            i += 1;
+            px += run;
         }
     }
     flush(&mut batch, s.colour);

@@ -1103,11 +1103,8 @@ pub(crate) fn light_batch(
         let rq = 1.0 / b.q[i];
         for c in 0..3 {
             b.p[c][i] *= rq;
-            b.nrm[c][i] *= rq;
         }
-    }
-    for i in 0..BATCH {
-        (nx[i], ny[i], nz[i]) = nrm3(b.nrm[0][i], b.nrm[1][i], b.nrm[2][i]);
+        (nx[i], ny[i], nz[i]) = nrm3(b.nrm[0][i] * rq, b.nrm[1][i] * rq, b.nrm[2][i] * rq);
         (vx[i], vy[i], vz[i]) = nrm3(eye.x - b.p[0][i], eye.y - b.p[1][i], eye.z - b.p[2][i]);
     }
     b.out = [[0.0; BATCH]; 3];
@@ -1175,20 +1172,25 @@ pub(crate) fn light_batch(
         // power(sd, n) lane by lane, with the same squarings as the scalar version.
         let shin = mat.shininess;
         if shin == shin.trunc() && (0.0..=4096.0).contains(&shin) {
-            let mut acc = [1f32; BATCH];
-            let mut e = shin as u32;
-            while e > 0 {
-                if e & 1 == 1 {
-                    for i in 0..BATCH {
-                        acc[i] *= sd[i];
+            // Eight lanes at a time, kept in registers through all the squarings.
+            for block in sd.chunks_exact_mut(8) {
+                let mut x = [0f32; 8];
+                x.copy_from_slice(block);
+                let mut acc = [1f32; 8];
+                let mut e = shin as u32;
+                while e > 0 {
+                    if e & 1 == 1 {
+                        for j in 0..8 {
+                            acc[j] *= x[j];
+                        }
                     }
+                    for v in &mut x {
+                        *v *= *v;
+                    }
+                    e >>= 1;
                 }
-                for s in &mut sd {
-                    *s *= *s;
-                }
-                e >>= 1;
+                block.copy_from_slice(&acc);
             }
-            sd = acc;
         } else {
             for s in &mut sd {
                 *s = s.powf(shin);

@@ -161,7 +161,14 @@ proptest! {
         n in 2usize..7,
         snap in any::<bool>(),
     ) {
-        assert_each_pixel_once(grid_mesh(n, &offsets, snap));
+        let m = grid_mesh(n, &offsets, snap);
+        // Offsets of up to 0.3 cells, and snapping to pixel centres, can turn a thin triangle
+        // over; then it overlaps its neighbours and covering each pixel once is not expected.
+        prop_assume!(m.triangles.iter().all(|t| {
+            let [a, b, c] = t.map(|i| m.positions[i as usize].truncate());
+            (b - a).perp_dot(c - a) > 1e-3
+        }));
+        assert_each_pixel_once(m);
     }
 }
 

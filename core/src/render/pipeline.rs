@@ -958,7 +958,7 @@ pub(crate) fn light_point<R: Recorder>(
 }
 
 /// Pixels lit together by [`light_batch`], as structure of arrays so the loops vectorise.
-pub(crate) const BATCH: usize = 64;
+pub(crate) const BATCH: usize = 128;
 
 pub(crate) struct Batch {
     pub(crate) n: usize,

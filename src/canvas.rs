@@ -467,16 +467,7 @@ impl CanvasTexture {
                 draw(&mut painter);
                 let image = painter.to_color_image();
                 self.last_png = painter.pixmap.encode_png().ok();
-                match &mut self.texture {
-                    Some(t) => t.set(image, egui::TextureOptions::NEAREST),
-                    None => {
-                        self.texture = Some(ui.ctx().load_texture(
-                            "canvas",
-                            image,
-                            egui::TextureOptions::NEAREST,
-                        ));
-                    }
-                }
+                upload(ui.ctx(), &mut self.texture, "canvas", image);
                 self.key = full_key;
             }
         }
@@ -500,6 +491,23 @@ pub fn hash_of<T: serde::Serialize>(value: &T, extra: u64) -> u64 {
         .hash(&mut h);
     extra.hash(&mut h);
     h.finish()
+}
+
+/// Puts `image` into the texture in `slot`: in place when its size is unchanged (replacing the
+/// whole image makes the painter allocate a new GPU texture every frame, which a software
+/// renderer such as lavapipe pays for on every frame of a drag), else as a new texture.
+pub fn upload(
+    ctx: &egui::Context,
+    slot: &mut Option<egui::TextureHandle>,
+    name: &str,
+    image: egui::ColorImage,
+) {
+    let options = egui::TextureOptions::NEAREST;
+    match slot {
+        Some(t) if t.size() == image.size => t.set_partial([0, 0], image, options),
+        Some(t) => t.set(image, options),
+        None => *slot = Some(ctx.load_texture(name, image, options)),
+    }
 }
 
 #[cfg(test)]

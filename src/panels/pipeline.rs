@@ -296,14 +296,49 @@ fn count(n: u64) -> String {
 }
 
 /// Wall-clock times of the view's last frame: the core render (with the image size) and the
-/// overlay drawn on it.
-#[derive(Debug, Clone, Copy, Default)]
+/// overlay drawn on it; and, while the view changes from frame to frame (orbiting, zooming),
+/// how many frames per second it gets.
+#[derive(Debug, Clone, Default)]
 struct Timing {
     render: Option<(std::time::Duration, [u32; 2])>,
     compose: Option<std::time::Duration>,
+    /// When the renders of the current run of consecutive frames ended (at most one second).
+    run: std::collections::VecDeque<std::time::Instant>,
+    /// Frames per second of the last run of at least [`Timing::MIN_RUN`] frames.
+    rate: Option<f64>,
 }
 
 impl Timing {
+    /// Renders further apart than this end a run.
+    const GAP: std::time::Duration = std::time::Duration::from_millis(250);
+    /// Frames a run needs before its rate is told.
+    const MIN_RUN: usize = 10;
+
+    /// Notes a render that ended at `now`.
+    fn note_render(&mut self, now: std::time::Instant) {
+        if self
+            .run
+            .back()
+            .is_some_and(|&last| now.saturating_duration_since(last) > Self::GAP)
+        {
+            self.run.clear();
+        }
+        self.run.push_back(now);
+        while self
+            .run
+            .front()
+            .is_some_and(|&first| now.saturating_duration_since(first).as_secs_f64() > 1.0)
+        {
+            self.run.pop_front();
+        }
+        if let (Some(&first), true) = (self.run.front(), self.run.len() >= Self::MIN_RUN) {
+            let span = now.saturating_duration_since(first).as_secs_f64();
+            if span > 0.0 {
+                self.rate = Some((self.run.len() - 1) as f64 / span);
+            }
+        }
+    }
+
     /// The hover text, e.g. "core render 6.1 ms for 1015 × 540 px on 2 threads, overlay 1.2 ms".
     fn text(&self, threads: usize, lang: Lang) -> Option<String> {
         let (render, [w, h]) = self.render?;
@@ -321,6 +356,14 @@ impl Timing {
         );
         if let Some(c) = self.compose {
             s = format!("{s}, {} {} ms", lang.pick("overlay", "Overlay"), ms(c));
+        }
+        if let Some(rate) = self.rate {
+            s = format!(
+                "{s}; {} {} {}",
+                lang.pick("last in motion:", "zuletzt in Bewegung:"),
+                format_decimal(rate, 0),
+                lang.pick("frames/s", "Bilder/s")
+            );
         }
         Some(s)
     }
@@ -486,6 +529,7 @@ impl PipelinePanel {
         let start = std::time::Instant::now();
         let result = self.renderer.render(&scene, &cam, &settings, fb);
         self.timing.render = Some((start.elapsed(), size));
+        self.timing.note_render(std::time::Instant::now());
         match result {
             Ok(frame) => {
                 self.frame = Some(frame);
@@ -923,16 +967,7 @@ impl PipelinePanel {
             Align::Right,
         );
         let image = p.to_color_image();
-        match &mut self.texture {
-            Some(t) => t.set(image, egui::TextureOptions::NEAREST),
-            None => {
-                self.texture = Some(ui.ctx().load_texture(
-                    "pipeline-image",
-                    image,
-                    egui::TextureOptions::NEAREST,
-                ));
-            }
-        }
+        crate::canvas::upload(ui.ctx(), &mut self.texture, "pipeline-image", image);
         self.image = Some(p.pixmap);
         self.png = std::cell::OnceCell::new();
         self.image_key = Some(key);
@@ -1664,5 +1699,50 @@ impl Panel for PipelinePanel {
         self.png
             .get_or_init(|| self.image.as_ref().and_then(|p| p.encode_png().ok()))
             .as_deref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Timing;
+    use cg_core::Lang;
+    use std::time::{Duration, Instant};
+
+    #[test]
+    fn timing_tells_the_frame_rate_of_the_last_run() {
+        let mut t = Timing {
+            render: Some((Duration::from_micros(6_900), [573, 587])),
+            ..Timing::default()
+        };
+        let t0 = Instant::now();
+        // Nine frames are too few to tell a rate.
+        for k in 0..9 {
+            t.note_render(t0 + Duration::from_millis(20 * k));
+        }
+        assert_eq!(t.rate, None);
+        // Thirty frames 20 ms apart: 50 per second.
+        for k in 9..30 {
+            t.note_render(t0 + Duration::from_millis(20 * k));
+        }
+        let rate = t.rate.expect("a rate");
+        assert!((rate - 50.0).abs() < 1e-9, "{rate}");
+        // A pause ends the run; a short run afterwards keeps the last rate.
+        for k in 0..3 {
+            t.note_render(t0 + Duration::from_millis(2_000 + 10 * k));
+        }
+        assert!((t.rate.expect("kept") - 50.0).abs() < 1e-9);
+        // A long run at 100 per second: only its last second counts.
+        for k in 0..300 {
+            t.note_render(t0 + Duration::from_millis(5_000 + 10 * k));
+        }
+        let rate = t.rate.expect("a rate");
+        assert!((rate - 100.0).abs() < 1e-6, "{rate}");
+        let en = t.text(2, Lang::En).expect("a text");
+        assert_eq!(
+            en,
+            "core render 6.9 ms for 573 × 587 px on 2 threads; last in motion: 100 frames/s"
+        );
+        let de = t.text(2, Lang::De).expect("a text");
+        assert!(de.ends_with("zuletzt in Bewegung: 100 Bilder/s"), "{de}");
     }
 }

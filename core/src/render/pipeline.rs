@@ -1086,7 +1086,25 @@ impl RowPlanes {
 }
 
 /// [`light_point`] for a batch of pixels: the same operations in the same order, lane by lane.
+///
+/// Compiled twice: for the baseline x86-64 (SSE2, four lanes per instruction) and with AVX2
+/// (eight lanes), chosen once at run time by the CPU's features (`multiversion`). The
+/// operations are the same IEEE operations either way (Rust never fuses a multiply and an add
+/// on its own), so both give the same bits; a test compares them.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 pub(crate) fn light_batch(
+    b: &mut Batch,
+    eye: Vec3,
+    mat: &ShadeMaterial,
+    lights: &[Light],
+    settings: &RenderSettings,
+) {
+    light_batch_body(b, eye, mat, lights, settings);
+}
+
+/// The body of [`light_batch`], inlined into each of its versions.
+#[inline(always)]
+fn light_batch_body(
     b: &mut Batch,
     eye: Vec3,
     mat: &ShadeMaterial,
@@ -2421,11 +2439,16 @@ pub fn render_mesh(
 
 #[cfg(test)]
 mod tests {
-    use super::{EdgeFn, SUBPIXEL, SetupTri, channel, channel32, rasterise};
+    use super::{
+        BATCH, Batch, EdgeFn, Light, LightKind, NoRecord, Reflection, RenderSettings, SUBPIXEL,
+        SetupTri, ShadeMaterial, channel, channel32, light_batch, light_batch_body, light_point,
+        rasterise,
+    };
+    use glam::Vec3;
     use proptest::prelude::*;
 
-    /// A triangle from subpixel vertices (ordered so that it has positive area), with a bounding box of
-    /// `bx × by` pixels from the origin, as push_setup orders it.
+    /// A triangle from subpixel vertices (ordered so that it has positive area), with a
+    /// bounding box of `bx × by` pixels from the origin, as push_setup orders it.
     fn tri(mut q: [(i64, i64); 3], bx: u16, by: u16) -> Option<SetupTri> {
         let area = (q[1].0 - q[0].0) * (q[2].1 - q[0].1) - (q[2].0 - q[0].0) * (q[1].1 - q[0].1);
         if area == 0 {
@@ -2485,6 +2508,84 @@ mod tests {
                 }
             }
             prop_assert_eq!(got, want);
+        }
+    }
+
+    fn light_strategy() -> impl Strategy<Value = Light> {
+        let v = || proptest::array::uniform3(-4.0f32..4.0).prop_map(Vec3::from_array);
+        let c = || proptest::array::uniform3(0.0f32..1.0).prop_map(Vec3::from_array);
+        let kind = prop_oneof![
+            v().prop_map(|position| LightKind::Point { position }),
+            v().prop_map(|direction| LightKind::Directional { direction }),
+            (v(), v(), 0.05f32..1.5, 0.0f32..8.0).prop_map(
+                |(position, direction, cutoff, exponent)| {
+                    LightKind::Spot {
+                        position,
+                        direction,
+                        cutoff,
+                        exponent,
+                    }
+                }
+            ),
+        ];
+        (kind, c(), c(), c()).prop_map(|(kind, ambient, diffuse, specular)| Light {
+            kind,
+            ambient,
+            diffuse,
+            specular,
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// The batch kernel, as dispatched on this CPU (AVX2 where it has it) and as compiled
+        /// for the baseline, gives the same bits as the scalar lighting of each pixel.
+        #[test]
+        fn batch_lighting_equals_the_scalar_lighting_on_every_path(
+            q in proptest::collection::vec(0.05f32..20.0, BATCH),
+            pw in proptest::collection::vec(proptest::array::uniform3(-3.0f32..3.0), BATCH),
+            nw in proptest::collection::vec(proptest::array::uniform3(-3.0f32..3.0), BATCH),
+            zero_normal in proptest::collection::vec(any::<bool>(), BATCH),
+            lights in proptest::collection::vec(light_strategy(), 1..4),
+            shininess in prop_oneof![Just(32.0f32), Just(1.0), Just(0.0), Just(5.0), Just(128.0), 0.5f32..60.0],
+            blinn in any::<bool>(),
+            only_lit in any::<bool>(),
+        ) {
+            let mut b = Batch::new();
+            for i in 0..BATCH {
+                b.q[i] = q[i];
+                for c in 0..3 {
+                    b.p[c][i] = pw[i][c];
+                    b.nrm[c][i] = if zero_normal[i] && i % 7 == 0 { 0.0 } else { nw[i][c] };
+                }
+            }
+            let mat = ShadeMaterial {
+                ambient: Vec3::new(0.2, 0.1, 0.3),
+                diffuse: Vec3::new(0.8, 0.6, 0.5),
+                specular: Vec3::splat(0.5),
+                shininess,
+            };
+            let settings = RenderSettings {
+                reflection: if blinn { Reflection::BlinnPhong } else { Reflection::Phong },
+                specular_only_when_lit: only_lit,
+                ..RenderSettings::default()
+            };
+            let eye = Vec3::new(0.3, 0.5, 3.6);
+            let input = (b.q, b.p, b.nrm);
+            light_batch(&mut b, eye, &mat, &lights, &settings);
+            let mut base = Batch::new();
+            (base.q, base.p, base.nrm) = input;
+            light_batch_body(&mut base, eye, &mat, &lights, &settings);
+            for i in 0..BATCH {
+                let rq = 1.0 / input.0[i];
+                let p = Vec3::new(input.1[0][i] * rq, input.1[1][i] * rq, input.1[2][i] * rq);
+                let n = Vec3::new(input.2[0][i] * rq, input.2[1][i] * rq, input.2[2][i] * rq);
+                let want = light_point(p, n, eye, &mat, &lights, &settings, &mut NoRecord);
+                for c in 0..3 {
+                    prop_assert_eq!(b.out[c][i].to_bits(), want[c].to_bits(), "lane {} channel {}", i, c);
+                    prop_assert_eq!(base.out[c][i].to_bits(), want[c].to_bits(), "lane {} channel {}", i, c);
+                }
+            }
         }
     }
 

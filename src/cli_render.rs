@@ -418,6 +418,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         "fragments": stats.fragments,
         "cpu_ms_per_frame": cpu_ms_per_frame,
         "load_average_1min": load,
+        "lighting_kernel": cg_core::render::lighting_kernel(),
     });
     let text = match a.format {
         BenchFormat::Json => serde_json::to_string_pretty(&report).unwrap_or_default(),
@@ -426,7 +427,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
              frame p50 {p50:.2} ms, min {:.2} ms, p90 {:.2} ms\n\
              {:.1} Mtriangles/s, {:.1} Mpixels/s, {covered} covered pixels\n\
              baseline (clear the framebuffer) p50 {clear_p50:.3} ms; a frame costs {:.1} clears\n\
-             CPU time {} ms per frame (all threads); load average {}",
+             CPU time {} ms per frame (all threads); load average {}; lighting kernel {}",
             a.width,
             a.height,
             a.distance,
@@ -439,6 +440,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
             p50 / clear_p50,
             cpu_ms_per_frame.map_or("unknown".to_string(), |c| format!("{c:.2}")),
             load.map_or("unknown".to_string(), |l| format!("{l:.2}")),
+            cg_core::render::lighting_kernel(),
         ),
     };
     write_output(None, &text)?;

@@ -280,6 +280,13 @@ fn bench_json_keys() {
         "{covered} vs {disc}"
     );
     assert!(v["p50_ms"].as_f64().unwrap() >= v["min_ms"].as_f64().unwrap());
+    let kernel = v["lighting_kernel"].as_str().unwrap();
+    assert!(kernel == "avx2" || kernel == "baseline", "{kernel}");
+    #[cfg(target_arch = "x86_64")]
+    assert_eq!(
+        kernel == "avx2",
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("avx")
+    );
 }
 
 #[test]

@@ -26,7 +26,8 @@ pub mod transform;
 pub use mesh::{Material, Mesh, MeshError};
 pub use pipeline::{
     Camera, DrawItem, Frame, FrameStats, Framebuffer, Light, LightKind, Projection, Reflection,
-    RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Workers, render_mesh,
+    RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Workers, lighting_kernel,
+    render_mesh,
 };
 
 use crate::i18n::{Entry, e};

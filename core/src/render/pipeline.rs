@@ -1102,6 +1102,19 @@ pub(crate) fn light_batch(
     light_batch_body(b, eye, mat, lights, settings);
 }
 
+/// Which version of the Phong batch kernel [`light_batch`] runs on this CPU: `"avx2"` or
+/// `"baseline"` (the same bits either way), for benchmark reports.
+pub fn lighting_kernel() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("avx2")
+        {
+            return "avx2";
+        }
+    }
+    "baseline"
+}
+
 /// The body of [`light_batch`], inlined into each of its versions.
 #[inline(always)]
 fn light_batch_body(

@@ -679,14 +679,22 @@ impl eframe::App for WorkbenchApp {
     }
 }
 
-/// Opens the window.
-pub fn run() -> anyhow::Result<()> {
+/// Opens the window, painted by `painter`.
+pub fn run(painter: crate::cli::Painter) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("cg-workbench")
             .with_inner_size([1500.0, 940.0])
             .with_min_inner_size([1000.0, 640.0]),
+        renderer: match painter {
+            crate::cli::Painter::Glow => eframe::Renderer::Glow,
+            crate::cli::Painter::Wgpu => eframe::Renderer::Wgpu,
+        },
         ..Default::default()
+    };
+    let other = match painter {
+        crate::cli::Painter::Glow => "wgpu",
+        crate::cli::Painter::Wgpu => "glow",
     };
     eframe::run_native(
         "cg-workbench",
@@ -696,7 +704,7 @@ pub fn run() -> anyhow::Result<()> {
             Ok(Box::new(WorkbenchApp::from_state_text(text.as_deref())))
         }),
     )
-    .map_err(|e| anyhow::anyhow!("cannot open the window: {e}"))
+    .map_err(|e| anyhow::anyhow!("cannot open the window: {e} (try --painter {other})"))
 }
 
 #[cfg(test)]

@@ -21,6 +21,20 @@ pub struct Cli {
     /// What to run; none opens the window.
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// How the window is painted: OpenGL (glow) or wgpu (Vulkan, Metal, DirectX). Both work
+    /// with a GPU; without one, software OpenGL paints several times faster than software
+    /// Vulkan.
+    #[arg(long, value_enum, default_value = "glow", global = false)]
+    pub painter: Painter,
+}
+
+/// The window's painter (`--painter`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Painter {
+    /// OpenGL through glow.
+    Glow,
+    /// wgpu.
+    Wgpu,
 }
 
 /// The subcommands.

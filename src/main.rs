@@ -36,7 +36,7 @@ fn main() -> std::process::ExitCode {
         }
     };
     match cli.command {
-        None => match app::run() {
+        None => match app::run(cli.painter) {
             Ok(()) => std::process::ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("error: {e}");

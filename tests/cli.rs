@@ -279,7 +279,10 @@ fn painter_option_is_checked_and_documented() {
     let (code, out, err) = run(&["--painter", "vulkan"]);
     assert_eq!(code, 2, "{out}{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
-    assert!(err.contains("--painter") && err.contains("glow, wgpu"), "{err}");
+    assert!(
+        err.contains("--painter") && err.contains("glow, wgpu"),
+        "{err}"
+    );
     let (code, help, _) = run(&["--help"]);
     assert_eq!(code, 0);
     assert!(help.contains("--painter <PAINTER>"), "{help}");

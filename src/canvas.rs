@@ -444,10 +444,19 @@ pub struct CanvasTexture {
     texture: Option<egui::TextureHandle>,
     key: u64,
     /// The last pixmap drawn, for the PNG export.
-    pub last_png: Option<Vec<u8>>,
+    pixmap: Option<tiny_skia::Pixmap>,
+    /// Its PNG, encoded when first asked for (not on every redraw of a drag).
+    png: std::cell::OnceCell<Option<Vec<u8>>>,
 }
 
 impl CanvasTexture {
+    /// The PNG of the last pixmap drawn (encoded once per drawing, when first asked for).
+    pub fn last_png(&self) -> Option<&[u8]> {
+        self.png
+            .get_or_init(|| self.pixmap.as_ref().and_then(|p| p.encode_png().ok()))
+            .as_deref()
+    }
+
     /// Shows the canvas in `rect`, redrawing through `draw` when `key` (a hash of everything
     /// drawn) changed. Returns the pixmap size in pixels.
     pub fn show(
@@ -466,7 +475,8 @@ impl CanvasTexture {
             if let Some(mut painter) = Painter::new(w, h, ppp, Palette::new(dark).bg) {
                 draw(&mut painter);
                 let image = painter.to_color_image();
-                self.last_png = painter.pixmap.encode_png().ok();
+                self.pixmap = Some(painter.pixmap);
+                self.png = std::cell::OnceCell::new();
                 upload(ui.ctx(), &mut self.texture, "canvas", image);
                 self.key = full_key;
             }
@@ -513,6 +523,36 @@ pub fn upload(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The export PNG is encoded only when asked for, from the last drawing, and again after a
+    /// redraw; the texture is updated in place while its size stays.
+    #[test]
+    fn canvas_png_is_the_last_drawing_encoded_on_demand() {
+        let ctx = egui::Context::default();
+        let mut canvas = CanvasTexture::default();
+        let mut draws = 0;
+        let mut frame = |canvas: &mut CanvasTexture, key: u64, draws: &mut u32| {
+            let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+                let rect = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(40.0, 30.0));
+                canvas.show(ui, rect, key, |_| *draws += 1);
+            });
+            out.textures_delta.clear();
+        };
+        assert!(canvas.last_png().is_none());
+        frame(&mut canvas, 1, &mut draws);
+        frame(&mut canvas, 1, &mut draws);
+        assert_eq!(draws, 1, "an unchanged key draws nothing");
+        let png = canvas.last_png().expect("a png").to_vec();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        // Width and height in the IHDR chunk: 40 × 30 points at one pixel per point.
+        assert_eq!(u32::from_be_bytes([png[16], png[17], png[18], png[19]]), 40);
+        assert_eq!(u32::from_be_bytes([png[20], png[21], png[22], png[23]]), 30);
+        let id = canvas.texture.as_ref().map(egui::TextureHandle::id);
+        frame(&mut canvas, 2, &mut draws);
+        assert_eq!(draws, 2);
+        assert_eq!(canvas.texture.as_ref().map(egui::TextureHandle::id), id);
+        assert!(canvas.last_png().is_some());
+    }
 
     #[test]
     fn view_round_trips() {

@@ -1110,7 +1110,7 @@ impl Panel for ClipHomogeneousPanel {
     }
 
     fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png.as_deref()
+        self.canvas.last_png()
     }
 }
 

@@ -687,7 +687,7 @@ impl Panel for ClipLinePanel {
     }
 
     fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png.as_deref()
+        self.canvas.last_png()
     }
 }
 

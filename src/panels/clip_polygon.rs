@@ -1494,7 +1494,7 @@ impl Panel for ClipPolygonPanel {
     }
 
     fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png.as_deref()
+        self.canvas.last_png()
     }
 }
 

@@ -1783,7 +1783,7 @@ impl Panel for PhongPanel {
     }
 
     fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png.as_deref()
+        self.canvas.last_png()
     }
 }
 

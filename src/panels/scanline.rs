@@ -1708,7 +1708,7 @@ impl Panel for ScanlinePanel {
     }
 
     fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png.as_deref()
+        self.canvas.last_png()
     }
 }
 

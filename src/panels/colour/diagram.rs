@@ -106,7 +106,7 @@ impl DiagramCanvas {
 
     /// The diagram as last drawn, PNG-encoded.
     pub fn png(&self) -> Option<&[u8]> {
-        self.texture.last_png.as_deref()
+        self.texture.last_png()
     }
 }
 

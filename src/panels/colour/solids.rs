@@ -591,6 +591,6 @@ impl SolidViews {
 
     /// The cube as last drawn, PNG-encoded.
     pub fn png(&self) -> Option<&[u8]> {
-        self.textures[0].last_png.as_deref()
+        self.textures[0].last_png()
     }
 }

@@ -531,7 +531,7 @@ mod tests {
         let ctx = egui::Context::default();
         let mut canvas = CanvasTexture::default();
         let mut draws = 0;
-        let mut frame = |canvas: &mut CanvasTexture, key: u64, draws: &mut u32| {
+        let frame = |canvas: &mut CanvasTexture, key: u64, draws: &mut u32| {
             let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
                 let rect = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(40.0, 30.0));
                 canvas.show(ui, rect, key, |_| *draws += 1);

@@ -51,7 +51,8 @@ pub const NO_FACE: u32 = u32::MAX;
 // Workers
 
 /// The one threading abstraction: a fixed number of workers, or a single thread (always on
-/// targets without threads). Work items are handed out in order from a shared queue.
+/// targets without threads). Work items go one at a time to a thread pool kept for the whole
+/// program ([`Workers::for_each`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Workers {
     threads: usize,

@@ -1103,7 +1103,7 @@ pub(crate) fn light_batch(
     light_batch_body(b, eye, mat, lights, settings);
 }
 
-/// Which version of the Phong batch kernel [`light_batch`] runs on this CPU: `"avx2"` or
+/// Which version of the Phong batch kernel (`light_batch`) runs on this CPU: `"avx2"` or
 /// `"baseline"` (the same bits either way), for benchmark reports.
 pub fn lighting_kernel() -> &'static str {
     #[cfg(target_arch = "x86_64")]

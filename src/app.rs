@@ -14,6 +14,16 @@ use crate::panels::wtv::WtvPanel;
 use crate::panels::{Env, Panel, PanelId};
 use cg_core::{Format, Lang};
 use serde::{Deserialize, Serialize};
+use std::fmt::Write as _;
+
+/// The app's name, which also names eframe's storage folder.
+pub const APP_ID: &str = "cg-workbench";
+
+/// The narrowest the panel beside the lesson pane gets (points).
+pub const MIN_PANEL_WIDTH: f32 = 540.0;
+
+/// The narrowest lesson pane (points).
+const LESSON_MIN_WIDTH: f32 = 260.0;
 
 /// The storage key of the saved state.
 pub const STATE_KEY: &str = "cg-workbench-state";
@@ -76,6 +86,49 @@ pub struct Saved {
     pub phong: PhongPanel,
 }
 
+impl Saved {
+    /// Bounds every number and list to what the panels support; returns the names of what was
+    /// changed.
+    fn sanitize(&mut self) -> Vec<String> {
+        let mut changed = Vec::new();
+        let mut note = |panel: &str, fields: Vec<&'static str>| {
+            changed.extend(fields.into_iter().map(|f| format!("{panel}.{f}")));
+        };
+        note("settings", self.settings.sanitize());
+        note("bresenham", self.bresenham.sanitize());
+        note("wtv", self.wtv.sanitize());
+        note("clip_line", self.clip_line.sanitize());
+        note("clip_polygon", self.clip_polygon.sanitize());
+        note("clip_homogeneous", self.clip_homogeneous.sanitize());
+        note("scanline", self.scanline.sanitize());
+        note("pipeline", self.pipeline.sanitize());
+        note("colour", self.colour.sanitize());
+        note("phong", self.phong.sanitize());
+        changed
+    }
+}
+
+impl Settings {
+    /// The most decimal places the window shows (the command line's `--decimals` range).
+    pub const MAX_DECIMALS: usize = 12;
+    /// The longest export folder kept.
+    pub const MAX_PATH: usize = 4096;
+
+    /// Bounds the settings; returns the names of the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = Vec::new();
+        if self.decimals > Self::MAX_DECIMALS {
+            self.decimals = Self::MAX_DECIMALS;
+            changed.push("decimals");
+        }
+        if self.export_dir.len() > Self::MAX_PATH || self.export_dir.contains('\0') {
+            self.export_dir = Settings::default().export_dir;
+            changed.push("export_dir");
+        }
+        changed
+    }
+}
+
 /// A message shown for a while in the corner.
 struct Notice {
     text: String,
@@ -122,6 +175,8 @@ pub struct WorkbenchApp {
     lesson_cache: egui_commonmark::CommonMarkCache,
     applied_theme: Option<bool>,
     fonts_installed: bool,
+    /// The lesson shown as a window (when the window is too narrow for the pane).
+    lesson_window: bool,
 }
 
 impl Default for WorkbenchApp {
@@ -156,32 +211,63 @@ impl WorkbenchApp {
             lesson_cache: egui_commonmark::CommonMarkCache::default(),
             applied_theme: None,
             fonts_installed: false,
+            lesson_window: false,
         }
     }
 
-    /// Restores the saved state from its JSON text; unreadable text gives the defaults and a
-    /// notice, so nothing crashes and the user knows why the inputs are gone.
+    /// Restores the saved state from its JSON text. The text is untrusted: a field that does
+    /// not read gets its default, every list and number is bounded to what its panel supports
+    /// (see each panel's `sanitize`), and a notice names what was reset, so nothing crashes,
+    /// nothing hangs and the user knows why an input changed.
     pub fn from_state_text(text: Option<&str>) -> Self {
-        match text {
-            None => Self::default(),
-            Some(t) => match serde_json::from_str::<Saved>(t) {
-                Ok(saved) => Self::from_saved(saved),
-                Err(e) => {
-                    let mut app = Self::default();
-                    app.pending_notice.push((
-                        format!(
-                            "{} ({e})",
-                            app.settings.lang.pick(
-                                "The saved state could not be read; the defaults are restored",
-                                "Der gespeicherte Zustand war nicht lesbar; die Voreinstellungen wurden wiederhergestellt"
-                            )
-                        ),
-                        true,
-                    ));
-                    app
-                }
-            },
+        let Some(text) = text else {
+            return Self::default();
+        };
+        let lang_hint = Settings::default().lang;
+        let Ok(serde_json::Value::Object(root)) = serde_json::from_str::<serde_json::Value>(text)
+        else {
+            let mut app = Self::default();
+            app.pending_notice
+                .push((unreadable_notice(lang_hint, None), true));
+            return app;
+        };
+        let mut reset = Vec::new();
+        let field = |name: &str| root.get(name).cloned();
+        let settings: Settings = lenient(field("settings"), "settings", &mut reset);
+        let mut saved = Saved {
+            bresenham: lenient(field("bresenham"), "bresenham", &mut reset),
+            wtv: lenient(field("wtv"), "wtv", &mut reset),
+            clip_line: lenient(field("clip_line"), "clip_line", &mut reset),
+            clip_polygon: lenient(field("clip_polygon"), "clip_polygon", &mut reset),
+            clip_homogeneous: lenient(field("clip_homogeneous"), "clip_homogeneous", &mut reset),
+            scanline: lenient(field("scanline"), "scanline", &mut reset),
+            pipeline: lenient(field("pipeline"), "pipeline", &mut reset),
+            colour: lenient(field("colour"), "colour", &mut reset),
+            phong: lenient(field("phong"), "phong", &mut reset),
+            settings,
+        };
+        reset.extend(saved.sanitize());
+        let lang = saved.settings.lang;
+        let mut app = Self::from_saved(saved);
+        if !reset.is_empty() {
+            app.pending_notice
+                .push((unreadable_notice(lang, Some(&reset)), true));
         }
+        app
+    }
+
+    /// The notice for a saved state file that eframe could not read at all (its storage then
+    /// hands over nothing): the file exists and is not empty, but holds no state.
+    pub fn note_unreadable_file(&mut self, path: &std::path::Path) {
+        let lang = self.settings.lang;
+        self.pending_notice.push((
+            format!(
+                "{} ({})",
+                unreadable_notice(lang, None),
+                escape_line(&path.display().to_string())
+            ),
+            true,
+        ));
     }
 
     /// The state as JSON text.
@@ -220,6 +306,16 @@ impl WorkbenchApp {
             .trace()
             .map(|t| serde_json::to_value(t).unwrap_or_default())
             .unwrap_or_default()
+    }
+
+    /// How many notices wait for the next frame (for tests of the loader).
+    pub fn pending_notice_count(&self) -> usize {
+        self.pending_notice.len()
+    }
+
+    /// The shown panel's canvas as last drawn, PNG-encoded (for export and tests).
+    pub fn shown_canvas_png(&self) -> Option<&[u8]> {
+        self.panel().canvas_png()
     }
 
     fn panel_mut(&mut self) -> &mut dyn Panel {
@@ -621,12 +717,55 @@ impl WorkbenchApp {
             .resizable(false)
             .exact_size(200.0)
             .show(ui, |ui| self.nav_ui(ui));
-        if self.settings.show_lesson {
+        // The lesson pane takes what the panel can spare: the panel keeps MIN_PANEL_WIDTH (room
+        // for its canvas and the trace views below it); with less room the pane stays closed.
+        let spare = ui.available_rect_before_wrap().width() - MIN_PANEL_WIDTH;
+        // With less room the pane folds into a strip at the right edge whose button opens the
+        // lesson as a window above the panel.
+        if self.settings.show_lesson && spare >= LESSON_MIN_WIDTH {
+            self.lesson_window = false;
             egui::Panel::right("lesson")
                 .resizable(true)
-                .default_size(380.0)
-                .min_size(260.0)
+                .default_size(380.0_f32.min(spare))
+                .size_range(LESSON_MIN_WIDTH..=spare)
                 .show(ui, |ui| self.lesson_ui(ui));
+        } else if self.settings.show_lesson {
+            let lang = self.settings.lang;
+            egui::Panel::right("lesson-strip")
+                .resizable(false)
+                .exact_size(34.0)
+                .show(ui, |ui| {
+                    ui.add_space(6.0);
+                    let label = lang.pick("Lesson", "Lektion");
+                    let tip = if self.lesson_window {
+                        lang.pick("close the lesson window", "Lektionsfenster schließen")
+                    } else {
+                        lang.pick(
+                            "open the lesson (the window is too narrow for it beside the panel)",
+                            "Lektion öffnen (das Fenster ist zu schmal für sie neben dem Panel)",
+                        )
+                    };
+                    if ui
+                        .add(egui::Button::selectable(self.lesson_window, "📖"))
+                        .on_hover_text(format!("{label}: {tip}"))
+                        .clicked()
+                    {
+                        self.lesson_window = !self.lesson_window;
+                    }
+                });
+            if self.lesson_window {
+                let mut open = true;
+                let height = ctx.content_rect().height() - 80.0;
+                egui::Window::new(lang.pick("Lesson", "Lektion"))
+                    .id(egui::Id::unique("lesson-window"))
+                    .open(&mut open)
+                    .anchor(egui::Align2::RIGHT_TOP, egui::vec2(-44.0, 40.0))
+                    .default_width(LESSON_MIN_WIDTH + 80.0)
+                    .max_height(height.max(200.0))
+                    .resizable(true)
+                    .show(&ctx, |ui| self.lesson_ui(ui));
+                self.lesson_window &= open;
+            }
         }
         let env = Env {
             lang: self.settings.lang,
@@ -637,6 +776,96 @@ impl WorkbenchApp {
         self.shortcuts_ui(&ctx);
         self.notices_ui(&ctx);
     }
+}
+
+/// The most fields a notice names before it says "and N more".
+const NOTICE_FIELDS: usize = 6;
+
+/// The notice for a saved state that was unreadable as a whole (`fields` is `None`) or in the
+/// named fields.
+fn unreadable_notice(lang: Lang, fields: Option<&[String]>) -> String {
+    match fields {
+        None => lang
+            .pick(
+                "The saved state could not be read; the defaults are restored",
+                "Der gespeicherte Zustand war nicht lesbar; die Voreinstellungen wurden wiederhergestellt",
+            )
+            .to_string(),
+        Some(fields) => {
+            let mut list = fields
+                .iter()
+                .take(NOTICE_FIELDS)
+                .map(|f| escape_line(f))
+                .collect::<Vec<_>>()
+                .join(", ");
+            if fields.len() > NOTICE_FIELDS {
+                let more = fields.len() - NOTICE_FIELDS;
+                let _ = match lang {
+                    Lang::En => write!(list, " and {more} more"),
+                    Lang::De => write!(list, " und {more} weitere"),
+                };
+            }
+            format!(
+                "{}: {list}",
+                lang.pick(
+                    "Parts of the saved state were unreadable or out of range and were reset",
+                    "Teile des gespeicherten Zustands waren nicht lesbar oder außerhalb des Bereichs und wurden zurückgesetzt",
+                )
+            )
+        }
+    }
+}
+
+/// `text` on one line, at most 80 characters: control characters escaped, the rest cut with an
+/// ellipsis (a crafted field name must not flood the notice).
+fn escape_line(text: &str) -> String {
+    let escaped: String = text.chars().flat_map(char::escape_default).collect();
+    if escaped.chars().count() > 80 {
+        let mut cut: String = escaped.chars().take(79).collect();
+        cut.push('…');
+        cut
+    } else {
+        escaped
+    }
+}
+
+/// `value` read as a `T`, field by field: the whole value when it reads, else the default with
+/// every field of `value` that reads on its own; the names of the fields that did not read go to
+/// `reset` as `name.field` (or `name` when `value` is no object at all).
+fn lenient<T>(value: Option<serde_json::Value>, name: &str, reset: &mut Vec<String>) -> T
+where
+    T: Default + Serialize + serde::de::DeserializeOwned,
+{
+    let Some(value) = value else {
+        return T::default();
+    };
+    if let Ok(t) = serde_json::from_value::<T>(value.clone()) {
+        return t;
+    }
+    let serde_json::Value::Object(saved) = value else {
+        reset.push(name.to_string());
+        return T::default();
+    };
+    let Ok(serde_json::Value::Object(mut merged)) = serde_json::to_value(T::default()) else {
+        reset.push(name.to_string());
+        return T::default();
+    };
+    for (key, v) in saved {
+        if !merged.contains_key(&key) {
+            continue; // unknown fields are ignored, as serde does
+        }
+        let before = merged.insert(key.clone(), v);
+        if serde_json::from_value::<T>(serde_json::Value::Object(merged.clone())).is_err() {
+            if let Some(b) = before {
+                merged.insert(key.clone(), b);
+            }
+            reset.push(format!("{name}.{key}"));
+        }
+    }
+    serde_json::from_value(serde_json::Value::Object(merged)).unwrap_or_else(|_| {
+        reset.push(name.to_string());
+        T::default()
+    })
 }
 
 fn write_file(path: &str, bytes: &[u8], lang: Lang) -> (String, bool) {
@@ -679,6 +908,13 @@ impl eframe::App for WorkbenchApp {
     }
 }
 
+/// Whether eframe's state file at `file` exists but held nothing readable: called only when
+/// eframe gave no state, so a file that is there (even an empty one) was unreadable. A file
+/// that is not there is a first start.
+pub fn saved_file_unreadable(file: &std::path::Path) -> bool {
+    file.exists()
+}
+
 /// Opens the window, painted by `painter`.
 pub fn run(painter: crate::cli::Painter) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
@@ -697,11 +933,20 @@ pub fn run(painter: crate::cli::Painter) -> anyhow::Result<()> {
         crate::cli::Painter::Wgpu => "glow",
     };
     eframe::run_native(
-        "cg-workbench",
+        APP_ID,
         options,
         Box::new(|cc| {
             let text = cc.storage.and_then(|s| s.get_string(STATE_KEY));
-            Ok(Box::new(WorkbenchApp::from_state_text(text.as_deref())))
+            let mut app = WorkbenchApp::from_state_text(text.as_deref());
+            // eframe hands over nothing when it cannot read its file at all (truncated, empty,
+            // garbage): say so instead of starting silently with the defaults.
+            if text.is_none()
+                && let Some(file) = eframe::storage_dir(APP_ID).map(|d| d.join("app.ron"))
+                && saved_file_unreadable(&file)
+            {
+                app.note_unreadable_file(&file);
+            }
+            Ok(Box::new(app))
         }),
     )
     .map_err(|e| anyhow::anyhow!("cannot open the window: {e} (try --painter {other})"))
@@ -721,6 +966,39 @@ mod tests {
         assert_eq!(back.settings, app.settings);
         assert_eq!(back.bresenham.input.to, [7, -3]);
         assert!(back.pending_notice.is_empty());
+    }
+
+    #[test]
+    fn a_bad_field_falls_back_alone_and_is_named() {
+        let mut app = WorkbenchApp::default();
+        app.settings.lang = Lang::En;
+        app.bresenham.input.to = [7, -3];
+        app.scanline.closed = false;
+        let mut v: serde_json::Value = serde_json::from_str(&app.state_text()).unwrap();
+        v["scanline"]["vertices"] = serde_json::json!("not a list");
+        v["settings"]["decimals"] = serde_json::json!(70_000);
+        let back = WorkbenchApp::from_state_text(Some(&v.to_string()));
+        // The other fields of the same panel, and the other panels, are kept.
+        assert_eq!(back.bresenham.input.to, [7, -3]);
+        assert!(!back.scanline.closed);
+        assert_eq!(back.scanline.vertices, ScanlinePanel::default().vertices);
+        assert_eq!(back.settings.lang, Lang::En);
+        assert_eq!(back.settings.decimals, Settings::MAX_DECIMALS);
+        assert_eq!(back.pending_notice.len(), 1);
+        let (text, error) = &back.pending_notice[0];
+        assert!(*error);
+        assert!(text.contains("scanline.vertices"), "{text}");
+        assert!(text.contains("settings.decimals"), "{text}");
+        assert!(text.starts_with("Parts of the saved state"), "{text}");
+    }
+
+    #[test]
+    fn the_notice_is_one_line_and_bounded() {
+        let fields: Vec<String> = (0..20).map(|i| format!("a\nb{i}")).collect();
+        let t = unreadable_notice(Lang::De, Some(&fields));
+        assert!(!t.contains('\n'));
+        assert!(t.ends_with("und 14 weitere"), "{t}");
+        assert_eq!(escape_line(&"x".repeat(200)).chars().count(), 80);
     }
 
     #[test]

@@ -195,10 +195,20 @@ impl Painter {
     }
 
     /// Fills an axis-aligned rectangle given by two corners.
+    ///
+    /// The rectangle is cut to the pixmap first: tiny-skia's anti-aliased fill trips over
+    /// rectangles that reach far outside it (a debug assertion in its hairline blitter), and
+    /// what lies outside is not drawn anyway.
     pub fn rect(&mut self, a: [f32; 2], b: [f32; 2], color: Color) {
         let (x, y) = (a[0].min(b[0]), a[1].min(b[1]));
         let (w, h) = ((a[0] - b[0]).abs(), (a[1] - b[1]).abs());
-        if let Some(r) = tiny_skia::Rect::from_xywh(x, y, w.max(0.5), h.max(0.5)) {
+        let (w, h) = (w.max(0.5), h.max(0.5));
+        let (x0, y0) = (x.max(0.0), y.max(0.0));
+        let (x1, y1) = ((x + w).min(self.width()), (y + h).min(self.height()));
+        if !(x1 > x0 && y1 > y0) {
+            return;
+        }
+        if let Some(r) = tiny_skia::Rect::from_ltrb(x0, y0, x1, y1) {
             self.pixmap
                 .fill_rect(r, &paint(color), Transform::identity(), None);
         }
@@ -431,6 +441,19 @@ impl Painter {
     }
 }
 
+/// `v` kept inside `[lo, hi]`; when the space is too small for the range (`lo > hi`, a label
+/// wider than a tiny canvas) the middle of the two. Never panics, unlike `f32::clamp`; a NaN
+/// bound or value gives the other bound or `lo`.
+pub fn fit_within(v: f32, lo: f32, hi: f32) -> f32 {
+    if lo > hi {
+        return f32::midpoint(lo, hi);
+    }
+    if v.is_nan() {
+        return lo;
+    }
+    v.max(lo).min(hi)
+}
+
 /// A colour with a new alpha.
 pub fn with_alpha(c: Color, a: f32) -> Color {
     let mut c = c;
@@ -523,6 +546,17 @@ pub fn upload(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fit_within_never_panics_and_clamps() {
+        let same = |a: f32, b: f32| a.to_bits() == b.to_bits();
+        assert!(same(fit_within(5.0, 0.0, 10.0), 5.0));
+        assert!(same(fit_within(-1.0, 0.0, 10.0), 0.0));
+        assert!(same(fit_within(11.0, 0.0, 10.0), 10.0));
+        // The crash of the scanline panel: min 10, max 7.
+        assert!(same(fit_within(3.0, 10.0, 7.0), 8.5));
+        assert!(same(fit_within(f32::NAN, 1.0, 2.0), 1.0));
+    }
 
     /// The export PNG is encoded only when asked for, from the last drawing, and again after a
     /// redraw; the texture is updated in place while its size stays.

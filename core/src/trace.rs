@@ -94,6 +94,9 @@ impl Value {
     }
 }
 
+/// The most decimal places [`format_decimal`] writes, whatever it is asked for.
+pub const MAX_FORMAT_DECIMALS: usize = 1074;
+
 /// Formats `x` with at most `decimals` places, trailing zeros dropped, `-0` as `0`.
 pub fn format_decimal(x: f64, decimals: usize) -> String {
     if !x.is_finite() {
@@ -105,6 +108,8 @@ pub fn format_decimal(x: f64, decimals: usize) -> String {
             "−∞".into()
         };
     }
+    // A format precision above 65 535 panics; no f64 has more than 1 074 meaningful places.
+    let decimals = decimals.min(MAX_FORMAT_DECIMALS);
     let mut s = format!("{x:.decimals$}");
     if s.contains('.') {
         while s.ends_with('0') {

@@ -498,3 +498,17 @@ impl Stepped for BresenhamPanel {
         }
     }
 }
+
+impl BresenhamPanel {
+    /// Bounds a saved state to what the controls produce; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        for v in [&mut self.input.from, &mut self.input.to] {
+            for c in v.iter_mut() {
+                super::bounds::int(c, -999, 999, "input", &mut changed);
+            }
+        }
+        changed.dedup();
+        changed
+    }
+}

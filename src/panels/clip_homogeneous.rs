@@ -288,7 +288,10 @@ impl ClipHomogeneousPanel {
         let full = ui.available_rect_before_wrap();
         let n = self.names().len() as f32;
         let strip_h = if self.run().is_some() {
-            (34.0 + 21.0 * (n + 2.0)).min(full.height() * 0.4)
+            // The canvas keeps its minimum height; the table gets the rest.
+            (34.0 + 21.0 * (n + 2.0))
+                .min(full.height() * 0.4)
+                .min((full.height() - super::MIN_CANVAS.y).max(0.0))
         } else {
             0.0
         };
@@ -1138,5 +1141,19 @@ impl Stepped for ClipHomogeneousPanel {
             Region::Controls => self.controls_ui(ui, lang),
             Region::Canvas(step) => self.canvas_ui(ui, step, lang),
         }
+    }
+}
+
+impl ClipHomogeneousPanel {
+    /// Bounds a saved state to the core's coordinate range; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        super::bounds::rationals(
+            self.vertices.iter_mut().flatten(),
+            cg_core::clip::MAX_COORD,
+            "vertices",
+            &mut changed,
+        );
+        changed
     }
 }

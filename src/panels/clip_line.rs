@@ -69,7 +69,8 @@ impl ClipLinePanel {
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = self.input;
         ui.vertical(|ui| {
-            ui.horizontal(|ui| {
+            // Wrapped: on a laptop screen the second point must not run off the right edge.
+            ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(lang.pick("Window", "Fenster")).strong());
                 for (i, n) in ["x_min", "y_min", "x_max", "y_max"].iter().enumerate() {
                     rational_edit(
@@ -712,5 +713,23 @@ impl Stepped for ClipLinePanel {
             Region::Controls => self.controls_ui(ui, lang),
             Region::Canvas(step) => self.canvas_ui(ui, step, lang),
         }
+    }
+}
+
+impl ClipLinePanel {
+    /// Bounds a saved state to the core's coordinate range; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        super::bounds::rationals(
+            self.input
+                .window
+                .iter_mut()
+                .chain(self.input.from.iter_mut())
+                .chain(self.input.to.iter_mut()),
+            cg_core::clip::MAX_COORD,
+            "input",
+            &mut changed,
+        );
+        changed
     }
 }

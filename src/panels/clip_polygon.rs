@@ -426,7 +426,11 @@ impl ClipPolygonPanel {
         let full = ui.available_rect_before_wrap();
         let strip_h = match (self.dragging, self.strip_h) {
             (Some(_), Some(h)) => h,
-            _ => self.lists_height().min(full.height() * 0.4),
+            // The canvas keeps its minimum height; the lists get the rest.
+            _ => self
+                .lists_height()
+                .min(full.height() * 0.4)
+                .min((full.height() - super::MIN_CANVAS.y).max(0.0)),
         };
         self.strip_h = Some(strip_h);
         let rect = egui::Rect::from_min_max(full.min, egui::pos2(full.max.x, full.max.y - strip_h));
@@ -490,9 +494,12 @@ impl ClipPolygonPanel {
             && near(pos).is_none()
         {
             let q = snapped(pos);
-            match (self.kind, self.edit) {
-                (ClipKind::Convex, EditTarget::Clip) => self.clip_polygon.push(q),
-                _ => self.subject.push(q),
+            let list = match (self.kind, self.edit) {
+                (ClipKind::Convex, EditTarget::Clip) => &mut self.clip_polygon,
+                _ => &mut self.subject,
+            };
+            if list.len() < Self::MAX_VERTICES {
+                list.push(q);
             }
             self.edited();
         }
@@ -1522,5 +1529,38 @@ impl Stepped for ClipPolygonPanel {
             Region::Controls => self.controls_ui(ui, lang),
             Region::Canvas(step) => self.canvas_ui(ui, step, lang),
         }
+    }
+}
+
+impl ClipPolygonPanel {
+    /// The most vertices the panel's subject and clip polygon take.
+    pub const MAX_VERTICES: usize = 64;
+
+    /// Bounds a saved state to what the panel supports; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        super::bounds::len(
+            &mut self.subject,
+            Self::MAX_VERTICES,
+            "subject",
+            &mut changed,
+        );
+        super::bounds::len(
+            &mut self.clip_polygon,
+            Self::MAX_VERTICES,
+            "clip_polygon",
+            &mut changed,
+        );
+        super::bounds::rationals(
+            self.subject
+                .iter_mut()
+                .chain(self.clip_polygon.iter_mut())
+                .flatten()
+                .chain(self.window.iter_mut()),
+            cg_core::clip::MAX_COORD,
+            "coordinates",
+            &mut changed,
+        );
+        changed
     }
 }

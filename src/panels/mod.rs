@@ -159,8 +159,47 @@ pub enum Region {
     Canvas(usize),
 }
 
+/// The room the canvas keeps in a panel, in points, however small the window: the picture is
+/// the point of a panel, so the side texts scroll and the tables shrink before it does.
+pub const MIN_CANVAS: egui::Vec2 = egui::vec2(320.0, 220.0);
+
+/// What a panel's frame and separators take around the canvas (points): the central panel's
+/// margins on both sides and a little air.
+const FRAME: f32 = 24.0;
+
+/// The narrowest the explanation and pseudocode column on the right may be; below that (plus
+/// [`MIN_CANVAS`]) the column moves into the bottom panel beside the tables.
+const TRACE_MIN_WIDTH: f32 = 300.0;
+
+/// Whether a panel of `width` points has room for the trace column on the right of the canvas.
+pub fn trace_column_beside(width: f32) -> bool {
+    width >= TRACE_MIN_WIDTH + MIN_CANVAS.x + FRAME
+}
+
+/// The size range of a bottom panel when `height` points are left below the controls: at most
+/// what leaves the canvas [`MIN_CANVAS`] high, at least a player row.
+pub fn bottom_range(height: f32, preferred_min: f32) -> egui::Rangef {
+    let max = (height - MIN_CANVAS.y - FRAME).max(60.0);
+    egui::Rangef::new(preferred_min.min(max), max)
+}
+
+/// The tallest the controls on top of a panel of `height` points get before they scroll: what
+/// leaves the canvas its minimum and the bottom panel a player row and a few table rows.
+pub fn controls_max_height(height: f32) -> f32 {
+    (height - MIN_CANVAS.y - 120.0 - 2.0 * FRAME).max(48.0)
+}
+
+/// The size range of a side panel (inputs, side views) when `width` points are left beside
+/// it: at most what leaves the canvas [`MIN_CANVAS`] wide (but never under 160 points, the
+/// narrowest a side panel is of use), at least `preferred_min` where that fits.
+pub fn side_range(width: f32, preferred_min: f32) -> egui::Rangef {
+    let max = (width - MIN_CANVAS.x - FRAME).max(160.0);
+    egui::Rangef::new(preferred_min.min(max), max)
+}
+
 /// The shared layout: controls on top, trace views on the right, player and tables at the
-/// bottom, canvas in the middle. `region` fills the controls and the canvas.
+/// bottom, canvas in the middle. `region` fills the controls and the canvas. In a narrow panel
+/// the trace views share the bottom panel with the tables, so the canvas keeps its room.
 pub fn layout(
     ui: &mut egui::Ui,
     salt: &str,
@@ -175,25 +214,38 @@ pub fn layout(
     player.tick(ui.ctx(), len);
     let step = player.step;
 
+    // Many controls (a long vertex list) scroll instead of pushing the canvas off the panel.
+    let controls_max = controls_max_height(ui.available_rect_before_wrap().height());
     egui::Panel::top(format!("{salt}-controls")).show(ui, |ui| {
-        ui.add_space(4.0);
-        ui.horizontal_wrapped(|ui| region(Region::Controls, ui));
-        if let Some(e) = error {
-            ui.add_space(2.0);
-            ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {e}"));
-        }
-        ui.add_space(4.0);
+        egui::ScrollArea::vertical()
+            .id_salt(format!("{salt}-controls-scroll"))
+            .max_height(controls_max)
+            // The panel offers only last frame's height: without this the area would keep it.
+            .min_scrolled_height(controls_max)
+            .show(ui, |ui| {
+                ui.add_space(4.0);
+                ui.horizontal_wrapped(|ui| region(Region::Controls, ui));
+                if let Some(e) = error {
+                    ui.add_space(2.0);
+                    ui.colored_label(ui.visuals().error_fg_color, format!("⚠ {e}"));
+                }
+                ui.add_space(4.0);
+            });
     });
 
+    let room = ui.available_rect_before_wrap().size();
+    let beside = trace_column_beside(room.x);
+    let range = bottom_range(room.y, 120.0);
     let mut jump = None;
     egui::Panel::bottom(format!("{salt}-tables"))
         .resizable(true)
-        .default_size(230.0)
-        .min_size(120.0)
+        // A short window gives the tables a smaller share at first (they scroll).
+        .default_size((230.0_f32.min(room.y * 0.36)).clamp(range.min, range.max))
+        .size_range(range)
         .show(ui, |ui| {
             ui.add_space(4.0);
             let before = player.step;
-            ui.horizontal(|ui| player.ui(ui, len, env.lang));
+            ui.horizontal_wrapped(|ui| player.ui(ui, len, env.lang));
             if player.step != before {
                 // The views above were drawn for the old step.
                 ui.ctx().request_repaint();
@@ -202,74 +254,23 @@ pub fn layout(
             let Some(t) = trace else {
                 return;
             };
-            let current_row = t.steps.get(step).and_then(|s| s.row);
-            // The tables live in exactly the rest of the panel: a panel takes the height of its
-            // content, so a table that is taller for one frame (a new table's sizing pass) would
-            // grow the panel for good and shrink the canvas from step to step.
-            let rect = ui.available_rect_before_wrap();
-            let mut tables_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-            tables_ui.shrink_clip_rect(rect);
-            ui.advance_cursor_after_rect(rect);
-            let ui = &mut tables_ui;
-            let step_tables = t
-                .steps
-                .get(step)
-                .map(|s| s.tables.as_slice())
-                .unwrap_or_default();
-            egui::ScrollArea::horizontal()
-                .id_salt(format!("{salt}-tables-h"))
-                .show(ui, |ui| {
-                    ui.horizontal_top(|ui| {
-                        ui.vertical(|ui| {
-                            // Titles never wrap: a table's own width decides the column's.
-                            ui.add(
-                                egui::Label::new(
-                                    egui::RichText::new(cg_core::i18n::text(
-                                        &t.table.title,
-                                        env.lang,
-                                    ))
-                                    .strong(),
-                                )
-                                .extend(),
-                            );
-                            if let Some(s) = trace_view::table_ui_fill(
-                                ui,
-                                &t.table,
-                                current_row,
-                                env.decimals,
-                                env.lang,
-                                player.playing,
-                                step_tables.is_empty(),
-                            ) {
-                                jump = Some(s);
-                            }
-                        });
-                        for table in step_tables {
-                            ui.separator();
-                            ui.vertical(|ui| {
-                                ui.add(
-                                    egui::Label::new(
-                                        egui::RichText::new(cg_core::i18n::text(
-                                            &table.title,
-                                            env.lang,
-                                        ))
-                                        .strong(),
-                                    )
-                                    .extend(),
-                                );
-                                trace_view::table_ui_fill(
-                                    ui,
-                                    table,
-                                    None,
-                                    env.decimals,
-                                    env.lang,
-                                    false,
-                                    false,
-                                );
-                            });
-                        }
-                    });
-                });
+            if beside {
+                jump = tables_ui(ui, salt, t, step, player.playing, env);
+            } else {
+                let rect = ui.available_rect_before_wrap();
+                let split = (rect.width() * 0.45).round();
+                let left =
+                    egui::Rect::from_min_max(rect.min, egui::pos2(rect.min.x + split, rect.max.y));
+                let right =
+                    egui::Rect::from_min_max(egui::pos2(left.max.x + 8.0, rect.min.y), rect.max);
+                let mut left_ui = ui.new_child(egui::UiBuilder::new().max_rect(left));
+                left_ui.shrink_clip_rect(left);
+                trace_views_ui(&mut left_ui, salt, t, step, env);
+                let mut right_ui = ui.new_child(egui::UiBuilder::new().max_rect(right));
+                right_ui.shrink_clip_rect(right);
+                jump = tables_ui(&mut right_ui, salt, t, step, player.playing, env);
+                ui.advance_cursor_after_rect(rect);
+            }
         });
     if let Some(s) = jump {
         player.step = s;
@@ -277,47 +278,120 @@ pub fn layout(
         ui.ctx().request_repaint();
     }
 
-    egui::Panel::right(format!("{salt}-trace"))
-        .resizable(true)
-        .default_size(420.0)
-        .min_size(300.0)
-        .show(ui, |ui| {
-            // As with the tables: a long value must not widen the panel for good.
-            let rect = ui.available_rect_before_wrap();
-            let mut trace_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
-            trace_ui.shrink_clip_rect(rect);
-            ui.advance_cursor_after_rect(rect);
-            let ui = &mut trace_ui;
-            egui::ScrollArea::vertical()
-                .id_salt(format!("{salt}-trace-scroll"))
-                .show(ui, |ui| {
-                    let Some(t) = trace else {
-                        return;
-                    };
-                    ui.add_space(6.0);
-                    ui.label(
-                        egui::RichText::new(env.lang.pick("Explanation", "Erklärung")).strong(),
-                    );
-                    trace_view::explanation_ui(ui, t, step, env.lang, env.decimals);
-                    ui.add_space(6.0);
-                    ui.label(
-                        egui::RichText::new(env.lang.pick("Pseudocode", "Pseudocode")).strong(),
-                    );
-                    trace_view::pseudocode_ui(ui, t, step, env.lang);
-                    ui.add_space(6.0);
-                    ui.label(egui::RichText::new(env.lang.pick("Variables", "Variablen")).strong());
-                    trace_view::variables_in_ui(ui, t, step, env.decimals, Some(env.lang));
-                    if !t.summary.is_empty() {
-                        ui.add_space(6.0);
-                        ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
-                        for m in &t.summary {
-                            ui.label(format!("• {}", m.render_with(env.lang, env.decimals)));
-                        }
-                    }
-                });
-        });
+    if beside {
+        egui::Panel::right(format!("{salt}-trace"))
+            .resizable(true)
+            // Narrower at first in a narrow panel, so the canvas gets more than its minimum.
+            .default_size((room.x - 440.0).clamp(TRACE_MIN_WIDTH, 420.0))
+            .size_range(TRACE_MIN_WIDTH..=(room.x - MIN_CANVAS.x - FRAME))
+            .show(ui, |ui| {
+                if let Some(t) = trace {
+                    trace_views_ui(ui, salt, t, step, env);
+                }
+            });
+    }
 
     egui::CentralPanel::default().show(ui, |ui| region(Region::Canvas(step), ui));
+}
+
+/// The trace table and the step's own tables side by side, filling exactly the rest of `ui`;
+/// returns the step of a clicked row.
+fn tables_ui(
+    ui: &mut egui::Ui,
+    salt: &str,
+    t: &Trace,
+    step: usize,
+    playing: bool,
+    env: Env,
+) -> Option<usize> {
+    let mut jump = None;
+    let current_row = t.steps.get(step).and_then(|s| s.row);
+    // The tables live in exactly the rest of the panel: a panel takes the height of its
+    // content, so a table that is taller for one frame (a new table's sizing pass) would
+    // grow the panel for good and shrink the canvas from step to step.
+    let rect = ui.available_rect_before_wrap();
+    let mut tables_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+    tables_ui.shrink_clip_rect(rect);
+    ui.advance_cursor_after_rect(rect);
+    let ui = &mut tables_ui;
+    let step_tables = t
+        .steps
+        .get(step)
+        .map(|s| s.tables.as_slice())
+        .unwrap_or_default();
+    let title = |ui: &mut egui::Ui, text: &str| {
+        // Titles never wrap: a table's own width decides the column's.
+        ui.add(
+            egui::Label::new(egui::RichText::new(cg_core::i18n::text(text, env.lang)).strong())
+                .extend(),
+        );
+    };
+    egui::ScrollArea::horizontal()
+        .id_salt(format!("{salt}-tables-h"))
+        .show(ui, |ui| {
+            ui.horizontal_top(|ui| {
+                ui.vertical(|ui| {
+                    title(ui, &t.table.title);
+                    if let Some(s) = trace_view::table_ui_fill(
+                        ui,
+                        &t.table,
+                        current_row,
+                        env.decimals,
+                        env.lang,
+                        playing,
+                        step_tables.is_empty(),
+                    ) {
+                        jump = Some(s);
+                    }
+                });
+                for table in step_tables {
+                    ui.separator();
+                    ui.vertical(|ui| {
+                        title(ui, &table.title);
+                        trace_view::table_ui_fill(
+                            ui,
+                            table,
+                            None,
+                            env.decimals,
+                            env.lang,
+                            false,
+                            false,
+                        );
+                    });
+                }
+            });
+        });
+    jump
+}
+
+/// Explanation, pseudocode, variables and result of `step`, scrolling inside exactly the rest
+/// of `ui` (a long value must not widen its panel for good).
+fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: Env) {
+    let rect = ui.available_rect_before_wrap();
+    let mut trace_ui = ui.new_child(egui::UiBuilder::new().max_rect(rect));
+    trace_ui.shrink_clip_rect(rect);
+    ui.advance_cursor_after_rect(rect);
+    let ui = &mut trace_ui;
+    egui::ScrollArea::vertical()
+        .id_salt(format!("{salt}-trace-scroll"))
+        .show(ui, |ui| {
+            ui.add_space(6.0);
+            ui.label(egui::RichText::new(env.lang.pick("Explanation", "Erklärung")).strong());
+            trace_view::explanation_ui(ui, t, step, env.lang, env.decimals);
+            ui.add_space(6.0);
+            ui.label(egui::RichText::new(env.lang.pick("Pseudocode", "Pseudocode")).strong());
+            trace_view::pseudocode_ui(ui, t, step, env.lang);
+            ui.add_space(6.0);
+            ui.label(egui::RichText::new(env.lang.pick("Variables", "Variablen")).strong());
+            trace_view::variables_in_ui(ui, t, step, env.decimals, Some(env.lang));
+            if !t.summary.is_empty() {
+                ui.add_space(6.0);
+                ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
+                for m in &t.summary {
+                    ui.label(format!("• {}", m.render_with(env.lang, env.decimals)));
+                }
+            }
+        });
 }
 
 /// A panel whose `ui` is the shared layout around one cached run (see [`stepped_ui`]).
@@ -372,4 +446,114 @@ pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -
             }
         });
     chosen
+}
+
+/// Bounds for a saved state: each records the field's name in `changed` when it had to change
+/// a value (the app names them in its notice).
+pub mod bounds {
+    use cg_core::Rational;
+
+    /// Keeps at most `max` items of `list`.
+    pub fn len<T>(
+        list: &mut Vec<T>,
+        max: usize,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        if list.len() > max {
+            list.truncate(max);
+            changed.push(field);
+        }
+    }
+
+    /// Gives `list` at least `min` items, else `fallback`.
+    pub fn at_least<T>(
+        list: &mut Vec<T>,
+        min: usize,
+        fallback: impl FnOnce() -> Vec<T>,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        if list.len() < min {
+            *list = fallback();
+            changed.push(field);
+        }
+    }
+
+    /// Keeps `x` inside `lo..=hi`; a NaN or infinity becomes `default`.
+    pub fn float(
+        x: &mut f64,
+        lo: f64,
+        hi: f64,
+        default: f64,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        let bounded = if x.is_finite() {
+            x.clamp(lo, hi)
+        } else {
+            default
+        };
+        if bounded.to_bits() != x.to_bits() {
+            *x = bounded;
+            changed.push(field);
+        }
+    }
+
+    /// [`float`] for an `f32` (exact: every `f32` is an `f64`).
+    pub fn float32(
+        x: &mut f32,
+        lo: f32,
+        hi: f32,
+        default: f32,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        let mut wide = f64::from(*x);
+        float(
+            &mut wide,
+            lo.into(),
+            hi.into(),
+            default.into(),
+            field,
+            changed,
+        );
+        *x = wide as f32;
+    }
+
+    /// Keeps an integer inside `lo..=hi`.
+    pub fn int<T: Ord + Copy>(
+        x: &mut T,
+        lo: T,
+        hi: T,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        let bounded = (*x).max(lo).min(hi);
+        if bounded != *x {
+            *x = bounded;
+            changed.push(field);
+        }
+    }
+
+    /// Keeps exact coordinates inside `±limit`.
+    pub fn rationals<'a>(
+        values: impl IntoIterator<Item = &'a mut Rational>,
+        limit: i64,
+        field: &'static str,
+        changed: &mut Vec<&'static str>,
+    ) {
+        let (lo, hi) = (Rational::int(-limit), Rational::int(limit));
+        let mut any = false;
+        for r in values {
+            let bounded = (*r).max(lo).min(hi);
+            if bounded != *r {
+                *r = bounded;
+                any = true;
+            }
+        }
+        if any {
+            changed.push(field);
+        }
+    }
 }

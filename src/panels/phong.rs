@@ -806,7 +806,8 @@ impl PhongPanel {
 /// Gouraud view small beside them on a wide canvas, below them on a narrow one.
 fn views_layout(width: f32, height: f32, ppp: f32) -> ViewsLayout {
     let gap = 8.0;
-    let budget = (height * 0.66).max(200.0);
+    // At least the canvas minimum of every panel (plus a little for the flat and Gouraud row).
+    let budget = (height * 0.66).max(super::MIN_CANVAS.y + 10.0);
     let px = |x: f32| (x * ppp).round().max(1.0) as u32;
     let caption = 38.0;
     // Wide: [Phong B][side B][flat c / Gouraud c], c = (B − gap)/2, caption below.
@@ -1809,5 +1810,36 @@ impl Stepped for PhongPanel {
             Region::Controls => self.controls_ui(ui, lang),
             Region::Canvas(step) => self.canvas_ui(ui, step, lang),
         }
+    }
+}
+
+impl PhongPanel {
+    /// Bounds a saved state to what the controls produce (one to four lights, a tab that
+    /// exists); returns the fields changed. The numbers themselves the core checks.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        use super::bounds;
+        let mut changed = self.player.sanitize();
+        bounds::len(
+            &mut self.input.lights,
+            SHEET_LIGHTS,
+            "input.lights",
+            &mut changed,
+        );
+        bounds::at_least(
+            &mut self.input.lights,
+            1,
+            || PhongInput::default().lights,
+            "input.lights",
+            &mut changed,
+        );
+        bounds::int(
+            &mut self.light_tab,
+            0,
+            self.input.lights.len().saturating_sub(1),
+            "light_tab",
+            &mut changed,
+        );
+        changed.dedup();
+        changed
     }
 }

@@ -1173,7 +1173,7 @@ impl PipelinePanel {
         let lang = env.lang;
         ui.add_space(4.0);
         let mut player = std::mem::take(&mut self.player);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(egui::RichText::new(lang.pick("Trace", "Verfolgen")).strong());
             let before = self.input.trace_kind;
             ui.radio_value(
@@ -1679,16 +1679,20 @@ impl Panel for PipelinePanel {
             }
             ui.add_space(4.0);
         });
-        // The minimum keeps the panel from shrinking to a short hint before the first pick.
+        // The minimum keeps the panel from shrinking to a short hint before the first pick;
+        // the maximum keeps the view its room in a small window.
+        let room = ui.available_rect_before_wrap().size();
+        let range = super::bottom_range(room.y, 230.0);
         egui::Panel::bottom("pipeline-trace")
             .resizable(true)
-            .default_size(250.0)
-            .min_size(230.0)
+            .default_size(250.0_f32.clamp(range.min, range.max))
+            .size_range(range)
             .show(ui, |ui| self.trace_ui(ui, env));
+        let range = super::side_range(room.x, 260.0);
         egui::Panel::right("pipeline-side")
             .resizable(true)
-            .default_size(330.0)
-            .min_size(260.0)
+            .default_size(330.0_f32.clamp(range.min, range.max))
+            .size_range(range)
             .show(ui, |ui| self.side_ui(ui, env));
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
@@ -1699,6 +1703,82 @@ impl Panel for PipelinePanel {
         self.png
             .get_or_init(|| self.image.as_ref().and_then(|p| p.encode_png().ok()))
             .as_deref()
+    }
+}
+
+impl PipelinePanel {
+    /// Bounds a saved state to what the controls produce; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        use super::bounds;
+        let mut changed = self.player.sanitize();
+        let d = PipelineInput::default();
+        let i = &mut self.input;
+        if !cg_core::render::scene::PRESET_NAMES.contains(&i.scene.as_str()) {
+            i.scene = d.scene;
+            changed.push("input.scene");
+        }
+        bounds::int(
+            &mut i.teapot_subdivisions,
+            1,
+            32,
+            "input.teapot_subdivisions",
+            &mut changed,
+        );
+        bounds::float(
+            &mut i.fovy_deg,
+            1.0,
+            170.0,
+            d.fovy_deg,
+            "input.fovy_deg",
+            &mut changed,
+        );
+        bounds::float(
+            &mut i.ortho_height,
+            0.01,
+            100.0,
+            d.ortho_height,
+            "input.ortho_height",
+            &mut changed,
+        );
+        bounds::float(
+            &mut i.near,
+            0.001,
+            1000.0,
+            d.near,
+            "input.near",
+            &mut changed,
+        );
+        bounds::float(&mut i.far, 0.001, 1000.0, d.far, "input.far", &mut changed);
+        let o = &mut i.orbit;
+        bounds::float(
+            &mut o.yaw,
+            -1e6,
+            1e6,
+            d.orbit.yaw,
+            "input.orbit",
+            &mut changed,
+        );
+        bounds::float(
+            &mut o.pitch,
+            -1.5,
+            1.5,
+            d.orbit.pitch,
+            "input.orbit",
+            &mut changed,
+        );
+        bounds::float(
+            &mut o.distance,
+            0.05,
+            500.0,
+            d.orbit.distance,
+            "input.orbit",
+            &mut changed,
+        );
+        for (t, dt) in o.target.iter_mut().zip(d.orbit.target) {
+            bounds::float(t, -1000.0, 1000.0, dt, "input.orbit", &mut changed);
+        }
+        changed.dedup();
+        changed
     }
 }
 

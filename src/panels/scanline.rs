@@ -261,6 +261,9 @@ impl ScanlinePanel {
     /// nearest edge (with the mean colour of its ends).
     pub fn add_vertex(&mut self, p: [i64; 2]) {
         let n = self.vertices.len();
+        if n >= Self::MAX_VERTICES {
+            return;
+        }
         if !self.closed || n < 2 {
             self.vertices.push(p);
             self.colours.push(VERTEX_COLOURS[n % VERTEX_COLOURS.len()]);
@@ -370,11 +373,16 @@ impl ScanlinePanel {
                 if let Some(i) = delete {
                     self.delete_vertex(i);
                 }
+                let room = self.vertices.len() < Self::MAX_VERTICES;
                 if ui
-                    .button(lang.pick("+ vertex", "+ Eckpunkt"))
+                    .add_enabled(room, egui::Button::new(lang.pick("+ vertex", "+ Eckpunkt")))
                     .on_hover_text(lang.pick(
                         "add a vertex after the last one (or click on the grid)",
                         "Eckpunkt hinter dem letzten anfügen (oder auf das Raster klicken)",
+                    ))
+                    .on_disabled_hover_text(lang.pick(
+                        "the panel takes at most 64 vertices",
+                        "das Panel nimmt höchstens 64 Eckpunkte",
                     ))
                     .clicked()
                 {
@@ -569,7 +577,10 @@ impl ScanlinePanel {
                 let line = ui.text_style_height(&egui::TextStyle::Monospace) + 4.0;
                 30.0 + line * (1.0 + et.max(aet)) + 14.0
             });
-            let h = want.min(full.height() * 0.42);
+            // The canvas keeps its minimum height; the tables scroll in what is left.
+            let h = want
+                .min(full.height() * 0.42)
+                .min((full.height() - super::MIN_CANVAS.y).max(0.0));
             let (c, t) = full.split_top_bottom_at_y(full.max.y - h);
             (c, t.shrink2(egui::vec2(0.0, 2.0)))
         };
@@ -1278,7 +1289,7 @@ fn vertex_labels(
         let fit = |c: [f32; 2]| {
             [
                 clamp_x(p, c[0], w),
-                c[1].clamp(10.0 * p.ppp, p.height() - 10.0 * p.ppp),
+                crate::canvas::fit_within(c[1], 10.0 * p.ppp, p.height() - 10.0 * p.ppp),
             ]
         };
         let pos = candidates
@@ -1747,5 +1758,38 @@ impl Stepped for ScanlinePanel {
             Region::Controls => self.controls_ui(ui, lang),
             Region::Canvas(step) => self.central_ui(ui, step, lang),
         }
+    }
+}
+
+impl ScanlinePanel {
+    /// The most vertices the panel takes (its controls add no more): every vertex is labelled
+    /// on the canvas and has a row in the vertex list.
+    pub const MAX_VERTICES: usize = 64;
+
+    /// Bounds a saved state to what the panel supports; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        super::bounds::len(
+            &mut self.vertices,
+            Self::MAX_VERTICES,
+            "vertices",
+            &mut changed,
+        );
+        for v in &mut self.vertices {
+            for c in v.iter_mut() {
+                super::bounds::int(c, -COORD_LIMIT, COORD_LIMIT, "vertices", &mut changed);
+            }
+        }
+        super::bounds::len(
+            &mut self.colours,
+            Self::MAX_VERTICES,
+            "colours",
+            &mut changed,
+        );
+        for c in self.colours.iter_mut().flatten() {
+            super::bounds::float(c, 0.0, 1.0, 0.5, "colours", &mut changed);
+        }
+        changed.dedup();
+        changed
     }
 }

@@ -656,3 +656,31 @@ impl Stepped for WtvPanel {
         }
     }
 }
+
+impl WtvPanel {
+    /// The most points the panel takes (its controls add no more).
+    pub const MAX_POINTS: usize = 12;
+
+    /// Bounds a saved state to what the panel supports; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = self.player.sanitize();
+        super::bounds::len(
+            &mut self.input.points,
+            Self::MAX_POINTS,
+            "input.points",
+            &mut changed,
+        );
+        let limit = cg_core::clip::MAX_COORD;
+        super::bounds::rationals(
+            self.input
+                .window
+                .iter_mut()
+                .chain(self.input.viewport.iter_mut())
+                .chain(self.input.points.iter_mut().flatten()),
+            limit,
+            "input",
+            &mut changed,
+        );
+        changed
+    }
+}

@@ -150,6 +150,25 @@ impl Player {
     }
 }
 
+impl Player {
+    /// Bounds a saved player: the speed to the slider's range (the step is clamped to the
+    /// trace on every frame, and bounded here to a million). Returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        let mut changed = Vec::new();
+        crate::panels::bounds::float32(
+            &mut self.speed,
+            0.5,
+            20.0,
+            2.0,
+            "player.speed",
+            &mut changed,
+        );
+        // No trace has this many steps; the frame clamps the step to the trace's own length.
+        crate::panels::bounds::int(&mut self.step, 0, 1_000_000, "player.step", &mut changed);
+        changed
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -732,13 +732,15 @@ impl ColourPanel {
             ui.add_space(4.0);
         });
         let mut jump = None;
+        let room = ui.available_rect_before_wrap().size();
+        let range = crate::panels::bottom_range(room.y, 140.0);
         egui::Panel::bottom("colour-steps")
             .resizable(true)
-            .default_size(270.0)
-            .min_size(140.0)
+            .default_size(270.0_f32.min(room.y * 0.36).clamp(range.min, range.max))
+            .size_range(range)
             .show(ui, |ui| {
                 ui.add_space(4.0);
-                ui.horizontal(|ui| player.ui(ui, len, lang));
+                ui.horizontal_wrapped(|ui| player.ui(ui, len, lang));
                 ui.separator();
                 let Some(t) = trace else {
                     return;
@@ -791,10 +793,11 @@ impl ColourPanel {
             player.step = s;
             player.playing = false;
         }
+        let range = crate::panels::side_range(room.x, 300.0);
         egui::Panel::left("colour-inputs")
             .resizable(true)
-            .default_size(350.0)
-            .min_size(300.0)
+            .default_size(350.0_f32.clamp(range.min, range.max))
+            .size_range(range)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("colour-inputs-scroll")
@@ -1151,5 +1154,45 @@ impl Panel for ColourPanel {
             ColourView::Solids => self.solids.png(),
             _ => self.diagram.png(),
         }
+    }
+}
+
+impl ColourPanel {
+    /// Bounds a saved state to what the controls produce; returns the fields changed.
+    pub fn sanitize(&mut self) -> Vec<&'static str> {
+        use crate::panels::bounds;
+        let mut changed = self.player.sanitize();
+        let d = ColourPanel::default();
+        bounds::len(&mut self.input.value, 4, "input.value", &mut changed);
+        for v in &mut self.input.value {
+            bounds::float(v, -1e6, 1e6, 0.0, "input.value", &mut changed);
+        }
+        bounds::float32(
+            &mut self.orbit[0],
+            -1e6,
+            1e6,
+            d.orbit[0],
+            "orbit",
+            &mut changed,
+        );
+        bounds::float32(
+            &mut self.orbit[1],
+            -60.0,
+            40.0,
+            d.orbit[1],
+            "orbit",
+            &mut changed,
+        );
+        if !self
+            .custom
+            .iter()
+            .flatten()
+            .all(|x| x.is_finite() && x.abs() <= 1e6)
+        {
+            self.custom = d.custom;
+            changed.push("custom");
+        }
+        changed.dedup();
+        changed
     }
 }

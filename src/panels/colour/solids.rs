@@ -428,8 +428,8 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
         let off = 10.0 * p.ppp;
         let pos = [q[0] + dx / l * off, q[1] + dy / l * off];
         let wdt = p.text_width(text, 10.5);
-        let x = pos[0].clamp(wdt / 2.0 + 3.0, p.width() - wdt / 2.0 - 3.0);
-        let y = pos[1].clamp(8.0 * p.ppp, p.height() - 8.0 * p.ppp);
+        let x = crate::canvas::fit_within(pos[0], wdt / 2.0 + 3.0, p.width() - wdt / 2.0 - 3.0);
+        let y = crate::canvas::fit_within(pos[1], 8.0 * p.ppp, p.height() - 8.0 * p.ppp);
         p.label(
             [x, y],
             text,

@@ -47,8 +47,10 @@ pub enum MeshError {
     Parse {
         /// `OBJ`, `MTL` or `OFF`.
         format: &'static str,
-        /// What is wrong (with the line where known).
+        /// What is wrong (with the line where known), in English.
         message: String,
+        /// The same in German.
+        de: String,
     },
     /// A face names a vertex that does not exist.
     #[error("face {face} names vertex {index}, but the mesh has {count} vertices")]
@@ -72,6 +74,36 @@ pub enum MeshError {
     /// A procedural shape with unusable parameters.
     #[error("{0}")]
     BadParameter(String),
+}
+
+impl MeshError {
+    /// A parse error with its English and German text.
+    pub fn parse(format: &'static str, en: impl Into<String>, de: impl Into<String>) -> Self {
+        MeshError::Parse {
+            format,
+            message: en.into(),
+            de: de.into(),
+        }
+    }
+
+    /// The message in `lang` (the `Display` form is the English one).
+    pub fn text(&self, lang: crate::Lang) -> String {
+        match (self, lang) {
+            (_, crate::Lang::En) => self.to_string(),
+            (MeshError::Parse { format, de, .. }, crate::Lang::De) => format!("{format}: {de}"),
+            (MeshError::IndexOutOfRange { face, index, count }, crate::Lang::De) => {
+                format!("Fläche {face} nennt Ecke {index}, aber das Netz hat {count} Ecken")
+            }
+            (MeshError::NotFinite(i), crate::Lang::De) => {
+                format!("Ecke {i} hat eine Koordinate, die NaN oder unendlich ist")
+            }
+            (MeshError::Empty, crate::Lang::De) => "das Netz hat keine Dreiecke".into(),
+            (MeshError::TooLarge, crate::Lang::De) => {
+                format!("das Netz ist zu groß (höchstens {MAX_TRIANGLES} Dreiecke)")
+            }
+            (MeshError::BadParameter(m), crate::Lang::De) => m.clone(),
+        }
+    }
 }
 
 /// The most triangles one mesh may have.
@@ -219,12 +251,12 @@ impl Mesh {
         let (models, materials) = tobj::load_obj_buf(&mut reader, &options, |path| {
             let name = path.to_string_lossy();
             let bytes = (loader.borrow_mut())(&name).ok_or(tobj::LoadError::OpenFileFailed)?;
+            if !mtl_colours_have_three_numbers(&bytes) {
+                return Err(tobj::LoadError::MaterialParseError);
+            }
             tobj::load_mtl_buf(&mut std::io::BufReader::new(bytes.as_slice()))
         })
-        .map_err(|e| MeshError::Parse {
-            format: "OBJ",
-            message: e.to_string(),
-        })?;
+        .map_err(|e| MeshError::parse("OBJ", e.to_string(), e.to_string()))?;
         let materials: Vec<Material> = materials
             .unwrap_or_default()
             .into_iter()
@@ -247,6 +279,11 @@ impl Mesh {
         let mut face_material = Vec::new();
         for model in &models {
             let m = &model.mesh;
+            if positions.len() + m.positions.len() / 3 >= u32::MAX as usize
+                || triangles.len() + m.indices.len() / 3 > MAX_TRIANGLES
+            {
+                return Err(MeshError::TooLarge);
+            }
             let base = positions.len() as u32;
             let count = m.positions.len() / 3;
             positions.extend(
@@ -291,10 +328,17 @@ impl Mesh {
 
     /// Parses an OFF file: `OFF`, then `vertices faces edges`, the vertices, and faces as
     /// `k i_1 … i_k` (polygons are split into fans; colours after the indices are ignored).
+    ///
+    /// Every count is checked against what the text holds before it is used: the header's
+    /// counts against the lines left, a face's `k` against the numbers on its line, and
+    /// nothing is allocated for more elements than the text can describe.
     pub fn from_off(text: &str) -> Result<Self, MeshError> {
-        let err = |line: usize, message: &str| MeshError::Parse {
-            format: "OFF",
-            message: format!("line {line}: {message}"),
+        let err = |line: usize, en: &str, de: &str| {
+            MeshError::parse(
+                "OFF",
+                format!("line {line}: {en}"),
+                format!("Zeile {line}: {de}"),
+            )
         };
         // Non-empty lines with their numbers, comments removed.
         let mut lines = text.lines().enumerate().filter_map(|(i, l)| {
@@ -306,43 +350,80 @@ impl Mesh {
                 .collect();
             (!toks.is_empty()).then_some((i + 1, toks))
         });
-        let (line, mut head) = lines.next().ok_or_else(|| err(1, "the file is empty"))?;
+        let (mut line, mut head) = lines
+            .next()
+            .ok_or_else(|| err(1, "the file is empty", "die Datei ist leer"))?;
         if head[0] == "OFF" {
             head.remove(0);
             if head.is_empty() {
-                head = lines
+                (line, head) = lines
                     .next()
-                    .ok_or_else(|| err(line, "missing the counts"))?
-                    .1;
+                    .ok_or_else(|| err(line, "missing the counts", "die Anzahlen fehlen"))?;
             }
         } else if head[0].parse::<usize>().is_err() {
-            return Err(err(line, "expected the header OFF"));
+            return Err(err(
+                line,
+                "expected the header OFF",
+                "erwartet wurde die Kopfzeile OFF",
+            ));
         }
         let counts: Vec<usize> = head
             .iter()
             .take(2)
             .map(|t| t.parse::<usize>())
             .collect::<Result<_, _>>()
-            .map_err(|_| err(line, "the counts must be whole numbers"))?;
+            .map_err(|_| {
+                err(
+                    line,
+                    "the counts must be whole numbers",
+                    "die Anzahlen müssen ganze Zahlen sein",
+                )
+            })?;
         let [nv, nf] = counts[..] else {
-            return Err(err(line, "expected the vertex and face counts"));
+            return Err(err(
+                line,
+                "expected the vertex and face counts",
+                "erwartet wurden die Anzahl der Ecken und der Flächen",
+            ));
         };
         if nf > MAX_TRIANGLES || nv >= u32::MAX as usize {
             return Err(MeshError::TooLarge);
         }
+        // Each vertex and each face needs a line of its own: a header that promises more
+        // than the text has lines is refused before anything is allocated for it.
+        let lines_left = text.lines().count().saturating_sub(line);
+        if nv.saturating_add(nf) > lines_left {
+            return Err(err(
+                line,
+                &format!(
+                    "the header promises {nv} vertices and {nf} faces, but only {lines_left} lines follow"
+                ),
+                &format!(
+                    "die Kopfzeile verspricht {nv} Ecken und {nf} Flächen, es folgen aber nur {lines_left} Zeilen"
+                ),
+            ));
+        }
         let mut positions = Vec::with_capacity(nv.min(1 << 20));
         for i in 0..nv {
-            let (line, toks) = lines
-                .next()
-                .ok_or_else(|| err(0, &format!("expected {nv} vertices, found {i}")))?;
+            let (line, toks) = lines.next().ok_or_else(|| {
+                err(
+                    0,
+                    &format!("expected {nv} vertices, found {i}"),
+                    &format!("erwartet wurden {nv} Ecken, gefunden {i}"),
+                )
+            })?;
             if toks.len() < 3 {
-                return Err(err(line, "a vertex needs x y z"));
+                return Err(err(line, "a vertex needs x y z", "eine Ecke braucht x y z"));
             }
             let mut c = [0f32; 3];
             for (o, t) in c.iter_mut().zip(&toks) {
-                *o = t
-                    .parse()
-                    .map_err(|_| err(line, &format!("'{t}' is not a number")))?;
+                *o = t.parse().map_err(|_| {
+                    err(
+                        line,
+                        &format!("'{t}' is not a number"),
+                        &format!("'{t}' ist keine Zahl"),
+                    )
+                })?;
             }
             let p = Vec3::from_array(c);
             if !p.is_finite() {
@@ -352,20 +433,40 @@ impl Mesh {
         }
         let mut triangles = Vec::new();
         for f in 0..nf {
-            let (line, toks) = lines
-                .next()
-                .ok_or_else(|| err(0, &format!("expected {nf} faces, found {f}")))?;
-            let k: usize = toks[0]
-                .parse()
-                .map_err(|_| err(line, &format!("'{}' is not a vertex count", toks[0])))?;
-            if toks.len() < k + 1 {
-                return Err(err(line, &format!("the face needs {k} indices")));
+            let (line, toks) = lines.next().ok_or_else(|| {
+                err(
+                    0,
+                    &format!("expected {nf} faces, found {f}"),
+                    &format!("erwartet wurden {nf} Flächen, gefunden {f}"),
+                )
+            })?;
+            let k: usize = toks[0].parse().map_err(|_| {
+                err(
+                    line,
+                    &format!("'{}' is not a vertex count", toks[0]),
+                    &format!("'{}' ist keine Eckenanzahl", toks[0]),
+                )
+            })?;
+            // `k` is compared with the numbers on the line, never added to (it may be
+            // 2^64 − 1).
+            let given = toks.len() - 1;
+            if k > given {
+                return Err(err(
+                    line,
+                    &format!("the face says {k} vertices, but its line has {given} indices"),
+                    &format!("die Fläche nennt {k} Ecken, ihre Zeile hat aber {given} Indizes"),
+                ));
             }
             let idx: Vec<u64> = toks[1..=k]
                 .iter()
                 .map(|t| {
-                    t.parse::<u64>()
-                        .map_err(|_| err(line, &format!("index '{t}' is not a vertex number")))
+                    t.parse::<u64>().map_err(|_| {
+                        err(
+                            line,
+                            &format!("index '{t}' is not a vertex number"),
+                            &format!("der Index '{t}' ist keine Eckennummer"),
+                        )
+                    })
                 })
                 .collect::<Result<_, _>>()?;
             if let Some(&i) = idx.iter().find(|&&i| i >= nv as u64) {
@@ -374,6 +475,9 @@ impl Mesh {
                     index: i,
                     count: nv,
                 });
+            }
+            if triangles.len() + k.saturating_sub(2) > MAX_TRIANGLES {
+                return Err(MeshError::TooLarge);
             }
             for j in 1..k.saturating_sub(1) {
                 triangles.push([idx[0] as u32, idx[j] as u32, idx[j + 1] as u32]);
@@ -600,6 +704,17 @@ impl Mesh {
     }
 }
 
+/// Whether every colour line of an MTL file (`Ka`, `Kd`, `Ks`, `Ke`) has at least three
+/// values: `tobj` 4.0 panics on fewer (`parse_float3` unwraps), so such a file is refused
+/// before it gets there.
+fn mtl_colours_have_three_numbers(mtl: &[u8]) -> bool {
+    mtl.split(|&b| b == b'\n').all(|line| {
+        let line = String::from_utf8_lossy(line);
+        let mut words = line.split_whitespace();
+        !matches!(words.next(), Some("Ka" | "Kd" | "Ks" | "Ke")) || words.count() >= 3
+    })
+}
+
 /// Vertex normals as the normalised sum of the unit normals of the adjacent faces;
 /// degenerate faces add nothing, a vertex without any usable face gets `+z`.
 pub fn vertex_normals(positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec<Vec3> {
@@ -723,6 +838,22 @@ mod tests {
             Mesh::from_obj(b"v 0 0 0\n", &mut |_| None),
             Err(MeshError::Empty)
         );
+    }
+
+    #[test]
+    fn short_mtl_colours_fall_back_to_the_default_material() {
+        // tobj 4.0 would panic on `Kd 1`.
+        let obj = b"mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+        for mtl in [
+            "newmtl red\nKd 1\n",
+            "newmtl red\nKs\n",
+            "newmtl red\n  Ka 1 2\r\n",
+        ] {
+            let m = Mesh::from_obj(obj, &mut |_| Some(mtl.as_bytes().to_vec())).unwrap();
+            assert_eq!(m.materials, vec![Material::default()], "{mtl:?}");
+        }
+        assert!(mtl_colours_have_three_numbers(b"Kd 1 0 0\nNs 3\nKdx 1"));
+        assert!(!mtl_colours_have_three_numbers(b"Kd 1 0 0\nKe 1 0"));
     }
 
     #[test]

@@ -36,10 +36,8 @@ pub struct BezierPatches {
 }
 
 fn parse_error(message: String) -> MeshError {
-    MeshError::Parse {
-        format: "Bezier patches",
-        message,
-    }
+    // The teapot's data is compiled in, not read from the user: one text serves both languages.
+    MeshError::parse("Bezier patches", message.clone(), message)
 }
 
 impl BezierPatches {

@@ -412,6 +412,12 @@ pub enum RenderError {
     /// A light with NaN or infinite values.
     #[error("light {0} has a value that is NaN or infinite")]
     BadLight(usize),
+    /// The memory for a framebuffer could not be had.
+    #[error("not enough memory for the framebuffer ({bytes} bytes)")]
+    OutOfMemory {
+        /// The bytes asked for.
+        bytes: u64,
+    },
     /// A traced pixel outside the framebuffer.
     #[error("pixel ({x}, {y}) lies outside the {width}×{height} viewport")]
     PixelOutside {
@@ -443,7 +449,8 @@ pub struct Framebuffer {
 }
 
 impl Framebuffer {
-    /// A framebuffer of `width × height`; both must be 1..=[`MAX_SIZE`].
+    /// A framebuffer of `width × height`; both must be 1..=[`MAX_SIZE`]. Its memory is
+    /// allocated fallibly: when it cannot be had, [`RenderError::OutOfMemory`].
     pub fn new(width: u32, height: u32) -> Result<Self, RenderError> {
         if width == 0 || height == 0 {
             return Err(RenderError::EmptyViewport { width, height });
@@ -452,12 +459,24 @@ impl Framebuffer {
             return Err(RenderError::ViewportTooLarge { width, height });
         }
         let n = width as usize * height as usize;
+        // Allocated fallibly: a large image where memory is short is an error, not an abort.
+        let bytes = (n as u64) * (4 + 4 + 4);
+        let oom = |_| RenderError::OutOfMemory { bytes };
+        let mut colour = Vec::new();
+        colour.try_reserve_exact(4 * n).map_err(oom)?;
+        colour.resize(4 * n, 0);
+        let mut depth = Vec::new();
+        depth.try_reserve_exact(n).map_err(oom)?;
+        depth.resize(n, 1.0);
+        let mut face = Vec::new();
+        face.try_reserve_exact(n).map_err(oom)?;
+        face.resize(n, NO_FACE);
         Ok(Self {
             width,
             height,
-            colour: vec![0; 4 * n],
-            depth: vec![1.0; n],
-            face: vec![NO_FACE; n],
+            colour,
+            depth,
+            face,
         })
     }
 

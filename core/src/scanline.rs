@@ -212,7 +212,7 @@ pub fn parse_polygon(text: &str) -> Result<Vec<[i64; 2]>, ScanlineError> {
             }
             *slot = i64::try_from(r.num)
                 .ok()
-                .filter(|v| v.abs() <= MAX_COORD)
+                .filter(|v| v.unsigned_abs() <= MAX_COORD.unsigned_abs())
                 .ok_or_else(|| ScanlineError::OutOfRange {
                     vertex,
                     value: part.to_string(),
@@ -558,7 +558,11 @@ fn check_vertices(vertices: &[[i64; 2]]) -> Result<(), ScanlineError> {
         return Err(ScanlineError::TooManyVertices(vertices.len()));
     }
     for (i, v) in vertices.iter().enumerate() {
-        if let Some(c) = v.iter().find(|c| c.abs() > MAX_COORD) {
+        // Not `c.abs()`: it overflows for i64::MIN.
+        if let Some(c) = v
+            .iter()
+            .find(|c| c.unsigned_abs() > MAX_COORD.unsigned_abs())
+        {
             return Err(ScanlineError::OutOfRange {
                 vertex: i + 1,
                 value: c.to_string(),

@@ -237,60 +237,187 @@ fn render_csv(trace: &Trace, lang: Lang, decimals: usize) -> String {
     out
 }
 
-/// Escapes text for LaTeX and turns the course's Unicode symbols into math.
-pub fn tex_escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 8);
-    for ch in s.chars() {
-        match ch {
-            '\\' => out.push_str("\\textbackslash{}"),
-            '&' | '%' | '$' | '#' | '_' | '{' | '}' => {
-                out.push('\\');
-                out.push(ch);
-            }
-            '~' => out.push_str("\\textasciitilde{}"),
-            '^' => out.push_str("\\textasciicircum{}"),
-            'Δ' => out.push_str("$\\Delta$"),
-            'α' => out.push_str("$\\alpha$"),
-            'β' => out.push_str("$\\beta$"),
-            'θ' | 'Θ' => out.push_str("$\\theta$"),
-            '½' => out.push_str("$\\frac{1}{2}$"),
-            '→' => out.push_str("$\\to$"),
-            '≤' => out.push_str("$\\le$"),
-            '≥' => out.push_str("$\\ge$"),
-            '≠' => out.push_str("$\\ne$"),
-            '⌈' => out.push_str("$\\lceil$"),
-            '⌉' => out.push_str("$\\rceil$"),
-            '⌊' => out.push_str("$\\lfloor$"),
-            '⌋' => out.push_str("$\\rfloor$"),
-            '·' => out.push_str("$\\cdot$"),
-            '×' => out.push_str("$\\times$"),
-            '−' => out.push('-'),
-            '—' => out.push_str("---"),
-            '∞' => out.push_str("$\\infty$"),
-            '√' => out.push_str("$\\surd$"),
-            'Σ' => out.push_str("$\\Sigma$"),
-            '∠' => out.push_str("$\\angle$"),
-            '°' => out.push_str("$^\\circ$"),
-            '≈' => out.push_str("$\\approx$"),
-            '|' => out.push_str("$|$"),
-            'ĥ' => out.push_str("$\\hat{h}$"),
-            '₀'..='₉' => {
-                let _ = write!(out, "$_{}$", ch as u32 - '₀' as u32);
-            }
-            '⁰' => out.push_str("$^0$"),
-            // A combining hat on the letter before it (n̂ is `n` + U+0302).
-            '\u{302}' => match out.pop() {
-                Some(c) if c.is_ascii_alphabetic() => {
-                    let _ = write!(out, "$\\hat{{{c}}}$");
-                }
-                Some(c) => out.push(c),
-                None => {}
-            },
-            _ => out.push(ch),
+/// The LaTeX of a non-ASCII character that stands alone, or `None` when there is none.
+fn tex_symbol(ch: char) -> Option<&'static str> {
+    Some(match ch {
+        'Δ' => "$\\Delta$",
+        'α' => "$\\alpha$",
+        'β' => "$\\beta$",
+        'γ' => "$\\gamma$",
+        'δ' => "$\\delta$",
+        'ε' => "$\\varepsilon$",
+        'λ' => "$\\lambda$",
+        'μ' => "$\\mu$",
+        'π' => "$\\pi$",
+        'ρ' => "$\\rho$",
+        'σ' => "$\\sigma$",
+        'φ' | 'ϕ' => "$\\varphi$",
+        'ω' => "$\\omega$",
+        'θ' | 'Θ' => "$\\theta$",
+        'Φ' => "$\\Phi$",
+        'Ω' => "$\\Omega$",
+        'Σ' => "$\\Sigma$",
+        'Π' => "$\\Pi$",
+        '½' => "$\\frac{1}{2}$",
+        '→' | '↦' => "$\\to$",
+        '←' => "$\\leftarrow$",
+        '↔' => "$\\leftrightarrow$",
+        '⇒' => "$\\Rightarrow$",
+        '⇔' => "$\\Leftrightarrow$",
+        '≤' => "$\\le$",
+        '≥' => "$\\ge$",
+        '≠' => "$\\ne$",
+        '≈' => "$\\approx$",
+        '≡' => "$\\equiv$",
+        '±' => "$\\pm$",
+        '∓' => "$\\mp$",
+        '÷' => "$\\div$",
+        '∈' => "$\\in$",
+        '∉' => "$\\notin$",
+        '∪' => "$\\cup$",
+        '∩' => "$\\cap$",
+        '∧' => "$\\wedge$",
+        '∨' => "$\\vee$",
+        '¬' => "$\\neg$",
+        '∀' => "$\\forall$",
+        '∃' => "$\\exists$",
+        '∂' => "$\\partial$",
+        '∇' => "$\\nabla$",
+        '∑' => "$\\sum$",
+        '∏' => "$\\prod$",
+        '∫' => "$\\int$",
+        '∘' => "$\\circ$",
+        '⊥' => "$\\perp$",
+        '∥' | '‖' => "$\\|$",
+        '⟨' => "$\\langle$",
+        '⟩' => "$\\rangle$",
+        '⌈' => "$\\lceil$",
+        '⌉' => "$\\rceil$",
+        '⌊' => "$\\lfloor$",
+        '⌋' => "$\\rfloor$",
+        '·' | '⋅' => "$\\cdot$",
+        '×' => "$\\times$",
+        '∞' => "$\\infty$",
+        '√' => "$\\surd$",
+        '∠' => "$\\angle$",
+        '°' => "$^\\circ$",
+        '′' => "$'$",
+        '″' => "$''$",
+        'ĥ' => "$\\hat{h}$",
+        '¹' => "$^1$",
+        '²' => "$^2$",
+        '³' => "$^3$",
+        '⁰' => "$^0$",
+        '⁴' => "$^4$",
+        '⁵' => "$^5$",
+        '⁶' => "$^6$",
+        '⁷' => "$^7$",
+        '⁸' => "$^8$",
+        '⁹' => "$^9$",
+        '⁻' => "$^-$",
+        '⁺' => "$^+$",
+        'ᵀ' => "$^T$",
+        '−' | '–' => "-",
+        '—' => "---",
+        '…' => "\\dots{}",
+        '„' => ",,",
+        '“' | '”' => "''",
+        '‚' | '‘' | '’' => "'",
+        '•' => "$\\bullet$",
+        '✓' => "$\\surd$",
+        '✗' => "x",
+        'ä' => "\\\"a",
+        'ö' => "\\\"o",
+        'ü' => "\\\"u",
+        'Ä' => "\\\"A",
+        'Ö' => "\\\"O",
+        'Ü' => "\\\"U",
+        'ß' => "\\ss{}",
+        'é' => "\\'e",
+        'è' => "\\`e",
+        'à' => "\\`a",
+        '\u{a0}' => "~",
+        _ => return None,
+    })
+}
+
+/// The LaTeX maths accent of a combining mark (U+0300–U+036F) on the character before it.
+fn tex_accent(ch: char) -> Option<&'static str> {
+    Some(match ch {
+        '\u{302}' => "hat",
+        '\u{304}' | '\u{305}' => "bar",
+        '\u{303}' => "tilde",
+        '\u{307}' => "dot",
+        '\u{308}' => "ddot",
+        '\u{301}' => "acute",
+        '\u{300}' => "grave",
+        '\u{306}' => "breve",
+        '\u{30c}' => "check",
+        '\u{20d7}' => "vec",
+        _ => return None,
+    })
+}
+
+/// LaTeX being written by [`tex_escape`].
+#[derive(Default)]
+struct TexOut {
+    s: String,
+    /// Where the last formula written here ends: one that starts there joins it
+    /// (`$\hat{d}$` and `$_0$` become `$\hat{d}_0$`; `$$` would open display maths).
+    math_end: Option<usize>,
+}
+
+impl TexOut {
+    fn push(&mut self, piece: &str) {
+        let math = piece.len() >= 2 && piece.starts_with('$') && piece.ends_with('$');
+        if math && self.math_end == Some(self.s.len()) {
+            self.s.pop();
+            self.s.push_str(&piece[1..]);
+        } else {
+            self.s.push_str(piece);
+        }
+        if math {
+            self.math_end = Some(self.s.len());
         }
     }
-    // Adjacent formulas become one (`$\hat{d}$$_0$` would open display maths).
-    out.replace("$$", "")
+}
+
+/// Escapes text for LaTeX and turns the course's Unicode symbols into math. The result is
+/// ASCII only, so it compiles with pdflatex without any input encoding declared: a character
+/// without a LaTeX form is written as its code point (`U+2603`).
+pub fn tex_escape(s: &str) -> String {
+    let mut out = TexOut::default();
+    for ch in s.chars() {
+        match ch {
+            '\\' => out.push("\\textbackslash{}"),
+            '&' | '%' | '$' | '#' | '_' | '{' | '}' => out.push(&format!("\\{ch}")),
+            '~' => out.push("\\textasciitilde{}"),
+            '^' => out.push("\\textasciicircum{}"),
+            '<' => out.push("$<$"),
+            '>' => out.push("$>$"),
+            '|' => out.push("$|$"),
+            '\t' | '\n' | '\r' => out.push(" "),
+            c if c.is_ascii_control() => {}
+            c if c.is_ascii() => out.push(c.encode_utf8(&mut [0; 4])),
+            '₀'..='₉' => out.push(&format!("$_{}$", ch as u32 - '₀' as u32)),
+            // A combining mark on the letter or digit before it (n̂ is `n` + U+0302, x̄ is
+            // `x` + U+0304); on anything else it is left out.
+            c if ('\u{300}'..='\u{36f}').contains(&c) || c == '\u{20d7}' => {
+                match (out.s.pop(), tex_accent(c)) {
+                    (Some(p), Some(accent)) if p.is_ascii_alphanumeric() => {
+                        out.push(&format!("$\\{accent}{{{p}}}$"));
+                    }
+                    (Some(p), _) => out.s.push(p),
+                    (None, _) => {}
+                }
+            }
+            c => match tex_symbol(c) {
+                Some(t) => out.push(t),
+                None => out.push(&format!("\\texttt{{U+{:04X}}}", c as u32)),
+            },
+        }
+    }
+    out.s
 }
 
 fn tex_value(v: &Value, decimals: usize) -> String {
@@ -309,7 +436,7 @@ fn render_latex(trace: &Trace, lang: Lang, decimals: usize) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "% {} — cg-workbench trace (requires \\usepackage{{booktabs}})",
+        "% {} -- cg-workbench trace (requires \\usepackage{{booktabs}})",
         tex_escape(&trace.title_text(lang))
     );
     for table in all_tables(trace) {

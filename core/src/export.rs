@@ -85,11 +85,11 @@ fn cells(table: &Table, decimals: usize) -> Vec<Vec<String>> {
         .collect()
 }
 
-fn input_lines(trace: &Trace) -> Vec<String> {
+fn input_lines(trace: &Trace, lang: Lang) -> Vec<String> {
     match &trace.input {
         serde_json::Value::Object(map) => map
             .iter()
-            .map(|(k, v)| format!("{k}: {}", compact(v)))
+            .map(|(k, v)| format!("{}: {}", crate::trace::input_label(k, lang), compact(v)))
             .collect(),
         other => vec![compact(other)],
     }
@@ -141,7 +141,7 @@ fn render_text(trace: &Trace, lang: Lang, decimals: usize) -> String {
     let title = trace.title_text(lang);
     let _ = writeln!(out, "{title}\n{}", "═".repeat(width(&title)));
     let _ = writeln!(out, "{}:", text("trace.input", lang));
-    for l in input_lines(trace) {
+    for l in input_lines(trace, lang) {
         let _ = writeln!(out, "  {l}");
     }
     for table in all_tables(trace) {
@@ -175,7 +175,7 @@ fn render_markdown(trace: &Trace, lang: Lang, decimals: usize) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "## {}\n", trace.title_text(lang));
     let _ = writeln!(out, "**{}:**\n", text("trace.input", lang));
-    for l in input_lines(trace) {
+    for l in input_lines(trace, lang) {
         let _ = writeln!(out, "- `{l}`");
     }
     for table in all_tables(trace) {

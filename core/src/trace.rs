@@ -430,7 +430,51 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("trace.variables", "Variables", "Variablen"),
     e("trace.explanation", "Explanation", "Erklärung"),
     e("trace.line", "line", "Zeile"),
+    // The inputs' fields, as exports list them: English keeps the machine name of the JSON.
+    e("input.from", "from", "von"),
+    e("input.to", "to", "nach"),
+    e("input.ties", "ties", "Grenzfall"),
+    e("input.window", "window", "Fenster"),
+    e("input.viewport", "viewport", "Viewport"),
+    e("input.points", "points", "Punkte"),
+    e("input.y_axis", "y_axis", "y-Achse"),
+    e("input.letterbox", "letterbox", "Seitenverhältnis erhalten"),
+    e("input.point", "point", "Punkt"),
+    e("input.normal", "normal", "Normale"),
+    e("input.viewer", "viewer", "Beobachterpunkt"),
+    e("input.material", "material", "Material"),
+    e("input.lights", "lights", "Lichtquellen"),
+    e("input.model", "model", "Modell"),
+    e(
+        "input.drop_specular_when_unlit",
+        "drop_specular_when_unlit",
+        "Glanzlicht weglassen, wo unbeleuchtet",
+    ),
+    e("input.value", "value", "Wert"),
+    e("input.matrix", "matrix", "Matrix"),
+    e("input.cmyk", "cmyk", "CMYK-Regel"),
+    e("input.out_of_gamut", "out_of_gamut", "außerhalb des Gamuts"),
+    e("input.method", "method", "Verfahren"),
+    e("input.bits", "bits", "Bitreihenfolge"),
+    e("input.subject", "subject", "Polygon"),
+    e("input.clip", "clip", "Clipbereich"),
+    e("input.primitive", "primitive", "Primitiv"),
+    e("input.vertices", "vertices", "Ecken"),
+    e("input.rule", "rule", "Regel"),
+    e("input.removal", "removal", "Entfernen der Kanten"),
+    e("input.colours", "colours", "Farben"),
+    e("input.world_from_model", "world_from_model", "Modellmatrix"),
+    e("input.camera", "camera", "Kamera"),
 ];
+
+/// The label of the input field `key` in `lang` (the key itself where none is catalogued).
+pub fn input_label(key: &str, lang: Lang) -> String {
+    let catalogued = format!("input.{key}");
+    match crate::i18n::template(&catalogued, lang) {
+        Some(t) => t.to_string(),
+        None => key.to_string(),
+    }
+}
 
 #[cfg(test)]
 mod tests {

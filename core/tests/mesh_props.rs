@@ -189,7 +189,7 @@ fn counts_are_checked_before_they_are_used() {
     assert_eq!(
         Mesh::from_off(promise).map_err(|e| e.to_string()),
         Err(
-            "OFF: line 2: the header promises 1000000 vertices and 1000000 faces, but only 1 lines follow"
+            "OFF: line 2: the header promises 1000000 vertices and 1000000 faces, more than the 1 lines after it"
                 .to_string()
         )
     );

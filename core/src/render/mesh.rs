@@ -396,10 +396,10 @@ impl Mesh {
             return Err(err(
                 line,
                 &format!(
-                    "the header promises {nv} vertices and {nf} faces, but only {lines_left} lines follow"
+                    "the header promises {nv} vertices and {nf} faces, more than the {lines_left} lines after it"
                 ),
                 &format!(
-                    "die Kopfzeile verspricht {nv} Ecken und {nf} Flächen, es folgen aber nur {lines_left} Zeilen"
+                    "die Kopfzeile verspricht {nv} Ecken und {nf} Flächen, mehr als die {lines_left} Zeilen danach"
                 ),
             ));
         }

@@ -56,7 +56,7 @@ pub struct TraceArgs {
     /// The algorithm to trace.
     #[command(subcommand)]
     pub algorithm: Option<TraceCommand>,
-    /// Load a trace saved as JSON and print it again.
+    /// Load a trace saved as JSON and print it again (a regular file of at most 64 MiB).
     #[arg(long, value_name = "FILE")]
     pub load: Option<PathBuf>,
     /// How to print the trace.
@@ -694,8 +694,15 @@ pub fn parse_numbers(s: &str, n: usize) -> Result<Vec<Rational>, String> {
 /// A failure of a command: bad input (exit 2) or a failed write (exit 1).
 #[derive(Debug)]
 pub enum Failure {
-    /// The user's input is unusable.
+    /// The user's input is unusable (the message in English only).
     Input(String),
+    /// The user's input is unusable, said in English and in German.
+    Refused {
+        /// English.
+        en: String,
+        /// German.
+        de: String,
+    },
     /// Something else went wrong.
     Other(anyhow::Error),
 }
@@ -703,6 +710,70 @@ pub enum Failure {
 impl From<anyhow::Error> for Failure {
     fn from(e: anyhow::Error) -> Self {
         Failure::Other(e)
+    }
+}
+
+impl Failure {
+    /// Bad input, said in English and in German.
+    pub fn refused(en: impl Into<String>, de: impl Into<String>) -> Self {
+        Failure::Refused {
+            en: en.into(),
+            de: de.into(),
+        }
+    }
+
+    /// A mesh that cannot be used, in both languages, prefixed with its file.
+    pub fn mesh(path: &std::path::Path, e: &cg_core::render::MeshError) -> Self {
+        Failure::refused(
+            format!("{}: {}", path.display(), e.text(Lang::En)),
+            format!("{}: {}", path.display(), e.text(Lang::De)),
+        )
+    }
+
+    /// The exit status: 2 for bad input, 1 for anything else.
+    pub fn exit_status(&self) -> u8 {
+        match self {
+            Failure::Input(_) | Failure::Refused { .. } => 2,
+            Failure::Other(_) => 1,
+        }
+    }
+
+    /// The one line printed to stderr, in `lang` where the message has a German form.
+    /// Control characters of the input echoed in it (a newline in a path or a value) are
+    /// escaped, so the message is always one line.
+    pub fn line(&self, lang: Lang) -> String {
+        let prefix = lang.pick("error", "Fehler");
+        let message = match self {
+            Failure::Input(m) => m.clone(),
+            Failure::Refused { en, de } => lang.pick(en, de).to_string(),
+            Failure::Other(e) => format!("{e:#}"),
+        };
+        one_line(&format!("{prefix}: {message}"))
+    }
+}
+
+/// `s` with every control character (newline, carriage return, tab, the Unicode line and
+/// paragraph separators, ...) written as its Rust escape (`\n`), so it prints as one line.
+pub fn one_line(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}') {
+            out.extend(c.escape_debug());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+impl Command {
+    /// The language chosen for this command's output and messages.
+    pub fn lang(&self) -> Lang {
+        match self {
+            Command::Trace(a) => a.output.lang.into(),
+            Command::Render(a) => a.lang.into(),
+            Command::Bench(a) => a.lang.into(),
+        }
     }
 }
 
@@ -717,11 +788,40 @@ pub fn run(command: &Command) -> Result<(), Failure> {
 
 /// Runs a parsed `trace` command.
 pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
+    let lang: Lang = args.output.lang.into();
     let trace = match (&args.algorithm, &args.load) {
-        (Some(cmd), _) => trace_command(cmd)?,
+        (Some(cmd), _) => {
+            let trace = trace_command(cmd)?;
+            if let Some(quantity) = non_finite(&trace, lang) {
+                return Err(Failure::refused(
+                    format!(
+                        "the input is too large: {quantity} overflows (is not a finite number)"
+                    ),
+                    format!(
+                        "die Eingabe ist zu groß: {quantity} läuft über (ist keine endliche Zahl)"
+                    ),
+                ));
+            }
+            trace
+        }
         (None, Some(path)) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
+            let bytes = crate::cli_input::read_limited(
+                path,
+                crate::cli_input::MAX_TRACE_BYTES,
+                ("trace", "Trace"),
+            )?;
+            let text = String::from_utf8(bytes).map_err(|_| {
+                Failure::refused(
+                    format!(
+                        "{}: not a trace file: the text is not UTF-8",
+                        path.display()
+                    ),
+                    format!(
+                        "{}: keine Trace-Datei: der Text ist kein UTF-8",
+                        path.display()
+                    ),
+                )
+            })?;
             Trace::from_json(&text)
                 .map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?
         }
@@ -740,6 +840,65 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
     );
     write_output(o.out.as_deref(), &text)?;
     Ok(())
+}
+
+/// Whether a value is or holds NaN or an infinity (a number, or one formatted into a text).
+fn value_not_finite(v: &cg_core::Value) -> bool {
+    use cg_core::Value;
+    match v {
+        Value::Num(x) => !x.is_finite(),
+        Value::Text(t) => t.contains("NaN") || t.contains('∞'),
+        Value::List(items) => items.iter().any(value_not_finite),
+        Value::None | Value::Bool(_) | Value::Int(_) | Value::Frac(_) => false,
+    }
+}
+
+/// The first quantity of `trace` that is NaN or infinite, named as the trace names it (its
+/// column, variable or message argument), or `None` when every number is finite. Finite
+/// input can overflow in floating point (`1e308 · 2`); such a result is refused, not printed.
+pub fn non_finite(trace: &Trace, lang: Lang) -> Option<String> {
+    let tables = std::iter::once(&trace.table)
+        .chain(&trace.tables)
+        .chain(trace.steps.iter().flat_map(|s| &s.tables));
+    for table in tables {
+        for row in &table.rows {
+            for (i, (column, cell)) in table.columns.iter().zip(&row.cells).enumerate() {
+                if value_not_finite(cell) {
+                    let label = cg_core::i18n::text(&column.label, lang);
+                    // A row named by its leading words (`clip`; `XYZ → RGB`, `R`) names the
+                    // quantity with its column.
+                    let names: Vec<&str> = row.cells[..i]
+                        .iter()
+                        .map_while(|c| match c {
+                            cg_core::Value::Text(t) if !t.trim().is_empty() => Some(t.trim()),
+                            _ => None,
+                        })
+                        .take(2)
+                        .collect();
+                    return Some(if names.is_empty() {
+                        label
+                    } else {
+                        format!("{label} ({})", names.join(", "))
+                    });
+                }
+            }
+        }
+    }
+    for step in &trace.steps {
+        if let Some(v) = step.vars.iter().find(|v| value_not_finite(&v.value)) {
+            return Some(v.name.clone());
+        }
+    }
+    let messages = trace
+        .summary
+        .iter()
+        .chain(trace.steps.iter().map(|s| &s.message));
+    for m in messages {
+        if let Some((name, _)) = m.args.iter().find(|(_, v)| value_not_finite(v)) {
+            return Some(name.clone());
+        }
+    }
+    None
 }
 
 pub(crate) fn write_output(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {

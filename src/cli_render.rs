@@ -4,8 +4,8 @@
 //! near ≤ 0 or near ≥ far, a zero size) prints one line to stderr and exits with status 2; a
 //! failed write exits with 1.
 
-use crate::cli::{Failure, write_output};
-use anyhow::Context as _;
+use crate::cli::{Failure, LangArg, write_output};
+use crate::cli_input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
 use cg_core::Trace;
 use cg_core::render::bench::{self, BenchScene};
 use cg_core::render::trace::{VertexInput, trace_vertex as core_trace_vertex};
@@ -108,16 +108,17 @@ impl CameraArgs {
 #[derive(Debug, Args)]
 #[command(group = clap::ArgGroup::new("source").required(true).args(["mesh", "scene"]))]
 pub struct RenderArgs {
-    /// A mesh file (.obj with its .mtl, or .off), centred and scaled to extent 2.
+    /// A mesh file (.obj with its .mtl, or .off), centred and scaled to extent 2. A regular
+    /// file of at most 256 MiB; each MTL file at most 16 MiB, all of them together 64 MiB.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
     /// A built-in scene: cube, sphere, icosphere, torus, plane, table, teapot, bench.
     #[arg(long, value_name = "NAME")]
     pub scene: Option<String>,
-    /// Image width in pixels.
+    /// Image width in pixels (1–16384).
     #[arg(long, value_name = "W")]
     pub width: u32,
-    /// Image height in pixels.
+    /// Image height in pixels (1–16384).
     #[arg(long, value_name = "H")]
     pub height: u32,
     /// Where lighting happens.
@@ -135,6 +136,9 @@ pub struct RenderArgs {
     /// The PNG to write.
     #[arg(short = 'o', long = "output", value_name = "FILE.png")]
     pub out: PathBuf,
+    /// Language of the messages.
+    #[arg(long, value_enum, default_value = "en")]
+    pub lang: LangArg,
 }
 
 /// `--shading`.
@@ -167,28 +171,44 @@ pub struct VertexArgs {
 /// `cg-workbench bench`.
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    /// A mesh file (.obj or .off); without it, a built-in UV sphere of 75 264 triangles.
+    /// A mesh file (.obj or .off); without it, a built-in UV sphere of 75 264 triangles. The
+    /// same limits as for `render --mesh`.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
-    /// Frame width.
+    /// Frame width (1–16384).
     #[arg(long, default_value_t = 1024)]
     pub width: u32,
-    /// Frame height.
+    /// Frame height (1–16384).
     #[arg(long, default_value_t = 768)]
     pub height: u32,
-    /// Frames to time.
+    /// Frames to time (1–10000; all frames of one run cover at most 2^31 pixels and draw at
+    /// most 2^31 triangles).
     #[arg(long, default_value_t = 60)]
-    pub frames: usize,
+    pub frames: u64,
     /// Distance of the eye from the mesh's centre.
     #[arg(long, default_value_t = 3.6, allow_hyphen_values = true)]
     pub distance: f64,
-    /// Worker threads (0: one per core).
+    /// Worker threads (0: one per core; at most 256).
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: BenchFormat,
+    /// Language of the messages.
+    #[arg(long, value_enum, default_value = "en")]
+    pub lang: LangArg,
 }
+
+/// The most frames `bench` times.
+pub const MAX_FRAMES: u64 = 10_000;
+/// The most pixels all timed frames of one `bench` run cover together (2^31): 10 000 frames of
+/// 464 × 464, or 8 frames of 16384 × 16384.
+pub const MAX_BENCH_PIXELS: u64 = 1 << 31;
+/// The most triangles all timed frames of one `bench` run draw together (2^31): 10 000 frames
+/// of the built-in sphere, or 32 frames of a mesh of 2^26 triangles.
+pub const MAX_BENCH_TRIANGLES: u64 = 1 << 31;
+/// The most worker threads of `bench --threads`.
+pub const MAX_THREADS: usize = 256;
 
 /// `bench --format`.
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -237,35 +257,98 @@ pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
     Ok(out)
 }
 
-/// Reads a mesh file: OBJ (with the MTL files it names, beside it) or OFF.
+/// Reads a mesh file: OBJ (with the MTL files it names, beside it) or OFF. Every file is
+/// read with a size limit and only when it is a regular file (see [`crate::cli_input`]).
 pub fn load_mesh(path: &Path) -> Result<Mesh, Failure> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| Failure::Input(format!("cannot read {}: {e}", path.display())))?;
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mesh = match ext.as_deref() {
-        Some("obj") => Mesh::from_obj(&bytes, &mut |name: &str| std::fs::read(dir.join(name)).ok()),
-        Some("off") => {
-            let text = String::from_utf8_lossy(&bytes);
-            Mesh::from_off(&text)
-        }
-        _ => {
-            return Err(Failure::Input(format!(
-                "{}: unknown mesh format (use .obj or .off)",
+    if !matches!(ext.as_deref(), Some("obj" | "off")) {
+        return Err(Failure::refused(
+            format!("{}: unknown mesh format (use .obj or .off)", path.display()),
+            format!(
+                "{}: unbekanntes Netzformat (.obj oder .off verwenden)",
                 path.display()
-            )));
+            ),
+        ));
+    }
+    let bytes = read_limited(path, MAX_MESH_BYTES, ("mesh", "Netz"))?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mesh = if ext.as_deref() == Some("obj") {
+        // A missing MTL file gives the default material, as before; one that is no regular
+        // file or too large is refused. The OBJ may name many: together they are bounded too.
+        let mut refused = None;
+        let mut budget = MAX_MTL_TOTAL_BYTES;
+        let mut load_mtl = |name: &str| {
+            if refused.is_some() {
+                return None;
+            }
+            let mtl = dir.join(name);
+            if !mtl.exists() {
+                return None;
+            }
+            match read_limited(&mtl, MAX_MTL_BYTES.min(budget), ("MTL", "MTL")) {
+                Ok(b) => {
+                    budget -= b.len() as u64;
+                    Some(b)
+                }
+                Err(e) => {
+                    refused = Some(e);
+                    None
+                }
+            }
+        };
+        let mesh = Mesh::from_obj(&bytes, &mut load_mtl);
+        if let Some(e) = refused {
+            return Err(e);
         }
+        mesh
+    } else {
+        Mesh::from_off(&String::from_utf8_lossy(&bytes))
     };
-    mesh.map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
+    mesh.map_err(|e| Failure::mesh(path, &e))
+}
+
+/// Checks a framebuffer size of the command line: 1..=[`cg_core::render::MAX_SIZE`] each way.
+fn check_size(width: u32, height: u32) -> Result<(), Failure> {
+    let max = cg_core::render::pipeline::MAX_SIZE;
+    for (en, de, v) in [
+        ("--width", "--width", width),
+        ("--height", "--height", height),
+    ] {
+        if !(1..=max).contains(&v) {
+            return Err(Failure::refused(
+                format!("{en} must be 1–{max} pixels, got {v}"),
+                format!("{de} muss 1–{max} Pixel sein, nicht {v}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A framebuffer, allocated fallibly: when memory is short the user gets one line.
+fn framebuffer(width: u32, height: u32) -> Result<Framebuffer, Failure> {
+    check_size(width, height)?;
+    Framebuffer::new(width, height).map_err(|e| match e {
+        cg_core::render::RenderError::OutOfMemory { bytes } => Failure::refused(
+            format!(
+                "not enough memory for a {width}×{height} image ({} MiB)",
+                bytes >> 20
+            ),
+            format!(
+                "zu wenig Speicher für ein Bild von {width}×{height} ({} MiB)",
+                bytes >> 20
+            ),
+        ),
+        other => Failure::Input(other.to_string()),
+    })
 }
 
 /// Runs `render`.
 pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     let camera = a.camera.camera()?;
-    let mut fb = Framebuffer::new(a.width, a.height).map_err(|e| Failure::Input(e.to_string()))?;
+    let mut fb = framebuffer(a.width, a.height)?;
     let scene = match (&a.mesh, &a.scene) {
         (Some(path), _) => {
             let mesh = load_mesh(path)?;
@@ -295,18 +378,25 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Writes the colour buffer as an RGBA PNG, row by row: no copy of the image is made (a
+/// 16384² image is 1 GiB).
 fn write_png(path: &Path, fb: &Framebuffer) -> Result<(), Failure> {
-    let size = tiny_skia::IntSize::from_wh(fb.width(), fb.height())
-        .ok_or_else(|| Failure::Input("the image must not be empty".into()))?;
-    // Every pixel is opaque, so premultiplied and straight alpha agree.
-    let pixmap = tiny_skia::Pixmap::from_vec(fb.colour.clone(), size)
-        .ok_or_else(|| Failure::Other(anyhow::anyhow!("cannot build the image")))?;
-    let png = pixmap
-        .encode_png()
-        .map_err(|e| Failure::Other(anyhow::anyhow!("cannot encode the PNG: {e}")))?;
-    std::fs::write(path, png)
-        .with_context(|| format!("cannot write {}", path.display()))
-        .map_err(Failure::Other)
+    use std::io::Write as _;
+    let cannot = |e: &dyn std::fmt::Display| {
+        Failure::Other(anyhow::anyhow!("cannot write {}: {e}", path.display()))
+    };
+    let file = std::fs::File::create(path).map_err(|e| cannot(&e))?;
+    let mut out = std::io::BufWriter::new(file);
+    let mut encoder = png::Encoder::new(&mut out, fb.width(), fb.height());
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut writer = encoder.write_header().map_err(|e| cannot(&e))?;
+    let mut stream = writer.stream_writer().map_err(|e| cannot(&e))?;
+    stream.write_all(&fb.colour).map_err(|e| cannot(&e))?;
+    stream.finish().map_err(|e| cannot(&e))?;
+    writer.finish().map_err(|e| cannot(&e))?;
+    out.flush().map_err(|e| cannot(&e))?;
+    Ok(())
 }
 
 /// Runs `trace vertex`.
@@ -343,9 +433,32 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 
 /// Runs `bench`.
 pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
-    if a.frames == 0 {
-        return Err(Failure::Input("--frames must be at least 1".into()));
+    if !(1..=MAX_FRAMES).contains(&a.frames) {
+        return Err(Failure::refused(
+            format!("--frames must be 1–{MAX_FRAMES}, got {}", a.frames),
+            format!("--frames muss 1–{MAX_FRAMES} sein, nicht {}", a.frames),
+        ));
     }
+    check_size(a.width, a.height)?;
+    let pixels = a.frames * u64::from(a.width) * u64::from(a.height);
+    if pixels > MAX_BENCH_PIXELS {
+        return Err(Failure::refused(
+            format!(
+                "--frames × --width × --height must be at most {MAX_BENCH_PIXELS} pixels, got {pixels}"
+            ),
+            format!(
+                "--frames × --width × --height darf höchstens {MAX_BENCH_PIXELS} Pixel sein, nicht {pixels}"
+            ),
+        ));
+    }
+    if a.threads > MAX_THREADS {
+        return Err(Failure::refused(
+            format!("--threads must be 0–{MAX_THREADS}, got {}", a.threads),
+            format!("--threads muss 0–{MAX_THREADS} sein, nicht {}", a.threads),
+        ));
+    }
+    // At most MAX_FRAMES, so the timings below are small.
+    let frames = a.frames as usize;
     if !(a.distance.is_finite() && a.distance > 0.1) {
         return Err(Failure::Input(
             "--distance must be a finite number greater than the near distance 0.1".into(),
@@ -355,7 +468,20 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         Some(p) => load_mesh(p)?,
         None => Mesh::bench_default(),
     };
-    let mut fb = Framebuffer::new(a.width, a.height).map_err(|e| Failure::Input(e.to_string()))?;
+    let work = mesh.triangles.len() as u64 * a.frames;
+    if work > MAX_BENCH_TRIANGLES {
+        return Err(Failure::refused(
+            format!(
+                "--frames × the mesh's {} triangles must be at most {MAX_BENCH_TRIANGLES}, got {work}",
+                mesh.triangles.len()
+            ),
+            format!(
+                "--frames × die {} Dreiecke des Netzes darf höchstens {MAX_BENCH_TRIANGLES} sein, nicht {work}",
+                mesh.triangles.len()
+            ),
+        ));
+    }
+    let mut fb = framebuffer(a.width, a.height)?;
     let mut bench_scene = BenchScene::new(mesh, a.distance);
     let mut renderer = Renderer::new(Workers::new(a.threads));
     let background = Vec3::new(0.2, 0.2, 0.25);
@@ -363,10 +489,10 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     bench_scene
         .render(&mut renderer, 0, &mut fb)
         .map_err(|e| Failure::Input(e.to_string()))?;
-    let mut frame_ms = Vec::with_capacity(a.frames);
+    let mut frame_ms = Vec::with_capacity(frames);
     let mut last = None;
     let cpu_start = process_cpu_seconds();
-    for i in 0..a.frames {
+    for i in 0..frames {
         let t = std::time::Instant::now();
         let frame = bench_scene
             .render(&mut renderer, i, &mut fb)
@@ -376,10 +502,10 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     }
     let cpu_ms_per_frame = cpu_start
         .zip(process_cpu_seconds())
-        .map(|(s, e)| (e - s) * 1e3 / a.frames as f64);
+        .map(|(s, e)| (e - s) * 1e3 / frames as f64);
     let covered = bench::covered_pixels(&fb, background);
-    let mut clear_ms = Vec::with_capacity(a.frames);
-    for _ in 0..a.frames {
+    let mut clear_ms = Vec::with_capacity(frames);
+    for _ in 0..frames {
         let t = std::time::Instant::now();
         bench::clear(&mut fb, background);
         std::hint::black_box(&fb.colour);

@@ -4,6 +4,7 @@
 pub mod app;
 pub mod canvas;
 pub mod cli;
+pub mod cli_input;
 pub mod cli_render;
 pub mod commands;
 pub mod fonts;

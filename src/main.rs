@@ -29,7 +29,7 @@ fn main() -> std::process::ExitCode {
             let line = if first.is_empty() {
                 "error: invalid arguments".to_string()
             } else {
-                first.join(" ")
+                cli::one_line(&first.join(" "))
             };
             eprintln!("{line}");
             return std::process::ExitCode::from(2);
@@ -45,13 +45,9 @@ fn main() -> std::process::ExitCode {
         },
         Some(command) => match cli::run(&command) {
             Ok(()) => std::process::ExitCode::SUCCESS,
-            Err(cli::Failure::Input(msg)) => {
-                eprintln!("error: {msg}");
-                std::process::ExitCode::from(2)
-            }
-            Err(cli::Failure::Other(e)) => {
-                eprintln!("error: {e:#}");
-                std::process::ExitCode::from(1)
+            Err(failure) => {
+                eprintln!("{}", failure.line(command.lang()));
+                std::process::ExitCode::from(failure.exit_status())
             }
         },
     }

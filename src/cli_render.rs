@@ -80,6 +80,13 @@ impl CameraArgs {
         }
         let eye = DVec3::from_array(self.eye);
         let target = DVec3::from_array(self.target);
+        // The core would call an overflowing distance "eye = target".
+        if !(target - eye).length().is_finite() {
+            return Err(Failure::refused(
+                "--eye and --target are too far apart: their distance overflows (is not a finite number)",
+                "--eye und --target liegen zu weit auseinander: ihr Abstand läuft über (ist keine endliche Zahl)",
+            ));
+        }
         let fovy = self.fovy.to_radians();
         let projection = match self.projection {
             ProjectionArg::Perspective => Projection::Perspective { fovy },
@@ -185,7 +192,7 @@ pub struct BenchArgs {
     /// most 2^31 triangles).
     #[arg(long, default_value_t = 60)]
     pub frames: u64,
-    /// Distance of the eye from the mesh's centre.
+    /// Distance of the eye from the mesh's centre (above 0.1, at most 1e6).
     #[arg(long, default_value_t = 3.6, allow_hyphen_values = true)]
     pub distance: f64,
     /// Worker threads (0: one per core; at most 256).
@@ -207,6 +214,8 @@ pub const MAX_BENCH_PIXELS: u64 = 1 << 31;
 /// The most triangles all timed frames of one `bench` run draw together (2^31): 10 000 frames
 /// of the built-in sphere, or 32 frames of a mesh of 2^26 triangles.
 pub const MAX_BENCH_TRIANGLES: u64 = 1 << 31;
+/// The farthest eye of `bench --distance` (the mesh has extent 2).
+pub const MAX_DISTANCE: f64 = 1e6;
 /// The most worker threads of `bench --threads`.
 pub const MAX_THREADS: usize = 256;
 
@@ -347,6 +356,12 @@ fn framebuffer(width: u32, height: u32) -> Result<Framebuffer, Failure> {
 
 /// Runs `render`.
 pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
+    if let Some(c) = a.background.iter().find(|c| !(0.0..=1.0).contains(*c)) {
+        return Err(Failure::refused(
+            format!("--background: each channel must lie in [0, 1], got {c}"),
+            format!("--background: jeder Kanal muss in [0, 1] liegen, nicht {c}"),
+        ));
+    }
     let camera = a.camera.camera()?;
     let mut fb = framebuffer(a.width, a.height)?;
     let scene = match (&a.mesh, &a.scene) {
@@ -462,6 +477,18 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     if !(a.distance.is_finite() && a.distance > 0.1) {
         return Err(Failure::Input(
             "--distance must be a finite number greater than the near distance 0.1".into(),
+        ));
+    }
+    if a.distance > MAX_DISTANCE {
+        return Err(Failure::refused(
+            format!(
+                "--distance must be at most {MAX_DISTANCE} (the mesh has extent 2), got {}",
+                a.distance
+            ),
+            format!(
+                "--distance darf höchstens {MAX_DISTANCE} sein (das Netz hat die Ausdehnung 2), nicht {}",
+                a.distance
+            ),
         ));
     }
     let mesh = match &a.mesh {

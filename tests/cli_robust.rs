@@ -446,3 +446,56 @@ fn extreme_integers_are_refused_not_panicked_on() {
         &["the viewport may be at most 16384×16384"],
     );
 }
+
+#[test]
+fn camera_and_scene_numbers_are_bounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("o.png");
+    let png = png.to_str().unwrap();
+    let render = |extra: &[&str]| {
+        let mut a = vec![
+            "render", "--scene", "cube", "--width", "8", "--height", "8", "-o", png,
+        ];
+        a.extend_from_slice(extra);
+        one_line_error(&a, &[])
+    };
+    assert_eq!(
+        render(&["--eye", "1e308,1e308,1e308"]),
+        "error: --eye and --target are too far apart: their distance overflows (is not a finite number)"
+    );
+    assert_eq!(
+        render(&["--background", "2,0,0"]),
+        "error: --background: each channel must lie in [0, 1], got 2"
+    );
+    assert_eq!(
+        render(&["--background", "0,-0.5,0", "--lang", "de"]),
+        "Fehler: --background: jeder Kanal muss in [0, 1] liegen, nicht -0.5"
+    );
+    one_line_error(
+        &[
+            "bench",
+            "--frames",
+            "1",
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "--distance",
+            "1e300",
+        ],
+        &["--distance must be at most 1000000 (the mesh has extent 2), got 1000000000000000000000"],
+    );
+    one_line_error(
+        &[
+            "trace",
+            "vertex",
+            "--point",
+            "1,1,1",
+            "--eye",
+            "-1e308,0,0",
+            "--target",
+            "1e308,0,0",
+        ],
+        &["their distance overflows"],
+    );
+}

@@ -722,6 +722,11 @@ impl Failure {
         }
     }
 
+    /// A core error in English (its `Display` text) and in German (its catalogue message).
+    pub fn translated(e: &dyn std::fmt::Display, message: &cg_core::Message) -> Self {
+        Failure::refused(e.to_string(), message.render(Lang::De))
+    }
+
     /// A mesh that cannot be used, in both languages, prefixed with its file.
     pub fn mesh(path: &std::path::Path, e: &cg_core::render::MeshError) -> Self {
         Failure::refused(
@@ -949,7 +954,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             let input = a.input().map_err(Failure::Input)?;
             cg_core::phong::phong(&input)
                 .map(|p| p.trace)
-                .map_err(|e| Failure::Input(e.to_string()))
+                .map_err(|e| Failure::refused(e.text(Lang::En), e.text(Lang::De)))
         }
         TraceCommand::Color(a) => {
             use cg_core::colour::{CmykRule, ColourInput, OutOfGamut};
@@ -972,7 +977,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::colour::convert(&input)
                 .map(|c| c.trace)
-                .map_err(|e| Failure::Input(e.to_string()))
+                .map_err(|e| Failure::translated(&e, &e.message()))
         }
         TraceCommand::ClipLine(a) => clip_line_command(a),
         TraceCommand::ClipPolygon(a) => clip_polygon_command(a),
@@ -999,7 +1004,7 @@ fn clip_line_command(a: &ClipLineArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_line(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::Input(e.to_string()))
+        .map_err(|e| Failure::translated(&e, &e.message()))
 }
 
 fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
@@ -1013,7 +1018,7 @@ fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_polygon(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::Input(e.to_string()))
+        .map_err(|e| Failure::translated(&e, &e.message()))
 }
 
 fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
@@ -1050,7 +1055,7 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_homogeneous(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::Input(e.to_string()))
+        .map_err(|e| Failure::translated(&e, &e.message()))
 }
 
 fn scanline_command(a: &ScanlineArgs) -> Result<Trace, Failure> {

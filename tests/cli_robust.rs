@@ -499,3 +499,40 @@ fn camera_and_scene_numbers_are_bounded() {
         &["their distance overflows"],
     );
 }
+
+#[test]
+fn core_errors_follow_the_language_where_the_core_has_german() {
+    let line = one_line_error(
+        &[
+            "trace",
+            "clip-line",
+            "--window",
+            "1,0,0,1",
+            "--from",
+            "0,0",
+            "--to",
+            "1,1",
+            "--lang",
+            "de",
+        ],
+        &[],
+    );
+    assert_eq!(
+        line,
+        "Fehler: Fenster: x_max (0) muss größer als x_min (1) sein"
+    );
+    let line = one_line_error(
+        &[
+            "trace", "color", "--from", "rgb", "--to", "hsv", "--value", "2,0,0", "--lang", "de",
+        ],
+        &[],
+    );
+    assert_eq!(line, "Fehler: RGB: R = 2 liegt außerhalb von [0, 1]");
+    let line = one_line_error(
+        &[
+            "trace", "color", "--from", "rgb", "--to", "hsv", "--value", "2,0,0",
+        ],
+        &[],
+    );
+    assert_eq!(line, "error: RGB: R = 2 is outside [0, 1]");
+}

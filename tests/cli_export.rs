@@ -73,6 +73,15 @@ fn tex_compiles_with_pdflatex() {
         println!("note: pdflatex is not installed; the LaTeX exports are not compiled");
         return;
     }
+    // The exports ask for booktabs, nothing else.
+    let booktabs = Command::new("kpsewhich")
+        .arg("booktabs.sty")
+        .output()
+        .is_ok_and(|o| o.status.success() && !o.stdout.is_empty());
+    if !booktabs {
+        println!("note: booktabs.sty is not installed; the LaTeX exports are not compiled");
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let mut body = String::new();
     for (name, args) in SAMPLES {
@@ -83,7 +92,7 @@ fn tex_compiles_with_pdflatex() {
         }
     }
     let doc = format!(
-        "\\documentclass{{article}}\n\\usepackage{{booktabs}}\n\\usepackage[a4paper,landscape,margin=5mm]{{geometry}}\n\\begin{{document}}\n\\tiny\n{body}\\end{{document}}\n"
+        "\\documentclass{{article}}\n\\usepackage{{booktabs}}\n\\begin{{document}}\n\\tiny\n{body}\\end{{document}}\n"
     );
     std::fs::write(dir.path().join("all.tex"), doc).unwrap();
     let out = Command::new("pdflatex")

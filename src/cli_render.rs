@@ -354,12 +354,28 @@ fn framebuffer(width: u32, height: u32) -> Result<Framebuffer, Failure> {
     })
 }
 
+/// A number for a message: as written where short, in exponent form where large (1e300,
+/// not 301 digits).
+fn short(x: f64) -> String {
+    if x.abs() >= 1e15 {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
 /// Runs `render`.
 pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     if let Some(c) = a.background.iter().find(|c| !(0.0..=1.0).contains(*c)) {
         return Err(Failure::refused(
-            format!("--background: each channel must lie in [0, 1], got {c}"),
-            format!("--background: jeder Kanal muss in [0, 1] liegen, nicht {c}"),
+            format!(
+                "--background: each channel must lie in [0, 1], got {}",
+                short(*c)
+            ),
+            format!(
+                "--background: jeder Kanal muss in [0, 1] liegen, nicht {}",
+                short(*c)
+            ),
         ));
     }
     let camera = a.camera.camera()?;
@@ -483,11 +499,11 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         return Err(Failure::refused(
             format!(
                 "--distance must be at most {MAX_DISTANCE} (the mesh has extent 2), got {}",
-                a.distance
+                short(a.distance)
             ),
             format!(
                 "--distance darf höchstens {MAX_DISTANCE} sein (das Netz hat die Ausdehnung 2), nicht {}",
-                a.distance
+                short(a.distance)
             ),
         ));
     }

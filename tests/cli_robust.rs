@@ -483,7 +483,7 @@ fn camera_and_scene_numbers_are_bounded() {
             "--distance",
             "1e300",
         ],
-        &["--distance must be at most 1000000 (the mesh has extent 2), got 1000000000000000000000"],
+        &["--distance must be at most 1000000 (the mesh has extent 2), got 1e300"],
     );
     one_line_error(
         &[

@@ -25,22 +25,22 @@ fn bresenham_steps_with_keys_and_buttons() {
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.player.step, 2);
+    assert_eq!(h.state().bresenham.shell.player.step, 2);
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.player.step, len - 1);
+    assert_eq!(h.state().bresenham.shell.player.step, len - 1);
     h.key_press(egui::Key::ArrowLeft);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.player.step, len - 2);
+    assert_eq!(h.state().bresenham.shell.player.step, len - 2);
     h.get_by_label("⏮").click();
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.player.step, 0);
+    assert_eq!(h.state().bresenham.shell.player.step, 0);
     // Show a test of the midpoint: step 4 tests M = (2, 1.5) with d = 2·4 − 10 = −2.
     for _ in 0..4 {
         h.get_by_label("⏵⏵").click();
         h.run_steps(1);
     }
-    assert_eq!(h.state().bresenham.player.step, 4);
+    assert_eq!(h.state().bresenham.shell.player.step, 4);
     h.run_steps(2);
     h.snapshot("bresenham_de");
 }
@@ -64,7 +64,7 @@ fn bresenham_table_row_click_jumps() {
     h.run_steps(3);
     let run = h.state().bresenham.run().map(|r| r.trace.clone());
     let trace = run.expect("trace");
-    let step = h.state().bresenham.player.step;
+    let step = h.state().bresenham.shell.player.step;
     let row = trace.steps[step].row;
     assert_eq!(row, Some(3), "the clicked row is current");
     assert_eq!(trace.table.rows[3].step, Some(step));

@@ -1,14 +1,13 @@
 //! Panel 7.3: midpoint / Bresenham line rasterisation on a pixel grid with draggable endpoints.
 
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::int_edit;
-use crate::widgets::player::Player;
 use cg_core::bresenham::{self, Bresenham, BresenhamError, BresenhamInput, Ties};
 use cg_core::i18n::text;
 use cg_core::{Lang, Trace};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// The Bresenham panel.
 #[derive(Serialize, Deserialize)]
@@ -16,81 +15,64 @@ use std::sync::Arc;
 pub struct BresenhamPanel {
     /// The line the user entered.
     pub input: BresenhamInput,
-    /// The step shown.
-    pub player: Player,
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<BresenhamAlgo>,
     /// Draw the ideal line.
     pub show_ideal: bool,
     /// Draw the pixel centres.
     pub show_centres: bool,
-    /// The computed run for `input`.
-    #[serde(skip)]
-    run: Option<Result<Arc<Bresenham>, BresenhamError>>,
-    /// The input `run` was computed for.
-    #[serde(skip)]
-    run_for: Option<BresenhamInput>,
     /// The grid region shown, kept still while dragging.
     #[serde(skip)]
     bounds: Option<([f64; 2], [f64; 2])>,
     /// The endpoint being dragged (0 = start, 1 = end).
     #[serde(skip)]
     dragging: Option<usize>,
-    /// The canvas texture.
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    /// A step to show once the frame's layout is done.
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    /// Where the canvas was last shown: screen rect, view and pixels per point.
-    #[serde(skip)]
-    last_view: Option<(egui::Rect, View, f32)>,
 }
 
 impl Default for BresenhamPanel {
     fn default() -> Self {
         Self {
             input: BresenhamInput::default(),
-            player: Player::default(),
+            shell: Shell::default(),
             show_ideal: true,
             show_centres: true,
-            run: None,
-            run_for: None,
             bounds: None,
             dragging: None,
-            canvas: CanvasTexture::default(),
-            pending_step: None,
-            last_view: None,
         }
     }
 }
 
-impl BresenhamPanel {
-    /// Recomputes the trace when the input changed.
-    fn update(&mut self) {
-        if self.run_for != Some(self.input) {
-            self.run = Some(bresenham::bresenham(&self.input).map(Arc::new));
-            self.run_for = Some(self.input);
-        }
-    }
+/// The midpoint algorithm of the core.
+pub struct BresenhamAlgo;
 
+impl Algorithm for BresenhamAlgo {
+    type Input = BresenhamInput;
+    type Run = Bresenham;
+    type Error = BresenhamError;
+    fn run(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
+        bresenham::bresenham(input)
+    }
+    fn trace(run: &Bresenham) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &BresenhamError, _lang: Lang) -> String {
+        error.to_string()
+    }
+}
+
+impl BresenhamPanel {
     /// The current run, if valid.
     pub fn run(&self) -> Option<&Bresenham> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.run()
     }
 
     /// The screen position of grid point `p` in the last frame (for tests and tooltips).
     pub fn screen_of(&self, p: [i64; 2]) -> Option<egui::Pos2> {
-        let (rect, view, ppp) = self.last_view?;
-        let px = view.to_px([p[0] as f64, p[1] as f64]);
-        Some(egui::pos2(
-            rect.min.x + px[0] / ppp,
-            rect.min.y + px[1] / ppp,
-        ))
+        self.shell.screen_of([p[0] as f64, p[1] as f64])
     }
 
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+    fn controls(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = self.input;
         let r = -999..=999;
         ui.label(egui::RichText::new("P₀").strong());
@@ -126,7 +108,7 @@ impl BresenhamPanel {
             lang.pick("pixel centres", "Pixelmitten"),
         );
         if self.input != before {
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
             if self.dragging.is_none() {
                 self.bounds = None;
             }
@@ -154,7 +136,7 @@ impl BresenhamPanel {
         (lo, hi)
     }
 
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
+    fn canvas(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let ppp = ui.ctx().pixels_per_point();
@@ -173,14 +155,10 @@ impl BresenhamPanel {
             28.0 * ppp,
             false,
         );
-        self.last_view = Some((rect, view, ppp));
-        let to_model = |pos: egui::Pos2| {
-            view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
-        };
-        let to_screen = |p: [f64; 2]| {
-            let px = view.to_px(p);
-            egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
-        };
+        let shown = CanvasView { rect, view, ppp };
+        self.shell.last_view = Some(shown);
+        let to_model = |pos: egui::Pos2| shown.model_from_ui(pos);
+        let to_screen = |p: [f64; 2]| shown.ui_from_model(p);
 
         // Dragging an endpoint snaps it to the nearest pixel.
         let ends = [self.input.from, self.input.to];
@@ -213,9 +191,10 @@ impl BresenhamPanel {
             };
             if *target != snapped {
                 *target = snapped;
-                self.update();
+                self.shell.memo.refresh(&self.input);
                 // Show the whole line while dragging.
-                self.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.pending_step =
+                    self.run().map(|r| r.trace.steps.len().saturating_sub(1));
             }
         }
         if response.drag_stopped() {
@@ -251,10 +230,10 @@ impl BresenhamPanel {
             ),
             0,
         );
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let run = run.as_deref();
         let (show_ideal, show_centres, input) = (self.show_ideal, self.show_centres, self.input);
-        self.canvas.show(ui, rect, key, |p| {
+        self.shell.canvas.show(ui, rect, key, |p| {
             draw(
                 p,
                 &view,
@@ -453,56 +432,36 @@ fn draw(
     );
 }
 
-impl Panel for BresenhamPanel {
-    fn id(&self) -> PanelId {
-        PanelId::Bresenham
+impl SteppedPanel for BresenhamPanel {
+    type Algo = BresenhamAlgo;
+    const ID: PanelId = PanelId::Bresenham;
+    const SALT: &'static str = "bresenham";
+
+    fn shell(&self) -> &Shell<BresenhamAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<BresenhamAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<BresenhamInput, String> {
+        Ok(self.input)
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        stepped_ui(self, ui, "bresenham", env);
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        self.controls(ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for BresenhamPanel {
-    type Run = Bresenham;
-
-    fn current(&mut self) -> Option<Result<Arc<Bresenham>, String>> {
-        self.update();
-        self.run.clone().map(|r| r.map_err(|e| e.to_string()))
-    }
-
-    fn trace_of(run: &Bresenham) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        self.canvas(ui, step, env.lang);
     }
 }
 
 impl BresenhamPanel {
     /// Bounds a saved state to what the controls produce; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         for v in [&mut self.input.from, &mut self.input.to] {
             for c in v.iter_mut() {
                 super::bounds::int(c, -999, 999, "input", &mut changed);

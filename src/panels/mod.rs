@@ -11,6 +11,7 @@ pub mod colour;
 pub mod phong;
 pub mod pipeline;
 pub mod scanline;
+pub mod shell;
 pub mod wtv;
 
 use crate::widgets::player::Player;

@@ -1,0 +1,249 @@
+//! The stepped-panel shell: what every panel that steps through one algorithm's trace shares.
+//!
+//! A panel names its algorithm ([`Algorithm`]: input, run, trace, error text), keeps a
+//! [`Shell`] (player, the memoised run keyed by its input, the canvas texture, where the canvas
+//! was shown, a step asked for during the frame) and fills two regions, the controls and the
+//! canvas ([`SteppedPanel`]). [`Panel`] then comes from a blanket impl: the shared layout, the
+//! trace views, the tables, the player, the export.
+
+use super::{Env, Panel, PanelId, Region, layout};
+use crate::canvas::{CanvasTexture, View};
+use crate::widgets::player::Player;
+use cg_core::{Lang, Trace};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+/// One algorithm of the core as a panel runs it.
+pub trait Algorithm {
+    /// What the algorithm reads; a new value recomputes the run.
+    type Input: Clone + PartialEq;
+    /// The typed result of one run.
+    type Run;
+    /// Why an input is refused.
+    type Error;
+    /// Runs the algorithm.
+    fn run(input: &Self::Input) -> Result<Self::Run, Self::Error>;
+    /// The trace inside a run.
+    fn trace(run: &Self::Run) -> &Trace;
+    /// The error in `lang`, one line.
+    fn error_text(error: &Self::Error, lang: Lang) -> String;
+}
+
+/// The run of an algorithm for the input it was last computed for.
+pub struct Memo<A: Algorithm> {
+    run: Option<Result<Arc<A::Run>, A::Error>>,
+    run_for: Option<A::Input>,
+}
+
+impl<A: Algorithm> Default for Memo<A> {
+    fn default() -> Self {
+        Self {
+            run: None,
+            run_for: None,
+        }
+    }
+}
+
+impl<A: Algorithm> Memo<A> {
+    /// Recomputes the run when `input` differs from the last one.
+    pub fn refresh(&mut self, input: &A::Input) {
+        if self.run_for.as_ref() != Some(input) {
+            self.run = Some(A::run(input).map(Arc::new));
+            self.run_for = Some(input.clone());
+        }
+    }
+
+    /// Forgets the run (the input cannot be run at all, e.g. an open polygon).
+    pub fn clear(&mut self) {
+        self.run = None;
+        self.run_for = None;
+    }
+
+    /// The run, if the input was valid.
+    pub fn ok(&self) -> Option<&A::Run> {
+        self.run.as_ref().and_then(|r| r.as_ref().ok()).map(|r| &**r)
+    }
+
+    /// A shared handle to the run, if the input was valid.
+    pub fn ok_arc(&self) -> Option<Arc<A::Run>> {
+        self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned()
+    }
+
+    /// Why the input was refused.
+    pub fn err(&self) -> Option<&A::Error> {
+        self.run.as_ref().and_then(|r| r.as_ref().err())
+    }
+
+    /// The run or the refusal, if computed.
+    pub fn result(&self) -> Option<&Result<Arc<A::Run>, A::Error>> {
+        self.run.as_ref()
+    }
+}
+
+/// Where a canvas was last shown: its screen rectangle, the model-to-pixmap view and the pixels
+/// per point, so that pointer positions and model points convert both ways.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CanvasView {
+    /// The canvas on screen (points).
+    pub rect: egui::Rect,
+    /// Model ↔ pixmap pixels.
+    pub view: View,
+    /// Pixmap pixels per point.
+    pub ppp: f32,
+}
+
+impl CanvasView {
+    /// A model point on screen.
+    pub fn ui_from_model(&self, p_model: [f64; 2]) -> egui::Pos2 {
+        let px = self.view.to_px(p_model);
+        egui::pos2(
+            self.rect.min.x + px[0] / self.ppp,
+            self.rect.min.y + px[1] / self.ppp,
+        )
+    }
+
+    /// A screen point in model coordinates.
+    pub fn model_from_ui(&self, p_ui: egui::Pos2) -> [f64; 2] {
+        self.view.from_px([
+            (p_ui.x - self.rect.min.x) * self.ppp,
+            (p_ui.y - self.rect.min.y) * self.ppp,
+        ])
+    }
+}
+
+/// The state every stepped panel shares. Only the player is saved.
+#[derive(Serialize, Deserialize)]
+#[serde(default)]
+pub struct Shell<A: Algorithm> {
+    /// The step shown.
+    pub player: Player,
+    /// The run for the current input.
+    #[serde(skip)]
+    pub memo: Memo<A>,
+    /// The canvas texture.
+    #[serde(skip)]
+    pub canvas: CanvasTexture,
+    /// A step to show once the frame's layout is done.
+    #[serde(skip)]
+    pub pending_step: Option<usize>,
+    /// Where the canvas was last shown.
+    #[serde(skip)]
+    pub last_view: Option<CanvasView>,
+}
+
+impl<A: Algorithm> Default for Shell<A> {
+    fn default() -> Self {
+        Self {
+            player: Player::default(),
+            memo: Memo::default(),
+            canvas: CanvasTexture::default(),
+            pending_step: None,
+            last_view: None,
+        }
+    }
+}
+
+impl<A: Algorithm> Shell<A> {
+    /// The run, if the input was valid.
+    pub fn run(&self) -> Option<&A::Run> {
+        self.memo.ok()
+    }
+
+    /// A model point on screen as last shown (for tests and tooltips).
+    pub fn screen_of(&self, p_model: [f64; 2]) -> Option<egui::Pos2> {
+        self.last_view.map(|v| v.ui_from_model(p_model))
+    }
+}
+
+/// A panel that steps through the trace of one [`Algorithm`].
+pub trait SteppedPanel {
+    /// The algorithm.
+    type Algo: Algorithm;
+    /// Which panel this is.
+    const ID: PanelId;
+    /// The prefix of the panel's egui ids.
+    const SALT: &'static str;
+    /// The shared state.
+    fn shell(&self) -> &Shell<Self::Algo>;
+    /// The shared state, mutable.
+    fn shell_mut(&mut self) -> &mut Shell<Self::Algo>;
+    /// The input to run, or why there is none to run yet (shown instead of a trace).
+    fn input(&self, lang: Lang) -> Result<<Self::Algo as Algorithm>::Input, String>;
+    /// Called before the run is refreshed (a panel that derives state from its inputs).
+    fn before_run(&mut self) {}
+    /// Called after the run was refreshed.
+    fn after_run(&mut self) {}
+    /// Fills the controls region.
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env);
+    /// Fills the canvas region for `step`.
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env);
+
+    /// Refreshes the run for the current input; the reason when there is nothing to run.
+    fn refresh(&mut self, lang: Lang) -> Result<(), String> {
+        self.before_run();
+        let input = self.input(lang);
+        let shell = self.shell_mut();
+        let out = match input {
+            Ok(i) => {
+                shell.memo.refresh(&i);
+                Ok(())
+            }
+            Err(why) => {
+                shell.memo.clear();
+                Err(why)
+            }
+        };
+        self.after_run();
+        out
+    }
+}
+
+impl<P: SteppedPanel> Panel for P {
+    fn id(&self) -> PanelId {
+        P::ID
+    }
+
+    fn trace(&self) -> Option<&Trace> {
+        self.shell().run().map(P::Algo::trace)
+    }
+
+    fn player(&mut self) -> &mut Player {
+        &mut self.shell_mut().player
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        stepped_ui(self, ui, env);
+    }
+
+    fn canvas_png(&self) -> Option<&[u8]> {
+        self.shell().canvas.last_png()
+    }
+}
+
+/// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
+/// asked for (a new input starts at step 0, a drag shows its own step).
+fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
+    let not_ready = panel.refresh(env.lang).err();
+    let run = panel.shell().memo.result().map(|r| match r {
+        Ok(r) => Ok(Arc::clone(r)),
+        Err(e) => Err(P::Algo::error_text(e, env.lang)),
+    });
+    let (trace, error) = match (&run, &not_ready) {
+        (_, Some(why)) => (None, Some(why.as_str())),
+        (Some(Ok(r)), None) => (Some(P::Algo::trace(r)), None),
+        (Some(Err(e)), None) => (None, Some(e.as_str())),
+        (None, None) => (None, None),
+    };
+    let mut player = std::mem::take(&mut panel.shell_mut().player);
+    layout(ui, P::SALT, trace, error, &mut player, env, |region, ui| match region {
+        Region::Controls => panel.controls_ui(ui, env),
+        Region::Canvas(step) => panel.canvas_ui(ui, step, env),
+    });
+    let shell = panel.shell_mut();
+    if let Some(s) = shell.pending_step.take() {
+        player.step = s;
+        player.playing = false;
+        ui.ctx().request_repaint();
+    }
+    shell.player = player;
+}

@@ -42,20 +42,20 @@ fn clip_line_steps_with_keys() {
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.player.step, 3);
+    assert_eq!(h.state().clip_line.shell.player.step, 3);
     // Step 3 moves P1 onto L: α = (−1)/(−1 − 3) = 1/4, P1′ = (−1, 0).
     let frame = h.state().clip_line.run().expect("a valid run").frames[3];
     assert_eq!(frame.from, [q("-1"), q("0")]);
     assert_eq!(frame.new_points[0], Some([q("-1"), q("0")]));
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.player.step, 7);
+    assert_eq!(h.state().clip_line.shell.player.step, 7);
     let run = h.state().clip_line.run().expect("a valid run");
     assert_eq!(run.frames[7].status, LineStatus::Accepted);
     assert_eq!(run.visible, Some([[q("-1"), q("0")], [q("1"), q("1")]]));
     h.key_press(egui::Key::Home);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.player.step, 0);
+    assert_eq!(h.state().clip_line.shell.player.step, 0);
 }
 
 #[test]
@@ -69,7 +69,7 @@ fn clip_line_switch_method() {
     // L: q/p = −1/−4 = 1/4 (in), R: 3/4 = 3/4 (out), B: 0.5/−2 = −1/4, T: 1.5/2 = 3/4.
     assert_eq!(run.alpha_range, Some([q("1/4"), q("3/4")]));
     assert_eq!(run.visible, Some([[q("-1"), q("0")], [q("1"), q("1")]]));
-    assert_eq!(h.state().clip_line.player.step, 0);
+    assert_eq!(h.state().clip_line.shell.player.step, 0);
     click_radio(&mut h, "TBRL");
     // P1 = (−2, −0.5) is left of the window: L is the rightmost bit in TBRL.
     let run = h.state().clip_line.run().expect("a valid run");
@@ -103,7 +103,7 @@ fn clip_line_drag_endpoint_recomputes() {
         Some([[q("-1"), q("-11/14")], [q("-1/4"), q("-1")]])
     );
     // The player shows the outcome while dragging.
-    assert_eq!(h.state().clip_line.player.step, steps(&h) - 1);
+    assert_eq!(h.state().clip_line.shell.player.step, steps(&h) - 1);
 }
 
 #[test]

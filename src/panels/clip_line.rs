@@ -2,17 +2,16 @@
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
 use super::clip_draw::{f, grid, nice_step, overlaps, show_point, snap, snap_step};
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
-use crate::widgets::player::Player;
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
 };
 use cg_core::i18n::text;
 use cg_core::{Lang, Rational, Trace};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// The line clipping panel.
 #[derive(Default, Serialize, Deserialize)]
@@ -20,50 +19,44 @@ use std::sync::Arc;
 pub struct ClipLinePanel {
     /// Window, endpoints, method and bit order.
     pub input: LineClipInput,
-    /// The step shown.
-    pub player: Player,
-    #[serde(skip)]
-    run: Option<Result<Arc<LineClip>, ClipError>>,
-    #[serde(skip)]
-    run_for: Option<LineClipInput>,
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<ClipLineAlgo>,
     /// The model region shown, kept still while dragging.
     #[serde(skip)]
     bounds: Option<([f64; 2], [f64; 2])>,
     /// The endpoint being dragged (0 = P1, 1 = P2).
     #[serde(skip)]
     dragging: Option<usize>,
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    #[serde(skip)]
-    last_view: Option<(egui::Rect, View, f32)>,
+}
+
+/// Line clipping of the core (outcodes or Liang–Barsky).
+pub struct ClipLineAlgo;
+
+impl Algorithm for ClipLineAlgo {
+    type Input = LineClipInput;
+    type Run = LineClip;
+    type Error = ClipError;
+    fn run(input: &LineClipInput) -> Result<LineClip, ClipError> {
+        clip::clip_line(input)
+    }
+    fn trace(run: &LineClip) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &ClipError, _lang: Lang) -> String {
+        error.to_string()
+    }
 }
 
 impl ClipLinePanel {
-    fn update(&mut self) {
-        if self.run_for != Some(self.input) {
-            self.run = Some(clip::clip_line(&self.input).map(Arc::new));
-            self.run_for = Some(self.input);
-        }
-    }
-
     /// The current run, if the input is valid.
     pub fn run(&self) -> Option<&LineClip> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.memo.ok()
     }
 
     /// The screen position of model point `p` in the last frame (for tests).
     pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        let (rect, view, ppp) = self.last_view?;
-        let px = view.to_px(p);
-        Some(egui::pos2(
-            rect.min.x + px[0] / ppp,
-            rect.min.y + px[1] / ppp,
-        ))
+        self.shell.screen_of(p)
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -144,7 +137,7 @@ impl ClipLinePanel {
             });
         });
         if self.input != before {
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
             if self.dragging.is_none() {
                 self.bounds = None;
             }
@@ -178,7 +171,7 @@ impl ClipLinePanel {
         }
         let (lo, hi) = self.bounds.unwrap_or_else(|| self.fit_bounds());
         let view = View::fit(lo, hi, size, 40.0 * ppp, false);
-        self.last_view = Some((rect, view, ppp));
+        self.shell.last_view = Some(CanvasView { rect, view, ppp });
         let to_model = |pos: egui::Pos2| {
             view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
         };
@@ -214,9 +207,9 @@ impl ClipLinePanel {
             };
             if *target != snapped {
                 *target = snapped;
-                self.update();
+                self.shell.memo.refresh(&self.input);
                 // Show the outcome while dragging.
-                self.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
             }
         }
         if response.drag_stopped() {
@@ -233,9 +226,9 @@ impl ClipLinePanel {
 
         let dark = ui.visuals().dark_mode;
         let key = hash_of(&(self.input, step, dark, lang, lo, hi), 7);
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let input = self.input;
-        self.canvas.show(ui, rect, key, |p| {
+        self.shell.canvas.show(ui, rect, key, |p| {
             draw(p, &view, run.as_deref(), &input, step, dark, lang);
         });
     }
@@ -670,56 +663,36 @@ fn fmt_f(t: f64) -> String {
     if s == "-0" { "0".into() } else { s.to_string() }
 }
 
-impl Panel for ClipLinePanel {
-    fn id(&self) -> PanelId {
-        PanelId::ClipLine
+impl SteppedPanel for ClipLinePanel {
+    type Algo = ClipLineAlgo;
+    const ID: PanelId = PanelId::ClipLine;
+    const SALT: &'static str = "clip-line";
+
+    fn shell(&self) -> &Shell<ClipLineAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<ClipLineAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
+        Ok(self.input.clone())
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        stepped_ui(self, ui, "clip-line", env);
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        ClipLinePanel::controls_ui(self, ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for ClipLinePanel {
-    type Run = LineClip;
-
-    fn current(&mut self) -> Option<Result<Arc<LineClip>, String>> {
-        self.update();
-        self.run.clone().map(|r| r.map_err(|e| e.to_string()))
-    }
-
-    fn trace_of(run: &LineClip) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        ClipLinePanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 
 impl ClipLinePanel {
     /// Bounds a saved state to the core's coordinate range; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         super::bounds::rationals(
             self.input
                 .window

@@ -1,15 +1,14 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
 use super::clip_draw::{snap, snap_step};
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
-use crate::widgets::player::Player;
 use cg_core::i18n::text;
 use cg_core::wtv::{self, Wtv, WtvError, WtvInput, YAxis};
 use cg_core::{Lang, Rational, Trace};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// The window-to-viewport panel.
 #[derive(Serialize, Deserialize)]
@@ -17,37 +16,41 @@ use std::sync::Arc;
 pub struct WtvPanel {
     /// Window, viewport, points and settings.
     pub input: WtvInput,
-    /// The step shown.
-    pub player: Player,
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<WtvAlgo>,
     /// Draw the test circle and its image.
     pub show_circle: bool,
     #[serde(skip)]
-    run: Option<Result<Arc<Wtv>, WtvError>>,
-    #[serde(skip)]
-    run_for: Option<WtvInput>,
-    #[serde(skip)]
     dragging: Option<usize>,
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    #[serde(skip)]
-    last_view: Option<(egui::Rect, View, f32)>,
 }
 
 impl Default for WtvPanel {
     fn default() -> Self {
         Self {
+            shell: Shell::default(),
             input: WtvInput::default(),
-            player: Player::default(),
             show_circle: true,
-            run: None,
-            run_for: None,
             dragging: None,
-            canvas: CanvasTexture::default(),
-            pending_step: None,
-            last_view: None,
         }
+    }
+}
+
+/// The window-to-viewport mapping of the core.
+pub struct WtvAlgo;
+
+impl Algorithm for WtvAlgo {
+    type Input = WtvInput;
+    type Run = Wtv;
+    type Error = WtvError;
+    fn run(input: &WtvInput) -> Result<Wtv, WtvError> {
+        wtv::wtv(input)
+    }
+    fn trace(run: &Wtv) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &WtvError, _lang: Lang) -> String {
+        error.to_string()
     }
 }
 
@@ -56,21 +59,10 @@ fn f(r: Rational) -> f64 {
 }
 
 impl WtvPanel {
-    fn update(&mut self) {
-        if self.run_for.as_ref() != Some(&self.input) {
-            self.run = Some(wtv::wtv(&self.input).map(Arc::new));
-            self.run_for = Some(self.input.clone());
-        }
-    }
 
     /// The screen position of world point `p` in the last frame (for tests).
     pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        let (rect, view, ppp) = self.last_view?;
-        let px = view.to_px(p);
-        Some(egui::pos2(
-            rect.min.x + px[0] / ppp,
-            rect.min.y + px[1] / ppp,
-        ))
+        self.shell.screen_of(p)
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -169,7 +161,7 @@ impl WtvPanel {
             });
         });
         if self.input != before {
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
         }
     }
 
@@ -213,7 +205,7 @@ impl WtvPanel {
         let (vx0, vy0, vx1, vy1) = (f(v[0]), f(v[1]), f(v[2]), f(v[3]));
         let mut vlo = [vx0.min(vx1), vy0.min(vy1)];
         let mut vhi = [vx0.max(vx1), vy0.max(vy1)];
-        if let Some(Ok(run)) = &self.run {
+        if let Some(run) = self.shell.memo.ok() {
             for q in &run.images {
                 vlo = [vlo[0].min(f(q[0])), vlo[1].min(f(q[1]))];
                 vhi = [vhi[0].max(f(q[0])), vhi[1].max(f(q[1]))];
@@ -237,7 +229,11 @@ impl WtvPanel {
             device_view.offset_px(half_w, 0.0)
         };
 
-        self.last_view = Some((rect, world_view, ppp));
+        self.shell.last_view = Some(CanvasView {
+            rect,
+            view: world_view,
+            ppp,
+        });
         let to_model = |pos: egui::Pos2| {
             world_view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
         };
@@ -268,12 +264,9 @@ impl WtvPanel {
                 && *p != snapped
             {
                 *p = snapped;
-                self.update();
+                self.shell.memo.refresh(&self.input);
                 // Show the step of the point being dragged.
-                self.pending_step = self
-                    .run
-                    .as_ref()
-                    .and_then(|r| r.as_ref().ok())
+                self.shell.pending_step = self.shell.memo.ok()
                     .and_then(|r| r.trace.steps.iter().position(|s| s.row == Some(i)));
             }
         }
@@ -299,10 +292,10 @@ impl WtvPanel {
             &(&self.input, step, dark, lang, self.show_circle, stacked),
             1,
         );
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let input = self.input.clone();
         let show_circle = self.show_circle;
-        self.canvas.show(ui, rect, key, |p| {
+        self.shell.canvas.show(ui, rect, key, |p| {
             draw(
                 p,
                 &world_view,
@@ -608,52 +601,29 @@ fn draw(
     }
 }
 
-impl Panel for WtvPanel {
-    fn id(&self) -> PanelId {
-        PanelId::Wtv
+impl SteppedPanel for WtvPanel {
+    type Algo = WtvAlgo;
+    const ID: PanelId = PanelId::Wtv;
+    const SALT: &'static str = "wtv";
+
+    fn shell(&self) -> &Shell<WtvAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<WtvAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<<WtvAlgo as Algorithm>::Input, String> {
+        Ok(self.input.clone())
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        stepped_ui(self, ui, "wtv", env);
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        WtvPanel::controls_ui(self, ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for WtvPanel {
-    type Run = Wtv;
-
-    fn current(&mut self) -> Option<Result<Arc<Wtv>, String>> {
-        self.update();
-        self.run.clone().map(|r| r.map_err(|e| e.to_string()))
-    }
-
-    fn trace_of(run: &Wtv) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        WtvPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 
@@ -663,7 +633,7 @@ impl WtvPanel {
 
     /// Bounds a saved state to what the panel supports; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         super::bounds::len(
             &mut self.input.points,
             Self::MAX_POINTS,

@@ -74,7 +74,7 @@ fn clip_polygon_steps_through_edges_and_pairs() {
     assert_eq!(len(&h), 1 + 5 + 5 + 6 + 6 + 1);
     // Step 8 is R's second pair (A, B): in → out, α = 1.5/2.5 = 3/5, I = (1, −0.2).
     press(&mut h, egui::Key::ArrowRight, 8);
-    assert_eq!(h.state().clip_polygon.player.step, 8);
+    assert_eq!(h.state().clip_polygon.shell.player.step, 8);
     {
         let run = h.state().clip_polygon.run().expect("a valid run");
         let fr = run.frames[8];
@@ -94,7 +94,7 @@ fn clip_polygon_steps_through_edges_and_pairs() {
     assert!(has_label(&h, "Ausgabeliste von R (4 / 4)"));
     press(&mut h, egui::Key::End, 1);
     let run = h.state().clip_polygon.run().expect("a valid run");
-    assert_eq!(h.state().clip_polygon.player.step, len(&h) - 1);
+    assert_eq!(h.state().clip_polygon.shell.player.step, len(&h) - 1);
     assert_eq!(
         run.polygon,
         vec![
@@ -187,7 +187,7 @@ fn clip_polygon_drag_add_and_delete_vertices() {
     assert!(run.polygon.contains(&p("0.2", "1")) && run.polygon.contains(&p("-0.2", "1")));
     // The canvas shows the outcome.
     assert_eq!(
-        h.state().clip_polygon.player.step,
+        h.state().clip_polygon.shell.player.step,
         run.trace.steps.len() - 1
     );
     // A click on empty canvas adds P4.
@@ -242,7 +242,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     let panel = &h.state().clip_homogeneous;
     assert_eq!(panel.kind, PrimitiveKind::Triangle);
     assert_eq!(panel.vertices[1], [q("0.5"), q("0"), q("-3"), q("1")]);
-    assert_eq!(panel.player.step, 0);
+    assert_eq!(panel.shell.player.step, 0);
     let run = panel.run().expect("a valid run");
     // WEC of B: w+z = 1 − 3 = −2 < 0: outside N only.
     assert_eq!(
@@ -266,7 +266,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
         .expect("a step of N");
     assert_eq!(run.stages[4].pairs[0].alpha, Some(q("1/3")));
     press(&mut h, egui::Key::ArrowRight, target);
-    assert_eq!(h.state().clip_homogeneous.player.step, target);
+    assert_eq!(h.state().clip_homogeneous.shell.player.step, target);
     assert_eq!(h.state().clip_homogeneous.shown_axis(target), 2);
     // The WEC table: its N column, and B divided first, outside the cube.
     assert!(has_label(&h, "w+z"));
@@ -354,13 +354,16 @@ fn clip_homogeneous_switching_the_primitive_at_the_last_step() {
     ] {
         press(&mut h, egui::Key::End, 1);
         assert!(
-            h.state().clip_homogeneous.player.step > 0,
+            h.state().clip_homogeneous.shell.player.step > 0,
             "at the end before {label}"
         );
         click_radio(&mut h, label);
         let panel = &h.state().clip_homogeneous;
         assert_eq!(panel.kind, kind);
-        assert_eq!(panel.player.step, 0, "a new primitive starts at step 0");
+        assert_eq!(
+            panel.shell.player.step, 0,
+            "a new primitive starts at step 0"
+        );
         let run = panel.run().expect("a valid run");
         assert_eq!(run.vertices.len(), vertices);
         assert_eq!(run.wec.len(), vertices);

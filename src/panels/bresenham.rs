@@ -193,8 +193,7 @@ impl BresenhamPanel {
                 *target = snapped;
                 self.shell.memo.refresh(&self.input);
                 // Show the whole line while dragging.
-                self.shell.pending_step =
-                    self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
             }
         }
         if response.drag_stopped() {

@@ -4,17 +4,16 @@
 //! vertex; every plane and every pair is a step.
 
 use super::clip_draw::{Labels, badge, f, grid, nice_step, show_point, subscript};
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use super::shell::{Algorithm, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
-use crate::widgets::player::Player;
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, HomogeneousClip, HomogeneousInput, Point4, Primitive,
 };
 use cg_core::i18n::text;
 use cg_core::{Lang, Rational, Trace};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// What is clipped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -46,6 +45,9 @@ pub enum ViewAxis {
 #[derive(Serialize, Deserialize)]
 #[serde(default)]
 pub struct ClipHomogeneousPanel {
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<ClipHomogeneousAlgo>,
     /// Point, segment or triangle.
     pub kind: PrimitiveKind,
     /// Up to three vertices `(x, y, z, w)`; a point uses the first, a segment two.
@@ -54,33 +56,16 @@ pub struct ClipHomogeneousPanel {
     pub bits: BitOrder,
     /// The plane shown on the left.
     pub axis: ViewAxis,
-    /// The step shown.
-    pub player: Player,
-    #[serde(skip)]
-    run: Option<Result<Arc<HomogeneousClip>, ClipError>>,
-    #[serde(skip)]
-    run_for: Option<HomogeneousInput>,
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    #[serde(skip)]
-    lang: Lang,
 }
 
 impl Default for ClipHomogeneousPanel {
     fn default() -> Self {
         let mut panel = Self {
+            shell: Shell::default(),
             kind: PrimitiveKind::Triangle,
             vertices: [[Rational::ZERO; 4]; 3],
             bits: BitOrder::Lrbt,
             axis: ViewAxis::Follow,
-            player: Player::default(),
-            run: None,
-            run_for: None,
-            canvas: CanvasTexture::default(),
-            pending_step: None,
-            lang: Lang::De,
         };
         panel.set_input(&HomogeneousInput::default());
         panel
@@ -109,6 +94,24 @@ fn plane_index(plane: Edge) -> usize {
         .iter()
         .position(|e| *e == plane)
         .unwrap_or(0)
+}
+
+/// Clipping in homogeneous clip space of the core.
+pub struct ClipHomogeneousAlgo;
+
+impl Algorithm for ClipHomogeneousAlgo {
+    type Input = HomogeneousInput;
+    type Run = HomogeneousClip;
+    type Error = ClipError;
+    fn run(input: &HomogeneousInput) -> Result<HomogeneousClip, ClipError> {
+        clip::clip_homogeneous(input)
+    }
+    fn trace(run: &HomogeneousClip) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &ClipError, lang: Lang) -> String {
+        error.message().render(lang)
+    }
 }
 
 impl ClipHomogeneousPanel {
@@ -144,20 +147,9 @@ impl ClipHomogeneousPanel {
         self.bits = input.bits;
     }
 
-    fn update(&mut self) {
-        let input = self.input();
-        if self.run_for != Some(input) {
-            self.run = Some(clip::clip_homogeneous(&input).map(Arc::new));
-            self.run_for = Some(input);
-        }
-    }
-
     /// The current run, if the input is valid.
     pub fn run(&self) -> Option<&HomogeneousClip> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.memo.ok()
     }
 
     fn names(&self) -> &'static [&'static str] {
@@ -274,7 +266,7 @@ impl ClipHomogeneousPanel {
             });
         });
         if self.input() != before {
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
             // The trace views were drawn for the old input: draw again at once.
             ui.ctx().request_repaint();
         }
@@ -283,8 +275,8 @@ impl ClipHomogeneousPanel {
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         // The controls may have changed the input during this frame: show its new run at the
         // step asked for.
-        self.update();
-        let step = self.pending_step.unwrap_or(step);
+        self.shell.memo.refresh(&self.input());
+        let step = self.shell.pending_step.unwrap_or(step);
         let full = ui.available_rect_before_wrap();
         let n = self.names().len() as f32;
         let strip_h = if self.run().is_some() {
@@ -302,7 +294,7 @@ impl ClipHomogeneousPanel {
         let axis = self.shown_axis(step);
         let input = self.input();
         let key = hash_of(&(&input, step, axis, dark, lang), 83);
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let scene = Scene {
             run: run.as_deref(),
             vertices: &self.vertices[..self.names().len()],
@@ -311,7 +303,9 @@ impl ClipHomogeneousPanel {
             axis,
             lang,
         };
-        self.canvas.show(ui, rect, key, |p| draw(p, &scene, dark));
+        self.shell
+            .canvas
+            .show(ui, rect, key, |p| draw(p, &scene, dark));
         if strip_h > 0.0 {
             ui.scope_builder(
                 egui::UiBuilder::new().max_rect(strip.shrink2(egui::vec2(4.0, 2.0))),
@@ -1094,60 +1088,36 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
     }
 }
 
-impl Panel for ClipHomogeneousPanel {
-    fn id(&self) -> PanelId {
-        PanelId::ClipHomogeneous
+impl SteppedPanel for ClipHomogeneousPanel {
+    type Algo = ClipHomogeneousAlgo;
+    const ID: PanelId = PanelId::ClipHomogeneous;
+    const SALT: &'static str = "clip-homogeneous";
+
+    fn shell(&self) -> &Shell<ClipHomogeneousAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<ClipHomogeneousAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<<ClipHomogeneousAlgo as Algorithm>::Input, String> {
+        Ok(self.input())
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        self.lang = env.lang;
-        stepped_ui(self, ui, "clip-homogeneous", env);
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        ClipHomogeneousPanel::controls_ui(self, ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for ClipHomogeneousPanel {
-    type Run = HomogeneousClip;
-
-    fn current(&mut self) -> Option<Result<Arc<HomogeneousClip>, String>> {
-        self.update();
-        let lang = self.lang;
-        self.run
-            .clone()
-            .map(|r| r.map_err(|e| e.message().render(lang)))
-    }
-
-    fn trace_of(run: &HomogeneousClip) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        ClipHomogeneousPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 
 impl ClipHomogeneousPanel {
     /// Bounds a saved state to the core's coordinate range; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         super::bounds::rationals(
             self.vertices.iter_mut().flatten(),
             cg_core::clip::MAX_COORD,

@@ -677,7 +677,7 @@ impl SteppedPanel for ClipLinePanel {
     }
 
     fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
-        Ok(self.input.clone())
+        Ok(self.input)
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {

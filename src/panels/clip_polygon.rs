@@ -6,10 +6,10 @@ use super::clip_draw::{
     Labels, badge, f, grid, half_plane_in_rect, line_in_rect, nice_step, show_point, snap,
     snap_step, subscript,
 };
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
-use crate::widgets::player::Player;
 use cg_core::clip::{
     self, ClipError, ClipRegion, Orientation, Point, PolygonClip, PolygonClipInput, ShCase, ShEmit,
     Window,
@@ -17,7 +17,6 @@ use cg_core::clip::{
 use cg_core::i18n::text;
 use cg_core::{Lang, Rational, Trace};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// What the subject is clipped against.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -52,6 +51,9 @@ enum Handle {
 #[derive(Serialize, Deserialize)]
 #[serde(default)]
 pub struct ClipPolygonPanel {
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<ClipPolygonAlgo>,
     /// The subject polygon P.
     pub subject: Vec<Point>,
     /// Window or convex clip polygon.
@@ -62,12 +64,6 @@ pub struct ClipPolygonPanel {
     pub clip_polygon: Vec<Point>,
     /// Which polygon a click extends.
     pub edit: EditTarget,
-    /// The step shown.
-    pub player: Player,
-    #[serde(skip)]
-    run: Option<Result<Arc<PolygonClip>, ClipError>>,
-    #[serde(skip)]
-    run_for: Option<PolygonClipInput>,
     /// The model region shown, kept still while editing on the canvas.
     #[serde(skip)]
     bounds: Option<([f64; 2], [f64; 2])>,
@@ -77,14 +73,6 @@ pub struct ClipPolygonPanel {
     /// when the panel around it moves (an error line appearing above).
     #[serde(skip)]
     drag_view: Option<(egui::Rect, View)>,
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    #[serde(skip)]
-    last_view: Option<(egui::Rect, View, f32)>,
-    #[serde(skip)]
-    lang: Lang,
     /// The height of the lists below the canvas, kept while dragging so the canvas stays put.
     #[serde(skip)]
     strip_h: Option<f32>,
@@ -101,21 +89,15 @@ impl Default for ClipPolygonPanel {
             })
             .unwrap_or_default();
         Self {
+            shell: Shell::default(),
             subject: input.subject,
             kind: ClipKind::Window,
             window: Window::NDC.rect(),
             clip_polygon: hexagon,
             edit: EditTarget::Subject,
-            player: Player::default(),
-            run: None,
-            run_for: None,
             bounds: None,
             dragging: None,
             drag_view: None,
-            canvas: CanvasTexture::default(),
-            pending_step: None,
-            last_view: None,
-            lang: Lang::De,
             strip_h: None,
         }
     }
@@ -158,6 +140,24 @@ fn phase_of(run: &PolygonClip, step: usize) -> Phase {
     }
 }
 
+/// Polygon clipping of the core (Sutherland–Hodgman).
+pub struct ClipPolygonAlgo;
+
+impl Algorithm for ClipPolygonAlgo {
+    type Input = PolygonClipInput;
+    type Run = PolygonClip;
+    type Error = ClipError;
+    fn run(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> {
+        clip::clip_polygon(input)
+    }
+    fn trace(run: &PolygonClip) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &ClipError, lang: Lang) -> String {
+        error.message().render(lang)
+    }
+}
+
 impl ClipPolygonPanel {
     /// The input of the core run.
     pub fn input(&self) -> PolygonClipInput {
@@ -170,43 +170,27 @@ impl ClipPolygonPanel {
         }
     }
 
-    fn update(&mut self) {
-        let input = self.input();
-        if self.run_for.as_ref() != Some(&input) {
-            self.run = Some(clip::clip_polygon(&input).map(Arc::new));
-            self.run_for = Some(input);
-        }
-    }
-
     /// The current run, if the input is valid.
     pub fn run(&self) -> Option<&PolygonClip> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.memo.ok()
     }
 
     /// Why the input is refused, in `lang`.
     pub fn error(&self, lang: Lang) -> Option<String> {
-        match &self.run {
-            Some(Err(e)) => Some(e.message().render(lang)),
-            _ => None,
-        }
+        self.shell
+            .memo
+            .err()
+            .map(|e| ClipPolygonAlgo::error_text(e, lang))
     }
 
     /// The canvas rectangle of the last frame (for tests).
     pub fn canvas_rect(&self) -> Option<egui::Rect> {
-        self.last_view.map(|(r, _, _)| r)
+        self.shell.last_view.map(|v| v.rect)
     }
 
     /// The screen position of model point `p` in the last frame (for tests).
     pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        let (rect, view, ppp) = self.last_view?;
-        let px = view.to_px(p);
-        Some(egui::pos2(
-            rect.min.x + px[0] / ppp,
-            rect.min.y + px[1] / ppp,
-        ))
+        self.shell.screen_of(p)
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -323,7 +307,7 @@ impl ClipPolygonPanel {
             });
         });
         if self.input() != before {
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
             if self.dragging.is_none() {
                 self.bounds = None;
             }
@@ -414,15 +398,15 @@ impl ClipPolygonPanel {
 
     /// After an edit on the canvas: show the outcome.
     fn edited(&mut self) {
-        self.update();
-        self.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+        self.shell.memo.refresh(&self.input());
+        self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         // The controls may have changed the input during this frame: show its new run at the
         // step asked for.
-        self.update();
-        let step = self.pending_step.unwrap_or(step);
+        self.shell.memo.refresh(&self.input());
+        let step = self.shell.pending_step.unwrap_or(step);
         let full = ui.available_rect_before_wrap();
         let strip_h = match (self.dragging, self.strip_h) {
             (Some(_), Some(h)) => h,
@@ -448,7 +432,7 @@ impl ClipPolygonPanel {
             }
             _ => View::fit(lo, hi, size, 36.0 * ppp, false),
         };
-        self.last_view = Some((rect, view, ppp));
+        self.shell.last_view = Some(CanvasView { rect, view, ppp });
         let to_model = |pos: egui::Pos2| {
             view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
         };
@@ -542,7 +526,7 @@ impl ClipPolygonPanel {
             ),
             71,
         );
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let scene = Scene {
             run: run.as_deref(),
             subject: &self.subject,
@@ -552,9 +536,10 @@ impl ClipPolygonPanel {
             edit: self.edit,
             step,
             lang,
-            error: self.run.as_ref().and_then(|r| r.as_ref().err()),
+            error: self.shell.memo.err(),
         };
-        self.canvas
+        self.shell
+            .canvas
             .show(ui, rect, key, |p| draw(p, &view, &scene, dark));
 
         if strip_h > 0.0 {
@@ -1482,53 +1467,29 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     );
 }
 
-impl Panel for ClipPolygonPanel {
-    fn id(&self) -> PanelId {
-        PanelId::ClipPolygon
+impl SteppedPanel for ClipPolygonPanel {
+    type Algo = ClipPolygonAlgo;
+    const ID: PanelId = PanelId::ClipPolygon;
+    const SALT: &'static str = "clip-polygon";
+
+    fn shell(&self) -> &Shell<ClipPolygonAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<ClipPolygonAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<<ClipPolygonAlgo as Algorithm>::Input, String> {
+        Ok(self.input())
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        self.lang = env.lang;
-        stepped_ui(self, ui, "clip-polygon", env);
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        ClipPolygonPanel::controls_ui(self, ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for ClipPolygonPanel {
-    type Run = PolygonClip;
-
-    fn current(&mut self) -> Option<Result<Arc<PolygonClip>, String>> {
-        self.update();
-        let lang = self.lang;
-        self.run
-            .clone()
-            .map(|r| r.map_err(|e| e.message().render(lang)))
-    }
-
-    fn trace_of(run: &PolygonClip) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        ClipPolygonPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 
@@ -1538,7 +1499,7 @@ impl ClipPolygonPanel {
 
     /// Bounds a saved state to what the panel supports; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         super::bounds::len(
             &mut self.subject,
             Self::MAX_VERTICES,

@@ -61,7 +61,10 @@ impl<A: Algorithm> Memo<A> {
 
     /// The run, if the input was valid.
     pub fn ok(&self) -> Option<&A::Run> {
-        self.run.as_ref().and_then(|r| r.as_ref().ok()).map(|r| &**r)
+        self.run
+            .as_ref()
+            .and_then(|r| r.as_ref().ok())
+            .map(|r| &**r)
     }
 
     /// A shared handle to the run, if the input was valid.
@@ -235,10 +238,18 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
         (None, None) => (None, None),
     };
     let mut player = std::mem::take(&mut panel.shell_mut().player);
-    layout(ui, P::SALT, trace, error, &mut player, env, |region, ui| match region {
-        Region::Controls => panel.controls_ui(ui, env),
-        Region::Canvas(step) => panel.canvas_ui(ui, step, env),
-    });
+    layout(
+        ui,
+        P::SALT,
+        trace,
+        error,
+        &mut player,
+        env,
+        |region, ui| match region {
+            Region::Controls => panel.controls_ui(ui, env),
+            Region::Canvas(step) => panel.canvas_ui(ui, step, env),
+        },
+    );
     let shell = panel.shell_mut();
     if let Some(s) = shell.pending_step.take() {
         player.step = s;

@@ -59,7 +59,6 @@ fn f(r: Rational) -> f64 {
 }
 
 impl WtvPanel {
-
     /// The screen position of world point `p` in the last frame (for tests).
     pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
         self.shell.screen_of(p)
@@ -266,7 +265,10 @@ impl WtvPanel {
                 *p = snapped;
                 self.shell.memo.refresh(&self.input);
                 // Show the step of the point being dragged.
-                self.shell.pending_step = self.shell.memo.ok()
+                self.shell.pending_step = self
+                    .shell
+                    .memo
+                    .ok()
                     .and_then(|r| r.trace.steps.iter().position(|s| s.row == Some(i)));
             }
         }

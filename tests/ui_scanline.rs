@@ -84,7 +84,7 @@ fn scanline_steps_with_keys() {
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.player.step, 2);
+    assert_eq!(h.state().scanline.shell.player.step, 2);
     // y = 3 takes in edges 4 and 3 at (6, 3); sorted AET 5, 4, 3, 2 with p_x 3, 5, 6, 9.
     let run = h.state().scanline.run().expect("a valid run");
     let row = &run.rows[2];
@@ -102,11 +102,11 @@ fn scanline_steps_with_keys() {
     assert!(h.query_by_label(" 9 + 2/4").is_some());
     h.key_press(egui::Key::End);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.player.step, 6);
+    assert_eq!(h.state().scanline.shell.player.step, 6);
     assert!(h.query_by_label("AET bei y = 7").is_some());
     h.key_press(egui::Key::Home);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.player.step, 0);
+    assert_eq!(h.state().scanline.shell.player.step, 0);
 }
 
 #[test]
@@ -124,7 +124,7 @@ fn scanline_rule_and_teaching_mode_change_the_pixels() {
     assert_eq!(spans(&h, 1), vec![[2, 8]]);
     assert_eq!(spans(&h, 7), vec![[3, 3]]);
     // The rule keeps the scanline shown.
-    assert_eq!(h.state().scanline.player.step, 1);
+    assert_eq!(h.state().scanline.shell.player.step, 1);
     click_radio(&mut h, "half-open");
     assert_eq!(pixel_count(&h), 27);
 
@@ -153,7 +153,7 @@ fn scanline_click_adds_drag_moves_right_click_deletes() {
         vec![[2, 1], [8, 1], [13, 2], [11, 5], [6, 3], [3, 7]]
     );
     // The canvas edit shows the whole fill.
-    assert_eq!(h.state().scanline.player.step, steps(&h) - 1);
+    assert_eq!(h.state().scanline.shell.player.step, steps(&h) - 1);
     // Row 2 now reaches the new edge (8,1)–(13,2) at x = 13: span 3 … 12.
     assert_eq!(spans(&h, 2), vec![[3, 12]]);
 
@@ -197,7 +197,7 @@ fn scanline_clear_click_and_close() {
     click_grid(&mut h, [2, 2], egui::PointerButton::Primary);
     assert!(h.state().scanline.closed);
     assert_eq!(steps(&h), 8);
-    assert_eq!(h.state().scanline.player.step, 0);
+    assert_eq!(h.state().scanline.shell.player.step, 0);
     // Row 2 holds only the bottom vertex (an empty pair); row 3 runs from edge 3 at
     // 2 + 4/7 to edge 2 at 10: pixels 3 … 9.
     assert_eq!(spans(&h, 2), Vec::<[i64; 2]>::new());
@@ -215,7 +215,7 @@ fn scanline_preset_and_gouraud() {
     );
     // Even-odd: the inner pentagon stays empty, row 10 has two spans.
     assert_eq!(spans(&h, 10).len(), 2);
-    assert_eq!(h.state().scanline.player.step, 0);
+    assert_eq!(h.state().scanline.shell.player.step, 0);
     choose_preset(&mut h, "Gouraud square turned by 45°");
     h.run_steps(3);
     assert!(h.state().scanline.gouraud);

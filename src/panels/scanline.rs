@@ -6,9 +6,9 @@
 //! intersections `s_x = x + k/Δy` and labels every edge by its ID; beside it the ET and the AET
 //! of the current scanline, in the course's column order.
 
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
-use crate::widgets::player::Player;
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use cg_core::i18n::text;
 use cg_core::scanline::{
     self, ActiveEdge, Removal, Rule, ScanlineError, ScanlineFill, ScanlineInput, ScanlineRow,
@@ -16,7 +16,6 @@ use cg_core::scanline::{
 use cg_core::{Lang, Message, Trace};
 use egui_extras::{Column, TableBuilder};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 
 /// The largest coordinate the vertex fields accept.
 const COORD_LIMIT: i64 = 500;
@@ -37,6 +36,9 @@ const VERTEX_COLOURS: [[f64; 3]; 8] = [
 #[derive(Serialize, Deserialize)]
 #[serde(default)]
 pub struct ScanlinePanel {
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<ScanlineAlgo>,
     /// The vertices `P1, P2, …`; the last edge runs back to `P1`.
     pub vertices: Vec<[i64; 2]>,
     /// False while a new polygon is being clicked in: nothing is filled until it is closed.
@@ -49,29 +51,12 @@ pub struct ScanlinePanel {
     pub gouraud: bool,
     /// One colour per vertex (kept in step with `vertices`), used when `gouraud` is on.
     pub colours: Vec<[f64; 3]>,
-    /// The step shown.
-    pub player: Player,
-    /// The computed run for `run_for`.
-    #[serde(skip)]
-    run: Option<Result<Arc<ScanlineFill>, ScanlineError>>,
-    /// The input `run` was computed for.
-    #[serde(skip)]
-    run_for: Option<ScanlineInput>,
     /// The grid region shown, kept still while editing on the canvas.
     #[serde(skip)]
     bounds: Option<([f64; 2], [f64; 2])>,
     /// The vertex being dragged.
     #[serde(skip)]
     dragging: Option<usize>,
-    /// The canvas texture.
-    #[serde(skip)]
-    canvas: CanvasTexture,
-    /// A step to show once the frame's layout is done.
-    #[serde(skip)]
-    pending_step: Option<usize>,
-    /// Where the canvas was last shown: screen rect, view and pixels per point.
-    #[serde(skip)]
-    last_view: Option<(egui::Rect, View, f32)>,
     /// Decimal places of shown decimals (from the app settings).
     #[serde(skip)]
     decimals: usize,
@@ -88,20 +73,15 @@ impl Default for ScanlinePanel {
         let input = ScanlineInput::default();
         let n = input.vertices.len();
         Self {
+            shell: Shell::default(),
             vertices: input.vertices,
             closed: true,
             rule: input.rule,
             removal: input.removal,
             gouraud: false,
             colours: default_colours(n),
-            player: Player::default(),
-            run: None,
-            run_for: None,
             bounds: None,
             dragging: None,
-            canvas: CanvasTexture::default(),
-            pending_step: None,
-            last_view: None,
             decimals: 4,
             lang: Lang::De,
             chip_width: 180.0,
@@ -183,6 +163,24 @@ enum Edit {
     Canvas,
 }
 
+/// The scanline fill of the core.
+pub struct ScanlineAlgo;
+
+impl Algorithm for ScanlineAlgo {
+    type Input = ScanlineInput;
+    type Run = ScanlineFill;
+    type Error = ScanlineError;
+    fn run(input: &ScanlineInput) -> Result<ScanlineFill, ScanlineError> {
+        scanline::scanline(input)
+    }
+    fn trace(run: &ScanlineFill) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &ScanlineError, lang: Lang) -> String {
+        error_text(error, lang)
+    }
+}
+
 impl ScanlinePanel {
     /// The input of the core for the current settings.
     pub fn input(&self) -> ScanlineInput {
@@ -194,44 +192,14 @@ impl ScanlinePanel {
         }
     }
 
-    /// Recomputes the run when the input changed; an open polygon has none.
-    fn update(&mut self) {
-        if self.colours.len() != self.vertices.len() {
-            let n = self.vertices.len();
-            let mut c = std::mem::take(&mut self.colours);
-            c.truncate(n);
-            let start = c.len();
-            c.extend(default_colours(n).into_iter().skip(start));
-            self.colours = c;
-        }
-        if !self.closed {
-            self.run = None;
-            self.run_for = None;
-            return;
-        }
-        let input = self.input();
-        if self.run_for.as_ref() != Some(&input) {
-            self.run = Some(scanline::scanline(&input).map(Arc::new));
-            self.run_for = Some(input);
-        }
-    }
-
     /// The current run, if the polygon is closed and valid.
     pub fn run(&self) -> Option<&ScanlineFill> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.memo.ok()
     }
 
     /// The screen position of grid point `p` in the last frame (for tests).
     pub fn screen_of(&self, p: [i64; 2]) -> Option<egui::Pos2> {
-        let (rect, view, ppp) = self.last_view?;
-        let px = view.to_px(to_f(p));
-        Some(egui::pos2(
-            rect.min.x + px[0] / ppp,
-            rect.min.y + px[1] / ppp,
-        ))
+        self.shell.screen_of(to_f(p))
     }
 
     /// Loads preset `i` of the core: its polygon, its colours (which turn Gouraud on) and the
@@ -254,7 +222,7 @@ impl ScanlinePanel {
             None => self.colours = default_colours(self.vertices.len()),
         }
         self.bounds = None;
-        self.pending_step = Some(0);
+        self.shell.pending_step = Some(0);
     }
 
     /// Adds a vertex at `p`: appended while drawing a new polygon, else inserted into the
@@ -510,11 +478,11 @@ impl ScanlinePanel {
         if edit == Edit::Restart {
             self.bounds = None;
         }
-        self.update();
+        let _ = SteppedPanel::refresh(self, self.lang);
         match edit {
-            Edit::Restart => self.pending_step = Some(0),
+            Edit::Restart => self.shell.pending_step = Some(0),
             Edit::Canvas => {
-                self.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
             }
             Edit::Form => {}
         }
@@ -558,7 +526,7 @@ impl ScanlinePanel {
     /// The central region: the canvas, and the ET and AET beside or below it.
     fn central_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         let full = ui.available_rect_before_wrap();
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let side = full.width() >= 860.0;
         let (canvas_rect, tables_rect) = if side {
             let w = 390.0f32.min(full.width() * 0.45);
@@ -709,7 +677,7 @@ impl ScanlinePanel {
             false,
         )
         .offset_px(26.0 * ppp, top);
-        self.last_view = Some((rect, view, ppp));
+        self.shell.last_view = Some(CanvasView { rect, view, ppp });
         let to_model = |pos: egui::Pos2| {
             view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
         };
@@ -798,7 +766,7 @@ impl ScanlinePanel {
         }
 
         let dark = ui.visuals().dark_mode;
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let input = self.input();
         let key = hash_of(
             &(&input, self.closed, step, dark, lang, lo, hi, self.decimals),
@@ -816,7 +784,7 @@ impl ScanlinePanel {
             decimals: self.decimals,
             top,
         };
-        self.canvas.show(ui, rect, key, |p| draw(p, &scene));
+        self.shell.canvas.show(ui, rect, key, |p| draw(p, &scene));
         if let Some(pos) = hover
             && self.dragging.is_none()
         {
@@ -1699,38 +1667,22 @@ fn draw(p: &mut Painter, s: &Scene) {
     }
 }
 
-impl Panel for ScanlinePanel {
-    fn id(&self) -> PanelId {
-        PanelId::Scanline
+impl SteppedPanel for ScanlinePanel {
+    type Algo = ScanlineAlgo;
+    const ID: PanelId = PanelId::Scanline;
+    const SALT: &'static str = "scanline";
+
+    fn shell(&self) -> &Shell<ScanlineAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<ScanlineAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
-    }
-
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        self.decimals = env.decimals;
-        self.lang = env.lang;
-        stepped_ui(self, ui, "scanline", env);
-    }
-
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for ScanlinePanel {
-    type Run = ScanlineFill;
-
-    fn current(&mut self) -> Option<Result<Arc<ScanlineFill>, String>> {
-        self.update();
-        let lang = self.lang;
+    fn input(&self, lang: Lang) -> Result<ScanlineInput, String> {
         if !self.closed {
-            return Some(Err(format!(
+            return Err(format!(
                 "{} ({} {})",
                 lang.pick(
                     "The polygon is open: click its vertices on the grid, then click P₁ or “Close polygon”",
@@ -1738,26 +1690,31 @@ impl Stepped for ScanlinePanel {
                 ),
                 self.vertices.len(),
                 lang.pick("vertices so far", "Eckpunkte bisher"),
-            )));
+            ));
         }
-        self.run
-            .clone()
-            .map(|r| r.map_err(|e| error_text(&e, lang)))
+        Ok(self.input())
     }
 
-    fn trace_of(run: &ScanlineFill) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.central_ui(ui, step, lang),
+    /// Keeps one colour per vertex (a vertex added or removed elsewhere).
+    fn before_run(&mut self) {
+        if self.colours.len() != self.vertices.len() {
+            let n = self.vertices.len();
+            let mut c = std::mem::take(&mut self.colours);
+            c.truncate(n);
+            let start = c.len();
+            c.extend(default_colours(n).into_iter().skip(start));
+            self.colours = c;
         }
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        self.decimals = env.decimals;
+        self.lang = env.lang;
+        ScanlinePanel::controls_ui(self, ui, env.lang);
+    }
+
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        ScanlinePanel::central_ui(self, ui, step, env.lang);
     }
 }
 
@@ -1768,7 +1725,7 @@ impl ScanlinePanel {
 
     /// Bounds a saved state to what the panel supports; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         super::bounds::len(
             &mut self.vertices,
             Self::MAX_VERTICES,

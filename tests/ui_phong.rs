@@ -76,7 +76,7 @@ fn phong_steps_show_the_hand_worked_values() {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run_steps(2);
-    assert_eq!(h.state().phong.player.step, 4);
+    assert_eq!(h.state().phong.shell.player.step, 4);
     assert!(sheet_has(
         &h,
         5,
@@ -86,7 +86,7 @@ fn phong_steps_show_the_hand_worked_values() {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run_steps(2);
-    assert_eq!(h.state().phong.player.step, 7);
+    assert_eq!(h.state().phong.shell.player.step, 7);
     assert!(sheet_has(&h, 8, "max(0.48, 0)^2 = 0.48^2 = 0.2304"));
     // The current line is also the explanation on the right.
     assert!(
@@ -96,7 +96,7 @@ fn phong_steps_show_the_hand_worked_values() {
     );
     h.key_press(egui::Key::End);
     h.run_steps(3);
-    assert_eq!(h.state().phong.player.step, 12);
+    assert_eq!(h.state().phong.shell.player.step, 12);
     // Four decimals by default: 0.09216 shows as 0.0922.
     assert!(sheet_has(&h, 12, "= 0.1 + 0.4 + 0.0922 = 0.5922"));
     // Five decimals from the View menu.
@@ -127,7 +127,7 @@ fn phong_typing_an_input_changes_the_result() {
     ));
     assert!(close(total(&h).x, 0.83216, 1e-12));
     // The step stays where it was: the sum, now with the new diffuse term.
-    assert_eq!(h.state().phong.player.step, 12);
+    assert_eq!(h.state().phong.shell.player.step, 12);
     assert!(
         sheet_has(&h, 12, "= 0,1 + 0,64 + 0,0922 = 0,8322")
             || sheet_has(&h, 12, "= 0.1 + 0.64 + 0.0922 = 0.8322")

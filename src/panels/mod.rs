@@ -395,42 +395,6 @@ fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: En
         });
 }
 
-/// A panel whose `ui` is the shared layout around one cached run (see [`stepped_ui`]).
-pub trait Stepped {
-    /// The typed result of one run.
-    type Run;
-    /// The cached run (recomputed if the input changed), or why the input is unusable.
-    fn current(&mut self) -> Option<Result<std::sync::Arc<Self::Run>, String>>;
-    /// The trace inside a run.
-    fn trace_of(run: &Self::Run) -> &Trace;
-    /// The step player and a step the panel asked for during the frame.
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>);
-    /// Fills the controls or the canvas.
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang);
-}
-
-/// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
-/// asked for (a new input starts at step 0, a drag shows its own step).
-pub fn stepped_ui<P: Stepped>(panel: &mut P, ui: &mut egui::Ui, salt: &str, env: Env) {
-    let run = panel.current();
-    let (trace, error) = match &run {
-        Some(Ok(r)) => (Some(P::trace_of(r)), None),
-        Some(Err(e)) => (None, Some(e.as_str())),
-        None => (None, None),
-    };
-    let mut player = std::mem::take(panel.player_and_pending().0);
-    layout(ui, salt, trace, error, &mut player, env, |region, ui| {
-        panel.region_ui(region, ui, env.lang);
-    });
-    let (slot, pending) = panel.player_and_pending();
-    if let Some(s) = pending.take() {
-        player.step = s;
-        player.playing = false;
-        ui.ctx().request_repaint();
-    }
-    *slot = player;
-}
-
 /// A preset picker: returns the index chosen this frame.
 pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -> Option<usize> {
     let mut chosen = None;

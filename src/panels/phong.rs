@@ -4,9 +4,9 @@
 //! Gouraud and Phong shading side by side, P and the vectors n̂, l̂, v̂, r̂ drawn on it. A click on
 //! the sphere takes P and n from the surface.
 
-use super::{Env, Panel, PanelId, Region, Stepped, presets_ui, stepped_ui};
-use crate::canvas::{Align, CanvasTexture, Painter, Palette, hash_of, with_alpha};
-use crate::widgets::player::Player;
+use super::shell::{Algorithm, Shell, SteppedPanel};
+use super::{Env, PanelId, presets_ui};
+use crate::canvas::{Align, Painter, Palette, hash_of, with_alpha};
 use cg_core::i18n::text;
 use cg_core::phong::{self, Light, LightKind, Model, Phong, PhongError, PhongInput, Term};
 use cg_core::phong_scene::{self, LitSphere, Projector};
@@ -15,7 +15,6 @@ use cg_core::trace::format_decimal;
 use cg_core::{Format, Lang, Trace};
 use glam::{DVec2, DVec3, Vec3};
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
 use tiny_skia::Color;
 
 /// The most lights the sheet offers (the core takes up to [`phong::MAX_LIGHTS`]).
@@ -31,27 +30,16 @@ const ARROW: f64 = 0.5;
 pub struct PhongPanel {
     /// The exam task: P, n, V, material, lights, model and setting.
     pub input: PhongInput,
-    /// The step shown.
-    pub player: Player,
+    /// Player, run, canvas (only the player is saved).
+    #[serde(flatten)]
+    pub shell: Shell<PhongAlgo>,
     /// The light whose inputs the sheet shows.
     pub light_tab: usize,
     /// The sphere of the 3D view, kept while P and n lie on it (so a click does not move it).
     pub sphere: Option<LitSphere>,
-    /// The computed run for `run_for`.
-    #[serde(skip)]
-    run: Option<Result<Arc<Phong>, PhongError>>,
-    /// The input `run` was computed for.
-    #[serde(skip)]
-    run_for: Option<PhongInput>,
-    /// A step to show once the frame's layout is done.
-    #[serde(skip)]
-    pending_step: Option<usize>,
     /// The language and decimals of this frame.
     #[serde(skip)]
     env: Option<Env>,
-    /// The views, composed with their overlays.
-    #[serde(skip)]
-    canvas: CanvasTexture,
     /// The renderer, keeping its buffers between frames.
     #[serde(skip)]
     renderer: Renderer,
@@ -289,6 +277,24 @@ fn convert_kind(kind: LightKind, to: Kind, p: DVec3) -> LightKind {
     }
 }
 
+/// The Phong computation of the core.
+pub struct PhongAlgo;
+
+impl Algorithm for PhongAlgo {
+    type Input = PhongInput;
+    type Run = Phong;
+    type Error = PhongError;
+    fn run(input: &PhongInput) -> Result<Phong, PhongError> {
+        phong::phong(input)
+    }
+    fn trace(run: &Phong) -> &Trace {
+        &run.trace
+    }
+    fn error_text(error: &PhongError, lang: Lang) -> String {
+        error.text(lang)
+    }
+}
+
 impl PhongPanel {
     fn lang(&self) -> Lang {
         self.env.map_or(Lang::De, |e| e.lang)
@@ -298,33 +304,24 @@ impl PhongPanel {
         self.env.map_or(4, |e| e.decimals)
     }
 
-    /// Recomputes the trace when the input changed, and refits the sphere unless P and n
-    /// still lie on it.
-    fn update(&mut self) {
-        if self.run_for.as_ref() == Some(&self.input) {
-            return;
-        }
-        self.run = Some(phong::phong(&self.input).map(Arc::new));
-        self.run_for = Some(self.input.clone());
-        if !self.sphere.is_some_and(|s| s.holds(&self.input)) {
+    /// After a new run: refits the sphere unless P and n still lie on it.
+    fn refit_sphere(&mut self, recomputed: bool) {
+        if recomputed && !self.sphere.is_some_and(|s| s.holds(&self.input)) {
             self.sphere = LitSphere::fit(&self.input);
         }
     }
 
     /// The current run, if the input is valid.
     pub fn run(&self) -> Option<&Phong> {
-        self.run
-            .as_ref()
-            .and_then(|r| r.as_ref().ok())
-            .map(|r| &**r)
+        self.shell.memo.ok()
     }
 
     /// Why the input is invalid, in the panel's language.
     pub fn error(&self) -> Option<String> {
-        match &self.run {
-            Some(Err(e)) => Some(e.text(self.lang())),
-            _ => None,
-        }
+        self.shell
+            .memo
+            .err()
+            .map(|e| PhongAlgo::error_text(e, self.lang()))
     }
 
     /// The screen position of `p_world` in the view with `shading`, as last shown (for tests).
@@ -427,7 +424,7 @@ impl PhongPanel {
         if let Some(p) = preset {
             self.input = p;
             self.light_tab = 0;
-            self.pending_step = Some(0);
+            self.shell.pending_step = Some(0);
         } else if self.input != before {
             // Keep the step: the same line of the new computation shows what changed.
             self.light_tab = self
@@ -587,10 +584,11 @@ impl PhongPanel {
             && let (Some(hit), Some(s)) = (hit_at(pos, &self.last_tiles), sphere)
         {
             self.input = s.picked(&self.input, hit);
-            self.update();
+            let recomputed = self.shell.memo.refresh(&self.input);
+            self.refit_sphere(recomputed);
         }
 
-        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
+        let run = self.shell.memo.ok_arc();
         let sphere = self.sphere;
         // Render when the input or the layout changed.
         let key = hash_of(&(&self.input, sphere, spots), 3);
@@ -643,7 +641,7 @@ impl PhongPanel {
             ),
             11,
         );
-        self.canvas.show(ui, rect, key, |p| {
+        self.shell.canvas.show(ui, rect, key, |p| {
             let pal = Palette::new(dark);
             match (run.as_deref(), renders, sphere) {
                 (Some(run), Some(renders), Some(sphere)) => {
@@ -689,7 +687,7 @@ impl PhongPanel {
     /// dimmed; a click on a line shows that step. Copy buttons for Markdown and LaTeX.
     fn sheet_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         let decimals = self.decimals();
-        let Some(run) = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned() else {
+        let Some(run) = self.shell.memo.ok_arc() else {
             return;
         };
         let trace = &run.trace;
@@ -797,7 +795,7 @@ impl PhongPanel {
                 }
             });
         if jump.is_some() {
-            self.pending_step = jump;
+            self.shell.pending_step = jump;
         }
     }
 }
@@ -1765,51 +1763,34 @@ fn arc(
     }
 }
 
-impl Panel for PhongPanel {
-    fn id(&self) -> PanelId {
-        PanelId::Phong
+impl SteppedPanel for PhongPanel {
+    type Algo = PhongAlgo;
+    const ID: PanelId = PanelId::Phong;
+    const SALT: &'static str = "phong";
+
+    fn shell(&self) -> &Shell<PhongAlgo> {
+        &self.shell
     }
 
-    fn trace(&self) -> Option<&Trace> {
-        self.run().map(|r| &r.trace)
+    fn shell_mut(&mut self) -> &mut Shell<PhongAlgo> {
+        &mut self.shell
     }
 
-    fn player(&mut self) -> &mut Player {
-        &mut self.player
+    fn input(&self, _lang: Lang) -> Result<<PhongAlgo as Algorithm>::Input, String> {
+        Ok(self.input.clone())
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
+    fn after_run(&mut self, recomputed: bool) {
+        self.refit_sphere(recomputed);
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
         self.env = Some(env);
-        stepped_ui(self, ui, "phong", env);
+        PhongPanel::controls_ui(self, ui, env.lang);
     }
 
-    fn canvas_png(&self) -> Option<&[u8]> {
-        self.canvas.last_png()
-    }
-}
-
-impl Stepped for PhongPanel {
-    type Run = Phong;
-
-    fn current(&mut self) -> Option<Result<Arc<Phong>, String>> {
-        self.update();
-        let lang = self.lang();
-        self.run.clone().map(|r| r.map_err(|e| e.text(lang)))
-    }
-
-    fn trace_of(run: &Phong) -> &Trace {
-        &run.trace
-    }
-
-    fn player_and_pending(&mut self) -> (&mut Player, &mut Option<usize>) {
-        (&mut self.player, &mut self.pending_step)
-    }
-
-    fn region_ui(&mut self, region: Region, ui: &mut egui::Ui, lang: Lang) {
-        match region {
-            Region::Controls => self.controls_ui(ui, lang),
-            Region::Canvas(step) => self.canvas_ui(ui, step, lang),
-        }
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
+        PhongPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 
@@ -1818,7 +1799,7 @@ impl PhongPanel {
     /// exists); returns the fields changed. The numbers themselves the core checks.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
         use super::bounds;
-        let mut changed = self.player.sanitize();
+        let mut changed = self.shell.player.sanitize();
         bounds::len(
             &mut self.input.lights,
             SHEET_LIGHTS,

@@ -45,12 +45,14 @@ impl<A: Algorithm> Default for Memo<A> {
 }
 
 impl<A: Algorithm> Memo<A> {
-    /// Recomputes the run when `input` differs from the last one.
-    pub fn refresh(&mut self, input: &A::Input) {
-        if self.run_for.as_ref() != Some(input) {
-            self.run = Some(A::run(input).map(Arc::new));
-            self.run_for = Some(input.clone());
+    /// Recomputes the run when `input` differs from the last one; true when it did.
+    pub fn refresh(&mut self, input: &A::Input) -> bool {
+        if self.run_for.as_ref() == Some(input) {
+            return false;
         }
+        self.run = Some(A::run(input).map(Arc::new));
+        self.run_for = Some(input.clone());
+        true
     }
 
     /// Forgets the run (the input cannot be run at all, e.g. an open polygon).
@@ -174,8 +176,8 @@ pub trait SteppedPanel {
     fn input(&self, lang: Lang) -> Result<<Self::Algo as Algorithm>::Input, String>;
     /// Called before the run is refreshed (a panel that derives state from its inputs).
     fn before_run(&mut self) {}
-    /// Called after the run was refreshed.
-    fn after_run(&mut self) {}
+    /// Called after the run was refreshed (`recomputed`: the input had changed).
+    fn after_run(&mut self, _recomputed: bool) {}
     /// Fills the controls region.
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env);
     /// Fills the canvas region for `step`.
@@ -186,17 +188,14 @@ pub trait SteppedPanel {
         self.before_run();
         let input = self.input(lang);
         let shell = self.shell_mut();
-        let out = match input {
-            Ok(i) => {
-                shell.memo.refresh(&i);
-                Ok(())
-            }
+        let (out, recomputed) = match input {
+            Ok(i) => (Ok(()), shell.memo.refresh(&i)),
             Err(why) => {
                 shell.memo.clear();
-                Err(why)
+                (Err(why), false)
             }
         };
-        self.after_run();
+        self.after_run(recomputed);
         out
     }
 }

@@ -2,7 +2,6 @@
 //! string, and `trace --load` takes any mutation of a valid trace, without a panic.
 #![allow(clippy::unwrap_used)]
 
-mod samples;
 
 use cg_core::{Format, Lang, Trace};
 use cg_workbench::cli;
@@ -80,7 +79,7 @@ proptest! {
 fn valid_traces() -> &'static [String] {
     static TRACES: OnceLock<Vec<String>> = OnceLock::new();
     TRACES.get_or_init(|| {
-        samples::SAMPLES
+        crate::samples::SAMPLES
             .iter()
             .map(|(_, args)| {
                 let out = std::process::Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
@@ -260,7 +259,7 @@ fn parsers_take_the_extremes() {
 
 #[test]
 fn every_valid_sample_loads_back() {
-    for (json, (name, _)) in valid_traces().iter().zip(samples::SAMPLES) {
+    for (json, (name, _)) in valid_traces().iter().zip(crate::samples::SAMPLES) {
         let t = Trace::from_json(json).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(cli::non_finite(&t, Lang::En), None, "{name}");
         assert!(load_and_print(json), "{name}");

@@ -9,13 +9,12 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 
-mod common;
 
 fn harness(panel: PanelId, lang: Lang) -> Harness<'static, WorkbenchApp> {
     let mut app = WorkbenchApp::default();
     app.settings.lang = lang;
     app.settings.panel = panel;
-    common::harness(app)
+    crate::common::harness(app)
 }
 
 /// Labels that leave the panel or change the whole app; the other tests cover them.

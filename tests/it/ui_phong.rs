@@ -14,8 +14,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use glam::DVec3;
 
-mod common;
-use common::harness;
+use crate::common::harness;
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

@@ -9,8 +9,7 @@ use cg_workbench::panels::PanelId;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-mod common;
-use common::harness;
+use crate::common::harness;
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

@@ -6,8 +6,7 @@ use cg_workbench::WorkbenchApp;
 use cg_workbench::panels::PanelId;
 use egui_kittest::kittest::Queryable as _;
 
-mod common;
-use common::harness;
+use crate::common::harness;
 
 fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

@@ -14,8 +14,7 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-mod common;
-use common::harness;
+use crate::common::harness;
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

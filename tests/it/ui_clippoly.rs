@@ -11,8 +11,7 @@ use cg_workbench::panels::clip_polygon::ClipKind;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-mod common;
-use common::harness;
+use crate::common::harness;
 
 fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();

@@ -5,8 +5,7 @@
 use std::fmt::Write as _;
 use std::process::Command;
 
-mod samples;
-use samples::SAMPLES;
+use crate::samples::SAMPLES;
 
 fn trace(args: &[&str], format: &str, lang: &str) -> String {
     let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))

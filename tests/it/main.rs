@@ -1,0 +1,24 @@
+//! The app's integration tests in one binary (each test file used to link eframe and wgpu on
+//! its own): command-line contracts (`cli*`), UI tests with snapshots (`ui*`), and what they
+//! share (`common`: the UI harness; `samples`: one trace command per algorithm).
+
+mod cli;
+mod cli_clip;
+mod cli_colour;
+mod cli_export;
+mod cli_phong;
+mod cli_props;
+mod cli_render;
+mod cli_robust;
+mod cli_scanline;
+mod common;
+mod samples;
+mod ui;
+mod ui_clip;
+mod ui_clippoly;
+mod ui_colour;
+mod ui_monkey;
+mod ui_phong;
+mod ui_pipeline;
+mod ui_scanline;
+mod ui_small;

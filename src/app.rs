@@ -2,16 +2,7 @@
 //! persistence.
 
 use crate::commands::{self, Command};
-use crate::panels::bresenham::BresenhamPanel;
-use crate::panels::clip_homogeneous::ClipHomogeneousPanel;
-use crate::panels::clip_line::ClipLinePanel;
-use crate::panels::clip_polygon::ClipPolygonPanel;
-use crate::panels::colour::ColourPanel;
-use crate::panels::phong::PhongPanel;
-use crate::panels::pipeline::PipelinePanel;
-use crate::panels::scanline::ScanlinePanel;
-use crate::panels::wtv::WtvPanel;
-use crate::panels::{Env, Panel, PanelId};
+use crate::panels::{Env, Panel, PanelId, Panels};
 use cg_core::{Format, Lang};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -60,50 +51,27 @@ impl Default for Settings {
     }
 }
 
-/// Everything persisted.
+/// Everything persisted: `{ settings, panels }`.
 #[derive(Default, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Saved {
     /// Settings.
     pub settings: Settings,
-    /// The Bresenham panel's inputs.
-    pub bresenham: BresenhamPanel,
-    /// The window-to-viewport panel's inputs.
-    pub wtv: WtvPanel,
-    /// The line clipping panel's inputs.
-    pub clip_line: ClipLinePanel,
-    /// The polygon clipping panel's inputs.
-    pub clip_polygon: ClipPolygonPanel,
-    /// The homogeneous clipping panel's inputs.
-    pub clip_homogeneous: ClipHomogeneousPanel,
-    /// The scanline fill panel's inputs.
-    pub scanline: ScanlinePanel,
-    /// The pipeline panel's inputs.
-    pub pipeline: PipelinePanel,
-    /// The colour models panel's inputs.
-    pub colour: ColourPanel,
-    /// The Phong panel's inputs.
-    pub phong: PhongPanel,
+    /// Every panel's inputs.
+    pub panels: Panels,
 }
 
 impl Saved {
     /// Bounds every number and list to what the panels support; returns the names of what was
     /// changed.
     fn sanitize(&mut self) -> Vec<String> {
-        let mut changed = Vec::new();
-        let mut note = |panel: &str, fields: Vec<&'static str>| {
-            changed.extend(fields.into_iter().map(|f| format!("{panel}.{f}")));
-        };
-        note("settings", self.settings.sanitize());
-        note("bresenham", self.bresenham.sanitize());
-        note("wtv", self.wtv.sanitize());
-        note("clip_line", self.clip_line.sanitize());
-        note("clip_polygon", self.clip_polygon.sanitize());
-        note("clip_homogeneous", self.clip_homogeneous.sanitize());
-        note("scanline", self.scanline.sanitize());
-        note("pipeline", self.pipeline.sanitize());
-        note("colour", self.colour.sanitize());
-        note("phong", self.phong.sanitize());
+        let mut changed: Vec<String> = self
+            .settings
+            .sanitize()
+            .into_iter()
+            .map(|f| format!("settings.{f}"))
+            .collect();
+        changed.extend(self.panels.sanitize());
         changed
     }
 }
@@ -148,26 +116,10 @@ struct ExportDialog {
 pub struct WorkbenchApp {
     /// Settings.
     pub settings: Settings,
-    /// Panel 7.3.
-    pub bresenham: BresenhamPanel,
-    /// Panel 7.2.
-    pub wtv: WtvPanel,
-    /// Panel 7.1.
-    pub clip_line: ClipLinePanel,
-    /// Panel 1.2.
-    pub colour: ColourPanel,
-    /// Panel 7.1, polygons.
-    pub clip_polygon: ClipPolygonPanel,
-    /// Panel 7.1, clip space.
-    pub clip_homogeneous: ClipHomogeneousPanel,
-    /// Panel 7.4.
-    pub scanline: ScanlinePanel,
-    /// Panel 4.1.
-    pub pipeline: PipelinePanel,
+    /// Every panel.
+    pub panels: Panels,
     /// The lesson tab chosen for a panel with several lessons.
     lesson_tab: Option<(PanelId, &'static str)>,
-    /// Panel 3.
-    pub phong: PhongPanel,
     notices: Vec<Notice>,
     pending_notice: Vec<(String, bool)>,
     export: ExportDialog,
@@ -189,16 +141,8 @@ impl WorkbenchApp {
     fn from_saved(saved: Saved) -> Self {
         Self {
             settings: saved.settings,
-            bresenham: saved.bresenham,
-            wtv: saved.wtv,
-            clip_line: saved.clip_line,
-            clip_polygon: saved.clip_polygon,
-            clip_homogeneous: saved.clip_homogeneous,
-            scanline: saved.scanline,
-            pipeline: saved.pipeline,
+            panels: saved.panels,
             lesson_tab: None,
-            colour: saved.colour,
-            phong: saved.phong,
             notices: Vec::new(),
             pending_notice: Vec::new(),
             export: ExportDialog {
@@ -232,19 +176,18 @@ impl WorkbenchApp {
             return app;
         };
         let mut reset = Vec::new();
-        let field = |name: &str| root.get(name).cloned();
-        let settings: Settings = lenient(field("settings"), "settings", &mut reset);
+        // The panels' object; a state saved before `panels` existed has them at the top.
+        let panels = match root.get("panels") {
+            Some(serde_json::Value::Object(p)) => p.clone(),
+            Some(_) => {
+                reset.push("panels".to_string());
+                serde_json::Map::new()
+            }
+            None => root.clone(),
+        };
         let mut saved = Saved {
-            bresenham: lenient(field("bresenham"), "bresenham", &mut reset),
-            wtv: lenient(field("wtv"), "wtv", &mut reset),
-            clip_line: lenient(field("clip_line"), "clip_line", &mut reset),
-            clip_polygon: lenient(field("clip_polygon"), "clip_polygon", &mut reset),
-            clip_homogeneous: lenient(field("clip_homogeneous"), "clip_homogeneous", &mut reset),
-            scanline: lenient(field("scanline"), "scanline", &mut reset),
-            pipeline: lenient(field("pipeline"), "pipeline", &mut reset),
-            colour: lenient(field("colour"), "colour", &mut reset),
-            phong: lenient(field("phong"), "phong", &mut reset),
-            settings,
+            settings: lenient(root.get("settings").cloned(), "settings", &mut reset),
+            panels: Panels::from_saved(&panels, &mut reset),
         };
         reset.extend(saved.sanitize());
         let lang = saved.settings.lang;
@@ -275,34 +218,19 @@ impl WorkbenchApp {
         #[derive(Serialize)]
         struct SavedRef<'a> {
             settings: &'a Settings,
-            bresenham: &'a BresenhamPanel,
-            wtv: &'a WtvPanel,
-            clip_line: &'a ClipLinePanel,
-            clip_polygon: &'a ClipPolygonPanel,
-            clip_homogeneous: &'a ClipHomogeneousPanel,
-            scanline: &'a ScanlinePanel,
-            pipeline: &'a PipelinePanel,
-            colour: &'a ColourPanel,
-            phong: &'a PhongPanel,
+            panels: &'a Panels,
         }
         serde_json::to_string(&SavedRef {
             settings: &self.settings,
-            bresenham: &self.bresenham,
-            wtv: &self.wtv,
-            clip_line: &self.clip_line,
-            clip_polygon: &self.clip_polygon,
-            clip_homogeneous: &self.clip_homogeneous,
-            scanline: &self.scanline,
-            pipeline: &self.pipeline,
-            colour: &self.colour,
-            phong: &self.phong,
+            panels: &self.panels,
         })
         .unwrap_or_default()
     }
 
     /// The window-to-viewport trace as JSON (for tests).
     pub fn wtv_trace_json(&self) -> serde_json::Value {
-        self.wtv
+        self.panels
+            .wtv
             .trace()
             .map(|t| serde_json::to_value(t).unwrap_or_default())
             .unwrap_or_default()
@@ -319,31 +247,11 @@ impl WorkbenchApp {
     }
 
     fn panel_mut(&mut self) -> &mut dyn Panel {
-        match self.settings.panel {
-            PanelId::Bresenham => &mut self.bresenham,
-            PanelId::Wtv => &mut self.wtv,
-            PanelId::ClipLine => &mut self.clip_line,
-            PanelId::Colour => &mut self.colour,
-            PanelId::ClipPolygon => &mut self.clip_polygon,
-            PanelId::ClipHomogeneous => &mut self.clip_homogeneous,
-            PanelId::Scanline => &mut self.scanline,
-            PanelId::Pipeline => &mut self.pipeline,
-            PanelId::Phong => &mut self.phong,
-        }
+        self.panels.get_mut(self.settings.panel)
     }
 
     fn panel(&self) -> &dyn Panel {
-        match self.settings.panel {
-            PanelId::Bresenham => &self.bresenham,
-            PanelId::Wtv => &self.wtv,
-            PanelId::ClipLine => &self.clip_line,
-            PanelId::Colour => &self.colour,
-            PanelId::ClipPolygon => &self.clip_polygon,
-            PanelId::ClipHomogeneous => &self.clip_homogeneous,
-            PanelId::Scanline => &self.scanline,
-            PanelId::Pipeline => &self.pipeline,
-            PanelId::Phong => &self.phong,
-        }
+        self.panels.get(self.settings.panel)
     }
 
     fn notify(&mut self, ctx: &egui::Context, text: String, error: bool) {
@@ -832,7 +740,7 @@ fn escape_line(text: &str) -> String {
 /// `value` read as a `T`, field by field: the whole value when it reads, else the default with
 /// every field of `value` that reads on its own; the names of the fields that did not read go to
 /// `reset` as `name.field` (or `name` when `value` is no object at all).
-fn lenient<T>(value: Option<serde_json::Value>, name: &str, reset: &mut Vec<String>) -> T
+pub(crate) fn lenient<T>(value: Option<serde_json::Value>, name: &str, reset: &mut Vec<String>) -> T
 where
     T: Default + Serialize + serde::de::DeserializeOwned,
 {
@@ -961,10 +869,10 @@ mod tests {
         let mut app = WorkbenchApp::default();
         app.settings.lang = Lang::En;
         app.settings.panel = PanelId::Wtv;
-        app.bresenham.input.to = [7, -3];
+        app.panels.bresenham.input.to = [7, -3];
         let back = WorkbenchApp::from_state_text(Some(&app.state_text()));
         assert_eq!(back.settings, app.settings);
-        assert_eq!(back.bresenham.input.to, [7, -3]);
+        assert_eq!(back.panels.bresenham.input.to, [7, -3]);
         assert!(back.pending_notice.is_empty());
     }
 
@@ -972,16 +880,19 @@ mod tests {
     fn a_bad_field_falls_back_alone_and_is_named() {
         let mut app = WorkbenchApp::default();
         app.settings.lang = Lang::En;
-        app.bresenham.input.to = [7, -3];
-        app.scanline.closed = false;
+        app.panels.bresenham.input.to = [7, -3];
+        app.panels.scanline.closed = false;
         let mut v: serde_json::Value = serde_json::from_str(&app.state_text()).unwrap();
-        v["scanline"]["vertices"] = serde_json::json!("not a list");
+        v["panels"]["scanline"]["vertices"] = serde_json::json!("not a list");
         v["settings"]["decimals"] = serde_json::json!(70_000);
         let back = WorkbenchApp::from_state_text(Some(&v.to_string()));
         // The other fields of the same panel, and the other panels, are kept.
-        assert_eq!(back.bresenham.input.to, [7, -3]);
-        assert!(!back.scanline.closed);
-        assert_eq!(back.scanline.vertices, ScanlinePanel::default().vertices);
+        assert_eq!(back.panels.bresenham.input.to, [7, -3]);
+        assert!(!back.panels.scanline.closed);
+        assert_eq!(
+            back.panels.scanline.vertices,
+            crate::panels::scanline::ScanlinePanel::default().vertices
+        );
         assert_eq!(back.settings.lang, Lang::En);
         assert_eq!(back.settings.decimals, Settings::MAX_DECIMALS);
         assert_eq!(back.pending_notice.len(), 1);
@@ -990,6 +901,21 @@ mod tests {
         assert!(text.contains("scanline.vertices"), "{text}");
         assert!(text.contains("settings.decimals"), "{text}");
         assert!(text.starts_with("Parts of the saved state"), "{text}");
+    }
+
+    #[test]
+    fn a_state_saved_before_the_panels_object_still_loads() {
+        let mut app = WorkbenchApp::default();
+        app.panels.bresenham.input.to = [5, 9];
+        app.panels.scanline.vertices = vec![[0, 0], [4, 0], [2, 3]];
+        let v: serde_json::Value = serde_json::from_str(&app.state_text()).unwrap();
+        // The old layout: the panels beside the settings.
+        let mut old = v["panels"].clone();
+        old["settings"] = v["settings"].clone();
+        let back = WorkbenchApp::from_state_text(Some(&old.to_string()));
+        assert_eq!(back.panels.bresenham.input.to, [5, 9]);
+        assert_eq!(back.panels.scanline.vertices, vec![[0, 0], [4, 0], [2, 3]]);
+        assert!(back.pending_notice.is_empty());
     }
 
     #[test]

@@ -19,112 +19,201 @@ use crate::widgets::trace_view;
 use cg_core::{Lang, Trace};
 use serde::{Deserialize, Serialize};
 
-/// The panels, in the order of the course.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum PanelId {
-    /// 1.2 Colour models.
-    Colour,
-    /// 3 Phong lighting, the hand computation.
-    Phong,
-    /// 4.1 The 3D pipeline.
-    Pipeline,
-    /// 7.1 Line clipping.
-    ClipLine,
-    /// 7.1 Polygon clipping (Sutherland–Hodgman).
-    ClipPolygon,
-    /// 7.1 Clipping in homogeneous clip space.
-    ClipHomogeneous,
-    /// 7.2 Window-to-viewport mapping.
-    Wtv,
-    /// 7.3 Line rasterisation.
+/// One entry of the panel registry: where the panel stands in the course and what it is
+/// called. The navigation, [`PanelId::ALL`] and the lesson pane are derived from the table.
+#[derive(Debug, Clone, Copy)]
+pub struct PanelInfo {
+    /// Which panel.
+    pub id: PanelId,
+    /// The chapter number.
+    pub chapter: u32,
+    /// The chapter's title in English and German.
+    pub chapter_title: (&'static str, &'static str),
+    /// The section number.
+    pub section: &'static str,
+    /// The panel's title in English and German.
+    pub title: (&'static str, &'static str),
+    /// The lesson folder shown first.
+    pub lesson: &'static str,
+    /// All lessons of a panel with several, in course order (tabs); empty for one lesson.
+    pub tabs: &'static [&'static str],
+}
+
+/// Declares the panels: the id enum, the registry table, and the [`Panels`] struct with one
+/// field per panel. Adding a panel is its own module plus one line here.
+macro_rules! registry {
+    ($(
+        $(#[$meta:meta])*
+        $id:ident => $field:ident: $ty:ty,
+        chapter $chapter:literal ($ch_en:literal, $ch_de:literal),
+        section $section:literal ($en:literal, $de:literal),
+        lesson $lesson:literal $([$($tab:literal),+])?;
+    )*) => {
+        /// The panels, in the order of the course.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+        pub enum PanelId {
+            $(
+                #[doc = concat!($section, " ", $en, ".")]
+                $(#[$meta])*
+                $id,
+            )*
+        }
+
+        /// The registry: every panel in course order.
+        pub const REGISTRY: &[PanelInfo] = &[$(
+            PanelInfo {
+                id: PanelId::$id,
+                chapter: $chapter,
+                chapter_title: ($ch_en, $ch_de),
+                section: $section,
+                title: ($en, $de),
+                lesson: $lesson,
+                tabs: &[$($($tab),+)?],
+            },
+        )*];
+
+        /// Every panel's state, saved across restarts.
+        #[derive(Default, Serialize, Deserialize)]
+        #[serde(default)]
+        pub struct Panels {
+            $(
+                #[doc = concat!("Panel ", $section, ": ", $en, ".")]
+                pub $field: $ty,
+            )*
+        }
+
+        impl Panels {
+            /// The panel `id`.
+            pub fn get(&self, id: PanelId) -> &dyn Panel {
+                match id {
+                    $(PanelId::$id => &self.$field,)*
+                }
+            }
+
+            /// The panel `id`, mutable.
+            pub fn get_mut(&mut self, id: PanelId) -> &mut dyn Panel {
+                match id {
+                    $(PanelId::$id => &mut self.$field,)*
+                }
+            }
+
+            /// The panels from a saved JSON object, field by field (see
+            /// [`crate::app::lenient`]); the names of what did not read go to `reset`.
+            pub fn from_saved(
+                saved: &serde_json::Map<String, serde_json::Value>,
+                reset: &mut Vec<String>,
+            ) -> Self {
+                Self {
+                    $($field: crate::app::lenient(
+                        saved.get(stringify!($field)).cloned(),
+                        stringify!($field),
+                        reset,
+                    ),)*
+                }
+            }
+
+            /// Bounds every panel's saved state; returns `panel.field` for what changed.
+            pub fn sanitize(&mut self) -> Vec<String> {
+                let mut changed = Vec::new();
+                $(changed.extend(
+                    self.$field
+                        .sanitize()
+                        .into_iter()
+                        .map(|f| format!("{}.{f}", stringify!($field))),
+                );)*
+                changed
+            }
+        }
+    };
+}
+
+registry! {
+    Colour => colour: colour::ColourPanel,
+        chapter 1 ("Foundations", "Grundlagen"),
+        section "1.2" ("Colour models", "Farbmodelle"),
+        lesson "colour";
+    Phong => phong: phong::PhongPanel,
+        chapter 3 ("Lighting", "Beleuchtung"),
+        section "3" ("Phong lighting", "Phong-Beleuchtung"),
+        lesson "phong";
+    Pipeline => pipeline: pipeline::PipelinePanel,
+        chapter 4 ("Transformations, viewing, hierarchies", "Transformationen, Betrachtung, Hierarchien"),
+        section "4.1" ("3D pipeline", "3D-Pipeline"),
+        lesson "pipeline" ["transformations", "viewing", "pipeline", "shading"];
+    ClipLine => clip_line: clip_line::ClipLinePanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.1" ("Line clipping", "Linien-Clipping"),
+        lesson "clipping-lines";
+    ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.1" ("Polygon clipping", "Polygon-Clipping"),
+        lesson "clipping-polygons";
+    ClipHomogeneous => clip_homogeneous: clip_homogeneous::ClipHomogeneousPanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.1" ("Homogeneous clipping", "Homogenes Clipping"),
+        lesson "clipping-polygons";
+    Wtv => wtv: wtv::WtvPanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.2" ("Window to viewport", "Fenster → Sichtbereich"),
+        lesson "window-viewport";
     #[default]
-    Bresenham,
-    /// 7.4 Scanline polygon fill.
-    Scanline,
+    Bresenham => bresenham: bresenham::BresenhamPanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.3" ("Bresenham line", "Bresenham-Linie"),
+        lesson "bresenham";
+    Scanline => scanline: scanline::ScanlinePanel,
+        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
+        section "7.4" ("Scanline polygon fill", "Scanline-Polygonfüllung"),
+        lesson "scanline";
 }
 
 impl PanelId {
     /// Every panel in course order.
-    pub const ALL: [PanelId; 9] = [
-        PanelId::Colour,
-        PanelId::Phong,
-        PanelId::Pipeline,
-        PanelId::ClipLine,
-        PanelId::ClipPolygon,
-        PanelId::ClipHomogeneous,
-        PanelId::Wtv,
-        PanelId::Bresenham,
-        PanelId::Scanline,
-    ];
+    pub const ALL: [PanelId; REGISTRY.len()] = {
+        let mut all = [PanelId::Bresenham; REGISTRY.len()];
+        let mut i = 0;
+        while i < REGISTRY.len() {
+            all[i] = REGISTRY[i].id;
+            i += 1;
+        }
+        all
+    };
+
+    /// The panel's registry entry.
+    pub fn info(self) -> &'static PanelInfo {
+        // Every id has exactly one entry: the table and the enum come from one macro call.
+        REGISTRY
+            .iter()
+            .find(|i| i.id == self)
+            .unwrap_or(&REGISTRY[0])
+    }
 
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
-        match self {
-            PanelId::Colour => (1, "Foundations", "Grundlagen"),
-            PanelId::Phong => (3, "Lighting", "Beleuchtung"),
-            PanelId::Pipeline => (
-                4,
-                "Transformations, viewing, hierarchies",
-                "Transformationen, Betrachtung, Hierarchien",
-            ),
-            PanelId::ClipLine
-            | PanelId::ClipPolygon
-            | PanelId::ClipHomogeneous
-            | PanelId::Wtv
-            | PanelId::Bresenham
-            | PanelId::Scanline => (7, "Raster algorithms", "Rasteralgorithmen"),
-        }
+        let i = self.info();
+        (i.chapter, i.chapter_title.0, i.chapter_title.1)
     }
 
     /// The section number.
     pub fn section(self) -> &'static str {
-        match self {
-            PanelId::Colour => "1.2",
-            PanelId::Phong => "3",
-            PanelId::Pipeline => "4.1",
-            PanelId::ClipLine | PanelId::ClipPolygon | PanelId::ClipHomogeneous => "7.1",
-            PanelId::Wtv => "7.2",
-            PanelId::Bresenham => "7.3",
-            PanelId::Scanline => "7.4",
-        }
+        self.info().section
     }
 
     /// The title in `lang`.
     pub fn title(self, lang: Lang) -> &'static str {
-        match self {
-            PanelId::Colour => lang.pick("Colour models", "Farbmodelle"),
-            PanelId::Pipeline => lang.pick("3D pipeline", "3D-Pipeline"),
-            PanelId::Phong => lang.pick("Phong lighting", "Phong-Beleuchtung"),
-            PanelId::ClipLine => lang.pick("Line clipping", "Linien-Clipping"),
-            PanelId::ClipPolygon => lang.pick("Polygon clipping", "Polygon-Clipping"),
-            PanelId::ClipHomogeneous => lang.pick("Homogeneous clipping", "Homogenes Clipping"),
-            PanelId::Wtv => lang.pick("Window to viewport", "Fenster → Sichtbereich"),
-            PanelId::Bresenham => lang.pick("Bresenham line", "Bresenham-Linie"),
-            PanelId::Scanline => lang.pick("Scanline polygon fill", "Scanline-Polygonfüllung"),
-        }
+        let (en, de) = self.info().title;
+        lang.pick(en, de)
     }
 
     /// The lesson folder.
     pub fn lesson(self) -> &'static str {
-        match self {
-            PanelId::Colour => "colour",
-            PanelId::Pipeline => "pipeline",
-            PanelId::Phong => "phong",
-            PanelId::ClipLine => "clipping-lines",
-            PanelId::ClipPolygon | PanelId::ClipHomogeneous => "clipping-polygons",
-            PanelId::Wtv => "window-viewport",
-            PanelId::Bresenham => "bresenham",
-            PanelId::Scanline => "scanline",
-        }
+        self.info().lesson
     }
 
     /// Further lessons of the panel besides [`PanelId::lesson`], all in course order (the
     /// lesson pane offers them as tabs); empty when the panel has one lesson.
     pub fn lessons(self) -> &'static [&'static str] {
-        match self {
-            PanelId::Pipeline => &["transformations", "viewing", "pipeline", "shading"],
-            _ => &[],
-        }
+        self.info().tabs
     }
 }
 

@@ -2,7 +2,6 @@
 //! string, and `trace --load` takes any mutation of a valid trace, without a panic.
 #![allow(clippy::unwrap_used)]
 
-
 use cg_core::{Format, Lang, Trace};
 use cg_workbench::cli;
 use proptest::prelude::*;

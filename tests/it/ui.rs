@@ -18,28 +18,33 @@ fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
 #[test]
 fn bresenham_steps_with_keys_and_buttons() {
     let mut h = harness(app(Lang::De, PanelId::Bresenham));
-    let len = h.state().bresenham.run().map_or(0, |r| r.trace.steps.len());
+    let len = h
+        .state()
+        .panels
+        .bresenham
+        .run()
+        .map_or(0, |r| r.trace.steps.len());
     // (1,1) → (11,5): 4 setup steps, 3 per further pixel.
     assert_eq!(len, 4 + 3 * 10);
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.shell.player.step, 2);
+    assert_eq!(h.state().panels.bresenham.shell.player.step, 2);
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.shell.player.step, len - 1);
+    assert_eq!(h.state().panels.bresenham.shell.player.step, len - 1);
     h.key_press(egui::Key::ArrowLeft);
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.shell.player.step, len - 2);
+    assert_eq!(h.state().panels.bresenham.shell.player.step, len - 2);
     h.get_by_label("⏮").click();
     h.run_steps(2);
-    assert_eq!(h.state().bresenham.shell.player.step, 0);
+    assert_eq!(h.state().panels.bresenham.shell.player.step, 0);
     // Show a test of the midpoint: step 4 tests M = (2, 1.5) with d = 2·4 − 10 = −2.
     for _ in 0..4 {
         h.get_by_label("⏵⏵").click();
         h.run_steps(1);
     }
-    assert_eq!(h.state().bresenham.shell.player.step, 4);
+    assert_eq!(h.state().panels.bresenham.shell.player.step, 4);
     h.run_steps(2);
     h.snapshot("bresenham_de");
 }
@@ -50,6 +55,7 @@ fn bresenham_table_row_click_jumps() {
     // The midpoint column holds a different value in every row: click row 3's.
     let m = h
         .state()
+        .panels
         .bresenham
         .run()
         .map(|r| r.trace.table.rows[3].cells[3].format(4))
@@ -61,9 +67,9 @@ fn bresenham_table_row_click_jumps() {
         .min_by(|a, b| a.rect().min.x.total_cmp(&b.rect().min.x));
     cell.expect("a cell with the midpoint").click();
     h.run_steps(3);
-    let run = h.state().bresenham.run().map(|r| r.trace.clone());
+    let run = h.state().panels.bresenham.run().map(|r| r.trace.clone());
     let trace = run.expect("trace");
-    let step = h.state().bresenham.shell.player.step;
+    let step = h.state().panels.bresenham.shell.player.step;
     let row = trace.steps[step].row;
     assert_eq!(row, Some(3), "the clicked row is current");
     assert_eq!(trace.table.rows[3].step, Some(step));
@@ -75,10 +81,16 @@ fn bresenham_drag_endpoint_recomputes() {
     let mut h = harness(app(Lang::En, PanelId::Bresenham));
     let from = h
         .state()
+        .panels
         .bresenham
         .screen_of([11, 5])
         .expect("canvas shown");
-    let to = h.state().bresenham.screen_of([9, 7]).expect("canvas shown");
+    let to = h
+        .state()
+        .panels
+        .bresenham
+        .screen_of([9, 7])
+        .expect("canvas shown");
     h.hover_at(from);
     h.drag_at(from);
     h.run_steps(1);
@@ -89,9 +101,10 @@ fn bresenham_drag_endpoint_recomputes() {
     }
     h.drop_at(to);
     h.run_steps(3);
-    assert_eq!(h.state().bresenham.input.to, [9, 7]);
+    assert_eq!(h.state().panels.bresenham.input.to, [9, 7]);
     let pixels = h
         .state()
+        .panels
         .bresenham
         .run()
         .map(|r| r.pixels.clone())
@@ -125,7 +138,10 @@ fn wtv_type_a_number() {
     h.run_steps(2);
     h.key_press(egui::Key::Enter);
     h.run_steps(3);
-    assert_eq!(h.state().wtv.input.viewport[2], cg_core::Rational::int(800));
+    assert_eq!(
+        h.state().panels.wtv.input.viewport[2],
+        cg_core::Rational::int(800)
+    );
     let trace = h.state().wtv_trace_json();
     // Window [-1,3] × [-1,2] onto [0,800] × [0,300]: s_x = 200, P2 = (2, 1.5) ↦ (600, 250).
     assert_eq!(
@@ -149,8 +165,18 @@ fn wtv_snapshots_both_languages() {
 #[test]
 fn wtv_drag_point() {
     let mut h = harness(app(Lang::En, PanelId::Wtv));
-    let from = h.state().wtv.screen_of([2.0, 1.5]).expect("canvas shown");
-    let to = h.state().wtv.screen_of([1.0, -0.5]).expect("canvas shown");
+    let from = h
+        .state()
+        .panels
+        .wtv
+        .screen_of([2.0, 1.5])
+        .expect("canvas shown");
+    let to = h
+        .state()
+        .panels
+        .wtv
+        .screen_of([1.0, -0.5])
+        .expect("canvas shown");
     h.hover_at(from);
     h.drag_at(from);
     h.run_steps(1);
@@ -160,7 +186,7 @@ fn wtv_drag_point() {
     }
     h.drop_at(to);
     h.run_steps(3);
-    let p = h.state().wtv.input.points[1];
+    let p = h.state().panels.wtv.input.points[1];
     assert_eq!(
         p,
         [

@@ -29,7 +29,11 @@ fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
 }
 
 fn steps(h: &Harness<'static, WorkbenchApp>) -> usize {
-    h.state().clip_line.run().map_or(0, |r| r.trace.steps.len())
+    h.state()
+        .panels
+        .clip_line
+        .run()
+        .map_or(0, |r| r.trace.steps.len())
 }
 
 #[test]
@@ -41,49 +45,68 @@ fn clip_line_steps_with_keys() {
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.shell.player.step, 3);
+    assert_eq!(h.state().panels.clip_line.shell.player.step, 3);
     // Step 3 moves P1 onto L: α = (−1)/(−1 − 3) = 1/4, P1′ = (−1, 0).
-    let frame = h.state().clip_line.run().expect("a valid run").frames[3];
+    let frame = h
+        .state()
+        .panels
+        .clip_line
+        .run()
+        .expect("a valid run")
+        .frames[3];
     assert_eq!(frame.from, [q("-1"), q("0")]);
     assert_eq!(frame.new_points[0], Some([q("-1"), q("0")]));
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.shell.player.step, 7);
-    let run = h.state().clip_line.run().expect("a valid run");
+    assert_eq!(h.state().panels.clip_line.shell.player.step, 7);
+    let run = h.state().panels.clip_line.run().expect("a valid run");
     assert_eq!(run.frames[7].status, LineStatus::Accepted);
     assert_eq!(run.visible, Some([[q("-1"), q("0")], [q("1"), q("1")]]));
     h.key_press(egui::Key::Home);
     h.run_steps(2);
-    assert_eq!(h.state().clip_line.shell.player.step, 0);
+    assert_eq!(h.state().panels.clip_line.shell.player.step, 0);
 }
 
 #[test]
 fn clip_line_switch_method() {
     let mut h = harness(app(Lang::En, PanelId::ClipLine));
     click_radio(&mut h, "Liang–Barsky");
-    assert_eq!(h.state().clip_line.input.method, LineMethod::LiangBarsky);
+    assert_eq!(
+        h.state().panels.clip_line.input.method,
+        LineMethod::LiangBarsky
+    );
     // WEC, init, four rows (L, R, B, T), visible.
     assert_eq!(steps(&h), 7);
-    let run = h.state().clip_line.run().expect("a valid run");
+    let run = h.state().panels.clip_line.run().expect("a valid run");
     // L: q/p = −1/−4 = 1/4 (in), R: 3/4 = 3/4 (out), B: 0.5/−2 = −1/4, T: 1.5/2 = 3/4.
     assert_eq!(run.alpha_range, Some([q("1/4"), q("3/4")]));
     assert_eq!(run.visible, Some([[q("-1"), q("0")], [q("1"), q("1")]]));
-    assert_eq!(h.state().clip_line.shell.player.step, 0);
+    assert_eq!(h.state().panels.clip_line.shell.player.step, 0);
     click_radio(&mut h, "TBRL");
     // P1 = (−2, −0.5) is left of the window: L is the rightmost bit in TBRL.
-    let run = h.state().clip_line.run().expect("a valid run");
+    let run = h.state().panels.clip_line.run().expect("a valid run");
     let left = run.regions.iter().find(|r| r.bits == "0001");
     assert!(left.is_some_and(|r| r.x[0].is_none() && r.y == [Some(q("-1")), Some(q("1"))]));
     click_radio(&mut h, "Outcodes (Cohen–Sutherland)");
-    assert_eq!(h.state().clip_line.input.method, LineMethod::Outcode);
+    assert_eq!(h.state().panels.clip_line.input.method, LineMethod::Outcode);
     assert_eq!(steps(&h), 8);
 }
 
 #[test]
 fn clip_line_drag_endpoint_recomputes() {
     let mut h = harness(app(Lang::En, PanelId::ClipLine));
-    let from = h.state().clip_line.screen_of([2.0, 1.5]).expect("canvas");
-    let to = h.state().clip_line.screen_of([1.5, -1.5]).expect("canvas");
+    let from = h
+        .state()
+        .panels
+        .clip_line
+        .screen_of([2.0, 1.5])
+        .expect("canvas");
+    let to = h
+        .state()
+        .panels
+        .clip_line
+        .screen_of([1.5, -1.5])
+        .expect("canvas");
     h.hover_at(from);
     h.drag_at(from);
     h.run_steps(1);
@@ -93,16 +116,16 @@ fn clip_line_drag_endpoint_recomputes() {
     }
     h.drop_at(to);
     h.run_steps(3);
-    assert_eq!(h.state().clip_line.input.to, [q("1.5"), q("-1.5")]);
+    assert_eq!(h.state().panels.clip_line.input.to, [q("1.5"), q("-1.5")]);
     // (−2, −0.5) → (1.5, −1.5), direction (3.5, −1): at x = −1, α = 1/3.5 = 2/7 and
     // y = −0.5 − 2/7 = −11/14; at y = −1, α = 0.5/1 = 1/2 and x = −2 + 1.75 = −0.25.
-    let run = h.state().clip_line.run().expect("a valid run");
+    let run = h.state().panels.clip_line.run().expect("a valid run");
     assert_eq!(
         run.visible,
         Some([[q("-1"), q("-11/14")], [q("-1/4"), q("-1")]])
     );
     // The player shows the outcome while dragging.
-    assert_eq!(h.state().clip_line.shell.player.step, steps(&h) - 1);
+    assert_eq!(h.state().panels.clip_line.shell.player.step, steps(&h) - 1);
 }
 
 #[test]

@@ -43,8 +43,13 @@ fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
 
 /// A drag on the canvas from model point `from` to `to`, in small moves.
 fn drag_poly(h: &mut Harness<'static, WorkbenchApp>, from: [f64; 2], to: [f64; 2]) {
-    let a = h.state().clip_polygon.screen_of(from).expect("canvas");
-    let b = h.state().clip_polygon.screen_of(to).expect("canvas");
+    let a = h
+        .state()
+        .panels
+        .clip_polygon
+        .screen_of(from)
+        .expect("canvas");
+    let b = h.state().panels.clip_polygon.screen_of(to).expect("canvas");
     h.hover_at(a);
     h.drag_at(a);
     h.run_steps(1);
@@ -65,6 +70,7 @@ fn clip_polygon_steps_through_edges_and_pairs() {
     let mut h = harness(app(Lang::De, PanelId::ClipPolygon));
     let len = |h: &Harness<'static, WorkbenchApp>| {
         h.state()
+            .panels
             .clip_polygon
             .run()
             .map_or(0, |r| r.trace.steps.len())
@@ -73,9 +79,9 @@ fn clip_polygon_steps_through_edges_and_pairs() {
     assert_eq!(len(&h), 1 + 5 + 5 + 6 + 6 + 1);
     // Step 8 is R's second pair (A, B): in → out, α = 1.5/2.5 = 3/5, I = (1, −0.2).
     press(&mut h, egui::Key::ArrowRight, 8);
-    assert_eq!(h.state().clip_polygon.shell.player.step, 8);
+    assert_eq!(h.state().panels.clip_polygon.shell.player.step, 8);
     {
-        let run = h.state().clip_polygon.run().expect("a valid run");
+        let run = h.state().panels.clip_polygon.run().expect("a valid run");
         let fr = run.frames[8];
         assert_eq!((fr.stage, fr.pair, fr.emitted), (Some(1), Some(1), 2));
         let pair = &run.stages[1].pairs[1];
@@ -92,8 +98,8 @@ fn clip_polygon_steps_through_edges_and_pairs() {
     press(&mut h, egui::Key::ArrowRight, 1);
     assert!(has_label(&h, "Ausgabeliste von R (4 / 4)"));
     press(&mut h, egui::Key::End, 1);
-    let run = h.state().clip_polygon.run().expect("a valid run");
-    assert_eq!(h.state().clip_polygon.shell.player.step, len(&h) - 1);
+    let run = h.state().panels.clip_polygon.run().expect("a valid run");
+    assert_eq!(h.state().panels.clip_polygon.shell.player.step, len(&h) - 1);
     assert_eq!(
         run.polygon,
         vec![
@@ -111,9 +117,9 @@ fn clip_polygon_steps_through_edges_and_pairs() {
 fn clip_polygon_window_against_convex_polygon() {
     let mut h = harness(app(Lang::En, PanelId::ClipPolygon));
     click_radio(&mut h, "Convex clip polygon Q");
-    assert_eq!(h.state().clip_polygon.kind, ClipKind::Convex);
+    assert_eq!(h.state().panels.clip_polygon.kind, ClipKind::Convex);
     {
-        let run = h.state().clip_polygon.run().expect("a valid run");
+        let run = h.state().panels.clip_polygon.run().expect("a valid run");
         let labels: Vec<&str> = run.edges.iter().map(|e| e.label.as_str()).collect();
         assert_eq!(labels, ["Q1Q2", "Q2Q3", "Q3Q4", "Q4Q5", "Q5Q6", "Q6Q1"]);
         assert_eq!(run.orientation, Some(Orientation::CounterClockwise));
@@ -128,7 +134,7 @@ fn clip_polygon_window_against_convex_polygon() {
             }
         }
     }
-    let area_ccw = h.state().clip_polygon.run().map(|r| r.area);
+    let area_ccw = h.state().panels.clip_polygon.run().map(|r| r.area);
     assert!(has_label(
         &h,
         "Q runs counter-clockwise: n_i = (Δy, −Δx) (either order; found from the signed area)"
@@ -136,13 +142,13 @@ fn clip_polygon_window_against_convex_polygon() {
     // The other vertex order: the normals turn, the result stays.
     h.get_by_label("⇄ Reverse Q").click();
     h.run_steps(3);
-    let run = h.state().clip_polygon.run().expect("a valid run");
+    let run = h.state().panels.clip_polygon.run().expect("a valid run");
     assert_eq!(run.orientation, Some(Orientation::Clockwise));
     assert_eq!(run.edges[0].label, "Q1Q2");
     assert_eq!(Some(run.area), area_ccw);
     // Back to the window: L, R, B, T and the worked example's area.
     click_radio(&mut h, "Window (L, R, B, T)");
-    let run = h.state().clip_polygon.run().expect("a valid run");
+    let run = h.state().panels.clip_polygon.run().expect("a valid run");
     let labels: Vec<&str> = run.edges.iter().map(|e| e.label.as_str()).collect();
     assert_eq!(labels, ["L", "R", "B", "T"]);
     assert_eq!(run.area, q("1.8"));
@@ -154,8 +160,8 @@ fn clip_polygon_refuses_a_non_convex_clip_polygon() {
     click_radio(&mut h, "Convex clip polygon Q");
     // Drag Q1 = (1, 0) of the hexagon into its centre: a dent.
     drag_poly(&mut h, [1.0, 0.0], [0.0, 0.0]);
-    assert_eq!(h.state().clip_polygon.clip_polygon[0], p("0", "0"));
-    assert!(h.state().clip_polygon.run().is_none());
+    assert_eq!(h.state().panels.clip_polygon.clip_polygon[0], p("0", "0"));
+    assert!(h.state().panels.clip_polygon.run().is_none());
     // Q1Q2 runs from (0, 0) to (0.5, 1); Q6 = (0.5, −1) lies outside its line.
     let msg = "⚠ the clip polygon is not convex: Q6 lies outside the line through its edge Q1Q2; Sutherland–Hodgman needs a convex clip polygon";
     assert!(h.query_by_label(msg).is_some());
@@ -167,7 +173,7 @@ fn clip_polygon_refuses_a_non_convex_clip_polygon() {
     );
     // Dragged back, Q is convex again.
     drag_poly(&mut h, [0.0, 0.0], [1.0, 0.0]);
-    assert!(h.state().clip_polygon.run().is_some());
+    assert!(h.state().panels.clip_polygon.run().is_some());
     assert!(
         h.query_by_label_contains("das Clip-Polygon ist nicht konvex:")
             .is_none()
@@ -180,18 +186,19 @@ fn clip_polygon_drag_add_and_delete_vertices() {
     // P2 = (2, 0) → (0.5, −0.5): the triangle (−0.5, −0.5), (0.5, −0.5), (0, 2) loses its tip
     // above y = 1: area 1 · 2.5 / 2 − 0.4² · 1.25 = 1.25 − 0.2 = 1.05.
     drag_poly(&mut h, [2.0, 0.0], [0.5, -0.5]);
-    assert_eq!(h.state().clip_polygon.subject[1], p("0.5", "-0.5"));
-    let run = h.state().clip_polygon.run().expect("a valid run");
+    assert_eq!(h.state().panels.clip_polygon.subject[1], p("0.5", "-0.5"));
+    let run = h.state().panels.clip_polygon.run().expect("a valid run");
     assert_eq!(run.area, q("1.05"));
     assert!(run.polygon.contains(&p("0.2", "1")) && run.polygon.contains(&p("-0.2", "1")));
     // The canvas shows the outcome.
     assert_eq!(
-        h.state().clip_polygon.shell.player.step,
+        h.state().panels.clip_polygon.shell.player.step,
         run.trace.steps.len() - 1
     );
     // A click on empty canvas adds P4.
     let at = h
         .state()
+        .panels
         .clip_polygon
         .screen_of([0.8, 0.6])
         .expect("canvas");
@@ -200,12 +207,12 @@ fn clip_polygon_drag_add_and_delete_vertices() {
     h.run_steps(1);
     h.drop_at(at);
     h.run_steps(3);
-    let subject = &h.state().clip_polygon.subject;
+    let subject = &h.state().panels.clip_polygon.subject;
     assert_eq!(subject.len(), 4);
     assert_eq!(subject[3], p("0.8", "0.6"));
     // P4 = (0.8, 0.6) adds the triangle P2 P3 P4 … inside the window the quadrilateral
     // (−0.5, −0.5), (0.5, −0.5), (0, 2), (0.8, 0.6) is still clipped at T only.
-    let run = h.state().clip_polygon.run().expect("a valid run");
+    let run = h.state().panels.clip_polygon.run().expect("a valid run");
     assert_eq!(run.stages[3].input.len(), 4);
     // A right click on P4 deletes it again.
     h.event(egui::Event::PointerButton {
@@ -222,9 +229,9 @@ fn clip_polygon_drag_add_and_delete_vertices() {
         modifiers: egui::Modifiers::NONE,
     });
     h.run_steps(3);
-    assert_eq!(h.state().clip_polygon.subject.len(), 3);
+    assert_eq!(h.state().panels.clip_polygon.subject.len(), 3);
     assert_eq!(
-        h.state().clip_polygon.run().map(|r| r.area),
+        h.state().panels.clip_polygon.run().map(|r| r.area),
         Some(q("1.05"))
     );
 }
@@ -238,7 +245,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
     h.get_by_label("Ein Dreieck durch die vordere Ebene")
         .click();
     h.run_steps(3);
-    let panel = &h.state().clip_homogeneous;
+    let panel = &h.state().panels.clip_homogeneous;
     assert_eq!(panel.kind, PrimitiveKind::Triangle);
     assert_eq!(panel.vertices[1], [q("0.5"), q("0"), q("-3"), q("1")]);
     assert_eq!(panel.shell.player.step, 0);
@@ -265,16 +272,24 @@ fn clip_homogeneous_preset_through_the_near_plane() {
         .expect("a step of N");
     assert_eq!(run.stages[4].pairs[0].alpha, Some(q("1/3")));
     press(&mut h, egui::Key::ArrowRight, target);
-    assert_eq!(h.state().clip_homogeneous.shell.player.step, target);
-    assert_eq!(h.state().clip_homogeneous.shown_axis(target), 2);
+    assert_eq!(h.state().panels.clip_homogeneous.shell.player.step, target);
+    assert_eq!(h.state().panels.clip_homogeneous.shown_axis(target), 2);
     // The WEC table: its N column, and B divided first, outside the cube.
     assert!(has_label(&h, "w+z"));
     assert!(h.query_by_label("(0.5, 0, -3)").is_some());
     // A segment instead: six Liang–Barsky rows, then the divide.
     click_radio(&mut h, "Strecke");
-    let run = h.state().clip_homogeneous.run().expect("a valid run");
+    let run = h
+        .state()
+        .panels
+        .clip_homogeneous
+        .run()
+        .expect("a valid run");
     assert_eq!(run.lb_rows.len(), 6);
-    assert_eq!(h.state().clip_homogeneous.kind, PrimitiveKind::Segment);
+    assert_eq!(
+        h.state().panels.clip_homogeneous.kind,
+        PrimitiveKind::Segment
+    );
 }
 
 #[test]
@@ -288,7 +303,12 @@ fn clip_homogeneous_vertex_behind_the_eye() {
     h.run_steps(3);
     assert!(has_label(&h, "w ≤ 0: behind the eye"));
     press(&mut h, egui::Key::End, 1);
-    let run = h.state().clip_homogeneous.run().expect("a valid run");
+    let run = h
+        .state()
+        .panels
+        .clip_homogeneous
+        .run()
+        .expect("a valid run");
     assert!(run.visible);
     for c in &run.clipped {
         assert!(c.clip[3] > Rational::ZERO);
@@ -321,6 +341,7 @@ fn clip_polygon_and_homogeneous_language_switch_and_snapshots() {
     // The worked example at R's second pair (A, B): in → out.
     let target = h
         .state()
+        .panels
         .clip_homogeneous
         .run()
         .and_then(|r| {
@@ -353,11 +374,11 @@ fn clip_homogeneous_switching_the_primitive_at_the_last_step() {
     ] {
         press(&mut h, egui::Key::End, 1);
         assert!(
-            h.state().clip_homogeneous.shell.player.step > 0,
+            h.state().panels.clip_homogeneous.shell.player.step > 0,
             "at the end before {label}"
         );
         click_radio(&mut h, label);
-        let panel = &h.state().clip_homogeneous;
+        let panel = &h.state().panels.clip_homogeneous;
         assert_eq!(panel.kind, kind);
         assert_eq!(
             panel.shell.player.step, 0,

@@ -54,16 +54,16 @@ fn colour_editing_rgb_updates_hls_and_hsv() {
     let mut h = harness(app(Lang::En));
     // The default: the exam colour RGB (0.8, 0.2, 0.4) → HLS (340°, 0.5, 0.6).
     assert_close(
-        &h.state().colour.run().expect("valid").value,
+        &h.state().panels.colour.run().expect("valid").value,
         &[340.0, 0.5, 0.6],
         1e-12,
     );
     type_into(&mut h, "R", "0.2");
     type_into(&mut h, "G", "0,6");
-    assert_eq!(h.state().colour.input.value, vec![0.2, 0.6, 0.4]);
+    assert_eq!(h.state().panels.colour.input.value, vec![0.2, 0.6, 0.4]);
     // By hand: max = G = 0.6, min = 0.2, L = 0.4, S = 0.4/0.8 = 0.5 (L ≤ 0.5),
     // H′ = 2 + (B − R)/Δ = 2 + 0.2/0.4 = 2.5, H = 150°; HSV: V = 0.6, S = 0.4/0.6.
-    let all = h.state().colour.all().clone();
+    let all = h.state().panels.colour.all().clone();
     assert_close(&all.hls.expect("HLS"), &[150.0, 0.4, 0.5], 1e-12);
     assert_close(&all.hsv.expect("HSV"), &[150.0, 0.4 / 0.6, 0.6], 1e-12);
     assert_eq!(all.rgb255, Some([51, 153, 102]));
@@ -73,8 +73,11 @@ fn colour_editing_rgb_updates_hls_and_hsv() {
     // The traced conversion, step by step: the last step is the result.
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    let run = h.state().colour.run().expect("valid");
-    assert_eq!(h.state().colour.player.step, run.trace.steps.len() - 1);
+    let run = h.state().panels.colour.run().expect("valid");
+    assert_eq!(
+        h.state().panels.colour.player.step,
+        run.trace.steps.len() - 1
+    );
     assert_close(&run.value, &[150.0, 0.4, 0.5], 1e-12);
     // The line of S as on paper (L = 0.4 ≤ 0.5), and the decision for the hue's formula.
     assert!(
@@ -86,7 +89,11 @@ fn colour_editing_rgb_updates_hls_and_hsv() {
     h.get_by_role_and_label(Role::Slider, "B").focus();
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(3);
-    assert_close(&h.state().colour.input.value, &[0.2, 0.6, 0.41], 1e-12);
+    assert_close(
+        &h.state().panels.colour.input.value,
+        &[0.2, 0.6, 0.41],
+        1e-12,
+    );
 }
 
 #[test]
@@ -94,7 +101,7 @@ fn colour_switching_the_conversion_path() {
     let mut h = harness(app(Lang::En));
     // Edit in HLS: the colour is converted, and the target HLS turns into RGB.
     edit_in(&mut h, "HLS");
-    let c = &h.state().colour;
+    let c = &h.state().panels.colour;
     assert_eq!((c.input.from, c.input.to), (Model::Hls, Model::Rgb));
     assert_close(&c.input.value, &[340.0, 0.5, 0.6], 1e-9);
     let run = c.run().expect("valid");
@@ -108,7 +115,7 @@ fn colour_switching_the_conversion_path() {
         .expect("the menu entry")
         .click();
     h.run_steps(3);
-    let run = h.state().colour.run().expect("valid");
+    let run = h.state().panels.colour.run().expect("valid");
     assert_eq!(
         run.path,
         vec![Model::Hls, Model::Rgb, Model::Xyz, Model::Xyy]
@@ -133,7 +140,7 @@ fn colour_switching_the_conversion_path() {
     for leg in ["HLS → RGB", "RGB → XYZ", "XYZ → xyY"] {
         assert!(legs.iter().any(|l| l == leg), "{leg} missing in {legs:?}");
     }
-    assert_eq!(h.state().colour.player.step, 0);
+    assert_eq!(h.state().panels.colour.player.step, 0);
 }
 
 #[test]
@@ -148,25 +155,25 @@ fn colour_custom_matrix_and_a_singular_one() {
         .expect("the menu entry")
         .click();
     h.run_steps(3);
-    assert_eq!(h.state().colour.input.to, Model::Rgb);
+    assert_eq!(h.state().panels.colour.input.to, Model::Rgb);
     type_into(&mut h, "X", "1");
     type_into(&mut h, "Y", "1");
     type_into(&mut h, "Z", "1");
     // White E gives R = G = B = 1 with the course's matrix.
     assert_close(
-        &h.state().colour.run().expect("valid").value,
+        &h.state().panels.colour.run().expect("valid").value,
         &[1.0, 1.0, 1.0],
         1e-9,
     );
     h.get_by_label("Matrix RGB ↔ XYZ").click();
     h.run_steps(2);
-    assert_eq!(h.state().colour.view, ColourView::Matrix);
+    assert_eq!(h.state().panels.colour.view, ColourView::Matrix);
     h.get_by_role_and_label(Role::RadioButton, "user-entered matrix")
         .click();
     h.run_steps(3);
     // The editor starts from the course's printed matrix; enter the misprint −0.875.
     type_into(&mut h, "m12", "-0.875");
-    let c = &h.state().colour;
+    let c = &h.state().panels.colour;
     let MatrixChoice::Custom { matrix, .. } = c.input.matrix else {
         panic!("a custom matrix: {:?}", c.input.matrix);
     };
@@ -180,7 +187,7 @@ fn colour_custom_matrix_and_a_singular_one() {
         type_into(&mut h, name, "0");
     }
     assert!(matches!(
-        h.state().colour.error(),
+        h.state().panels.colour.error(),
         Some(ColourError::Singular { .. })
     ));
     // Both in the panel's warning line and under the matrix.
@@ -197,7 +204,7 @@ fn colour_out_of_range_input_and_grey() {
     let mut h = harness(app(Lang::De));
     type_into(&mut h, "R", "1.2");
     assert!(matches!(
-        h.state().colour.error(),
+        h.state().panels.colour.error(),
         Some(ColourError::OutOfRange { .. })
     ));
     assert!(
@@ -205,14 +212,14 @@ fn colour_out_of_range_input_and_grey() {
             .is_some()
     );
     // Nothing is converted, so no trace; the typed text stays.
-    assert!(h.state().colour.run().is_none());
-    assert_eq!(h.state().colour.input.value[0], 1.2);
+    assert!(h.state().panels.colour.run().is_none());
+    assert_eq!(h.state().panels.colour.input.value[0], 1.2);
     // A grey: the hue is undefined, computed with 0.
     for name in ["R", "G", "B"] {
         type_into(&mut h, name, "0.5");
     }
-    assert!(h.state().colour.error().is_none());
-    let all = h.state().colour.all().clone();
+    assert!(h.state().panels.colour.error().is_none());
+    let all = h.state().panels.colour.all().clone();
     assert!(all.hue_undefined);
     assert_close(&all.hls.expect("HLS"), &[0.0, 0.5, 0.0], 1e-12);
     assert!(
@@ -226,8 +233,8 @@ fn colour_orbit_the_3d_views() {
     let mut h = harness(app(Lang::En));
     h.get_by_label("Cube and cone").click();
     h.run_steps(3);
-    assert_eq!(h.state().colour.view, ColourView::Solids);
-    let [Some(cube), Some(cone)] = h.state().colour.solid_rects() else {
+    assert_eq!(h.state().panels.colour.view, ColourView::Solids);
+    let [Some(cube), Some(cone)] = h.state().panels.colour.solid_rects() else {
         panic!("both views shown");
     };
     assert!(cube.width() >= 140.0 && cone.left() > cube.right());
@@ -243,12 +250,12 @@ fn colour_orbit_the_3d_views() {
     h.drop_at(to);
     h.run_steps(3);
     // Dragging left turns the view by half a degree per point, down tilts it.
-    let orbit = h.state().colour.orbit;
+    let orbit = h.state().panels.colour.orbit;
     assert!(orbit[0] > 20.0 && orbit[1] > 4.0, "{orbit:?}");
     h.get_by_role_and_label(Role::RadioButton, "HSV").click();
     h.run_steps(3);
     assert_eq!(
-        h.state().colour.cone,
+        h.state().panels.colour.cone,
         cg_workbench::panels::colour::Cone::Hsv
     );
 }
@@ -263,7 +270,7 @@ fn colour_language_switch_and_snapshots() {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run_steps(3);
-    assert_eq!(h.state().colour.player.step, 4);
+    assert_eq!(h.state().panels.colour.player.step, 4);
     h.snapshot("colour_de");
     h.get_by_label("EN").click();
     h.run_steps(3);

@@ -9,7 +9,6 @@ use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 
-
 fn harness(panel: PanelId, lang: Lang) -> Harness<'static, WorkbenchApp> {
     let mut app = WorkbenchApp::default();
     app.settings.lang = lang;

@@ -24,11 +24,15 @@ fn app(lang: Lang) -> WorkbenchApp {
 }
 
 fn steps(h: &Harness<'static, WorkbenchApp>) -> usize {
-    h.state().phong.run().map_or(0, |r| r.trace.steps.len())
+    h.state()
+        .panels
+        .phong
+        .run()
+        .map_or(0, |r| r.trace.steps.len())
 }
 
 fn total(h: &Harness<'static, WorkbenchApp>) -> DVec3 {
-    h.state().phong.run().expect("a valid run").total
+    h.state().panels.phong.run().expect("a valid run").total
 }
 
 /// True when line `number` of the computation (number, two spaces, text) contains `part`.
@@ -75,7 +79,7 @@ fn phong_steps_show_the_hand_worked_values() {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run_steps(2);
-    assert_eq!(h.state().phong.shell.player.step, 4);
+    assert_eq!(h.state().panels.phong.shell.player.step, 4);
     assert!(sheet_has(
         &h,
         5,
@@ -85,7 +89,7 @@ fn phong_steps_show_the_hand_worked_values() {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run_steps(2);
-    assert_eq!(h.state().phong.shell.player.step, 7);
+    assert_eq!(h.state().panels.phong.shell.player.step, 7);
     assert!(sheet_has(&h, 8, "max(0.48, 0)^2 = 0.48^2 = 0.2304"));
     // The current line is also the explanation on the right.
     assert!(
@@ -95,7 +99,7 @@ fn phong_steps_show_the_hand_worked_values() {
     );
     h.key_press(egui::Key::End);
     h.run_steps(3);
-    assert_eq!(h.state().phong.shell.player.step, 12);
+    assert_eq!(h.state().panels.phong.shell.player.step, 12);
     // Four decimals by default: 0.09216 shows as 0.0922.
     assert!(sheet_has(&h, 12, "= 0.1 + 0.4 + 0.0922 = 0.5922"));
     // Five decimals from the View menu.
@@ -106,6 +110,7 @@ fn phong_steps_show_the_hand_worked_values() {
     // The rendered sphere agrees at P: 0.59216 · 255 ≈ 151.
     let px = h
         .state()
+        .panels
         .phong
         .pixel_at_p(Shading::Phong)
         .expect("rendered");
@@ -120,13 +125,13 @@ fn phong_typing_an_input_changes_the_result() {
     // k_d = 0,8 (German decimal comma): I_d = 0.8 · 0.8 = 0.64, I = 0.1 + 0.64 + 0.09216.
     type_into(&mut h, "k_d", "0,8");
     assert!(close(
-        h.state().phong.input.material.diffuse.rgb().x,
+        h.state().panels.phong.input.material.diffuse.rgb().x,
         0.8,
         1e-15
     ));
     assert!(close(total(&h).x, 0.83216, 1e-12));
     // The step stays where it was: the sum, now with the new diffuse term.
-    assert_eq!(h.state().phong.shell.player.step, 12);
+    assert_eq!(h.state().panels.phong.shell.player.step, 12);
     assert!(
         sheet_has(&h, 12, "= 0,1 + 0,64 + 0,0922 = 0,8322")
             || sheet_has(&h, 12, "= 0.1 + 0.64 + 0.0922 = 0.8322")
@@ -149,7 +154,7 @@ fn phong_switching_the_light_type() {
     let grey = total(&h).x;
     // Directional: l = L − P = (3, 0, 4), the same l̂ at P, so the same numbers.
     click_radio(&mut h, "directional");
-    let kind = h.state().phong.input.lights[0].kind;
+    let kind = h.state().panels.phong.input.lights[0].kind;
     assert_eq!(
         kind,
         LightKind::Directional {
@@ -161,12 +166,12 @@ fn phong_switching_the_light_type() {
     // The direction is an input now: straight above gives cos Θ = 1.
     type_into(&mut h, "l x", "0");
     type_into(&mut h, "l z", "1");
-    let r = h.state().phong.run().expect("valid");
+    let r = h.state().panels.phong.run().expect("valid");
     assert!(close(r.lights[0].cos_theta, 1.0, 1e-12));
     // Back to a point light at L = P + l = (0, 0, 1); move it to (3, 0, 4) again.
     click_radio(&mut h, "point");
     assert_eq!(
-        h.state().phong.input.lights[0].kind,
+        h.state().panels.phong.input.lights[0].kind,
         LightKind::Point { position: DVec3::Z }
     );
     type_into(&mut h, "L x", "3");
@@ -175,7 +180,7 @@ fn phong_switching_the_light_type() {
     // A spot at L aimed at P: one step more (the spot factor); f = 1 on the axis.
     click_radio(&mut h, "spot");
     assert_eq!(steps(&h), 14);
-    let r = h.state().phong.run().expect("valid");
+    let r = h.state().panels.phong.run().expect("valid");
     let spot = r.lights[0].spot.expect("a spot");
     assert!(spot.1.inside && close(spot.1.factor, 1.0, 1e-12));
     assert!(sheet_has(&h, 3, "inside the cone"));
@@ -184,12 +189,13 @@ fn phong_switching_the_light_type() {
     type_into(&mut h, "d₀ x", "0");
     type_into(&mut h, "d₀ y", "0");
     type_into(&mut h, "d₀ z", "-1");
-    let r = h.state().phong.run().expect("valid");
+    let r = h.state().panels.phong.run().expect("valid");
     assert!(!r.lights[0].spot.expect("a spot").1.inside);
     // Only the ambient term is left, in the hand computation and in the picture.
     assert!(close(r.total.x, 0.1, 1e-12));
     let px = h
         .state()
+        .panels
         .phong
         .pixel_at_p(Shading::Phong)
         .expect("rendered");
@@ -199,19 +205,24 @@ fn phong_switching_the_light_type() {
 #[test]
 fn phong_click_on_the_sphere_sets_p_and_n() {
     let mut h = harness(app(Lang::En));
-    let sphere = h.state().phong.sphere.expect("a sphere");
+    let sphere = h.state().panels.phong.sphere.expect("a sphere");
     // The grey task's sphere: r = 0.4 · |V − P| = 2, C = P − 2·n̂.
     assert_eq!(sphere.radius, 2.0);
     assert_eq!(sphere.centre, DVec3::new(0.0, 0.0, -2.0));
     // A point on the front of the sphere, towards the light.
     let u = DVec3::new(0.4, 0.5, 0.77).normalize();
     let q = sphere.centre + sphere.radius * u;
-    let at = h.state().phong.screen_of(Shading::Phong, q).expect("shown");
+    let at = h
+        .state()
+        .panels
+        .phong
+        .screen_of(Shading::Phong, q)
+        .expect("shown");
     h.hover_at(at);
     h.drag_at(at);
     h.drop_at(at);
     h.run_steps(3);
-    let input = h.state().phong.input.clone();
+    let input = h.state().panels.phong.input.clone();
     assert!((input.point - q).length() < 0.02, "{}", input.point);
     assert!((input.normal - u).length() < 0.02, "{}", input.normal);
     // Rounded for the sheet: two decimals.
@@ -224,13 +235,14 @@ fn phong_click_on_the_sphere_sets_p_and_n() {
         assert!(close(x * 100.0, (x * 100.0).round(), 1e-9), "{x}");
     }
     // The sphere stays, and the computation is the new one.
-    assert_eq!(h.state().phong.sphere, Some(sphere));
-    let r = h.state().phong.run().expect("valid");
+    assert_eq!(h.state().panels.phong.sphere, Some(sphere));
+    let r = h.state().panels.phong.run().expect("valid");
     assert!((r.n_hat - input.normal.normalize()).length() < 1e-12);
     assert!(!close(r.total.x, 0.59216, 1e-3), "{}", r.total);
     // A click beside the sphere changes nothing.
     let corner = h
         .state()
+        .panels
         .phong
         .screen_of(Shading::Phong, sphere.centre)
         .expect("shown")
@@ -239,15 +251,15 @@ fn phong_click_on_the_sphere_sets_p_and_n() {
     h.drag_at(corner);
     h.drop_at(corner);
     h.run_steps(3);
-    assert_eq!(h.state().phong.input, input);
+    assert_eq!(h.state().panels.phong.input, input);
 }
 
 #[test]
 fn phong_invalid_input_shows_the_message() {
     let mut h = harness(app(Lang::En));
     type_into(&mut h, "n z", "0");
-    assert_eq!(h.state().phong.input.normal, DVec3::ZERO);
-    assert!(h.state().phong.run().is_none());
+    assert_eq!(h.state().panels.phong.input.normal, DVec3::ZERO);
+    assert!(h.state().panels.phong.run().is_none());
     assert!(
         h.query_by_label("⚠ the normal n is the zero vector and has no direction")
             .is_some()
@@ -260,10 +272,14 @@ fn phong_invalid_input_shows_the_message() {
     );
     // A typo stays in the field, marked, and the last valid value is kept.
     type_into(&mut h, "n z", "3x");
-    assert_eq!(h.state().phong.input.normal, DVec3::ZERO);
+    assert_eq!(h.state().panels.phong.input.normal, DVec3::ZERO);
     type_into(&mut h, "n z", "2/3");
-    assert!(close(h.state().phong.input.normal.z, 2.0 / 3.0, 1e-15));
-    assert!(h.state().phong.run().is_some());
+    assert!(close(
+        h.state().panels.phong.input.normal.z,
+        2.0 / 3.0,
+        1e-15
+    ));
+    assert!(h.state().panels.phong.run().is_some());
 }
 
 #[test]

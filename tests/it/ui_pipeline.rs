@@ -27,8 +27,8 @@ fn app(lang: Lang) -> WorkbenchApp {
 /// The cube straight from the front: eye (0, 0, 4), so `T_V = T(0, 0, −4)`.
 fn cube_app(lang: Lang) -> WorkbenchApp {
     let mut app = app(lang);
-    app.pipeline.input.scene = "cube".into();
-    app.pipeline.input.orbit = Orbit {
+    app.panels.pipeline.input.scene = "cube".into();
+    app.panels.pipeline.input.orbit = Orbit {
         yaw: 0.0,
         pitch: 0.0,
         distance: 4.0,
@@ -58,14 +58,14 @@ fn shown(h: &Harness<'static, WorkbenchApp>, label: &str) -> bool {
 }
 
 fn viewport(h: &Harness<'static, WorkbenchApp>) -> [u32; 2] {
-    let fb = h.state().pipeline.framebuffer().expect("a frame");
+    let fb = h.state().panels.pipeline.framebuffer().expect("a frame");
     [fb.width(), fb.height()]
 }
 
 #[test]
 fn pipeline_renders_the_teapot() {
     let h = harness(app(Lang::En));
-    let p = &h.state().pipeline;
+    let p = &h.state().panels.pipeline;
     assert_eq!(p.error(), None);
     let frame = p.frame().expect("a frame");
     // Newell's teapot with n = 10: 32·2·10² − 8·10 triangles.
@@ -84,7 +84,7 @@ fn pipeline_renders_the_teapot() {
 #[test]
 fn pipeline_projection_switch_changes_the_matrices() {
     let mut h = harness(app(Lang::En));
-    let m = h.state().pipeline.matrices().expect("matrices");
+    let m = h.state().panels.pipeline.matrices().expect("matrices");
     let rows = cg_core::render::transform::rows;
     // T_P with n = 0.5, f = 20: (n+f)/(n(n−f)) = 20.5/(−9.75) = −2.1026, 2f/(n−f) = −2.0513,
     // and the last row (0, 0, −1/n, 0).
@@ -97,7 +97,7 @@ fn pipeline_projection_switch_changes_the_matrices() {
     let tv = m.view_from_world;
 
     click_radio(&mut h, "Orthographic");
-    let m = h.state().pipeline.matrices().expect("matrices");
+    let m = h.state().panels.pipeline.matrices().expect("matrices");
     let to = rows(&m.clip_from_view);
     // T_O of the box [−b/2, b/2] × [−1.5, 1.5] × [−20, −0.5]: the corrected z row
     // (0, 0, −2/Δz, 2z_min/Δz + 1) = (0, 0, −0.1026, −1.0513), and w = 1.
@@ -117,6 +117,7 @@ fn pipeline_projection_switch_changes_the_matrices() {
     // The frame is still drawn, orthographically.
     assert!(
         h.state()
+            .panels
             .pipeline
             .frame()
             .is_some_and(|f| f.stats.covered_pixels > 0)
@@ -126,10 +127,11 @@ fn pipeline_projection_switch_changes_the_matrices() {
 #[test]
 fn pipeline_drag_orbits_the_camera() {
     let mut h = harness(app(Lang::En));
-    let before = h.state().pipeline.input.orbit;
-    let eye_before = h.state().pipeline.input.camera().eye;
+    let before = h.state().panels.pipeline.input.orbit;
+    let eye_before = h.state().panels.pipeline.input.camera().eye;
     let tv_before = h
         .state()
+        .panels
         .pipeline
         .matrices()
         .expect("matrices")
@@ -137,6 +139,7 @@ fn pipeline_drag_orbits_the_camera() {
     let [w, hh] = viewport(&h);
     let from = h
         .state()
+        .panels
         .pipeline
         .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
         .expect("a view");
@@ -150,7 +153,7 @@ fn pipeline_drag_orbits_the_camera() {
     }
     h.drop_at(from + egui::vec2(100.0, -30.0));
     h.run_steps(3);
-    let after = h.state().pipeline.input.orbit;
+    let after = h.state().panels.pipeline.input.orbit;
     // 0.01 rad per point: about 100 points to the right turn the camera by about −1 rad.
     assert!(
         (after.yaw - before.yaw + 1.0).abs() < 0.15,
@@ -158,25 +161,26 @@ fn pipeline_drag_orbits_the_camera() {
     );
     assert!(after.pitch < before.pitch);
     assert_eq!(after.distance, before.distance);
-    let eye = h.state().pipeline.input.camera().eye;
+    let eye = h.state().panels.pipeline.input.camera().eye;
     assert!((eye.length() - eye_before.length()).abs() < 1e-9);
     assert!(eye.distance(eye_before) > 1.0);
     let tv = h
         .state()
+        .panels
         .pipeline
         .matrices()
         .expect("matrices")
         .view_from_world;
     assert_ne!(tv, tv_before);
     // No click: nothing was picked.
-    assert!(h.state().pipeline.pick().is_none());
+    assert!(h.state().panels.pipeline.pick().is_none());
 }
 
 #[test]
 fn pipeline_click_traces_a_vertex_and_a_pixel() {
     let mut h = harness(cube_app(Lang::En));
     let [w, hh] = viewport(&h);
-    let cam = h.state().pipeline.input.camera();
+    let cam = h.state().panels.pipeline.input.camera();
     // Where the cube's corner (1, 1, 1) lands; click a little inside the front face.
     let corner = trace_vertex(&VertexInput {
         point: DVec3::ONE,
@@ -188,10 +192,15 @@ fn pipeline_click_traces_a_vertex_and_a_pixel() {
     .raster
     .expect("in front");
     let (px, py) = ((corner.x - 6.0).floor(), (corner.y + 6.0).floor());
-    let pos = h.state().pipeline.screen_of_pixel(px, py).expect("a view");
+    let pos = h
+        .state()
+        .panels
+        .pipeline
+        .screen_of_pixel(px, py)
+        .expect("a view");
     click_at(&mut h, pos);
 
-    let p = &h.state().pipeline;
+    let p = &h.state().panels.pipeline;
     let pick = p.pick().expect("a pick");
     assert_eq!(pick.pixel, [px as u32, py as u32]);
     // The nearest vertex of the front face is the corner (1, 1, 1).
@@ -226,24 +235,24 @@ fn pipeline_click_traces_a_vertex_and_a_pixel() {
     let steps = vt.trace.steps.len();
     h.key_press(egui::Key::End);
     h.run_steps(2);
-    assert_eq!(h.state().pipeline.player.step, steps - 1);
+    assert_eq!(h.state().panels.pipeline.player.step, steps - 1);
     click_radio(&mut h, "pixel");
-    assert_eq!(h.state().pipeline.input.trace_kind, TraceKind::Pixel);
-    assert_eq!(h.state().pipeline.player.step, 0);
+    assert_eq!(h.state().panels.pipeline.input.trace_kind, TraceKind::Pixel);
+    assert_eq!(h.state().panels.pipeline.player.step, 0);
     assert!(shown(&h, "Fragments at the pixel"));
 }
 
 #[test]
 fn pipeline_culling_switch() {
     let mut h = harness(cube_app(Lang::En));
-    let stats = h.state().pipeline.frame().expect("a frame").stats;
+    let stats = h.state().panels.pipeline.frame().expect("a frame").stats;
     // From the front only the +z face of the cube faces the eye: 10 of 12 triangles are back
     // faces or edge-on; culling drops the back faces.
     assert!(stats.culled >= 6, "{stats:?}");
     h.get_by_label("back-face culling").click();
     h.run_steps(3);
-    assert!(!h.state().pipeline.input.cull);
-    let off = h.state().pipeline.frame().expect("a frame").stats;
+    assert!(!h.state().panels.pipeline.input.cull);
+    let off = h.state().panels.pipeline.frame().expect("a frame").stats;
     assert_eq!(off.culled, 0);
     // The hidden back face is now rasterised too and loses the depth test.
     assert!(off.fragments > stats.fragments, "{stats:?} vs {off:?}");
@@ -259,11 +268,12 @@ fn pipeline_language_switch_and_snapshots() {
     let [w, hh] = viewport(&h);
     let pos = h
         .state()
+        .panels
         .pipeline
         .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
         .expect("a view");
     click_at(&mut h, pos);
-    assert!(h.state().pipeline.vertex_trace().is_some());
+    assert!(h.state().panels.pipeline.vertex_trace().is_some());
     assert!(shown(&h, "Koordinaten in jedem Raum"));
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
@@ -283,23 +293,29 @@ fn pipeline_language_switch_and_snapshots() {
 #[test]
 fn pipeline_scene_choice() {
     let mut h = harness(app(Lang::En));
-    h.state_mut().pipeline.input.orbit.yaw = 2.0;
+    h.state_mut().panels.pipeline.input.orbit.yaw = 2.0;
     h.run_steps(2);
     h.get_by_role(egui::accesskit::Role::ComboBox).click();
     h.run_steps(3);
     h.get_by_label("Cube").click();
     h.run_steps(3);
-    let p = &h.state().pipeline;
+    let p = &h.state().panels.pipeline;
     assert_eq!(p.input.scene, "cube");
     // A new scene starts from the default camera.
     assert_eq!(p.input.orbit, Orbit::default());
     assert_eq!(p.frame().expect("a frame").stats.triangles, 12);
     // The teapot's grid: n = 3 gives 32·2·9 − 24 triangles.
-    h.state_mut().pipeline.input.scene = "teapot".into();
-    h.state_mut().pipeline.input.teapot_subdivisions = 3;
+    h.state_mut().panels.pipeline.input.scene = "teapot".into();
+    h.state_mut().panels.pipeline.input.teapot_subdivisions = 3;
     h.run_steps(3);
     assert_eq!(
-        h.state().pipeline.frame().expect("a frame").stats.triangles,
+        h.state()
+            .panels
+            .pipeline
+            .frame()
+            .expect("a frame")
+            .stats
+            .triangles,
         552
     );
 }
@@ -310,6 +326,7 @@ fn pipeline_view_hover_tells_the_render_time() {
     let [w, hh] = viewport(&h);
     let at = h
         .state()
+        .panels
         .pipeline
         .screen_of_pixel(f64::from(w) / 2.0, f64::from(hh) / 2.0)
         .expect("a view");
@@ -340,8 +357,8 @@ fn pipeline_headlight_lights_the_side_in_view() {
     // The sphere seen from the side away from the fixed light at (3, 3, 3): the centre of the
     // image gets ambient light only. With the light at the camera it is lit.
     let mut app = app(Lang::En);
-    app.pipeline.input.scene = "sphere".into();
-    app.pipeline.input.orbit = Orbit {
+    app.panels.pipeline.input.scene = "sphere".into();
+    app.panels.pipeline.input.orbit = Orbit {
         yaw: -0.75 * std::f64::consts::PI,
         pitch: 0.0,
         distance: 4.0,
@@ -349,12 +366,19 @@ fn pipeline_headlight_lights_the_side_in_view() {
     };
     let mut h = harness(app);
     let centre = |h: &Harness<'static, WorkbenchApp>| {
-        let fb = h.state().pipeline.framebuffer().expect("a frame");
+        let fb = h.state().panels.pipeline.framebuffer().expect("a frame");
         let [r, g, b, _] = fb.pixel(fb.width() / 2, fb.height() / 2).expect("inside");
         u32::from(r) + u32::from(g) + u32::from(b)
     };
     let fixed = centre(&h);
-    let light_before = h.state().pipeline.scene().expect("a scene").lights.clone();
+    let light_before = h
+        .state()
+        .panels
+        .pipeline
+        .scene()
+        .expect("a scene")
+        .lights
+        .clone();
     assert_eq!(
         light_before[0].kind,
         Light::white_point(Vec3::splat(3.0)).kind
@@ -362,12 +386,18 @@ fn pipeline_headlight_lights_the_side_in_view() {
     h.get_by_role_and_label(egui::accesskit::Role::CheckBox, "light at the camera")
         .click();
     h.run_steps(3);
-    assert!(h.state().pipeline.input.headlight);
+    assert!(h.state().panels.pipeline.input.headlight);
     let lit = centre(&h);
     assert!(lit > fixed + 150, "headlight {lit}, fixed light {fixed}");
     // The scene's light is where the panel says, and the pixel trace sees the same light.
-    let at = h.state().pipeline.input.headlight_position().expect("on");
-    let lights = &h.state().pipeline.scene().expect("a scene").lights;
+    let at = h
+        .state()
+        .panels
+        .pipeline
+        .input
+        .headlight_position()
+        .expect("on");
+    let lights = &h.state().panels.pipeline.scene().expect("a scene").lights;
     assert_eq!(lights.len(), 1);
     assert_eq!(lights[0].kind, Light::white_point(at.as_vec3()).kind);
     // Off again: the scene's own light is back.
@@ -375,7 +405,7 @@ fn pipeline_headlight_lights_the_side_in_view() {
         .click();
     h.run_steps(3);
     assert_eq!(
-        h.state().pipeline.scene().expect("a scene").lights,
+        h.state().panels.pipeline.scene().expect("a scene").lights,
         light_before
     );
     assert_eq!(centre(&h), fixed);

@@ -19,12 +19,17 @@ fn app(lang: Lang) -> WorkbenchApp {
 }
 
 fn steps(h: &Harness<'static, WorkbenchApp>) -> usize {
-    h.state().scanline.run().map_or(0, |r| r.trace.steps.len())
+    h.state()
+        .panels
+        .scanline
+        .run()
+        .map_or(0, |r| r.trace.steps.len())
 }
 
 /// The spans of scanline y in the current run.
 fn spans(h: &Harness<'static, WorkbenchApp>, y: i64) -> Vec<[i64; 2]> {
     h.state()
+        .panels
         .scanline
         .run()
         .and_then(|r| r.row(y))
@@ -33,13 +38,14 @@ fn spans(h: &Harness<'static, WorkbenchApp>, y: i64) -> Vec<[i64; 2]> {
 }
 
 fn pixel_count(h: &Harness<'static, WorkbenchApp>) -> u64 {
-    h.state().scanline.run().map_or(0, |r| r.pixel_count)
+    h.state().panels.scanline.run().map_or(0, |r| r.pixel_count)
 }
 
 /// A click of `button` at grid point `p` of the canvas.
 fn click_grid(h: &mut Harness<'static, WorkbenchApp>, p: [i64; 2], button: egui::PointerButton) {
     let at = h
         .state()
+        .panels
         .scanline
         .screen_of(p)
         .expect("the canvas was drawn");
@@ -76,16 +82,16 @@ fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
 fn scanline_steps_with_keys() {
     let mut h = harness(app(Lang::De));
     assert!(h.query_by_label("7.4  Scanline-Polygonfüllung").is_some());
-    assert_eq!(h.state().scanline.vertices, EXAM_POLYGON.to_vec());
+    assert_eq!(h.state().panels.scanline.vertices, EXAM_POLYGON.to_vec());
     // The exam polygon spans the scanlines 1 … 7.
     assert_eq!(steps(&h), 7);
     assert!(h.query_by_label("AET bei y = 1").is_some());
     h.key_press(egui::Key::ArrowRight);
     h.key_press(egui::Key::ArrowRight);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.shell.player.step, 2);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 2);
     // y = 3 takes in edges 4 and 3 at (6, 3); sorted AET 5, 4, 3, 2 with p_x 3, 5, 6, 9.
-    let run = h.state().scanline.run().expect("a valid run");
+    let run = h.state().panels.scanline.run().expect("a valid run");
     let row = &run.rows[2];
     assert_eq!(row.y, 3);
     assert_eq!(row.taken_in, vec![4, 3]);
@@ -101,11 +107,11 @@ fn scanline_steps_with_keys() {
     assert!(h.query_by_label(" 9 + 2/4").is_some());
     h.key_press(egui::Key::End);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.shell.player.step, 6);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 6);
     assert!(h.query_by_label("AET bei y = 7").is_some());
     h.key_press(egui::Key::Home);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.shell.player.step, 0);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 0);
 }
 
 #[test]
@@ -117,26 +123,26 @@ fn scanline_rule_and_teaching_mode_change_the_pixels() {
     assert_eq!(pixel_count(&h), 27);
     assert_eq!(spans(&h, 1), vec![[2, 7]]);
     click_radio(&mut h, "closed");
-    assert_eq!(h.state().scanline.rule, Rule::Closed);
+    assert_eq!(h.state().panels.scanline.rule, Rule::Closed);
     // Closed: (8, 1), the top vertex (11, 5) and (3, 7) come in: 30 pixels.
     assert_eq!(pixel_count(&h), 30);
     assert_eq!(spans(&h, 1), vec![[2, 8]]);
     assert_eq!(spans(&h, 7), vec![[3, 3]]);
     // The rule keeps the scanline shown.
-    assert_eq!(h.state().scanline.shell.player.step, 1);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 1);
     click_radio(&mut h, "half-open");
     assert_eq!(pixel_count(&h), 27);
 
     // The pitfall quad in the teaching mode: row 6 loses all its pixels.
-    h.state_mut().scanline.vertices = PITFALL_QUAD.to_vec();
+    h.state_mut().panels.scanline.vertices = PITFALL_QUAD.to_vec();
     h.run_steps(3);
     assert_eq!(spans(&h, 6), vec![[1, 15]]);
     h.get_by_label("remove after drawing (teaching mode)")
         .click();
     h.run_steps(3);
-    assert_eq!(h.state().scanline.removal, Removal::AfterDrawing);
+    assert_eq!(h.state().panels.scanline.removal, Removal::AfterDrawing);
     assert_eq!(spans(&h, 6), Vec::<[i64; 2]>::new());
-    let run = h.state().scanline.run().expect("a valid run");
+    let run = h.state().panels.scanline.run().expect("a valid run");
     let ys: Vec<i64> = run.differences.iter().map(|d| d.y).collect();
     assert_eq!(ys, vec![6]);
     assert_eq!(run.differences[0].missing, vec![[1, 15]]);
@@ -148,17 +154,17 @@ fn scanline_click_adds_drag_moves_right_click_deletes() {
     // (13, 2) is nearest to edge 2 (8,1)–(11,5): the new vertex goes between P2 and P3.
     click_grid(&mut h, [13, 2], egui::PointerButton::Primary);
     assert_eq!(
-        h.state().scanline.vertices,
+        h.state().panels.scanline.vertices,
         vec![[2, 1], [8, 1], [13, 2], [11, 5], [6, 3], [3, 7]]
     );
     // The canvas edit shows the whole fill.
-    assert_eq!(h.state().scanline.shell.player.step, steps(&h) - 1);
+    assert_eq!(h.state().panels.scanline.shell.player.step, steps(&h) - 1);
     // Row 2 now reaches the new edge (8,1)–(13,2) at x = 13: span 3 … 12.
     assert_eq!(spans(&h, 2), vec![[3, 12]]);
 
     // Drag P6 = (3, 7) to (1, 9).
-    let from = h.state().scanline.screen_of([3, 7]).expect("canvas");
-    let to = h.state().scanline.screen_of([1, 9]).expect("canvas");
+    let from = h.state().panels.scanline.screen_of([3, 7]).expect("canvas");
+    let to = h.state().panels.scanline.screen_of([1, 9]).expect("canvas");
     h.hover_at(from);
     h.drag_at(from);
     h.run_steps(1);
@@ -168,13 +174,13 @@ fn scanline_click_adds_drag_moves_right_click_deletes() {
     }
     h.drop_at(to);
     h.run_steps(3);
-    assert_eq!(h.state().scanline.vertices[5], [1, 9]);
+    assert_eq!(h.state().panels.scanline.vertices[5], [1, 9]);
     assert_eq!(steps(&h), 9, "the polygon now spans the scanlines 1 … 9");
 
     // A right click on P3 = (13, 2) deletes it again.
     click_grid(&mut h, [13, 2], egui::PointerButton::Secondary);
     assert_eq!(
-        h.state().scanline.vertices,
+        h.state().panels.scanline.vertices,
         vec![[2, 1], [8, 1], [11, 5], [6, 3], [1, 9]]
     );
 }
@@ -185,18 +191,24 @@ fn scanline_clear_click_and_close() {
     h.get_by_role_and_label(egui::accesskit::Role::Button, "Clear")
         .click();
     h.run_steps(3);
-    assert!(h.state().scanline.vertices.is_empty());
-    assert!(h.state().scanline.run().is_none());
+    assert!(h.state().panels.scanline.vertices.is_empty());
+    assert!(h.state().panels.scanline.run().is_none());
     for p in [[2, 2], [10, 3], [6, 9]] {
         click_grid(&mut h, p, egui::PointerButton::Primary);
     }
-    assert_eq!(h.state().scanline.vertices, vec![[2, 2], [10, 3], [6, 9]]);
-    assert!(h.state().scanline.run().is_none(), "open: nothing filled");
+    assert_eq!(
+        h.state().panels.scanline.vertices,
+        vec![[2, 2], [10, 3], [6, 9]]
+    );
+    assert!(
+        h.state().panels.scanline.run().is_none(),
+        "open: nothing filled"
+    );
     // A click on P1 closes the polygon and starts at its first scanline.
     click_grid(&mut h, [2, 2], egui::PointerButton::Primary);
-    assert!(h.state().scanline.closed);
+    assert!(h.state().panels.scanline.closed);
     assert_eq!(steps(&h), 8);
-    assert_eq!(h.state().scanline.shell.player.step, 0);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 0);
     // Row 2 holds only the bottom vertex (an empty pair); row 3 runs from edge 3 at
     // 2 + 4/7 to edge 2 at 10: pixels 3 … 9.
     assert_eq!(spans(&h, 2), Vec::<[i64; 2]>::new());
@@ -209,17 +221,17 @@ fn scanline_preset_and_gouraud() {
     choose_preset(&mut h, "Star (pentagram)");
     h.run_steps(3);
     assert_eq!(
-        h.state().scanline.vertices,
+        h.state().panels.scanline.vertices,
         vec![[10, 1], [15, 17], [2, 7], [18, 7], [5, 17]]
     );
     // Even-odd: the inner pentagon stays empty, row 10 has two spans.
     assert_eq!(spans(&h, 10).len(), 2);
-    assert_eq!(h.state().scanline.shell.player.step, 0);
+    assert_eq!(h.state().panels.scanline.shell.player.step, 0);
     choose_preset(&mut h, "Gouraud square turned by 45°");
     h.run_steps(3);
-    assert!(h.state().scanline.gouraud);
+    assert!(h.state().panels.scanline.gouraud);
     // The centre row runs from the white corner (1, 7) to the white corner (13, 7).
-    let run = h.state().scanline.run().expect("a valid run");
+    let run = h.state().panels.scanline.run().expect("a valid run");
     let centre = run.colour_at(7, 7).expect("a colour");
     assert!(centre.iter().all(|c| (c - 1.0).abs() < 1e-9), "{centre:?}");
     // Turned by 90° about (7, 7) the diamond covers the same pixels, but now its black corners
@@ -227,7 +239,7 @@ fn scanline_preset_and_gouraud() {
     h.get_by_role_and_label(egui::accesskit::Role::Button, "⟲ 90°")
         .click();
     h.run_steps(3);
-    let run = h.state().scanline.run().expect("a valid run");
+    let run = h.state().panels.scanline.run().expect("a valid run");
     let centre = run.colour_at(7, 7).expect("a colour");
     assert!(centre.iter().all(|c| c.abs() < 1e-9), "turned: {centre:?}");
 }

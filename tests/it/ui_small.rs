@@ -110,12 +110,17 @@ fn scanline_with_many_vertices_in_a_small_window_draws() {
     ] {
         let mut a = app(Lang::De, PanelId::Scanline);
         for i in 0..n {
-            a.scanline.add_vertex([i as i64 % 13, (i as i64 * 7) % 11]);
+            a.panels
+                .scanline
+                .add_vertex([i as i64 % 13, (i as i64 * 7) % 11]);
         }
-        assert_eq!(a.scanline.vertices.len(), a.scanline.vertices.len().min(64));
+        assert_eq!(
+            a.panels.scanline.vertices.len(),
+            a.panels.scanline.vertices.len().min(64)
+        );
         let mut h = logic_harness(a, size);
         h.run_steps(2);
-        assert!(h.state().scanline.vertices.len() <= 64);
+        assert!(h.state().panels.scanline.vertices.len() <= 64);
         if size[0] >= 1000.0 {
             let [w, hh] = png_size(h.state().shown_canvas_png().expect("a canvas"));
             assert!(
@@ -131,10 +136,10 @@ fn scanline_with_many_vertices_in_a_small_window_draws() {
 fn scanline_stops_adding_vertices_at_its_limit() {
     let mut a = app(Lang::En, PanelId::Scanline);
     for i in 0..200 {
-        a.scanline.add_vertex([i % 40, (i * 3) % 17]);
+        a.panels.scanline.add_vertex([i % 40, (i * 3) % 17]);
     }
-    assert_eq!(a.scanline.vertices.len(), 64);
-    assert_eq!(a.scanline.colours.len(), 64);
+    assert_eq!(a.panels.scanline.vertices.len(), 64);
+    assert_eq!(a.panels.scanline.colours.len(), 64);
 }
 
 proptest! {
@@ -189,76 +194,94 @@ fn mutated_saved_states_load_and_draw() {
     ));
     cases.push((
         "scanline 100k".into(),
-        with(&["scanline", "vertices"], many(100_000)),
+        with(&["panels", "scanline", "vertices"], many(100_000)),
     ));
     cases.push((
         "scanline huge coords".into(),
         with(
-            &["scanline", "vertices"],
+            &["panels", "scanline", "vertices"],
             json!([[0, 0], [9_000_000_000_i64, 0], [0, -9_000_000_000_i64]]),
         ),
     ));
     cases.push((
         "clip subject 200k".into(),
-        with(&["clip_polygon", "subject"], rationals(200_000)),
+        with(&["panels", "clip_polygon", "subject"], rationals(200_000)),
     ));
     cases.push((
         "wtv points".into(),
-        with(&["wtv", "input", "points"], rationals(5000)),
+        with(&["panels", "wtv", "input", "points"], rationals(5000)),
     ));
     cases.push((
         "phong no lights".into(),
-        with(&["phong", "input", "lights"], json!([])),
+        with(&["panels", "phong", "input", "lights"], json!([])),
     ));
-    cases.push(("phong tab".into(), with(&["phong", "light_tab"], json!(99))));
+    cases.push((
+        "phong tab".into(),
+        with(&["panels", "phong", "light_tab"], json!(99)),
+    ));
     cases.push((
         "negative size".into(),
-        with(&["pipeline", "input", "teapot_subdivisions"], json!(-5)),
+        with(
+            &["panels", "pipeline", "input", "teapot_subdivisions"],
+            json!(-5),
+        ),
     ));
     cases.push((
         "huge subdivisions".into(),
         with(
-            &["pipeline", "input", "teapot_subdivisions"],
+            &["panels", "pipeline", "input", "teapot_subdivisions"],
             json!(4_000_000_000_u64),
         ),
     ));
     cases.push((
         "NaN as null".into(),
-        with(&["pipeline", "input", "fovy_deg"], json!(null)),
+        with(&["panels", "pipeline", "input", "fovy_deg"], json!(null)),
     ));
     cases.push((
         "far".into(),
-        with(&["pipeline", "input", "far"], json!(1e308)),
+        with(&["panels", "pipeline", "input", "far"], json!(1e308)),
     ));
     cases.push((
         "scene".into(),
-        with(&["pipeline", "input", "scene"], json!("x".repeat(10_000))),
+        with(
+            &["panels", "pipeline", "input", "scene"],
+            json!("x".repeat(10_000)),
+        ),
     ));
     cases.push((
         "speed".into(),
-        with(&["bresenham", "player", "speed"], json!(1e30)),
+        with(&["panels", "bresenham", "player", "speed"], json!(1e30)),
     ));
     cases.push((
         "step".into(),
-        with(&["bresenham", "player", "step"], json!(u64::MAX)),
+        with(&["panels", "bresenham", "player", "step"], json!(u64::MAX)),
     ));
     cases.push((
         "bresenham far".into(),
-        with(&["bresenham", "input", "to"], json!([i64::MAX, i64::MIN])),
+        with(
+            &["panels", "bresenham", "input", "to"],
+            json!([i64::MAX, i64::MIN]),
+        ),
     ));
     cases.push((
         "colour value".into(),
-        with(&["colour", "input", "value"], json!(vec![0.5; 100_000])),
+        with(
+            &["panels", "colour", "input", "value"],
+            json!(vec![0.5; 100_000]),
+        ),
     ));
     cases.push((
         "colour orbit".into(),
-        with(&["colour", "orbit"], json!([1e38, -1e38])),
+        with(&["panels", "colour", "orbit"], json!([1e38, -1e38])),
     ));
     cases.push((
         "panel".into(),
         with(&["settings", "panel"], json!("Nonexistent")),
     ));
-    cases.push(("wrong type panel".into(), with(&["scanline"], json!(17))));
+    cases.push((
+        "wrong type panel".into(),
+        with(&["panels", "scanline"], json!(17)),
+    ));
     let full = state_value().to_string();
     cases.push(("truncated".into(), full[..full.len() / 2].to_string()));
     cases.push(("empty".into(), String::new()));
@@ -267,12 +290,15 @@ fn mutated_saved_states_load_and_draw() {
     for (what, text) in &cases {
         let loaded = WorkbenchApp::from_state_text(Some(text));
         assert!(loaded.settings.decimals <= 12, "{what}");
-        assert!(loaded.scanline.vertices.len() <= 64, "{what}");
-        assert!(loaded.clip_polygon.subject.len() <= 64, "{what}");
-        assert!(loaded.wtv.input.points.len() <= 12, "{what}");
-        assert!((1..=4).contains(&loaded.phong.input.lights.len()), "{what}");
+        assert!(loaded.panels.scanline.vertices.len() <= 64, "{what}");
+        assert!(loaded.panels.clip_polygon.subject.len() <= 64, "{what}");
+        assert!(loaded.panels.wtv.input.points.len() <= 12, "{what}");
         assert!(
-            loaded.phong.light_tab < loaded.phong.input.lights.len(),
+            (1..=4).contains(&loaded.panels.phong.input.lights.len()),
+            "{what}"
+        );
+        assert!(
+            loaded.panels.phong.light_tab < loaded.panels.phong.input.lights.len(),
             "{what}"
         );
         assert!(loaded.pending_notice_count() >= 1, "{what}: no notice");

@@ -1,12 +1,12 @@
 //! Panel 7.3: midpoint / Bresenham line rasterisation on a pixel grid with draggable endpoints.
 
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
-use super::{Env, PanelId, presets_ui};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::int_edit;
+use cg_core::Lang;
 use cg_core::bresenham::{self, Bresenham, BresenhamError, BresenhamInput, Ties};
 use cg_core::i18n::text;
-use cg_core::{Lang, Trace};
 use serde::{Deserialize, Serialize};
 
 /// The Bresenham panel.
@@ -43,22 +43,11 @@ impl Default for BresenhamPanel {
     }
 }
 
-/// The midpoint algorithm of the core.
-pub struct BresenhamAlgo;
-
-impl Algorithm for BresenhamAlgo {
-    type Input = BresenhamInput;
-    type Run = Bresenham;
-    type Error = BresenhamError;
-    fn run(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
-        bresenham::bresenham(input)
-    }
-    fn trace(run: &Bresenham) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &BresenhamError, _lang: Lang) -> String {
-        error.to_string()
-    }
+algorithm! {
+    /// The midpoint algorithm of the core.
+    BresenhamAlgo: BresenhamInput => Bresenham, BresenhamError;
+    run: bresenham::bresenham;
+    error: |error, _lang| error.to_string()
 }
 
 impl BresenhamPanel {
@@ -433,27 +422,13 @@ fn draw(
 
 impl SteppedPanel for BresenhamPanel {
     type Algo = BresenhamAlgo;
+    shell_regions!(BresenhamPanel, BresenhamAlgo, controls, canvas);
+
     const ID: PanelId = PanelId::Bresenham;
     const SALT: &'static str = "bresenham";
 
-    fn shell(&self) -> &Shell<BresenhamAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<BresenhamAlgo> {
-        &mut self.shell
-    }
-
     fn input(&self, _lang: Lang) -> Result<BresenhamInput, String> {
         Ok(self.input)
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        self.controls(ui, env.lang);
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
-        self.canvas(ui, step, env.lang);
     }
 }
 

@@ -4,15 +4,15 @@
 //! vertex; every plane and every pair is a step.
 
 use super::clip_draw::{Labels, badge, f, grid, nice_step, show_point, subscript};
-use super::shell::{Algorithm, Shell, SteppedPanel};
-use super::{Env, PanelId, presets_ui};
+use super::shell::{Algorithm, Shell, SteppedPanel, algorithm, shell_regions};
+use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, HomogeneousClip, HomogeneousInput, Point4, Primitive,
 };
 use cg_core::i18n::text;
-use cg_core::{Lang, Rational, Trace};
+use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
 /// What is clipped.
@@ -96,22 +96,11 @@ fn plane_index(plane: Edge) -> usize {
         .unwrap_or(0)
 }
 
-/// Clipping in homogeneous clip space of the core.
-pub struct ClipHomogeneousAlgo;
-
-impl Algorithm for ClipHomogeneousAlgo {
-    type Input = HomogeneousInput;
-    type Run = HomogeneousClip;
-    type Error = ClipError;
-    fn run(input: &HomogeneousInput) -> Result<HomogeneousClip, ClipError> {
-        clip::clip_homogeneous(input)
-    }
-    fn trace(run: &HomogeneousClip) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &ClipError, lang: Lang) -> String {
-        error.message().render(lang)
-    }
+algorithm! {
+    /// Clipping in homogeneous clip space of the core.
+    ClipHomogeneousAlgo: HomogeneousInput => HomogeneousClip, ClipError;
+    run: clip::clip_homogeneous;
+    error: |error, lang| error.message().render(lang)
 }
 
 impl ClipHomogeneousPanel {
@@ -1090,27 +1079,12 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
 
 impl SteppedPanel for ClipHomogeneousPanel {
     type Algo = ClipHomogeneousAlgo;
+    shell_regions!(ClipHomogeneousPanel, ClipHomogeneousAlgo);
     const ID: PanelId = PanelId::ClipHomogeneous;
     const SALT: &'static str = "clip-homogeneous";
 
-    fn shell(&self) -> &Shell<ClipHomogeneousAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<ClipHomogeneousAlgo> {
-        &mut self.shell
-    }
-
     fn input(&self, _lang: Lang) -> Result<<ClipHomogeneousAlgo as Algorithm>::Input, String> {
         Ok(self.input())
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        ClipHomogeneousPanel::controls_ui(self, ui, env.lang);
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
-        ClipHomogeneousPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 

@@ -2,15 +2,15 @@
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
 use super::clip_draw::{f, grid, nice_step, overlaps, show_point, snap, snap_step};
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
-use super::{Env, PanelId, presets_ui};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
 };
 use cg_core::i18n::text;
-use cg_core::{Lang, Rational, Trace};
+use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
 /// The line clipping panel.
@@ -30,22 +30,11 @@ pub struct ClipLinePanel {
     dragging: Option<usize>,
 }
 
-/// Line clipping of the core (outcodes or Liang–Barsky).
-pub struct ClipLineAlgo;
-
-impl Algorithm for ClipLineAlgo {
-    type Input = LineClipInput;
-    type Run = LineClip;
-    type Error = ClipError;
-    fn run(input: &LineClipInput) -> Result<LineClip, ClipError> {
-        clip::clip_line(input)
-    }
-    fn trace(run: &LineClip) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &ClipError, _lang: Lang) -> String {
-        error.to_string()
-    }
+algorithm! {
+    /// Line clipping of the core (outcodes or Liang–Barsky).
+    ClipLineAlgo: LineClipInput => LineClip, ClipError;
+    run: clip::clip_line;
+    error: |error, _lang| error.to_string()
 }
 
 impl ClipLinePanel {
@@ -665,27 +654,12 @@ fn fmt_f(t: f64) -> String {
 
 impl SteppedPanel for ClipLinePanel {
     type Algo = ClipLineAlgo;
+    shell_regions!(ClipLinePanel, ClipLineAlgo);
     const ID: PanelId = PanelId::ClipLine;
     const SALT: &'static str = "clip-line";
 
-    fn shell(&self) -> &Shell<ClipLineAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<ClipLineAlgo> {
-        &mut self.shell
-    }
-
     fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
         Ok(self.input)
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        ClipLinePanel::controls_ui(self, ui, env.lang);
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
-        ClipLinePanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 

@@ -6,8 +6,8 @@ use super::clip_draw::{
     Labels, badge, f, grid, half_plane_in_rect, line_in_rect, nice_step, show_point, snap,
     snap_step, subscript,
 };
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
-use super::{Env, PanelId, presets_ui};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
 use cg_core::clip::{
@@ -15,7 +15,7 @@ use cg_core::clip::{
     Window,
 };
 use cg_core::i18n::text;
-use cg_core::{Lang, Rational, Trace};
+use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
 /// What the subject is clipped against.
@@ -140,22 +140,11 @@ fn phase_of(run: &PolygonClip, step: usize) -> Phase {
     }
 }
 
-/// Polygon clipping of the core (Sutherland–Hodgman).
-pub struct ClipPolygonAlgo;
-
-impl Algorithm for ClipPolygonAlgo {
-    type Input = PolygonClipInput;
-    type Run = PolygonClip;
-    type Error = ClipError;
-    fn run(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> {
-        clip::clip_polygon(input)
-    }
-    fn trace(run: &PolygonClip) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &ClipError, lang: Lang) -> String {
-        error.message().render(lang)
-    }
+algorithm! {
+    /// Polygon clipping of the core (Sutherland–Hodgman).
+    ClipPolygonAlgo: PolygonClipInput => PolygonClip, ClipError;
+    run: clip::clip_polygon;
+    error: |error, lang| error.message().render(lang)
 }
 
 impl ClipPolygonPanel {
@@ -1469,27 +1458,12 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
 
 impl SteppedPanel for ClipPolygonPanel {
     type Algo = ClipPolygonAlgo;
+    shell_regions!(ClipPolygonPanel, ClipPolygonAlgo);
     const ID: PanelId = PanelId::ClipPolygon;
     const SALT: &'static str = "clip-polygon";
 
-    fn shell(&self) -> &Shell<ClipPolygonAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<ClipPolygonAlgo> {
-        &mut self.shell
-    }
-
     fn input(&self, _lang: Lang) -> Result<<ClipPolygonAlgo as Algorithm>::Input, String> {
         Ok(self.input())
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        ClipPolygonPanel::controls_ui(self, ui, env.lang);
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
-        ClipPolygonPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 

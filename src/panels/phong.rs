@@ -4,7 +4,7 @@
 //! Gouraud and Phong shading side by side, P and the vectors n̂, l̂, v̂, r̂ drawn on it. A click on
 //! the sphere takes P and n from the surface.
 
-use super::shell::{Algorithm, Shell, SteppedPanel};
+use super::shell::{Algorithm, Shell, SteppedPanel, algorithm};
 use super::{Env, PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, hash_of, with_alpha};
 use cg_core::i18n::text;
@@ -12,7 +12,7 @@ use cg_core::phong::{self, Light, LightKind, Model, Phong, PhongError, PhongInpu
 use cg_core::phong_scene::{self, LitSphere, Projector};
 use cg_core::render::{Framebuffer, Renderer, Shading};
 use cg_core::trace::format_decimal;
-use cg_core::{Format, Lang, Trace};
+use cg_core::{Format, Lang};
 use glam::{DVec2, DVec3, Vec3};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Color;
@@ -277,22 +277,11 @@ fn convert_kind(kind: LightKind, to: Kind, p: DVec3) -> LightKind {
     }
 }
 
-/// The Phong computation of the core.
-pub struct PhongAlgo;
-
-impl Algorithm for PhongAlgo {
-    type Input = PhongInput;
-    type Run = Phong;
-    type Error = PhongError;
-    fn run(input: &PhongInput) -> Result<Phong, PhongError> {
-        phong::phong(input)
-    }
-    fn trace(run: &Phong) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &PhongError, lang: Lang) -> String {
-        error.text(lang)
-    }
+algorithm! {
+    /// The Phong computation of the core.
+    PhongAlgo: PhongInput => Phong, PhongError;
+    run: phong::phong;
+    error: |error, lang| error.text(lang)
 }
 
 impl PhongPanel {
@@ -1765,8 +1754,6 @@ fn arc(
 
 impl SteppedPanel for PhongPanel {
     type Algo = PhongAlgo;
-    const ID: PanelId = PanelId::Phong;
-    const SALT: &'static str = "phong";
 
     fn shell(&self) -> &Shell<PhongAlgo> {
         &self.shell
@@ -1775,6 +1762,8 @@ impl SteppedPanel for PhongPanel {
     fn shell_mut(&mut self) -> &mut Shell<PhongAlgo> {
         &mut self.shell
     }
+    const ID: PanelId = PanelId::Phong;
+    const SALT: &'static str = "phong";
 
     fn input(&self, _lang: Lang) -> Result<<PhongAlgo as Algorithm>::Input, String> {
         Ok(self.input.clone())

@@ -6,14 +6,14 @@
 //! intersections `s_x = x + k/Δy` and labels every edge by its ID; beside it the ET and the AET
 //! of the current scanline, in the course's column order.
 
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithm};
 use super::{Env, PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use cg_core::i18n::text;
 use cg_core::scanline::{
     self, ActiveEdge, Removal, Rule, ScanlineError, ScanlineFill, ScanlineInput, ScanlineRow,
 };
-use cg_core::{Lang, Message, Trace};
+use cg_core::{Lang, Message};
 use egui_extras::{Column, TableBuilder};
 use serde::{Deserialize, Serialize};
 
@@ -163,22 +163,11 @@ enum Edit {
     Canvas,
 }
 
-/// The scanline fill of the core.
-pub struct ScanlineAlgo;
-
-impl Algorithm for ScanlineAlgo {
-    type Input = ScanlineInput;
-    type Run = ScanlineFill;
-    type Error = ScanlineError;
-    fn run(input: &ScanlineInput) -> Result<ScanlineFill, ScanlineError> {
-        scanline::scanline(input)
-    }
-    fn trace(run: &ScanlineFill) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &ScanlineError, lang: Lang) -> String {
-        error_text(error, lang)
-    }
+algorithm! {
+    /// The scanline fill of the core.
+    ScanlineAlgo: ScanlineInput => ScanlineFill, ScanlineError;
+    run: scanline::scanline;
+    error: |error, lang| error_text(error, lang)
 }
 
 impl ScanlinePanel {
@@ -1669,8 +1658,6 @@ fn draw(p: &mut Painter, s: &Scene) {
 
 impl SteppedPanel for ScanlinePanel {
     type Algo = ScanlineAlgo;
-    const ID: PanelId = PanelId::Scanline;
-    const SALT: &'static str = "scanline";
 
     fn shell(&self) -> &Shell<ScanlineAlgo> {
         &self.shell
@@ -1679,6 +1666,8 @@ impl SteppedPanel for ScanlinePanel {
     fn shell_mut(&mut self) -> &mut Shell<ScanlineAlgo> {
         &mut self.shell
     }
+    const ID: PanelId = PanelId::Scanline;
+    const SALT: &'static str = "scanline";
 
     fn input(&self, lang: Lang) -> Result<ScanlineInput, String> {
         if !self.closed {

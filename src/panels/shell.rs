@@ -257,3 +257,58 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
     }
     shell.player = player;
 }
+
+/// Declares a unit struct that runs one core algorithm as an [`Algorithm`]: its input, run and
+/// error types, the core function, and how the error reads in a language. Every run keeps its
+/// trace in a field `trace`.
+macro_rules! algorithm {
+    (
+        $(#[$doc:meta])*
+        $name:ident: $input:ty => $run:ty, $error:ty;
+        run: $f:path;
+        error: |$e:ident, $lang:pat_param| $text:expr $(;)?
+    ) => {
+        $(#[$doc])*
+        pub struct $name;
+
+        impl $crate::panels::shell::Algorithm for $name {
+            type Input = $input;
+            type Run = $run;
+            type Error = $error;
+            fn run(input: &$input) -> Result<$run, $error> {
+                $f(input)
+            }
+            fn trace(run: &$run) -> &cg_core::Trace {
+                &run.trace
+            }
+            fn error_text($e: &$error, $lang: cg_core::Lang) -> String {
+                $text
+            }
+        }
+    };
+}
+pub(crate) use algorithm;
+
+/// Inside `impl SteppedPanel`: the shell accessors of a panel whose [`Shell`] field is named
+/// `shell`, and the two regions handed to the panel's own `controls_ui(ui, lang)` and
+/// `canvas_ui(ui, step, lang)` (or the methods named).
+macro_rules! shell_regions {
+    ($panel:ty, $algo:ty) => {
+        $crate::panels::shell::shell_regions!($panel, $algo, controls_ui, canvas_ui);
+    };
+    ($panel:ty, $algo:ty, $controls:ident, $canvas:ident) => {
+        fn shell(&self) -> &$crate::panels::shell::Shell<$algo> {
+            &self.shell
+        }
+        fn shell_mut(&mut self) -> &mut $crate::panels::shell::Shell<$algo> {
+            &mut self.shell
+        }
+        fn controls_ui(&mut self, ui: &mut egui::Ui, env: $crate::panels::Env) {
+            <$panel>::$controls(self, ui, env.lang);
+        }
+        fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: $crate::panels::Env) {
+            <$panel>::$canvas(self, ui, step, env.lang);
+        }
+    };
+}
+pub(crate) use shell_regions;

@@ -1,13 +1,13 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
 use super::clip_draw::{snap, snap_step};
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel};
-use super::{Env, PanelId, presets_ui};
+use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::i18n::text;
 use cg_core::wtv::{self, Wtv, WtvError, WtvInput, YAxis};
-use cg_core::{Lang, Rational, Trace};
+use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
 /// The window-to-viewport panel.
@@ -36,22 +36,11 @@ impl Default for WtvPanel {
     }
 }
 
-/// The window-to-viewport mapping of the core.
-pub struct WtvAlgo;
-
-impl Algorithm for WtvAlgo {
-    type Input = WtvInput;
-    type Run = Wtv;
-    type Error = WtvError;
-    fn run(input: &WtvInput) -> Result<Wtv, WtvError> {
-        wtv::wtv(input)
-    }
-    fn trace(run: &Wtv) -> &Trace {
-        &run.trace
-    }
-    fn error_text(error: &WtvError, _lang: Lang) -> String {
-        error.to_string()
-    }
+algorithm! {
+    /// The window-to-viewport mapping of the core.
+    WtvAlgo: WtvInput => Wtv, WtvError;
+    run: wtv::wtv;
+    error: |error, _lang| error.to_string()
 }
 
 fn f(r: Rational) -> f64 {
@@ -605,27 +594,12 @@ fn draw(
 
 impl SteppedPanel for WtvPanel {
     type Algo = WtvAlgo;
+    shell_regions!(WtvPanel, WtvAlgo);
     const ID: PanelId = PanelId::Wtv;
     const SALT: &'static str = "wtv";
 
-    fn shell(&self) -> &Shell<WtvAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<WtvAlgo> {
-        &mut self.shell
-    }
-
     fn input(&self, _lang: Lang) -> Result<<WtvAlgo as Algorithm>::Input, String> {
         Ok(self.input.clone())
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env) {
-        WtvPanel::controls_ui(self, ui, env.lang);
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env) {
-        WtvPanel::canvas_ui(self, ui, step, env.lang);
     }
 }
 

@@ -25,10 +25,8 @@ use serde::{Deserialize, Serialize};
 pub struct PanelInfo {
     /// Which panel.
     pub id: PanelId,
-    /// The chapter number.
+    /// The chapter number (see [`CHAPTERS`]).
     pub chapter: u32,
-    /// The chapter's title in English and German.
-    pub chapter_title: (&'static str, &'static str),
     /// The section number.
     pub section: &'static str,
     /// The panel's title in English and German.
@@ -44,10 +42,8 @@ pub struct PanelInfo {
 macro_rules! registry {
     ($(
         $(#[$meta:meta])*
-        $id:ident => $field:ident: $ty:ty,
-        chapter $chapter:literal ($ch_en:literal, $ch_de:literal),
-        section $section:literal ($en:literal, $de:literal),
-        lesson $lesson:literal $([$($tab:literal),+])?;
+        $id:ident => $field:ident: $ty:ty, $chapter:literal, $section:literal,
+        ($en:literal, $de:literal), $lesson:literal $([$($tab:literal),+])?;
     )*) => {
         /// The panels, in the order of the course.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -64,7 +60,6 @@ macro_rules! registry {
             PanelInfo {
                 id: PanelId::$id,
                 chapter: $chapter,
-                chapter_title: ($ch_en, $ch_de),
                 section: $section,
                 title: ($en, $de),
                 lesson: $lesson,
@@ -128,44 +123,37 @@ macro_rules! registry {
 }
 
 registry! {
-    Colour => colour: colour::ColourPanel,
-        chapter 1 ("Foundations", "Grundlagen"),
-        section "1.2" ("Colour models", "Farbmodelle"),
-        lesson "colour";
-    Phong => phong: phong::PhongPanel,
-        chapter 3 ("Lighting", "Beleuchtung"),
-        section "3" ("Phong lighting", "Phong-Beleuchtung"),
-        lesson "phong";
-    Pipeline => pipeline: pipeline::PipelinePanel,
-        chapter 4 ("Transformations, viewing, hierarchies", "Transformationen, Betrachtung, Hierarchien"),
-        section "4.1" ("3D pipeline", "3D-Pipeline"),
-        lesson "pipeline" ["transformations", "viewing", "pipeline", "shading"];
-    ClipLine => clip_line: clip_line::ClipLinePanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.1" ("Line clipping", "Linien-Clipping"),
-        lesson "clipping-lines";
-    ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.1" ("Polygon clipping", "Polygon-Clipping"),
-        lesson "clipping-polygons";
-    ClipHomogeneous => clip_homogeneous: clip_homogeneous::ClipHomogeneousPanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.1" ("Homogeneous clipping", "Homogenes Clipping"),
-        lesson "clipping-polygons";
-    Wtv => wtv: wtv::WtvPanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.2" ("Window to viewport", "Fenster → Sichtbereich"),
-        lesson "window-viewport";
+    // id => field: type, chapter, section, (English, German title), lesson [tabs];
+    Colour => colour: colour::ColourPanel, 1, "1.2", ("Colour models", "Farbmodelle"), "colour";
+    Phong => phong: phong::PhongPanel, 3, "3", ("Phong lighting", "Phong-Beleuchtung"), "phong";
+    Pipeline => pipeline: pipeline::PipelinePanel, 4, "4.1", ("3D pipeline", "3D-Pipeline"),
+        "pipeline" ["transformations", "viewing", "pipeline", "shading"];
+    ClipLine => clip_line: clip_line::ClipLinePanel, 7, "7.1",
+        ("Line clipping", "Linien-Clipping"), "clipping-lines";
+    ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel, 7, "7.1",
+        ("Polygon clipping", "Polygon-Clipping"), "clipping-polygons";
+    ClipHomogeneous => clip_homogeneous: clip_homogeneous::ClipHomogeneousPanel, 7, "7.1",
+        ("Homogeneous clipping", "Homogenes Clipping"), "clipping-polygons";
+    Wtv => wtv: wtv::WtvPanel, 7, "7.2", ("Window to viewport", "Fenster → Sichtbereich"),
+        "window-viewport";
     #[default]
-    Bresenham => bresenham: bresenham::BresenhamPanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.3" ("Bresenham line", "Bresenham-Linie"),
-        lesson "bresenham";
-    Scanline => scanline: scanline::ScanlinePanel,
-        chapter 7 ("Raster algorithms", "Rasteralgorithmen"),
-        section "7.4" ("Scanline polygon fill", "Scanline-Polygonfüllung"),
-        lesson "scanline";
+    Bresenham => bresenham: bresenham::BresenhamPanel, 7, "7.3",
+        ("Bresenham line", "Bresenham-Linie"), "bresenham";
+    Scanline => scanline: scanline::ScanlinePanel, 7, "7.4",
+        ("Scanline polygon fill", "Scanline-Polygonfüllung"), "scanline";
 }
+
+/// The chapters of the course the panels belong to: number, English and German title.
+pub const CHAPTERS: &[(u32, &str, &str)] = &[
+    (1, "Foundations", "Grundlagen"),
+    (3, "Lighting", "Beleuchtung"),
+    (
+        4,
+        "Transformations, viewing, hierarchies",
+        "Transformationen, Betrachtung, Hierarchien",
+    ),
+    (7, "Raster algorithms", "Rasteralgorithmen"),
+];
 
 impl PanelId {
     /// Every panel in course order.
@@ -190,8 +178,12 @@ impl PanelId {
 
     /// The chapter the panel belongs to (course numbering).
     pub fn chapter(self) -> (u32, &'static str, &'static str) {
-        let i = self.info();
-        (i.chapter, i.chapter_title.0, i.chapter_title.1)
+        let n = self.info().chapter;
+        CHAPTERS
+            .iter()
+            .find(|c| c.0 == n)
+            .copied()
+            .unwrap_or((n, "", ""))
     }
 
     /// The section number.
@@ -609,5 +601,30 @@ pub mod bounds {
         if any {
             changed.push(field);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_registry_is_complete_and_in_course_order() {
+        // Every panel once, every chapter named, sections in course order.
+        for (i, a) in PanelId::ALL.iter().enumerate() {
+            assert_eq!(a.info().id, *a);
+            assert!(PanelId::ALL[i + 1..].iter().all(|b| b != a), "{a:?} twice");
+            let (n, en, de) = a.chapter();
+            assert!(n > 0 && !en.is_empty() && !de.is_empty(), "{a:?}: chapter {n}");
+        }
+        let sections: Vec<&str> = PanelId::ALL.iter().map(|p| p.section()).collect();
+        assert_eq!(
+            sections,
+            ["1.2", "3", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4"]
+        );
+        assert_eq!(PanelId::Pipeline.lessons().len(), 4);
+        assert!(PanelId::Bresenham.lessons().is_empty());
+        assert_eq!(PanelId::default(), PanelId::Bresenham);
+        assert_eq!(PanelId::Wtv.title(Lang::En), "Window to viewport");
     }
 }

@@ -567,7 +567,6 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
 }
 
 /// The clip-space view: the plane c–w with the wedge −w ≤ c ≤ w.
-#[allow(clippy::too_many_lines)]
 fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], pal: &Palette) {
     let lang = sc.lang;
     let ppp = p.ppp;
@@ -721,9 +720,8 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
         .map(|v| view.to_px(cw(v, axis)))
         .collect();
     let in_c = centroid(&in_px);
-    for (i, at) in in_px.iter().enumerate() {
+    for at in &in_px {
         labels.reserve_point(*at, 8.0 * ppp);
-        let _ = i;
     }
     if in_px.len() >= 2 {
         p.polyline(
@@ -895,7 +893,6 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
 }
 
 /// The view after the divide: the NDC square, x/w against y/w.
-#[allow(clippy::too_many_lines)]
 fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
     let lang = sc.lang;
     let ppp = p.ppp;

@@ -226,8 +226,6 @@ impl ClipLinePanel {
 fn lerp(a: [f64; 2], b: [f64; 2], t: f64) -> [f64; 2] {
     [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
 }
-
-#[allow(clippy::too_many_lines)]
 fn draw(
     p: &mut Painter,
     view: &View,

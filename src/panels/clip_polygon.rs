@@ -945,8 +945,6 @@ fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
     };
     format!("{name}: {out}")
 }
-
-#[allow(clippy::too_many_lines)]
 fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     let pal = Palette::new(dark);
     let lang = sc.lang;

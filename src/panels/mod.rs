@@ -479,8 +479,7 @@ fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: En
 /// A preset picker: returns the index chosen this frame.
 pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -> Option<usize> {
     let mut chosen = None;
-    let _ = salt;
-    egui::ComboBox::from_label(lang.pick("Presets", "Beispiele"))
+    egui::ComboBox::new(format!("{salt}-presets"), lang.pick("Presets", "Beispiele"))
         .selected_text(lang.pick("choose…", "wählen…"))
         // Room for a dozen presets without scrolling.
         .height(420.0)

@@ -269,8 +269,6 @@ impl ScanlinePanel {
             *v = [cx - (v[1] - cy), cy + (v[0] - cx)];
         }
     }
-
-    #[allow(clippy::too_many_lines)]
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = (
             self.input(),
@@ -637,8 +635,6 @@ impl ScanlinePanel {
             events_ui(ui, &run.events(step), lang);
         }
     }
-
-    #[allow(clippy::too_many_lines)]
     fn canvas_ui(&mut self, ui: &mut egui::Ui, rect: egui::Rect, step: usize, lang: Lang) {
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let ppp = ui.ctx().pixels_per_point();
@@ -1262,8 +1258,6 @@ fn vertex_labels(
     }
     out
 }
-
-#[allow(clippy::too_many_lines)]
 fn draw(p: &mut Painter, s: &Scene) {
     let pal = Palette::new(s.dark);
     let view = s.view;

@@ -288,8 +288,6 @@ fn triangle_style(name: &str, pal: &Palette, lang: Lang) -> (Color, Option<f32>,
         ),
     }
 }
-
-#[allow(clippy::too_many_lines)]
 fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, Pixmap)>) {
     let pal = Palette::new(d.dark);
     let lang = d.lang;

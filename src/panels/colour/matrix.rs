@@ -12,8 +12,6 @@ use cg_core::trace::format_decimal;
 fn entry(x: f64, decimals: usize) -> String {
     format_decimal(x, decimals.max(6))
 }
-
-#[allow(clippy::too_many_lines)]
 pub(super) fn matrix_ui(panel: &mut ColourPanel, ui: &mut egui::Ui, env: Env) {
     let lang = env.lang;
     let ok = ui.visuals().text_color();

@@ -326,8 +326,6 @@ fn shaded(mesh: &Mesh, world_from_model: &DMat4, camera: &Camera) -> Mesh {
 fn colour_of(c: Color) -> Vec3 {
     Vec3::new(c.red(), c.green(), c.blue())
 }
-
-#[allow(clippy::too_many_lines)]
 fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
     let pal = Palette::new(d.dark);
     let (w, h) = (p.pixmap.width(), p.pixmap.height());

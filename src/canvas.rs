@@ -441,6 +441,59 @@ impl Painter {
     }
 }
 
+/// How near (points) the pointer must come to a draggable handle to grab it.
+pub const HANDLE_RADIUS: f32 = 14.0;
+
+/// The handle under `pos`: the nearest of `handles` (screen points) closer than
+/// [`HANDLE_RADIUS`].
+pub fn nearest_handle(handles: &[egui::Pos2], pos: egui::Pos2) -> Option<usize> {
+    let mut best = None;
+    let mut best_d = HANDLE_RADIUS;
+    for (i, h) in handles.iter().enumerate() {
+        let d = h.distance(pos);
+        if d < best_d {
+            best_d = d;
+            best = Some(i);
+        }
+    }
+    best
+}
+
+/// One frame of dragging the `handles` (screen points) of a canvas: a press on a handle starts
+/// dragging it, a release ends it, the cursor shows grab and grabbing. Returns the handle being
+/// dragged and where the pointer is, while it moves.
+pub fn drag_handles(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    dragging: &mut Option<usize>,
+    handles: &[egui::Pos2],
+) -> Option<(usize, egui::Pos2)> {
+    if response.drag_started()
+        && let Some(pos) = ui.input(|i| i.pointer.press_origin())
+    {
+        *dragging = nearest_handle(handles, pos);
+    }
+    let moved = if response.dragged()
+        && let (Some(i), Some(pos)) = (*dragging, response.interact_pointer_pos())
+    {
+        Some((i, pos))
+    } else {
+        None
+    };
+    if response.drag_stopped() {
+        *dragging = None;
+    }
+    if response.hovered() {
+        let hover = ui.input(|i| i.pointer.hover_pos());
+        if dragging.is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
+        } else if hover.and_then(|p| nearest_handle(handles, p)).is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+        }
+    }
+    moved
+}
+
 /// `v` kept inside `[lo, hi]`; when the space is too small for the range (`lo > hi`, a label
 /// wider than a tiny canvas) the middle of the two. Never panics, unlike `f32::clamp`; a NaN
 /// bound or value gives the other bound or `lo`.

@@ -2,7 +2,7 @@
 
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
-use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
+use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::int_edit;
 use cg_core::Lang;
 use cg_core::bresenham::{self, Bresenham, BresenhamError, BresenhamInput, Ties};
@@ -150,27 +150,9 @@ impl BresenhamPanel {
         let to_screen = |p: [f64; 2]| shown.ui_from_model(p);
 
         // Dragging an endpoint snaps it to the nearest pixel.
-        let ends = [self.input.from, self.input.to];
-        let near = |pos: egui::Pos2| -> Option<usize> {
-            let mut best = None;
-            let mut best_d = 14.0f32;
-            for (i, e) in ends.iter().enumerate() {
-                let d = to_screen([e[0] as f64, e[1] as f64]).distance(pos);
-                if d < best_d {
-                    best_d = d;
-                    best = Some(i);
-                }
-            }
-            best
-        };
-        if response.drag_started()
-            && let Some(pos) = ui.input(|i| i.pointer.press_origin())
-        {
-            self.dragging = near(pos);
-        }
-        if response.dragged()
-            && let (Some(i), Some(pos)) = (self.dragging, response.interact_pointer_pos())
-        {
+        let handles =
+            [self.input.from, self.input.to].map(|e| to_screen([e[0] as f64, e[1] as f64]));
+        if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = to_model(pos);
             let snapped = [m[0].round() as i64, m[1].round() as i64];
             let target = if i == 0 {
@@ -183,17 +165,6 @@ impl BresenhamPanel {
                 self.shell.memo.refresh(&self.input);
                 // Show the whole line while dragging.
                 self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
-            }
-        }
-        if response.drag_stopped() {
-            self.dragging = None;
-        }
-        if response.hovered() {
-            let hover = ui.input(|i| i.pointer.hover_pos());
-            if self.dragging.is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-            } else if hover.and_then(near).is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
             }
         }
         let hover_cell = ui

@@ -4,7 +4,7 @@
 use super::clip_draw::{f, grid, nice_step, overlaps, show_point, snap, snap_step};
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
-use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
+use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
@@ -168,23 +168,8 @@ impl ClipLinePanel {
             let px = view.to_px(p);
             egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
         };
-        let ends = [self.input.from.map(f), self.input.to.map(f)];
-        let near = |pos: egui::Pos2| -> Option<usize> {
-            ends.iter()
-                .enumerate()
-                .map(|(i, e)| (i, to_screen(*e).distance(pos)))
-                .filter(|(_, d)| *d < 14.0)
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(i, _)| i)
-        };
-        if response.drag_started()
-            && let Some(pos) = ui.input(|i| i.pointer.press_origin())
-        {
-            self.dragging = near(pos);
-        }
-        if response.dragged()
-            && let (Some(i), Some(pos)) = (self.dragging, response.interact_pointer_pos())
-        {
+        let handles = [self.input.from.map(f), self.input.to.map(f)].map(to_screen);
+        if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = to_model(pos);
             let w = self.input.window.map(f);
             let st = snap_step((w[2] - w[0]).abs().max((w[3] - w[1]).abs()));
@@ -199,17 +184,6 @@ impl ClipLinePanel {
                 self.shell.memo.refresh(&self.input);
                 // Show the outcome while dragging.
                 self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
-            }
-        }
-        if response.drag_stopped() {
-            self.dragging = None;
-        }
-        if response.hovered() {
-            let hover = ui.input(|i| i.pointer.hover_pos());
-            if self.dragging.is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-            } else if hover.and_then(near).is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
             }
         }
 

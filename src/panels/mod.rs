@@ -614,7 +614,10 @@ mod tests {
             assert_eq!(a.info().id, *a);
             assert!(PanelId::ALL[i + 1..].iter().all(|b| b != a), "{a:?} twice");
             let (n, en, de) = a.chapter();
-            assert!(n > 0 && !en.is_empty() && !de.is_empty(), "{a:?}: chapter {n}");
+            assert!(
+                n > 0 && !en.is_empty() && !de.is_empty(),
+                "{a:?}: chapter {n}"
+            );
         }
         let sections: Vec<&str> = PanelId::ALL.iter().map(|p| p.section()).collect();
         assert_eq!(

@@ -3,7 +3,7 @@
 use super::clip_draw::{snap, snap_step};
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
-use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
+use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::i18n::text;
 use cg_core::wtv::{self, Wtv, WtvError, WtvInput, YAxis};
@@ -217,35 +217,20 @@ impl WtvPanel {
             device_view.offset_px(half_w, 0.0)
         };
 
-        self.shell.last_view = Some(CanvasView {
+        let shown = CanvasView {
             rect,
             view: world_view,
             ppp,
-        });
-        let to_model = |pos: egui::Pos2| {
-            world_view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
         };
-        let to_screen = |p: [f64; 2]| {
-            let px = world_view.to_px(p);
-            egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
-        };
-        if response.drag_started()
-            && let Some(pos) = ui.input(|i| i.pointer.press_origin())
-        {
-            self.dragging = self
-                .input
-                .points
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (i, to_screen([f(p[0]), f(p[1])]).distance(pos)))
-                .filter(|(_, d)| *d < 14.0)
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .map(|(i, _)| i);
-        }
-        if response.dragged()
-            && let (Some(i), Some(pos)) = (self.dragging, response.interact_pointer_pos())
-        {
-            let m = to_model(pos);
+        self.shell.last_view = Some(shown);
+        let handles: Vec<egui::Pos2> = self
+            .input
+            .points
+            .iter()
+            .map(|p| shown.ui_from_model([f(p[0]), f(p[1])]))
+            .collect();
+        if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
+            let m = shown.model_from_ui(pos);
             let st = snap_step((wx1 - wx0).abs().max((wy1 - wy0).abs()));
             let snapped = [snap(m[0], st), snap(m[1], st)];
             if let Some(p) = self.input.points.get_mut(i)
@@ -259,22 +244,6 @@ impl WtvPanel {
                     .memo
                     .ok()
                     .and_then(|r| r.trace.steps.iter().position(|s| s.row == Some(i)));
-            }
-        }
-        if response.drag_stopped() {
-            self.dragging = None;
-        }
-        if response.hovered() {
-            let near = ui.input(|inp| inp.pointer.hover_pos()).is_some_and(|pos| {
-                self.input
-                    .points
-                    .iter()
-                    .any(|p| to_screen([f(p[0]), f(p[1])]).distance(pos) < 14.0)
-            });
-            if self.dragging.is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-            } else if near {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
             }
         }
 

@@ -2,6 +2,7 @@
 //! its own): command-line contracts (`cli*`), UI tests with snapshots (`ui*`), and what they
 //! share (`common`: the UI harness; `samples`: one trace command per algorithm).
 
+mod canvas_golden;
 mod cli;
 mod cli_clip;
 mod cli_colour;

@@ -703,6 +703,8 @@ pub enum Failure {
         /// German.
         de: String,
     },
+    /// The user's input is unusable, said by a core error's catalogue message.
+    Core(cg_core::Message),
     /// Something else went wrong.
     Other(anyhow::Error),
 }
@@ -722,23 +724,28 @@ impl Failure {
         }
     }
 
-    /// A core error in English (its `Display` text) and in German (its catalogue message).
-    pub fn translated(e: &dyn std::fmt::Display, message: &cg_core::Message) -> Self {
-        Failure::refused(e.to_string(), message.render(Lang::De))
+    /// A core error, by its catalogue message: printed in the chosen language.
+    pub fn core(message: cg_core::Message) -> Self {
+        Failure::Core(message)
     }
 
     /// A mesh that cannot be used, in both languages, prefixed with its file.
     pub fn mesh(path: &std::path::Path, e: &cg_core::render::MeshError) -> Self {
+        Failure::file(path, &e.message())
+    }
+
+    /// A core error about a file, prefixed with the file's name.
+    pub fn file(path: &std::path::Path, message: &cg_core::Message) -> Self {
         Failure::refused(
-            format!("{}: {}", path.display(), e.text(Lang::En)),
-            format!("{}: {}", path.display(), e.text(Lang::De)),
+            format!("{}: {}", path.display(), message.render(Lang::En)),
+            format!("{}: {}", path.display(), message.render(Lang::De)),
         )
     }
 
     /// The exit status: 2 for bad input, 1 for anything else.
     pub fn exit_status(&self) -> u8 {
         match self {
-            Failure::Input(_) | Failure::Refused { .. } => 2,
+            Failure::Input(_) | Failure::Refused { .. } | Failure::Core(_) => 2,
             Failure::Other(_) => 1,
         }
     }
@@ -751,6 +758,7 @@ impl Failure {
         let message = match self {
             Failure::Input(m) => m.clone(),
             Failure::Refused { en, de } => lang.pick(en, de).to_string(),
+            Failure::Core(m) => m.render(lang),
             Failure::Other(e) => format!("{e:#}"),
         };
         one_line(&format!("{prefix}: {message}"))
@@ -827,8 +835,7 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
                     ),
                 )
             })?;
-            Trace::from_json(&text)
-                .map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?
+            Trace::from_json(&text).map_err(|e| Failure::file(path, &e.message()))?
         }
         (None, None) => {
             return Err(Failure::Input(
@@ -933,7 +940,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::bresenham::bresenham(&input)
                 .map(|b| b.trace)
-                .map_err(|e| Failure::Input(e.to_string()))
+                .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::Wtv(a) => {
             let input = cg_core::wtv::WtvInput {
@@ -948,13 +955,13 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::wtv::wtv(&input)
                 .map(|w| w.trace)
-                .map_err(|e| Failure::Input(e.to_string()))
+                .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::Phong(a) => {
             let input = a.input().map_err(Failure::Input)?;
             cg_core::phong::phong(&input)
                 .map(|p| p.trace)
-                .map_err(|e| Failure::refused(e.text(Lang::En), e.text(Lang::De)))
+                .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::Color(a) => {
             use cg_core::colour::{CmykRule, ColourInput, OutOfGamut};
@@ -977,7 +984,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::colour::convert(&input)
                 .map(|c| c.trace)
-                .map_err(|e| Failure::translated(&e, &e.message()))
+                .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::ClipLine(a) => clip_line_command(a),
         TraceCommand::ClipPolygon(a) => clip_polygon_command(a),
@@ -1004,7 +1011,7 @@ fn clip_line_command(a: &ClipLineArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_line(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::translated(&e, &e.message()))
+        .map_err(|e| Failure::core(e.message()))
 }
 
 fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
@@ -1018,7 +1025,7 @@ fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_polygon(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::translated(&e, &e.message()))
+        .map_err(|e| Failure::core(e.message()))
 }
 
 fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
@@ -1055,12 +1062,12 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_homogeneous(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::translated(&e, &e.message()))
+        .map_err(|e| Failure::core(e.message()))
 }
 
 fn scanline_command(a: &ScanlineArgs) -> Result<Trace, Failure> {
     use cg_core::scanline::{Removal, Rule, ScanlineInput, parse_colours, parse_polygon};
-    let input_error = |e: cg_core::scanline::ScanlineError| Failure::Input(e.to_string());
+    let input_error = |e: cg_core::scanline::ScanlineError| Failure::core(e.message());
     let input = ScanlineInput {
         vertices: parse_polygon(&a.polygon).map_err(input_error)?,
         rule: match a.rule {

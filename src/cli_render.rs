@@ -106,7 +106,7 @@ impl CameraArgs {
         camera
             .view_from_world()
             .and_then(|_| camera.clip_from_view(1.0))
-            .map_err(|e| Failure::Input(format!("camera: {e}")))?;
+            .map_err(|e| Failure::core(cg_core::render::RenderError::Camera(e).message()))?;
         Ok(camera)
     }
 }
@@ -350,7 +350,7 @@ fn framebuffer(width: u32, height: u32) -> Result<Framebuffer, Failure> {
                 bytes >> 20
             ),
         ),
-        other => Failure::Input(other.to_string()),
+        other => Failure::core(other.message()),
     })
 }
 
@@ -386,9 +386,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
             let fit = mesh.fit_to_extent_2();
             cg_core::render::Scene::single(mesh, fit, scene::default_light())
         }
-        (None, Some(name)) => {
-            scene::preset_scene(name).map_err(|e| Failure::Input(e.to_string()))?
-        }
+        (None, Some(name)) => scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?,
         (None, None) => return Err(Failure::Input("give --mesh FILE or --scene NAME".into())),
     };
     let settings = RenderSettings {
@@ -404,7 +402,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     };
     Renderer::new(Workers::new(0))
         .render(&scene, &camera, &settings, &mut fb)
-        .map_err(|e| Failure::Input(e.to_string()))?;
+        .map_err(|e| Failure::core(e.message()))?;
     write_png(&a.out, &fb)?;
     Ok(())
 }
@@ -440,7 +438,7 @@ pub fn trace_vertex(a: &VertexArgs) -> Result<Trace, Failure> {
     };
     core_trace_vertex(&input)
         .map(|t| t.trace)
-        .map_err(|e| Failure::Input(e.to_string()))
+        .map_err(|e| Failure::core(e.message()))
 }
 
 /// User plus system CPU time of this process (all threads) from `/proc/self/stat`, where the
@@ -531,7 +529,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     // Warm up the scratch buffers, then time.
     bench_scene
         .render(&mut renderer, 0, &mut fb)
-        .map_err(|e| Failure::Input(e.to_string()))?;
+        .map_err(|e| Failure::core(e.message()))?;
     let mut frame_ms = Vec::with_capacity(frames);
     let mut last = None;
     let cpu_start = process_cpu_seconds();
@@ -539,7 +537,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         let t = std::time::Instant::now();
         let frame = bench_scene
             .render(&mut renderer, i, &mut fb)
-            .map_err(|e| Failure::Input(e.to_string()))?;
+            .map_err(|e| Failure::core(e.message()))?;
         frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
         last = Some(frame);
     }

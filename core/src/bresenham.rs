@@ -65,6 +65,20 @@ pub enum BresenhamError {
     TooLong(i64),
 }
 
+impl BresenhamError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        match self {
+            BresenhamError::OutOfRange(c) => Message::new("bresenham.err.out_of_range")
+                .arg("c", *c)
+                .arg("max", MAX_COORD),
+            BresenhamError::TooLong(n) => Message::new("bresenham.err.too_long")
+                .arg("n", *n)
+                .arg("max", MAX_PIXELS),
+        }
+    }
+}
+
 /// How the line was reduced to the basic case `0 ≤ Dy ≤ Dx`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Reduction {
@@ -571,6 +585,16 @@ pub fn presets() -> Vec<(&'static str, BresenhamInput)> {
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    e(
+        "bresenham.err.out_of_range",
+        "coordinate {c} is outside the range ±{max}",
+        "die Koordinate {c} liegt außerhalb des Bereichs ±{max}",
+    ),
+    e(
+        "bresenham.err.too_long",
+        "the line has {n} pixels; a trace holds at most {max}",
+        "die Linie hat {n} Pixel; eine Tabelle fasst höchstens {max}",
+    ),
     e(
         "bresenham.title",
         "Line rasterisation (midpoint / Bresenham)",

@@ -4,12 +4,17 @@
 //! a key comes from a catalogue of [`Entry`] rows, one catalogue per algorithm module, so the
 //! app, the command line and every export render the same trace in either language.
 //!
+//! This module is the bottom layer of the crate with [`crate::value`]: it names no algorithm
+//! module. The modules' catalogues are registered once at the crate root
+//! ([`crate::CATALOGUES`]) and indexed here once, on the first lookup.
+//!
 //! Templates name their arguments in braces: `"d = {d} < 0, so step E"`. A key without a dot
 //! (`"x"`, `"Δy"`) is a literal symbol and renders as itself in both languages.
 
-use crate::trace::Value;
+use crate::value::Value;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
+use std::sync::LazyLock;
 
 /// The language of the UI, the lessons and the rendered traces.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
@@ -82,6 +87,15 @@ impl Message {
         self
     }
 
+    /// Adds every argument of `other` (for a message that puts in `other` as `{@name}`).
+    #[must_use]
+    pub fn args_from(mut self, other: &Message) -> Self {
+        for (k, v) in &other.args {
+            self.args.entry(k.clone()).or_insert_with(|| v.clone());
+        }
+        self
+    }
+
     /// Renders the message in `lang`, decimals with at most 4 places.
     pub fn render(&self, lang: Lang) -> String {
         self.render_with(lang, 4)
@@ -92,8 +106,15 @@ impl Message {
         let Some(template) = template(&self.key, lang) else {
             return self.key.clone();
         };
-        let mut out = String::with_capacity(template.len() + 16);
-        let mut rest = template;
+        self.fill(template, lang, decimals, 3)
+    }
+
+    /// `pattern` with the arguments substituted. `{@name}` takes the argument `name` as a
+    /// key and puts in its template in `lang`, filled from the same arguments (a phrase such as
+    /// "the spot direction of light {j}" that has a German form; at most three levels deep).
+    fn fill(&self, pattern: &str, lang: Lang, decimals: usize, depth: u8) -> String {
+        let mut out = String::with_capacity(pattern.len() + 16);
+        let mut rest = pattern;
         while let Some(open) = rest.find('{') {
             out.push_str(&rest[..open]);
             let after = &rest[open + 1..];
@@ -103,7 +124,19 @@ impl Message {
                 break;
             };
             let name = &after[..close];
-            if let Some(v) = self.args.get(name) {
+            let nested = name
+                .strip_prefix('@')
+                .filter(|_| depth > 0)
+                .and_then(|n| self.args.get(n));
+            if let Some(v) = nested {
+                match v {
+                    Value::Text(key) => match template(key, lang) {
+                        Some(phrase) => out.push_str(&self.fill(phrase, lang, decimals, depth - 1)),
+                        None => out.push_str(key),
+                    },
+                    other => out.push_str(&other.format(decimals)),
+                }
+            } else if let Some(v) = self.args.get(name) {
                 out.push_str(&v.format(decimals));
             } else {
                 out.push('{');
@@ -117,23 +150,18 @@ impl Message {
     }
 }
 
-/// All catalogues, one per module.
-fn catalogues() -> [&'static [Entry]; 8] {
-    [
-        crate::trace::MESSAGES,
-        crate::bresenham::MESSAGES,
-        crate::wtv::MESSAGES,
-        crate::scanline::MESSAGES,
-        crate::clip::MESSAGES,
-        crate::colour::MESSAGES,
-        crate::phong::MESSAGES,
-        crate::render::MESSAGES,
-    ]
-}
+/// Every entry of every registered catalogue, by key; built once.
+static INDEX: LazyLock<HashMap<&'static str, &'static Entry>> =
+    LazyLock::new(|| all_entries().map(|e| (e.key, e)).collect());
 
 /// Every catalogue entry, for completeness tests and for the app.
 pub fn all_entries() -> impl Iterator<Item = &'static Entry> {
-    catalogues().into_iter().flatten()
+    crate::CATALOGUES.iter().copied().flatten()
+}
+
+/// The catalogue entry of `key`, if there is one.
+pub fn entry(key: &str) -> Option<&'static Entry> {
+    INDEX.get(key).copied()
 }
 
 /// The template of `key` in `lang`; a key without a dot is a literal and renders as itself.
@@ -141,9 +169,7 @@ pub fn template(key: &str, lang: Lang) -> Option<&str> {
     if !key.contains('.') {
         return Some(key);
     }
-    all_entries()
-        .find(|e| e.key == key)
-        .map(|e| lang.pick(e.en, e.de))
+    entry(key).map(|e| lang.pick(e.en, e.de))
 }
 
 /// Renders a key without arguments.
@@ -187,5 +213,17 @@ mod tests {
         assert_eq!(m.render(Lang::De), "Schritt 3");
         assert_eq!(text("Δy", Lang::De), "Δy");
         assert_eq!(text("no.such.key", Lang::De), "no.such.key");
+        // `{@what}` puts in the phrase named by the argument, in the same language.
+        let m = Message::new("phong.err.not_finite")
+            .arg("what", "phong.what.direction")
+            .arg("j", 2i64);
+        assert_eq!(
+            m.render(Lang::De),
+            "die Richtung von Lichtquelle 2 ist keine endliche Zahl"
+        );
+        assert_eq!(
+            m.render(Lang::En),
+            "direction of light 2 is not a finite number"
+        );
     }
 }

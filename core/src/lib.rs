@@ -15,9 +15,23 @@ pub mod rational;
 pub mod render;
 pub mod scanline;
 pub mod trace;
+pub mod value;
 pub mod wtv;
 
 pub use export::Format;
 pub use i18n::{Lang, Message};
 pub use rational::Rational;
 pub use trace::{Step, Table, Trace, Value};
+
+/// Every message catalogue of the crate, one per module, registered once here.
+/// [`i18n`] indexes them on the first lookup and names no module itself.
+pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
+    trace::MESSAGES,
+    bresenham::MESSAGES,
+    wtv::MESSAGES,
+    scanline::MESSAGES,
+    clip::MESSAGES,
+    colour::MESSAGES,
+    phong::MESSAGES,
+    render::MESSAGES,
+];

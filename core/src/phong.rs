@@ -17,7 +17,7 @@
 //! [`phong`] traces the hand computation; [`lighting`] and [`shade`] compute the same intensity
 //! without a trace, for the renderer.
 
-use crate::i18n::{Entry, Lang, Message, e};
+use crate::i18n::{Entry, Message, e};
 use crate::trace::{Step, Table, Trace, Value};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -295,73 +295,68 @@ pub enum PhongError {
 }
 
 impl PhongError {
-    /// The error in `lang`: English is the `Display` text, German uses the course terms.
-    pub fn text(&self, lang: Lang) -> String {
-        if lang == Lang::En {
-            return self.to_string();
-        }
+    /// The error as a catalogue message, in German with the course terms or in English (the
+    /// English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        let m = Message::new;
         match self {
-            PhongError::ZeroNormal => {
-                "die Normale n ist der Nullvektor und hat keine Richtung".into()
-            }
+            PhongError::ZeroNormal => m("phong.err.zero_normal"),
             PhongError::LightAtPoint { light } => {
-                format!("Lichtquelle {light} liegt im Punkt P selbst: l = L − P ist der Nullvektor")
+                m("phong.err.light_at_point").arg("light", *light)
             }
             PhongError::ZeroLightDirection { light } => {
-                format!("Lichtquelle {light}: die Richtung zum Licht ist der Nullvektor")
+                m("phong.err.zero_light_direction").arg("light", *light)
             }
             PhongError::ZeroSpotDirection { light } => {
-                format!("Lichtquelle {light}: die Spotrichtung ist der Nullvektor")
+                m("phong.err.zero_spot_direction").arg("light", *light)
             }
-            PhongError::ViewerAtPoint => {
-                "der Betrachter V liegt im Punkt P selbst: v = V − P ist der Nullvektor".into()
-            }
+            PhongError::ViewerAtPoint => m("phong.err.viewer_at_point"),
             PhongError::NegativeShininess(n) => {
-                format!("der Glanzexponent n = {n} ist negativ; er muss mindestens 0 sein")
+                m("phong.err.negative_shininess").arg("n", n.to_string())
             }
-            PhongError::NegativeSpotExponent { light, value } => format!(
-                "Lichtquelle {light}: der Spot-Exponent {value} ist negativ; er muss mindestens 0 sein"
-            ),
-            PhongError::SpotCutoff { light, value } => {
-                format!("Lichtquelle {light}: der Grenzwinkel {value}° liegt nicht in [0°, 90°]")
+            PhongError::NegativeSpotExponent { light, value } => {
+                m("phong.err.negative_spot_exponent")
+                    .arg("light", *light)
+                    .arg("value", value.to_string())
             }
-            PhongError::NotFinite { what } => {
-                format!("{} ist keine endliche Zahl", what_de(what))
+            PhongError::SpotCutoff { light, value } => m("phong.err.spot_cutoff")
+                .arg("light", *light)
+                .arg("value", value.to_string()),
+            PhongError::NotFinite { what } => with_what(m("phong.err.not_finite"), what),
+            PhongError::TooLarge { what, value } => with_what(m("phong.err.too_large"), what)
+                .arg("value", value.to_string())
+                .arg("max", format!("{MAX_MAGNITUDE:e}")),
+            PhongError::NegativeTerm { what, value } => {
+                with_what(m("phong.err.negative_term"), what).arg("value", value.to_string())
             }
-            PhongError::TooLarge { what, value } => format!(
-                "{} = {value} ist zu groß; Beträge bis {MAX_MAGNITUDE:e} sind erlaubt",
-                what_de(what)
-            ),
-            PhongError::NegativeTerm { what, value } => format!(
-                "{} = {value} ist negativ; Koeffizienten und Intensitäten müssen mindestens 0 sein",
-                what_de(what)
-            ),
-            PhongError::NoLight => "es gibt keine Lichtquelle; mindestens eine ist nötig".into(),
-            PhongError::TooManyLights(n) => {
-                format!("{n} Lichtquellen angegeben; höchstens {MAX_LIGHTS} sind erlaubt")
-            }
+            PhongError::NoLight => m("phong.err.no_light"),
+            PhongError::TooManyLights(n) => m("phong.err.too_many_lights")
+                .arg("n", *n)
+                .arg("max", MAX_LIGHTS),
         }
     }
 }
 
-/// The German name of an input named in an error (`"L_a of light 2"` → `"L_a von
-/// Lichtquelle 2"`).
-fn what_de(what: &str) -> String {
+/// `message` with the input named in an error (`"L_a of light 2"`) as the phrase `{@what}`:
+/// a catalogue key where the name has a German form, the symbol itself otherwise.
+fn with_what(message: Message, what: &str) -> Message {
     let (name, light) = match what.split_once(" of light ") {
-        Some((name, j)) => (name, Some(j)),
+        Some((name, j)) => (name, j.parse::<i64>().ok()),
         None => (what, None),
     };
-    let name = match name {
-        "n (shininess)" => "n (Glanzexponent)",
-        "direction" => "die Richtung",
-        "spot direction" => "die Spotrichtung",
-        "spot exponent" => "der Spot-Exponent",
-        "spot cut-off" => "der Grenzwinkel",
-        other => other,
+    let key = match (name, light) {
+        ("n (shininess)", _) => "phong.what.shininess",
+        ("direction", Some(_)) => "phong.what.direction",
+        ("spot direction", Some(_)) => "phong.what.spot_direction",
+        ("spot exponent", Some(_)) => "phong.what.spot_exponent",
+        ("spot cut-off", Some(_)) => "phong.what.spot_cutoff",
+        (_, Some(_)) => "phong.what.of_light",
+        (_, None) => return message.arg("what", what),
     };
+    let message = message.arg("what", key).arg("sym", name);
     match light {
-        Some(j) => format!("{name} von Lichtquelle {j}"),
-        None => name.to_string(),
+        Some(j) => message.arg("j", j),
+        None => message,
     }
 }
 
@@ -1498,6 +1493,102 @@ pub fn presets() -> Vec<(&'static str, PhongInput)> {
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    // Errors (the English text is the `Display` text).
+    e(
+        "phong.err.zero_normal",
+        "the normal n is the zero vector and has no direction",
+        "die Normale n ist der Nullvektor und hat keine Richtung",
+    ),
+    e(
+        "phong.err.light_at_point",
+        "light {light} sits at the point P itself: l = L − P is the zero vector",
+        "Lichtquelle {light} liegt im Punkt P selbst: l = L − P ist der Nullvektor",
+    ),
+    e(
+        "phong.err.zero_light_direction",
+        "light {light}: the direction towards the light is the zero vector",
+        "Lichtquelle {light}: die Richtung zum Licht ist der Nullvektor",
+    ),
+    e(
+        "phong.err.zero_spot_direction",
+        "light {light}: the spot direction is the zero vector",
+        "Lichtquelle {light}: die Spotrichtung ist der Nullvektor",
+    ),
+    e(
+        "phong.err.viewer_at_point",
+        "the viewer V sits at the point P itself: v = V − P is the zero vector",
+        "der Beobachterpunkt V liegt im Punkt P selbst: v = V − P ist der Nullvektor",
+    ),
+    e(
+        "phong.err.negative_shininess",
+        "the shininess exponent n = {n} is negative; it must be at least 0",
+        "der Reflexionsexponent n = {n} ist negativ; er muss mindestens 0 sein",
+    ),
+    e(
+        "phong.err.negative_spot_exponent",
+        "light {light}: the spot exponent {value} is negative; it must be at least 0",
+        "Lichtquelle {light}: der Spot-Exponent {value} ist negativ; er muss mindestens 0 sein",
+    ),
+    e(
+        "phong.err.spot_cutoff",
+        "light {light}: the spot cut-off {value}° is outside [0°, 90°]",
+        "Lichtquelle {light}: der Grenzwinkel {value}° liegt nicht in [0°, 90°]",
+    ),
+    e(
+        "phong.err.not_finite",
+        "{@what} is not a finite number",
+        "{@what} ist keine endliche Zahl",
+    ),
+    e(
+        "phong.err.too_large",
+        "{@what} = {value} is too large; magnitudes up to {max} are accepted",
+        "{@what} = {value} ist zu groß; Beträge bis {max} sind erlaubt",
+    ),
+    e(
+        "phong.err.negative_term",
+        "{@what} = {value} is negative; coefficients and intensities must be at least 0",
+        "{@what} = {value} ist negativ; Reflexionsfaktoren und Intensitäten müssen mindestens 0 sein",
+    ),
+    e(
+        "phong.err.no_light",
+        "there is no light source; give at least one",
+        "es gibt keine Lichtquelle; mindestens eine ist nötig",
+    ),
+    e(
+        "phong.err.too_many_lights",
+        "{n} lights given; at most {max} are accepted",
+        "{n} Lichtquellen angegeben; höchstens {max} sind erlaubt",
+    ),
+    e(
+        "phong.what.shininess",
+        "n (shininess)",
+        "n (Reflexionsexponent)",
+    ),
+    e(
+        "phong.what.direction",
+        "direction of light {j}",
+        "die Richtung von Lichtquelle {j}",
+    ),
+    e(
+        "phong.what.spot_direction",
+        "spot direction of light {j}",
+        "die Spotrichtung von Lichtquelle {j}",
+    ),
+    e(
+        "phong.what.spot_exponent",
+        "spot exponent of light {j}",
+        "der Spot-Exponent von Lichtquelle {j}",
+    ),
+    e(
+        "phong.what.spot_cutoff",
+        "spot cut-off of light {j}",
+        "der Grenzwinkel von Lichtquelle {j}",
+    ),
+    e(
+        "phong.what.of_light",
+        "{sym} of light {j}",
+        "{sym} von Lichtquelle {j}",
+    ),
     e(
         "phong.title",
         "Phong lighting (hand computation)",
@@ -2275,17 +2366,17 @@ mod tests {
             ..PhongInput::default()
         };
         let e = phong(&bad).expect_err("invalid");
-        assert_eq!(e.text(Lang::En), e.to_string());
+        assert_eq!(e.message().render(Lang::En), e.to_string());
         assert_eq!(
-            e.text(Lang::De),
+            e.message().render(Lang::De),
             "die Normale n ist der Nullvektor und hat keine Richtung"
         );
         let mut neg = PhongInput::default();
         neg.lights[0].diffuse = Term::Grey(-1.0);
         let e = phong(&neg).expect_err("invalid");
         assert_eq!(
-            e.text(Lang::De),
-            "L_d von Lichtquelle 1 = -1 ist negativ; Koeffizienten und Intensitäten müssen mindestens 0 sein"
+            e.message().render(Lang::De),
+            "L_d von Lichtquelle 1 = -1 ist negativ; Reflexionsfaktoren und Intensitäten müssen mindestens 0 sein"
         );
         let mut spot = preset("phong.preset.spot");
         if let LightKind::Spot { exponent, .. } = &mut spot.lights[0].kind {
@@ -2293,7 +2384,7 @@ mod tests {
         }
         let e = phong(&spot).expect_err("invalid");
         assert_eq!(
-            e.text(Lang::De),
+            e.message().render(Lang::De),
             "der Spot-Exponent von Lichtquelle 1 ist keine endliche Zahl"
         );
     }

@@ -184,6 +184,51 @@ pub enum ScanlineError {
     },
 }
 
+impl ScanlineError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        let m = Message::new;
+        match self {
+            ScanlineError::TooFewVertices(n) => m("scanline.err.too_few").arg("n", *n),
+            ScanlineError::TooManyVertices(n) => m("scanline.err.too_many")
+                .arg("n", *n)
+                .arg("max", MAX_VERTICES),
+            ScanlineError::OutOfRange { vertex, value } => m("scanline.err.out_of_range")
+                .arg("vertex", *vertex)
+                .arg("value", value.as_str())
+                .arg("max", MAX_COORD),
+            ScanlineError::NotInteger { vertex, text } => m("scanline.err.not_integer")
+                .arg("vertex", *vertex)
+                .arg("text", text.as_str()),
+            ScanlineError::Malformed { vertex, text } => m("scanline.err.malformed")
+                .arg("vertex", *vertex)
+                .arg("text", text.as_str()),
+            ScanlineError::ColourCount { expected, got } => m("scanline.err.colour_count")
+                .arg("expected", *expected)
+                .arg("got", *got),
+            ScanlineError::BadColour { vertex, text } => m("scanline.err.bad_colour")
+                .arg("vertex", *vertex)
+                .arg("text", text.as_str()),
+            ScanlineError::TooManyRows(n) => m("scanline.err.too_many_rows")
+                .arg("n", *n)
+                .arg("max", MAX_TRACE_ROWS),
+            ScanlineError::TooManyEntries(n) => m("scanline.err.too_many_entries")
+                .arg("n", *n as i64)
+                .arg("max", MAX_TRACE_ENTRIES as i64),
+            ScanlineError::BufferSize {
+                width,
+                height,
+                needed,
+                got,
+            } => m("scanline.err.buffer_size")
+                .arg("width", *width)
+                .arg("height", *height)
+                .arg("needed", *needed)
+                .arg("got", *got),
+        }
+    }
+}
+
 /// Parses vertices written `X,Y X,Y …` (separated by spaces or `;`, parentheses allowed).
 pub fn parse_polygon(text: &str) -> Result<Vec<[i64; 2]>, ScanlineError> {
     let items = split_items(text);
@@ -1852,6 +1897,56 @@ pub fn presets() -> Vec<(&'static str, ScanlineInput)> {
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    e(
+        "scanline.err.too_few",
+        "a polygon needs at least 3 vertices, got {n}",
+        "ein Polygon braucht mindestens 3 Eckpunkte, angegeben sind {n}",
+    ),
+    e(
+        "scanline.err.too_many",
+        "at most {max} vertices are accepted, got {n}",
+        "höchstens {max} Eckpunkte sind erlaubt, angegeben sind {n}",
+    ),
+    e(
+        "scanline.err.out_of_range",
+        "vertex {vertex}: coordinate {value} is outside the range ±{max}",
+        "Eckpunkt {vertex}: die Koordinate {value} liegt außerhalb des Bereichs ±{max}",
+    ),
+    e(
+        "scanline.err.not_integer",
+        "vertex {vertex}: coordinate '{text}' is not an integer; the scanline fill takes integer vertices",
+        "Eckpunkt {vertex}: die Koordinate '{text}' ist keine ganze Zahl; die Scanline-Füllung nimmt ganzzahlige Eckpunkte",
+    ),
+    e(
+        "scanline.err.malformed",
+        "vertex {vertex}: '{text}' is not of the form X,Y with two integers",
+        "Eckpunkt {vertex}: '{text}' hat nicht die Form X,Y mit zwei ganzen Zahlen",
+    ),
+    e(
+        "scanline.err.colour_count",
+        "{got} colours given for {expected} vertices",
+        "{got} Farben angegeben für {expected} Eckpunkte",
+    ),
+    e(
+        "scanline.err.bad_colour",
+        "colour {vertex}: '{text}' is not three numbers R,G,B in [0, 1]",
+        "Farbe {vertex}: '{text}' sind nicht drei Zahlen R,G,B in [0, 1]",
+    ),
+    e(
+        "scanline.err.too_many_rows",
+        "the polygon spans {n} scanlines; a trace holds at most {max} (the untraced fill takes any size)",
+        "das Polygon überdeckt {n} Scanlines; eine Tabelle fasst höchstens {max} (die Füllung ohne Tabelle nimmt jede Größe)",
+    ),
+    e(
+        "scanline.err.too_many_entries",
+        "the trace would hold {n} AET entries; at most {max} (the untraced fill takes any size)",
+        "die Tabelle hätte {n} Einträge in der AET; höchstens {max} (die Füllung ohne Tabelle nimmt jede Größe)",
+    ),
+    e(
+        "scanline.err.buffer_size",
+        "the pixel buffer holds {got} pixels, {width}×{height} needs {needed}",
+        "der Pixelpuffer fasst {got} Pixel, {width}×{height} braucht {needed}",
+    ),
     e(
         "scanline.title",
         "Scanline polygon fill (ET and AET)",

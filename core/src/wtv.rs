@@ -81,6 +81,37 @@ pub enum WtvError {
     TooManyPoints,
 }
 
+impl WtvError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        match self {
+            WtvError::Degenerate {
+                what,
+                axis,
+                min,
+                max,
+            } => Message::new(if *what == "viewport" {
+                "wtv.err.degenerate.viewport"
+            } else {
+                "wtv.err.degenerate.window"
+            })
+            .arg("axis", *axis)
+            .arg("min", min.as_str())
+            .arg("max", max.as_str()),
+            WtvError::Arithmetic(RationalError::DivisionByZero) => {
+                Message::new("wtv.err.division_by_zero")
+            }
+            WtvError::Arithmetic(RationalError::Overflow) => Message::new("wtv.err.overflow"),
+            WtvError::Arithmetic(RationalError::Parse(text)) => {
+                Message::new("wtv.err.parse").arg("text", text.as_str())
+            }
+            WtvError::TooManyPoints => {
+                Message::new("wtv.err.too_many_points").arg("max", MAX_POINTS)
+            }
+        }
+    }
+}
+
 /// The most points of one run.
 pub const MAX_POINTS: usize = 1000;
 
@@ -435,6 +466,36 @@ pub fn presets() -> Vec<(&'static str, WtvInput)> {
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    e(
+        "wtv.err.degenerate.window",
+        "window: {axis}_max ({max}) must be greater than {axis}_min ({min})",
+        "Fenster: {axis}_max ({max}) muss größer als {axis}_min ({min}) sein",
+    ),
+    e(
+        "wtv.err.degenerate.viewport",
+        "viewport: {axis}_max ({max}) must be greater than {axis}_min ({min})",
+        "Viewport: {axis}_max ({max}) muss größer als {axis}_min ({min}) sein",
+    ),
+    e(
+        "wtv.err.division_by_zero",
+        "division by zero",
+        "Division durch null",
+    ),
+    e(
+        "wtv.err.overflow",
+        "the numbers are too large for exact arithmetic",
+        "die Zahlen sind zu groß für exakte Arithmetik",
+    ),
+    e(
+        "wtv.err.parse",
+        "'{text}' is not a number",
+        "'{text}' ist keine Zahl",
+    ),
+    e(
+        "wtv.err.too_many_points",
+        "at most {max} points can be mapped at once",
+        "höchstens {max} Punkte lassen sich auf einmal abbilden",
+    ),
     e(
         "wtv.title",
         "Window-to-viewport mapping",

@@ -36,7 +36,8 @@ fn off(text: &str) {
         Err(e) => {
             // Every error is one line in both languages.
             for lang in [cg_core::Lang::En, cg_core::Lang::De] {
-                assert!(!e.text(lang).is_empty());
+                let line = e.message().render(lang);
+                assert!(!line.is_empty() && !line.contains('\n') && !line.contains("render."));
             }
         }
     }
@@ -173,14 +174,14 @@ fn the_unmutated_files_load() {
 fn counts_are_checked_before_they_are_used() {
     let max = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n18446744073709551615 0 1 2\n";
     match Mesh::from_off(max) {
-        Err(MeshError::Parse { message, de, .. }) => {
+        Err(e @ MeshError::Parse { .. }) => {
             assert_eq!(
-                message,
-                "line 6: the face says 18446744073709551615 vertices, but its line has 3 indices"
+                e.message().render(cg_core::Lang::En),
+                "OFF: line 6: the face says 18446744073709551615 vertices, but its line has 3 indices"
             );
             assert_eq!(
-                de,
-                "Zeile 6: die Fläche nennt 18446744073709551615 Ecken, ihre Zeile hat aber 3 Indizes"
+                e.message().render(cg_core::Lang::De),
+                "OFF: Zeile 6: die Fläche nennt 18446744073709551615 Ecken, ihre Zeile hat aber 3 Indizes"
             );
         }
         other => panic!("{other:?}"),

@@ -322,7 +322,7 @@ impl PhongPanel {
     /// Why the input is invalid, in the panel's language.
     pub fn error(&self) -> Option<String> {
         match &self.run {
-            Some(Err(e)) => Some(e.text(self.lang())),
+            Some(Err(e)) => Some(e.message().render(self.lang())),
             _ => None,
         }
     }
@@ -1794,7 +1794,9 @@ impl Stepped for PhongPanel {
     fn current(&mut self) -> Option<Result<Arc<Phong>, String>> {
         self.update();
         let lang = self.lang();
-        self.run.clone().map(|r| r.map_err(|e| e.text(lang)))
+        self.run
+            .clone()
+            .map(|r| r.map_err(|e| e.message().render(lang)))
     }
 
     fn trace_of(run: &Phong) -> &Trace {

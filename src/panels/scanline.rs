@@ -158,20 +158,6 @@ fn to_f(p: [i64; 2]) -> [f64; 2] {
     [p[0] as f64, p[1] as f64]
 }
 
-/// The message for input the core refuses, in `lang` where the panel can cause it.
-fn error_text(e: &ScanlineError, lang: Lang) -> String {
-    match e {
-        ScanlineError::TooFewVertices(n) => format!(
-            "{} {n}",
-            lang.pick(
-                "A polygon needs at least 3 vertices; it has",
-                "Ein Polygon braucht mindestens 3 Eckpunkte; es hat"
-            )
-        ),
-        other => other.to_string(),
-    }
-}
-
 /// What the user did to the polygon this frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Edit {
@@ -1742,7 +1728,7 @@ impl Stepped for ScanlinePanel {
         }
         self.run
             .clone()
-            .map(|r| r.map_err(|e| error_text(&e, lang)))
+            .map(|r| r.map_err(|e| e.message().render(lang)))
     }
 
     fn trace_of(run: &ScanlineFill) -> &Trace {

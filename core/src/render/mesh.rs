@@ -7,6 +7,7 @@
 //! Files are not opened here: the caller hands over the bytes (the app reads files, the web
 //! build downloads them), so the core stays free of platform calls.
 
+use crate::i18n::Message;
 use glam::{DMat4, DVec3, Vec3};
 use serde::{Deserialize, Serialize};
 
@@ -43,14 +44,12 @@ impl Default for Material {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum MeshError {
     /// The file is not valid OBJ/OFF.
-    #[error("{format}: {message}")]
+    #[error("{format}: {}", .detail.render(crate::Lang::En))]
     Parse {
         /// `OBJ`, `MTL` or `OFF`.
         format: &'static str,
-        /// What is wrong (with the line where known), in English.
-        message: String,
-        /// The same in German.
-        de: String,
+        /// What is wrong (with the line where known).
+        detail: Message,
     },
     /// A face names a vertex that does not exist.
     #[error("face {face} names vertex {index}, but the mesh has {count} vertices")]
@@ -72,36 +71,39 @@ pub enum MeshError {
     #[error("the mesh is too large (at most {MAX_TRIANGLES} triangles)")]
     TooLarge,
     /// A procedural shape with unusable parameters.
-    #[error("{0}")]
-    BadParameter(String),
+    #[error("{}", .0.render(crate::Lang::En))]
+    BadParameter(Message),
 }
 
 impl MeshError {
-    /// A parse error with its English and German text.
-    pub fn parse(format: &'static str, en: impl Into<String>, de: impl Into<String>) -> Self {
+    /// A parse error in a text that has no German form (the OBJ reader's English message,
+    /// the compiled-in teapot data).
+    pub fn parse_text(format: &'static str, text: impl Into<String>) -> Self {
         MeshError::Parse {
             format,
-            message: en.into(),
-            de: de.into(),
+            detail: Message::new("render.mesh.err.text").arg("text", text.into()),
         }
     }
 
-    /// The message in `lang` (the `Display` form is the English one).
-    pub fn text(&self, lang: crate::Lang) -> String {
-        match (self, lang) {
-            (_, crate::Lang::En) => self.to_string(),
-            (MeshError::Parse { format, de, .. }, crate::Lang::De) => format!("{format}: {de}"),
-            (MeshError::IndexOutOfRange { face, index, count }, crate::Lang::De) => {
-                format!("Fläche {face} nennt Ecke {index}, aber das Netz hat {count} Ecken")
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        match self {
+            MeshError::Parse { format, detail } => Message::new("render.mesh.err.parse")
+                .arg("format", *format)
+                .arg("detail", detail.key.as_str())
+                .args_from(detail),
+            MeshError::IndexOutOfRange { face, index, count } => {
+                Message::new("render.mesh.err.index")
+                    .arg("face", *face)
+                    .arg("index", index.to_string())
+                    .arg("count", *count)
             }
-            (MeshError::NotFinite(i), crate::Lang::De) => {
-                format!("Ecke {i} hat eine Koordinate, die NaN oder unendlich ist")
+            MeshError::NotFinite(i) => Message::new("render.mesh.err.not_finite").arg("i", *i),
+            MeshError::Empty => Message::new("render.mesh.err.empty"),
+            MeshError::TooLarge => {
+                Message::new("render.mesh.err.too_large").arg("max", MAX_TRIANGLES)
             }
-            (MeshError::Empty, crate::Lang::De) => "das Netz hat keine Dreiecke".into(),
-            (MeshError::TooLarge, crate::Lang::De) => {
-                format!("das Netz ist zu groß (höchstens {MAX_TRIANGLES} Dreiecke)")
-            }
-            (MeshError::BadParameter(m), crate::Lang::De) => m.clone(),
+            MeshError::BadParameter(m) => m.clone(),
         }
     }
 }
@@ -256,7 +258,7 @@ impl Mesh {
             }
             tobj::load_mtl_buf(&mut std::io::BufReader::new(bytes.as_slice()))
         })
-        .map_err(|e| MeshError::parse("OBJ", e.to_string(), e.to_string()))?;
+        .map_err(|e| MeshError::parse_text("OBJ", e.to_string()))?;
         let materials: Vec<Material> = materials
             .unwrap_or_default()
             .into_iter()
@@ -333,13 +335,11 @@ impl Mesh {
     /// counts against the lines left, a face's `k` against the numbers on its line, and
     /// nothing is allocated for more elements than the text can describe.
     pub fn from_off(text: &str) -> Result<Self, MeshError> {
-        let err = |line: usize, en: &str, de: &str| {
-            MeshError::parse(
-                "OFF",
-                format!("line {line}: {en}"),
-                format!("Zeile {line}: {de}"),
-            )
+        let err = |line: usize, detail: Message| MeshError::Parse {
+            format: "OFF",
+            detail: detail.arg("line", line),
         };
+        let m = Message::new;
         // Non-empty lines with their numbers, comments removed.
         let mut lines = text.lines().enumerate().filter_map(|(i, l)| {
             let toks: Vec<&str> = l
@@ -350,41 +350,25 @@ impl Mesh {
                 .collect();
             (!toks.is_empty()).then_some((i + 1, toks))
         });
-        let (mut line, mut head) = lines
-            .next()
-            .ok_or_else(|| err(1, "the file is empty", "die Datei ist leer"))?;
+        let (mut line, mut head) = lines.next().ok_or_else(|| err(1, m("render.off.empty")))?;
         if head[0] == "OFF" {
             head.remove(0);
             if head.is_empty() {
                 (line, head) = lines
                     .next()
-                    .ok_or_else(|| err(line, "missing the counts", "die Anzahlen fehlen"))?;
+                    .ok_or_else(|| err(line, m("render.off.no_counts")))?;
             }
         } else if head[0].parse::<usize>().is_err() {
-            return Err(err(
-                line,
-                "expected the header OFF",
-                "erwartet wurde die Kopfzeile OFF",
-            ));
+            return Err(err(line, m("render.off.no_header")));
         }
         let counts: Vec<usize> = head
             .iter()
             .take(2)
             .map(|t| t.parse::<usize>())
             .collect::<Result<_, _>>()
-            .map_err(|_| {
-                err(
-                    line,
-                    "the counts must be whole numbers",
-                    "die Anzahlen müssen ganze Zahlen sein",
-                )
-            })?;
+            .map_err(|_| err(line, m("render.off.counts_not_integers")))?;
         let [nv, nf] = counts[..] else {
-            return Err(err(
-                line,
-                "expected the vertex and face counts",
-                "erwartet wurden die Anzahl der Ecken und der Flächen",
-            ));
+            return Err(err(line, m("render.off.two_counts")));
         };
         if nf > MAX_TRIANGLES || nv >= u32::MAX as usize {
             return Err(MeshError::TooLarge);
@@ -395,35 +379,25 @@ impl Mesh {
         if nv.saturating_add(nf) > lines_left {
             return Err(err(
                 line,
-                &format!(
-                    "the header promises {nv} vertices and {nf} faces, more than the {lines_left} lines after it"
-                ),
-                &format!(
-                    "die Kopfzeile verspricht {nv} Ecken und {nf} Flächen, mehr als die {lines_left} Zeilen danach"
-                ),
+                m("render.off.promises")
+                    .arg("nv", nv)
+                    .arg("nf", nf)
+                    .arg("left", lines_left),
             ));
         }
         let mut positions = Vec::with_capacity(nv.min(1 << 20));
         for i in 0..nv {
-            let (line, toks) = lines.next().ok_or_else(|| {
-                err(
-                    0,
-                    &format!("expected {nv} vertices, found {i}"),
-                    &format!("erwartet wurden {nv} Ecken, gefunden {i}"),
-                )
-            })?;
+            let (line, toks) = lines
+                .next()
+                .ok_or_else(|| err(0, m("render.off.few_vertices").arg("nv", nv).arg("i", i)))?;
             if toks.len() < 3 {
-                return Err(err(line, "a vertex needs x y z", "eine Ecke braucht x y z"));
+                return Err(err(line, m("render.off.vertex_xyz")));
             }
             let mut c = [0f32; 3];
             for (o, t) in c.iter_mut().zip(&toks) {
-                *o = t.parse().map_err(|_| {
-                    err(
-                        line,
-                        &format!("'{t}' is not a number"),
-                        &format!("'{t}' ist keine Zahl"),
-                    )
-                })?;
+                *o = t
+                    .parse()
+                    .map_err(|_| err(line, m("render.off.not_a_number").arg("t", *t)))?;
             }
             let p = Vec3::from_array(c);
             if !p.is_finite() {
@@ -433,40 +407,28 @@ impl Mesh {
         }
         let mut triangles = Vec::new();
         for f in 0..nf {
-            let (line, toks) = lines.next().ok_or_else(|| {
-                err(
-                    0,
-                    &format!("expected {nf} faces, found {f}"),
-                    &format!("erwartet wurden {nf} Flächen, gefunden {f}"),
-                )
-            })?;
-            let k: usize = toks[0].parse().map_err(|_| {
-                err(
-                    line,
-                    &format!("'{}' is not a vertex count", toks[0]),
-                    &format!("'{}' ist keine Eckenanzahl", toks[0]),
-                )
-            })?;
+            let (line, toks) = lines
+                .next()
+                .ok_or_else(|| err(0, m("render.off.few_faces").arg("nf", nf).arg("f", f)))?;
+            let k: usize = toks[0]
+                .parse()
+                .map_err(|_| err(line, m("render.off.not_a_count").arg("t", toks[0])))?;
             // `k` is compared with the numbers on the line, never added to (it may be
             // 2^64 − 1).
             let given = toks.len() - 1;
             if k > given {
                 return Err(err(
                     line,
-                    &format!("the face says {k} vertices, but its line has {given} indices"),
-                    &format!("die Fläche nennt {k} Ecken, ihre Zeile hat aber {given} Indizes"),
+                    m("render.off.face_count")
+                        .arg("k", k.to_string())
+                        .arg("given", given),
                 ));
             }
             let idx: Vec<u64> = toks[1..=k]
                 .iter()
                 .map(|t| {
-                    t.parse::<u64>().map_err(|_| {
-                        err(
-                            line,
-                            &format!("index '{t}' is not a vertex number"),
-                            &format!("der Index '{t}' ist keine Eckennummer"),
-                        )
-                    })
+                    t.parse::<u64>()
+                        .map_err(|_| err(line, m("render.off.not_an_index").arg("t", *t)))
                 })
                 .collect::<Result<_, _>>()?;
             if let Some(&i) = idx.iter().find(|&&i| i >= nv as u64) {
@@ -518,9 +480,9 @@ impl Mesh {
     /// to pole: `2·segments·(rings − 1)` triangles.
     pub fn uv_sphere(segments: u32, rings: u32) -> Result<Self, MeshError> {
         if !(3..=4096).contains(&segments) || !(2..=4096).contains(&rings) {
-            return Err(MeshError::BadParameter(
-                "a UV sphere needs 3–4096 segments and 2–4096 rings".into(),
-            ));
+            return Err(MeshError::BadParameter(Message::new(
+                "render.mesh.err.uv_sphere",
+            )));
         }
         let mut positions = Vec::new();
         for j in 0..=rings {
@@ -556,9 +518,9 @@ impl Mesh {
     /// times (0–7), `20·4^k` triangles.
     pub fn icosphere(subdivisions: u32) -> Result<Self, MeshError> {
         if subdivisions > 7 {
-            return Err(MeshError::BadParameter(
-                "an icosphere takes 0–7 subdivisions".into(),
-            ));
+            return Err(MeshError::BadParameter(Message::new(
+                "render.mesh.err.icosphere",
+            )));
         }
         let t = f32::midpoint(1.0, 5f32.sqrt());
         let mut positions: Vec<Vec3> = [
@@ -638,9 +600,9 @@ impl Mesh {
             && (3..=4096).contains(&major_segments)
             && (3..=4096).contains(&minor_segments);
         if !ok {
-            return Err(MeshError::BadParameter(
-                "a torus needs 0 < minor < major and 3–4096 segments each way".into(),
-            ));
+            return Err(MeshError::BadParameter(Message::new(
+                "render.mesh.err.torus",
+            )));
         }
         let mut positions = Vec::new();
         let mut normals = Vec::new();
@@ -671,9 +633,9 @@ impl Mesh {
     /// triangles each.
     pub fn plane(n: u32) -> Result<Self, MeshError> {
         if !(1..=4096).contains(&n) {
-            return Err(MeshError::BadParameter(
-                "a plane takes 1–4096 cells per side".into(),
-            ));
+            return Err(MeshError::BadParameter(Message::new(
+                "render.mesh.err.plane",
+            )));
         }
         let mut positions = Vec::new();
         for j in 0..=n {

@@ -34,6 +34,286 @@ use crate::i18n::{Entry, e};
 
 /// Texts of the renderer's traces.
 pub(crate) const MESSAGES: &[Entry] = &[
+    // Errors (the English text is the `Display` text).
+    e(
+        "render.mesh.err.parse",
+        "{format}: {@detail}",
+        "{format}: {@detail}",
+    ),
+    e("render.mesh.err.text", "{text}", "{text}"),
+    e(
+        "render.mesh.err.index",
+        "face {face} names vertex {index}, but the mesh has {count} vertices",
+        "Fläche {face} nennt Ecke {index}, aber das Netz hat {count} Ecken",
+    ),
+    e(
+        "render.mesh.err.not_finite",
+        "vertex {i} has a coordinate that is NaN or infinite",
+        "Ecke {i} hat eine Koordinate, die NaN oder unendlich ist",
+    ),
+    e(
+        "render.mesh.err.empty",
+        "the mesh has no triangles",
+        "das Netz hat keine Dreiecke",
+    ),
+    e(
+        "render.mesh.err.too_large",
+        "the mesh is too large (at most {max} triangles)",
+        "das Netz ist zu groß (höchstens {max} Dreiecke)",
+    ),
+    e(
+        "render.mesh.err.uv_sphere",
+        "a UV sphere needs 3–4096 segments and 2–4096 rings",
+        "eine UV-Kugel braucht 3–4096 Segmente und 2–4096 Ringe",
+    ),
+    e(
+        "render.mesh.err.icosphere",
+        "an icosphere takes 0–7 subdivisions",
+        "eine Ikosaederkugel nimmt 0–7 Unterteilungen",
+    ),
+    e(
+        "render.mesh.err.torus",
+        "a torus needs 0 < minor < major and 3–4096 segments each way",
+        "ein Torus braucht 0 < minor < major und 3–4096 Segmente in jeder Richtung",
+    ),
+    e(
+        "render.mesh.err.plane",
+        "a plane takes 1–4096 cells per side",
+        "eine Ebene nimmt 1–4096 Zellen je Seite",
+    ),
+    e(
+        "render.mesh.err.teapot",
+        "a Bézier patch mesh takes 1–{max} subdivisions (got {n})",
+        "ein Netz aus Bézier-Flächen nimmt 1–{max} Unterteilungen (angegeben: {n})",
+    ),
+    e(
+        "render.mesh.err.cone",
+        "a colour cone takes 6–720 segments",
+        "ein Farbkegel nimmt 6–720 Segmente",
+    ),
+    e(
+        "render.mesh.err.cut_hue",
+        "the hue of the cut must be a finite number",
+        "der Farbton des Schnitts muss eine endliche Zahl sein",
+    ),
+    e(
+        "render.mesh.err.cut_corner",
+        "the corner of the cut must be finite",
+        "die Ecke des Schnitts muss endlich sein",
+    ),
+    e(
+        "render.off.empty",
+        "line {line}: the file is empty",
+        "Zeile {line}: die Datei ist leer",
+    ),
+    e(
+        "render.off.no_counts",
+        "line {line}: missing the counts",
+        "Zeile {line}: die Anzahlen fehlen",
+    ),
+    e(
+        "render.off.no_header",
+        "line {line}: expected the header OFF",
+        "Zeile {line}: erwartet wurde die Kopfzeile OFF",
+    ),
+    e(
+        "render.off.counts_not_integers",
+        "line {line}: the counts must be whole numbers",
+        "Zeile {line}: die Anzahlen müssen ganze Zahlen sein",
+    ),
+    e(
+        "render.off.two_counts",
+        "line {line}: expected the vertex and face counts",
+        "Zeile {line}: erwartet wurden die Anzahl der Ecken und der Flächen",
+    ),
+    e(
+        "render.off.promises",
+        "line {line}: the header promises {nv} vertices and {nf} faces, more than the {left} lines after it",
+        "Zeile {line}: die Kopfzeile verspricht {nv} Ecken und {nf} Flächen, mehr als die {left} Zeilen danach",
+    ),
+    e(
+        "render.off.few_vertices",
+        "line {line}: expected {nv} vertices, found {i}",
+        "Zeile {line}: erwartet wurden {nv} Ecken, gefunden {i}",
+    ),
+    e(
+        "render.off.vertex_xyz",
+        "line {line}: a vertex needs x y z",
+        "Zeile {line}: eine Ecke braucht x y z",
+    ),
+    e(
+        "render.off.not_a_number",
+        "line {line}: '{t}' is not a number",
+        "Zeile {line}: '{t}' ist keine Zahl",
+    ),
+    e(
+        "render.off.few_faces",
+        "line {line}: expected {nf} faces, found {f}",
+        "Zeile {line}: erwartet wurden {nf} Flächen, gefunden {f}",
+    ),
+    e(
+        "render.off.not_a_count",
+        "line {line}: '{t}' is not a vertex count",
+        "Zeile {line}: '{t}' ist keine Eckenanzahl",
+    ),
+    e(
+        "render.off.face_count",
+        "line {line}: the face says {k} vertices, but its line has {given} indices",
+        "Zeile {line}: die Fläche nennt {k} Ecken, ihre Zeile hat aber {given} Indizes",
+    ),
+    e(
+        "render.off.not_an_index",
+        "line {line}: index '{t}' is not a vertex number",
+        "Zeile {line}: der Index '{t}' ist keine Eckennummer",
+    ),
+    e(
+        "render.err.not_finite",
+        "{@what} must be a finite number",
+        "{@what} muss eine endliche Zahl sein",
+    ),
+    e(
+        "render.err.zero_axis",
+        "the rotation axis must not be the zero vector",
+        "die Drehachse darf nicht der Nullvektor sein",
+    ),
+    e(
+        "render.err.singular",
+        "the matrix is singular (determinant 0), so it has no inverse",
+        "die Matrix ist singulär (Determinante 0) und hat daher keine Inverse",
+    ),
+    e(
+        "render.err.eye_is_target",
+        "eye and target must differ",
+        "Beobachterpunkt und Zielpunkt müssen verschieden sein",
+    ),
+    e(
+        "render.err.up_parallel",
+        "the up vector must not be zero or parallel to the viewing direction",
+        "der Up-Vektor darf weder null noch parallel zur Blickrichtung sein",
+    ),
+    e(
+        "render.err.axes",
+        "the camera axes v_x, v_y, v_z must be orthonormal",
+        "die Kameraachsen v_x, v_y, v_z müssen orthonormal sein",
+    ),
+    e(
+        "render.err.near_not_positive",
+        "near must be greater than 0 (got {near})",
+        "near muss größer als 0 sein (angegeben: {near})",
+    ),
+    e(
+        "render.err.near_far",
+        "near ({near}) must be less than far ({far})",
+        "near ({near}) muss kleiner als far ({far}) sein",
+    ),
+    e(
+        "render.err.empty_volume",
+        "the {@what} of the view volume must be greater than 0",
+        "{@what} des Sichtbereichs muss größer als 0 sein",
+    ),
+    e(
+        "render.err.fov",
+        "the vertical field of view must lie strictly between 0° and 180° (got {fov}°)",
+        "der vertikale Öffnungswinkel muss echt zwischen 0° und 180° liegen (angegeben: {fov}°)",
+    ),
+    e("render.what.matrix", "the matrix", "die Matrix"),
+    e("render.what.near", "near", "near"),
+    e("render.what.far", "far", "far"),
+    e("render.what.angle", "the angle", "der Winkel"),
+    e(
+        "render.what.camera_axis",
+        "a camera axis",
+        "eine Kameraachse",
+    ),
+    e("render.what.eye", "the eye", "der Beobachterpunkt"),
+    e("render.what.target", "the target", "der Zielpunkt"),
+    e("render.what.up", "the up vector", "der Up-Vektor"),
+    e(
+        "render.what.rotation_axis",
+        "the rotation axis",
+        "die Drehachse",
+    ),
+    e("render.what.point", "the point", "der Punkt"),
+    e("render.what.width", "width", "die Breite"),
+    e("render.what.height", "height", "die Höhe"),
+    e("render.what.depth", "depth", "die Tiefe"),
+    e("render.what.aspect", "aspect ratio", "das Seitenverhältnis"),
+    e("render.err.camera", "camera: {@inner}", "Kamera: {@inner}"),
+    e(
+        "render.err.empty_viewport",
+        "the viewport must not be empty (got {width}×{height})",
+        "der Viewport darf nicht leer sein (angegeben: {width}×{height})",
+    ),
+    e(
+        "render.err.viewport_too_large",
+        "the viewport may be at most {max}×{max} (got {width}×{height})",
+        "der Viewport darf höchstens {max}×{max} groß sein (angegeben: {width}×{height})",
+    ),
+    e(
+        "render.err.no_such_mesh",
+        "draw item {item} names mesh {mesh}, but the scene has {count} meshes",
+        "Zeichenobjekt {item} nennt Netz {mesh}, aber die Szene hat {count} Netze",
+    ),
+    e(
+        "render.err.model_not_finite",
+        "draw item {item}: the model matrix has a NaN or infinite entry",
+        "Zeichenobjekt {item}: die Modellmatrix hat einen Eintrag NaN oder unendlich",
+    ),
+    e(
+        "render.err.model_singular",
+        "draw item {item}: the model matrix is singular, so normals cannot be transformed",
+        "Zeichenobjekt {item}: die Modellmatrix ist singulär, Normalen lassen sich nicht transformieren",
+    ),
+    e(
+        "render.err.scene_too_large",
+        "the scene is too large (at most {items} items and {triangles} triangles)",
+        "die Szene ist zu groß (höchstens {items} Objekte und {triangles} Dreiecke)",
+    ),
+    e(
+        "render.err.bad_light",
+        "light {i} has a value that is NaN or infinite",
+        "Lichtquelle {i} hat einen Wert NaN oder unendlich",
+    ),
+    e(
+        "render.err.out_of_memory",
+        "not enough memory for the framebuffer ({bytes} bytes)",
+        "nicht genug Speicher für den Framebuffer ({bytes} Bytes)",
+    ),
+    e(
+        "render.err.pixel_outside",
+        "pixel ({x}, {y}) lies outside the {width}×{height} viewport",
+        "Pixel ({x}, {y}) liegt außerhalb des Viewports {width}×{height}",
+    ),
+    e(
+        "render.scene.err.no_such_node",
+        "node {node} does not exist",
+        "Knoten {node} gibt es nicht",
+    ),
+    e(
+        "render.scene.err.no_such_mesh",
+        "node '{node}' names mesh {mesh}, which does not exist",
+        "Knoten '{node}' nennt Netz {mesh}, das es nicht gibt",
+    ),
+    e(
+        "render.scene.err.cycle",
+        "the graph has a cycle through node '{node}'; a scene graph must be acyclic",
+        "der Graph hat einen Zyklus durch Knoten '{node}'; ein Szenengraph muss azyklisch sein",
+    ),
+    e(
+        "render.scene.err.too_large",
+        "the graph is too large (at most {depth} levels and {paths} drawn paths)",
+        "der Graph ist zu groß (höchstens {depth} Ebenen und {paths} gezeichnete Pfade)",
+    ),
+    e(
+        "render.scene.err.not_finite",
+        "node '{node}' has a matrix with a NaN or infinite entry",
+        "Knoten '{node}' hat eine Matrix mit einem Eintrag NaN oder unendlich",
+    ),
+    e(
+        "render.scene.err.unknown_preset",
+        "unknown scene '{name}' (known: {known})",
+        "unbekannte Szene '{name}' (bekannt: {known})",
+    ),
     e("render.title", "3D pipeline", "3D-Pipeline"),
     // Scene graph.
     e(

@@ -432,6 +432,55 @@ pub enum RenderError {
     },
 }
 
+impl RenderError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> crate::Message {
+        let m = crate::Message::new;
+        match self {
+            RenderError::Camera(e) => {
+                let inner = e.message();
+                m("render.err.camera")
+                    .arg("inner", inner.key.as_str())
+                    .args_from(&inner)
+            }
+            RenderError::EmptyViewport { width, height } => m("render.err.empty_viewport")
+                .arg("width", i64::from(*width))
+                .arg("height", i64::from(*height)),
+            RenderError::ViewportTooLarge { width, height } => m("render.err.viewport_too_large")
+                .arg("width", i64::from(*width))
+                .arg("height", i64::from(*height))
+                .arg("max", i64::from(MAX_SIZE)),
+            RenderError::NoSuchMesh { item, mesh, count } => m("render.err.no_such_mesh")
+                .arg("item", *item)
+                .arg("mesh", *mesh)
+                .arg("count", *count),
+            RenderError::BadModelMatrix { item, reason } => m(if reason.contains("singular") {
+                "render.err.model_singular"
+            } else {
+                "render.err.model_not_finite"
+            })
+            .arg("item", *item),
+            RenderError::TooLarge => m("render.err.scene_too_large")
+                .arg("items", MAX_ITEMS)
+                .arg("triangles", MAX_SCENE_TRIANGLES),
+            RenderError::BadLight(i) => m("render.err.bad_light").arg("i", *i),
+            RenderError::OutOfMemory { bytes } => {
+                m("render.err.out_of_memory").arg("bytes", bytes.to_string())
+            }
+            RenderError::PixelOutside {
+                x,
+                y,
+                width,
+                height,
+            } => m("render.err.pixel_outside")
+                .arg("x", i64::from(*x))
+                .arg("y", i64::from(*y))
+                .arg("width", i64::from(*width))
+                .arg("height", i64::from(*height)),
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Framebuffer
 

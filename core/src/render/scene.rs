@@ -84,6 +84,29 @@ pub enum SceneError {
     UnknownPreset(String),
 }
 
+impl SceneError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        let m = Message::new;
+        match self {
+            SceneError::NoSuchNode(n) => m("render.scene.err.no_such_node").arg("node", *n),
+            SceneError::NoSuchMesh { node, mesh } => m("render.scene.err.no_such_mesh")
+                .arg("node", node.as_str())
+                .arg("mesh", *mesh),
+            SceneError::Cycle(node) => m("render.scene.err.cycle").arg("node", node.as_str()),
+            SceneError::TooLarge => m("render.scene.err.too_large")
+                .arg("depth", MAX_DEPTH)
+                .arg("paths", MAX_PATHS),
+            SceneError::NotFinite(node) => {
+                m("render.scene.err.not_finite").arg("node", node.as_str())
+            }
+            SceneError::UnknownPreset(name) => m("render.scene.err.unknown_preset")
+                .arg("name", name.as_str())
+                .arg("known", PRESET_NAMES.join(", ")),
+        }
+    }
+}
+
 /// The deepest path.
 pub const MAX_DEPTH: usize = 64;
 /// The most leaves reached.

@@ -79,14 +79,14 @@ fn rim_angles(segments: u32, cut: Option<f32>) -> Vec<f32> {
 
 fn check(segments: u32, cut: Option<f32>) -> Result<(), MeshError> {
     if !(6..=720).contains(&segments) {
-        return Err(MeshError::BadParameter(
-            "a colour cone takes 6–720 segments".into(),
-        ));
+        return Err(MeshError::BadParameter(crate::i18n::Message::new(
+            "render.mesh.err.cone",
+        )));
     }
     if cut.is_some_and(|h| !h.is_finite()) {
-        return Err(MeshError::BadParameter(
-            "the hue of the cut must be a finite number".into(),
-        ));
+        return Err(MeshError::BadParameter(crate::i18n::Message::new(
+            "render.mesh.err.cut_hue",
+        )));
     }
     Ok(())
 }
@@ -224,9 +224,9 @@ impl Mesh {
     /// faces share their vertices (no T-junctions).
     pub fn rgb_cube_cut(corner: Vec3) -> Result<Self, MeshError> {
         if !corner.is_finite() {
-            return Err(MeshError::BadParameter(
-                "the corner of the cut must be finite".into(),
-            ));
+            return Err(MeshError::BadParameter(crate::i18n::Message::new(
+                "render.mesh.err.cut_corner",
+            )));
         }
         let q = (corner.clamp(Vec3::ZERO, Vec3::ONE)) * 2.0 - Vec3::ONE;
         let removed = q.max_element() < 1.0 && q != Vec3::NEG_ONE;

@@ -37,7 +37,7 @@ pub struct BezierPatches {
 
 fn parse_error(message: String) -> MeshError {
     // The teapot's data is compiled in, not read from the user: one text serves both languages.
-    MeshError::parse("Bezier patches", message.clone(), message)
+    MeshError::parse_text("Bezier patches", message)
 }
 
 impl BezierPatches {
@@ -172,9 +172,11 @@ impl Mesh {
         subdivisions: u32,
     ) -> Result<Self, MeshError> {
         if !(1..=MAX_SUBDIVISIONS).contains(&subdivisions) {
-            return Err(MeshError::BadParameter(format!(
-                "a Bézier patch mesh takes 1–{MAX_SUBDIVISIONS} subdivisions (got {subdivisions})"
-            )));
+            return Err(MeshError::BadParameter(
+                crate::i18n::Message::new("render.mesh.err.teapot")
+                    .arg("max", i64::from(MAX_SUBDIVISIONS))
+                    .arg("n", i64::from(subdivisions)),
+            ));
         }
         let n = subdivisions as usize;
         let mut positions: Vec<Vec3> = Vec::new();

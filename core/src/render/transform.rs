@@ -12,6 +12,7 @@
 //! - [`perspective_course`] is `T_P`, equal to `(1/n)·glFrustum(−b/2, b/2, −h/2, h/2, n, f)`;
 //!   [`gl_frustum`] and [`perspective_fov`] (gluPerspective) are OpenGL's.
 
+use crate::i18n::Message;
 use glam::{DMat3, DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
@@ -53,6 +54,54 @@ pub enum TransformError {
     /// A vertical field of view outside (0°, 180°).
     #[error("the vertical field of view must lie strictly between 0° and 180° (got {0}°)")]
     BadFov(f64),
+}
+
+impl TransformError {
+    /// The error as a catalogue message (the English text is the `Display` text).
+    pub fn message(&self) -> Message {
+        let m = Message::new;
+        match self {
+            TransformError::NotFinite(what) => {
+                m("render.err.not_finite").arg("what", what_key(what))
+            }
+            TransformError::ZeroAxis => m("render.err.zero_axis"),
+            TransformError::Singular => m("render.err.singular"),
+            TransformError::EyeIsTarget => m("render.err.eye_is_target"),
+            TransformError::UpParallel => m("render.err.up_parallel"),
+            TransformError::AxesNotOrthonormal => m("render.err.axes"),
+            TransformError::NearNotPositive(n) => {
+                m("render.err.near_not_positive").arg("near", n.to_string())
+            }
+            TransformError::NearNotBeforeFar { near, far } => m("render.err.near_far")
+                .arg("near", near.to_string())
+                .arg("far", far.to_string()),
+            TransformError::EmptyVolume(what) => {
+                m("render.err.empty_volume").arg("what", what_key(what))
+            }
+            TransformError::BadFov(f) => m("render.err.fov").arg("fov", f.to_string()),
+        }
+    }
+}
+
+/// The catalogue key of a quantity named in an error, or the name itself.
+fn what_key(what: &'static str) -> &'static str {
+    match what {
+        "the matrix" => "render.what.matrix",
+        "near" => "render.what.near",
+        "far" => "render.what.far",
+        "the angle" => "render.what.angle",
+        "a camera axis" => "render.what.camera_axis",
+        "the eye" => "render.what.eye",
+        "the target" => "render.what.target",
+        "the up vector" => "render.what.up",
+        "the rotation axis" => "render.what.rotation_axis",
+        "the point" => "render.what.point",
+        "width" => "render.what.width",
+        "height" => "render.what.height",
+        "depth" => "render.what.depth",
+        "aspect ratio" => "render.what.aspect",
+        other => other,
+    }
 }
 
 fn finite(name: &'static str, x: f64) -> Result<f64, TransformError> {

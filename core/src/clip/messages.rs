@@ -587,6 +587,16 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "The polygon is concave: Sutherland–Hodgman returns one polygon, where the true intersection may fall into pieces joined along the clip edges by doubled edges of area 0.",
         "Das Polygon ist konkav: Sutherland–Hodgman liefert ein einziges Polygon; zerfällt der Schnitt in Teile, so sind sie entlang der Clip-Kanten durch doppelte Kanten der Fläche 0 verbunden.",
     ),
+    e(
+        "clip.poly.sum.self_intersecting",
+        "The polygon intersects itself (its edges P{i}P{i1} and P{j}P{j1} meet): the area given is the area it covers by the even-odd rule, not its signed area, which counts overlapping parts with opposite signs.",
+        "Das Polygon schneidet sich selbst (seine Kanten P{i}P{i1} und P{j}P{j1} treffen sich): angegeben ist die Fläche, die es nach der Gerade-ungerade-Regel überdeckt, nicht seine vorzeichenbehaftete Fläche, in der sich gegenläufige Teile aufheben.",
+    ),
+    e(
+        "clip.poly.sum.area_rounded",
+        "The covered area is rounded to 12 decimal places: its exact fraction is too large for exact arithmetic.",
+        "Die überdeckte Fläche ist auf 12 Nachkommastellen gerundet: ihr exakter Bruch ist zu groß für exakte Arithmetik.",
+    ),
     // Polygon presets.
     e(
         "clip.preset.poly.worked",

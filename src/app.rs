@@ -916,21 +916,21 @@ pub fn saved_file_unreadable(file: &std::path::Path) -> bool {
 }
 
 /// Opens the window, painted by `painter`.
-pub fn run(painter: crate::cli::Painter) -> anyhow::Result<()> {
+pub fn run(painter: crate::Painter) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("cg-workbench")
             .with_inner_size([1500.0, 940.0])
             .with_min_inner_size([1000.0, 640.0]),
         renderer: match painter {
-            crate::cli::Painter::Glow => eframe::Renderer::Glow,
-            crate::cli::Painter::Wgpu => eframe::Renderer::Wgpu,
+            crate::Painter::Glow => eframe::Renderer::Glow,
+            crate::Painter::Wgpu => eframe::Renderer::Wgpu,
         },
         ..Default::default()
     };
     let other = match painter {
-        crate::cli::Painter::Glow => "wgpu",
-        crate::cli::Painter::Wgpu => "glow",
+        crate::Painter::Glow => "wgpu",
+        crate::Painter::Wgpu => "glow",
     };
     eframe::run_native(
         APP_ID,

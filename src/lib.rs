@@ -4,8 +4,6 @@
 pub mod app;
 pub mod canvas;
 pub mod cli;
-pub mod cli_input;
-pub mod cli_render;
 pub mod commands;
 pub mod fonts;
 pub mod lessons;
@@ -13,3 +11,12 @@ pub mod panels;
 pub mod widgets;
 
 pub use app::WorkbenchApp;
+
+/// The window's painter: what `app::run` is given (the command line's `--painter` maps to it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Painter {
+    /// OpenGL through glow.
+    Glow,
+    /// wgpu.
+    Wgpu,
+}

@@ -17,6 +17,13 @@ fn main() -> std::process::ExitCode {
                 let _ = e.print();
                 return std::process::ExitCode::SUCCESS;
             }
+            // A number a flag refused: the flag and the problem, in the language asked for.
+            let args: Vec<String> = std::env::args().collect();
+            if let Some(line) = cli::numbers::clap_error_line(&e, cli::numbers::lang_of_args(&args))
+            {
+                eprintln!("{}", cli::one_line(&line));
+                return std::process::ExitCode::from(2);
+            }
             // One line naming the problem, as the command-line contract promises: the first
             // paragraph of clap's message, folded (it lists missing arguments below the title).
             let rendered = e.render().to_string();
@@ -36,7 +43,7 @@ fn main() -> std::process::ExitCode {
         }
     };
     match cli.command {
-        None => match app::run(cli.painter) {
+        None => match app::run(cli.painter.into()) {
             Ok(()) => std::process::ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("error: {e}");

@@ -192,7 +192,7 @@ fn wtv_bad_input() {
             "--point",
             "NaN,0",
         ],
-        "not a number",
+        "'NaN' is not a finite number",
     );
     assert_one_line_error(
         &["trace", "wtv", "--window", "0,0,1", "--viewport", "0,0,1,1"],

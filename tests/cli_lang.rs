@@ -183,3 +183,113 @@ fn vertex_and_render_in_german() {
         &["keine Trace-Datei"],
     );
 }
+
+/// Runs and returns stdout, asserting success.
+fn ok(args: &[&str]) -> String {
+    let out = Command::new(BIN)
+        .args(args)
+        .stdin(Stdio::null())
+        .output()
+        .expect("binary runs");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn one_number_grammar_on_every_flag() {
+    // A fraction on a camera flag is the same camera as its decimal where that is exact.
+    let vertex = |eye: &str| {
+        ok(&[
+            "trace", "vertex", "--point", "0,0,0", "--eye", eye, "--format", "json",
+        ])
+    };
+    assert_eq!(vertex("1/4,1,4"), vertex("0.25,1,4"));
+    assert_eq!(vertex("2/8,2/2,8/2"), vertex("0.25,1,4"));
+    // Integer flags take any spelling of a whole number.
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a.png");
+    let b = dir.path().join("b.png");
+    ok(&[
+        "render",
+        "--scene",
+        "cube",
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "-o",
+        a.to_str().unwrap(),
+    ]);
+    ok(&[
+        "render",
+        "--scene",
+        "cube",
+        "--width",
+        "32/2",
+        "--height",
+        "1.2e1",
+        "--fovy",
+        "90/2",
+        "--eye",
+        "0,0,36/10",
+        "-o",
+        b.to_str().unwrap(),
+    ]);
+    assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+    let bresenham = |to: &str| {
+        ok(&[
+            "trace",
+            "bresenham",
+            "--from",
+            "0,0",
+            "--to",
+            to,
+            "--format",
+            "json",
+        ])
+    };
+    assert_eq!(bresenham("16/2,3"), bresenham("8,3"));
+}
+
+#[test]
+fn number_errors_name_the_flag_in_the_chosen_language() {
+    german(
+        &["trace", "vertex", "--point", "0,0,0", "--eye", "1/0,1,4"],
+        &["Fehler: --eye: '1/0' teilt durch null"],
+    );
+    german(
+        &[
+            "render", "--scene", "cube", "--width", "2.5", "--height", "8", "-o", "x.png",
+        ],
+        &["Fehler: --width: '2.5' ist keine ganze Zahl"],
+    );
+    german(
+        &["trace", "phong", "--point", "x,0,0"],
+        &["Fehler: --point: 'x' ist keine Zahl"],
+    );
+    german(
+        &["trace", "clip-polygon", "--polygon", "0,0 1,0 1,x"],
+        &["Fehler: --polygon: Eckpunkt 3: 'x' ist keine Zahl"],
+    );
+    german(
+        &["bench", "--frames", "1e40"],
+        &["Fehler: --frames: '1e40' liegt außerhalb von 0–18446744073709551615"],
+    );
+    german(
+        &[
+            "trace",
+            "color",
+            "--from",
+            "rgb",
+            "--to",
+            "hsv",
+            "--value",
+            "1/3,0,NaN",
+        ],
+        &["Fehler: --value: 'NaN' ist keine endliche Zahl"],
+    );
+}

@@ -50,10 +50,12 @@ fn parse_all(s: &str) {
             assert_eq!(v.len(), n);
         }
     }
-    if let Ok(v) = cg_workbench::cli_render::parse_vec3(s) {
-        assert!(v.iter().all(|x| x.is_finite()), "{s:?}: {v:?}");
+    let _ = cli::parse_size(s);
+    // An integer flag takes exactly the numbers whose exact value is whole.
+    if let Ok(n) = cli::numbers::parse_u64(s) {
+        let r = cg_core::Rational::parse(s).expect("an integer flag's number is a number");
+        assert!(r.is_integer() && r.floor() == i128::from(n), "{s:?}: {n}");
     }
-    let _ = cg_workbench::cli_render::parse_size(s);
     let _ = cg_core::scanline::parse_polygon(s);
     let _ = cg_core::scanline::parse_colours(s);
     let _ = cg_core::Rational::parse(s);

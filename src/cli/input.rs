@@ -4,7 +4,7 @@
 //! `/dev/zero` never ends) and only up to a limit per kind of file; beyond it the file is
 //! refused with one line, before more memory is taken.
 
-use crate::cli::Failure;
+use super::Failure;
 use std::io::Read as _;
 use std::path::Path;
 

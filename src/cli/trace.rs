@@ -1,53 +1,16 @@
-//! The command line: `cg-workbench trace ...` runs the same core as the panels, without a window.
-//!
-//! Contract: a trace goes to stdout (or `-o FILE`) in the chosen format. Bad input prints one
-//! line naming the problem to stderr and exits with status 2; a failed write exits with 1.
+//! The `trace` command: one algorithm of the course, or a saved trace, printed as a trace.
 
-use anyhow::Context as _;
+use super::numbers::{
+    NumberError, PointList2, PointList4, parse_colour, parse_floats, parse_int_pair,
+    parse_num_pair, parse_point4, parse_points2, parse_points4, parse_real, parse_rect, parse_vec3,
+};
+use super::render::VertexArgs;
+use super::{Failure, OutputArgs, write_output};
 use cg_core::bresenham::{BresenhamInput, Ties};
 use cg_core::phong::{Light, LightKind, Material, Model, PhongInput, Term};
-use cg_core::{Format, Lang, Rational, Trace};
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use cg_core::{Lang, Rational, Trace};
+use clap::{Args, Subcommand, ValueEnum};
 use std::path::PathBuf;
-
-/// The parsed command line.
-#[derive(Debug, Parser)]
-#[command(
-    name = "cg-workbench",
-    version,
-    about = "Interactive teaching workbench for Computer Graphics I.\n\nWithout a subcommand the workbench window opens."
-)]
-pub struct Cli {
-    /// What to run; none opens the window.
-    #[command(subcommand)]
-    pub command: Option<Command>,
-    /// How the window is painted: OpenGL (glow) or wgpu (Vulkan, Metal, DirectX). Both work
-    /// with a GPU; without one, software OpenGL paints several times faster than software
-    /// Vulkan.
-    #[arg(long, value_enum, default_value = "glow", global = false)]
-    pub painter: Painter,
-}
-
-/// The window's painter (`--painter`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Painter {
-    /// OpenGL through glow.
-    Glow,
-    /// wgpu.
-    Wgpu,
-}
-
-/// The subcommands.
-#[derive(Debug, Subcommand)]
-#[allow(clippy::large_enum_variant)] // parsed once per run
-pub enum Command {
-    /// Run an algorithm and print its trace.
-    Trace(TraceArgs),
-    /// Render a mesh or a built-in scene with the software pipeline into a PNG.
-    Render(crate::cli_render::RenderArgs),
-    /// Measure the renderer on the bench scene.
-    Bench(crate::cli_render::BenchArgs),
-}
 
 /// `cg-workbench trace`.
 #[derive(Debug, Args)]
@@ -62,68 +25,6 @@ pub struct TraceArgs {
     /// How to print the trace.
     #[command(flatten)]
     pub output: OutputArgs,
-}
-
-/// Options shared by every trace.
-#[derive(Debug, Args, Clone)]
-pub struct OutputArgs {
-    /// Output format.
-    #[arg(long, value_enum, default_value = "text", global = true)]
-    pub format: FormatArg,
-    /// Language of headers and explanations.
-    #[arg(long, value_enum, default_value = "en", global = true)]
-    pub lang: LangArg,
-    /// Decimal places for decimals.
-    #[arg(long, default_value_t = 4, global = true, value_parser = clap::value_parser!(u8).range(0..=12))]
-    pub decimals: u8,
-    /// Write to FILE instead of stdout.
-    #[arg(short = 'o', long = "output", value_name = "FILE", global = true)]
-    pub out: Option<PathBuf>,
-}
-
-/// `--format`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum FormatArg {
-    /// Aligned plain text.
-    Text,
-    /// Versioned JSON (loads back with --load).
-    Json,
-    /// Markdown tables.
-    Md,
-    /// CSV.
-    Csv,
-    /// LaTeX booktabs.
-    Tex,
-}
-
-impl From<FormatArg> for Format {
-    fn from(f: FormatArg) -> Self {
-        match f {
-            FormatArg::Text => Format::Text,
-            FormatArg::Json => Format::Json,
-            FormatArg::Md => Format::Md,
-            FormatArg::Csv => Format::Csv,
-            FormatArg::Tex => Format::Tex,
-        }
-    }
-}
-
-/// `--lang`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum LangArg {
-    /// English.
-    En,
-    /// German.
-    De,
-}
-
-impl From<LangArg> for Lang {
-    fn from(l: LangArg) -> Self {
-        match l {
-            LangArg::En => Lang::En,
-            LangArg::De => Lang::De,
-        }
-    }
 }
 
 /// The algorithms `trace` can run.
@@ -147,7 +48,7 @@ pub enum TraceCommand {
     /// Scanline polygon fill with the edge table (ET) and the active edge table (AET).
     Scanline(ScanlineArgs),
     /// Follow one vertex through model, world, view, clip, NDC and raster coordinates.
-    Vertex(crate::cli_render::VertexArgs),
+    Vertex(VertexArgs),
 }
 
 /// `trace scanline`.
@@ -265,23 +166,11 @@ pub enum CmykArg {
     Normalised,
 }
 
-/// Parses comma-separated decimals (any count); NaN and infinities are refused.
-pub fn parse_floats(s: &str) -> Result<Vec<f64>, String> {
-    s.split(',')
-        .map(|p| {
-            let p = p.trim();
-            let x: f64 = p.parse().map_err(|_| format!("'{p}' is not a number"))?;
-            if x.is_finite() {
-                Ok(x)
-            } else {
-                Err(format!("'{p}' is not a finite number"))
-            }
-        })
-        .collect()
-}
-
 /// Parses `--matrix`: a name or nine entries.
-pub fn parse_matrix(s: &str, maps: MatrixMapsArg) -> Result<cg_core::colour::MatrixChoice, String> {
+pub fn parse_matrix(
+    s: &str,
+    maps: MatrixMapsArg,
+) -> Result<cg_core::colour::MatrixChoice, NumberError> {
     use cg_core::colour::{MatrixChoice, MatrixDirection};
     match s.trim().to_ascii_lowercase().as_str() {
         "cie-rgb" | "cie" => return Ok(MatrixChoice::CieRgb),
@@ -289,14 +178,27 @@ pub fn parse_matrix(s: &str, maps: MatrixMapsArg) -> Result<cg_core::colour::Mat
         "srgb-linear" => return Ok(MatrixChoice::SrgbLinear),
         _ => {}
     }
-    let v = parse_floats(s).map_err(|e| {
-        format!("--matrix: {e} (expected cie-rgb, srgb, srgb-linear or nine numbers)")
+    let v = parse_floats(s).map_err(|e| NumberError {
+        en: format!(
+            "--matrix: {} (expected cie-rgb, srgb, srgb-linear or nine numbers)",
+            e.en
+        ),
+        de: format!(
+            "--matrix: {} (erwartet: cie-rgb, srgb, srgb-linear oder neun Zahlen)",
+            e.de
+        ),
     })?;
     if v.len() != 9 {
-        return Err(format!(
-            "--matrix: expected cie-rgb, srgb, srgb-linear or nine comma-separated numbers, got {}",
-            v.len()
-        ));
+        return Err(NumberError {
+            en: format!(
+                "--matrix: expected cie-rgb, srgb, srgb-linear or nine comma-separated numbers, got {}",
+                v.len()
+            ),
+            de: format!(
+                "--matrix: erwartet: cie-rgb, srgb, srgb-linear oder neun durch Kommas getrennte Zahlen, angegeben sind {}",
+                v.len()
+            ),
+        });
     }
     Ok(MatrixChoice::Custom {
         matrix: [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]],
@@ -384,47 +286,6 @@ pub struct ClipHomogeneousArgs {
     /// The order in which outcode bits are written.
     #[arg(long, value_enum, default_value = "lrbt")]
     pub bits: BitsArg,
-}
-
-/// Points `X,Y X,Y ...`.
-#[derive(Debug, Clone)]
-pub struct PointList2(pub Vec<[Rational; 2]>);
-
-/// Points `X,Y,Z,W X,Y,Z,W ...`.
-#[derive(Debug, Clone)]
-pub struct PointList4(pub Vec<[Rational; 4]>);
-
-fn parse_point_list<const N: usize>(s: &str) -> Result<Vec<[Rational; N]>, String> {
-    let tokens: Vec<&str> = s.split_whitespace().collect();
-    if tokens.is_empty() {
-        return Err("no vertices given".into());
-    }
-    tokens
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let v = parse_numbers(t, N).map_err(|e| format!("vertex {}: {e}", i + 1))?;
-            let mut out = [Rational::ZERO; N];
-            out.copy_from_slice(&v);
-            Ok(out)
-        })
-        .collect()
-}
-
-/// Parses `X,Y X,Y ...` (vertices separated by spaces).
-pub fn parse_points2(s: &str) -> Result<PointList2, String> {
-    parse_point_list::<2>(s).map(PointList2)
-}
-
-/// Parses `X,Y,Z,W X,Y,Z,W ...` (vertices separated by spaces).
-pub fn parse_points4(s: &str) -> Result<PointList4, String> {
-    parse_point_list::<4>(s).map(PointList4)
-}
-
-/// Parses `X,Y,Z,W`.
-pub fn parse_point4(s: &str) -> Result<[Rational; 4], String> {
-    let v = parse_numbers(s, 4)?;
-    Ok([v[0], v[1], v[2], v[3]])
 }
 
 /// `trace bresenham`.
@@ -560,7 +421,7 @@ pub enum ModelArg {
 
 impl PhongArgs {
     /// The core's input, or the one-line reason the flags do not fit together.
-    pub fn input(&self) -> Result<PhongInput, String> {
+    pub fn input(&self) -> Result<PhongInput, Failure> {
         let v = glam::DVec3::from_array;
         let spot_flags = [
             ("--spot-direction", self.spot_direction.is_some()),
@@ -577,7 +438,10 @@ impl PhongArgs {
                         .filter(|(_, given)| !given)
                         .map(|(name, _)| *name)
                         .collect();
-                    return Err(format!("--light-type spot needs {}", missing.join(", ")));
+                    return Err(Failure::refused(
+                        format!("--light-type spot needs {}", missing.join(", ")),
+                        format!("--light-type spot braucht {}", missing.join(", ")),
+                    ));
                 };
                 LightKind::Spot {
                     position: v(self.light),
@@ -588,7 +452,10 @@ impl PhongArgs {
             }
             other => {
                 if let Some((name, _)) = spot_flags.iter().find(|(_, given)| *given) {
-                    return Err(format!("{name} is only used with --light-type spot"));
+                    return Err(Failure::refused(
+                        format!("{name} is only used with --light-type spot"),
+                        format!("{name} gilt nur mit --light-type spot"),
+                    ));
                 }
                 if other == LightTypeArg::Directional {
                     LightKind::Directional {
@@ -626,179 +493,6 @@ impl PhongArgs {
     }
 }
 
-/// Parses one decimal (or fraction) as a float; NaN and infinities are refused.
-pub fn parse_real(s: &str) -> Result<f64, String> {
-    Ok(parse_numbers(s, 1)?[0].to_f64())
-}
-
-/// Parses `X,Y,Z`.
-pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let v = parse_numbers(s, 3)?;
-    Ok([v[0].to_f64(), v[1].to_f64(), v[2].to_f64()])
-}
-
-/// Parses a colour term: `R,G,B`, or one number for grey.
-pub fn parse_colour(s: &str) -> Result<Term, String> {
-    if s.contains(',') {
-        let v =
-            parse_numbers(s, 3).map_err(|e| format!("{e} (a colour is R,G,B or one number)"))?;
-        Ok(Term::Rgb([v[0].to_f64(), v[1].to_f64(), v[2].to_f64()]))
-    } else {
-        parse_real(s).map(Term::Grey)
-    }
-}
-
-/// Parses `X,Y` as two integers.
-pub fn parse_int_pair(s: &str) -> Result<[i64; 2], String> {
-    let parts = split_numbers(s, 2)?;
-    let mut out = [0i64; 2];
-    for (o, p) in out.iter_mut().zip(&parts) {
-        *o = p
-            .parse::<i64>()
-            .map_err(|_| format!("coordinate '{p}' is not an integer"))?;
-    }
-    Ok(out)
-}
-
-/// Parses `X,Y` as two exact decimals.
-pub fn parse_num_pair(s: &str) -> Result<[Rational; 2], String> {
-    let v = parse_numbers(s, 2)?;
-    Ok([v[0], v[1]])
-}
-
-/// Parses `XMIN,YMIN,XMAX,YMAX`.
-pub fn parse_rect(s: &str) -> Result<[Rational; 4], String> {
-    let v = parse_numbers(s, 4)?;
-    Ok([v[0], v[1], v[2], v[3]])
-}
-
-fn split_numbers(s: &str, n: usize) -> Result<Vec<String>, String> {
-    let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
-    if parts.len() != n {
-        return Err(format!(
-            "expected {n} comma-separated numbers, got {}",
-            parts.len()
-        ));
-    }
-    Ok(parts)
-}
-
-/// Parses `n` comma-separated exact decimals; NaN and infinities are refused.
-pub fn parse_numbers(s: &str, n: usize) -> Result<Vec<Rational>, String> {
-    split_numbers(s, n)?
-        .iter()
-        .map(|p| Rational::parse(p).map_err(|e| e.to_string()))
-        .collect()
-}
-
-/// A failure of a command: bad input (exit 2) or a failed write (exit 1).
-#[derive(Debug)]
-pub enum Failure {
-    /// The user's input is unusable (the message in English only).
-    Input(String),
-    /// The user's input is unusable, said in English and in German.
-    Refused {
-        /// English.
-        en: String,
-        /// German.
-        de: String,
-    },
-    /// The user's input is unusable, said by a core error's catalogue message.
-    Core(cg_core::Message),
-    /// Something else went wrong.
-    Other(anyhow::Error),
-}
-
-impl From<anyhow::Error> for Failure {
-    fn from(e: anyhow::Error) -> Self {
-        Failure::Other(e)
-    }
-}
-
-impl Failure {
-    /// Bad input, said in English and in German.
-    pub fn refused(en: impl Into<String>, de: impl Into<String>) -> Self {
-        Failure::Refused {
-            en: en.into(),
-            de: de.into(),
-        }
-    }
-
-    /// A core error, by its catalogue message: printed in the chosen language.
-    pub fn core(message: cg_core::Message) -> Self {
-        Failure::Core(message)
-    }
-
-    /// A mesh that cannot be used, in both languages, prefixed with its file.
-    pub fn mesh(path: &std::path::Path, e: &cg_core::render::MeshError) -> Self {
-        Failure::file(path, &e.message())
-    }
-
-    /// A core error about a file, prefixed with the file's name.
-    pub fn file(path: &std::path::Path, message: &cg_core::Message) -> Self {
-        Failure::refused(
-            format!("{}: {}", path.display(), message.render(Lang::En)),
-            format!("{}: {}", path.display(), message.render(Lang::De)),
-        )
-    }
-
-    /// The exit status: 2 for bad input, 1 for anything else.
-    pub fn exit_status(&self) -> u8 {
-        match self {
-            Failure::Input(_) | Failure::Refused { .. } | Failure::Core(_) => 2,
-            Failure::Other(_) => 1,
-        }
-    }
-
-    /// The one line printed to stderr, in `lang` where the message has a German form.
-    /// Control characters of the input echoed in it (a newline in a path or a value) are
-    /// escaped, so the message is always one line.
-    pub fn line(&self, lang: Lang) -> String {
-        let prefix = lang.pick("error", "Fehler");
-        let message = match self {
-            Failure::Input(m) => m.clone(),
-            Failure::Refused { en, de } => lang.pick(en, de).to_string(),
-            Failure::Core(m) => m.render(lang),
-            Failure::Other(e) => format!("{e:#}"),
-        };
-        one_line(&format!("{prefix}: {message}"))
-    }
-}
-
-/// `s` with every control character (newline, carriage return, tab, the Unicode line and
-/// paragraph separators, ...) written as its Rust escape (`\n`), so it prints as one line.
-pub fn one_line(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}') {
-            out.extend(c.escape_debug());
-        } else {
-            out.push(c);
-        }
-    }
-    out
-}
-
-impl Command {
-    /// The language chosen for this command's output and messages.
-    pub fn lang(&self) -> Lang {
-        match self {
-            Command::Trace(a) => a.output.lang.into(),
-            Command::Render(a) => a.lang.into(),
-            Command::Bench(a) => a.lang.into(),
-        }
-    }
-}
-
-/// Runs a parsed subcommand.
-pub fn run(command: &Command) -> Result<(), Failure> {
-    match command {
-        Command::Trace(args) => run_trace(args),
-        Command::Render(args) => crate::cli_render::run_render(args),
-        Command::Bench(args) => crate::cli_render::run_bench(args),
-    }
-}
-
 /// Runs a parsed `trace` command.
 pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
     let lang: Lang = args.output.lang.into();
@@ -818,9 +512,9 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
             trace
         }
         (None, Some(path)) => {
-            let bytes = crate::cli_input::read_limited(
+            let bytes = super::input::read_limited(
                 path,
-                crate::cli_input::MAX_TRACE_BYTES,
+                super::input::MAX_TRACE_BYTES,
                 ("trace", "Trace"),
             )?;
             let text = String::from_utf8(bytes).map_err(|_| {
@@ -838,8 +532,9 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
             Trace::from_json(&text).map_err(|e| Failure::file(path, &e.message()))?
         }
         (None, None) => {
-            return Err(Failure::Input(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex) or --load FILE; see 'cg-workbench trace --help'".into(),
+            return Err(Failure::refused(
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
@@ -913,20 +608,6 @@ pub fn non_finite(trace: &Trace, lang: Lang) -> Option<String> {
     None
 }
 
-pub(crate) fn write_output(path: Option<&std::path::Path>, text: &str) -> anyhow::Result<()> {
-    use std::io::Write as _;
-    if let Some(p) = path {
-        return std::fs::write(p, text).with_context(|| format!("cannot write {}", p.display()));
-    }
-    let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .context("cannot write to stdout")?;
-    if !text.ends_with('\n') {
-        out.write_all(b"\n").context("cannot write to stdout")?;
-    }
-    Ok(())
-}
-
 fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
     match cmd {
         TraceCommand::Bresenham(a) => {
@@ -958,20 +639,21 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
                 .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::Phong(a) => {
-            let input = a.input().map_err(Failure::Input)?;
+            let input = a.input()?;
             cg_core::phong::phong(&input)
                 .map(|p| p.trace)
                 .map_err(|e| Failure::core(e.message()))
         }
         TraceCommand::Color(a) => {
             use cg_core::colour::{CmykRule, ColourInput, OutOfGamut};
-            let value =
-                parse_floats(&a.value).map_err(|e| Failure::Input(format!("--value: {e}")))?;
+            let value = parse_floats(&a.value).map_err(|e| {
+                Failure::refused(format!("--value: {}", e.en), format!("--value: {}", e.de))
+            })?;
             let input = ColourInput {
                 from: a.from.into(),
                 to: a.to.into(),
                 value,
-                matrix: parse_matrix(&a.matrix, a.matrix_maps).map_err(Failure::Input)?,
+                matrix: parse_matrix(&a.matrix, a.matrix_maps)?,
                 cmyk: match a.cmyk {
                     CmykArg::Subtract => CmykRule::Subtract,
                     CmykArg::Normalised => CmykRule::Normalised,
@@ -990,7 +672,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::ClipPolygon(a) => clip_polygon_command(a),
         TraceCommand::ClipHomogeneous(a) => clip_homogeneous_command(a),
         TraceCommand::Scanline(a) => scanline_command(a),
-        TraceCommand::Vertex(a) => crate::cli_render::trace_vertex(a),
+        TraceCommand::Vertex(a) => super::render::trace_vertex(a),
     }
 }
 
@@ -1034,10 +716,16 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
         if list.0.len() == n {
             Ok(())
         } else {
-            Err(Failure::Input(format!(
-                "--{flag} needs exactly {n} vertices X,Y,Z,W separated by spaces, got {}",
-                list.0.len()
-            )))
+            Err(Failure::refused(
+                format!(
+                    "--{flag} needs exactly {n} vertices X,Y,Z,W separated by spaces, got {}",
+                    list.0.len()
+                ),
+                format!(
+                    "--{flag} braucht genau {n} durch Leerzeichen getrennte Eckpunkte X,Y,Z,W, angegeben sind {}",
+                    list.0.len()
+                ),
+            ))
         }
     };
     let primitive = match (&a.triangle, &a.segment, a.point) {
@@ -1051,8 +739,9 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
         }
         (None, None, Some(p)) => Primitive::Point(p),
         (None, None, None) => {
-            return Err(Failure::Input(
-                "give --triangle, --segment or --point".into(),
+            return Err(Failure::refused(
+                "give --triangle, --segment or --point",
+                "--triangle, --segment oder --point angeben",
             ));
         }
     };

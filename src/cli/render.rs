@@ -4,8 +4,9 @@
 //! near ≤ 0 or near ≥ far, a zero size) prints one line to stderr and exits with status 2; a
 //! failed write exits with 1.
 
-use crate::cli::{Failure, LangArg, write_output};
-use crate::cli_input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
+use super::input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
+use super::numbers::{parse_real, parse_size, parse_u32, parse_u64, parse_usize, parse_vec3};
+use super::{Failure, LangArg, write_output};
 use cg_core::Trace;
 use cg_core::render::bench::{self, BenchScene};
 use cg_core::render::trace::{VertexInput, trace_vertex as core_trace_vertex};
@@ -37,6 +38,7 @@ pub struct CameraArgs {
         long,
         value_name = "DEG",
         default_value_t = 45.0,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub fovy: f64,
@@ -45,6 +47,7 @@ pub struct CameraArgs {
         long,
         value_name = "N",
         default_value_t = 0.1,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub near: f64,
@@ -53,6 +56,7 @@ pub struct CameraArgs {
         long,
         value_name = "F",
         default_value_t = 10.0,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub far: f64,
@@ -75,7 +79,10 @@ impl CameraArgs {
             ("--far", self.far),
         ] {
             if !x.is_finite() {
-                return Err(Failure::Input(format!("{name} must be a finite number")));
+                return Err(Failure::refused(
+                    format!("{name} must be a finite number"),
+                    format!("{name} muss eine endliche Zahl sein"),
+                ));
             }
         }
         let eye = DVec3::from_array(self.eye);
@@ -123,10 +130,10 @@ pub struct RenderArgs {
     #[arg(long, value_name = "NAME")]
     pub scene: Option<String>,
     /// Image width in pixels (1–16384).
-    #[arg(long, value_name = "W")]
+    #[arg(long, value_name = "W", value_parser = parse_u32)]
     pub width: u32,
     /// Image height in pixels (1–16384).
-    #[arg(long, value_name = "H")]
+    #[arg(long, value_name = "H", value_parser = parse_u32)]
     pub height: u32,
     /// Where lighting happens.
     #[arg(long, value_enum, default_value = "phong")]
@@ -183,20 +190,20 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
     /// Frame width (1–16384).
-    #[arg(long, default_value_t = 1024)]
+    #[arg(long, default_value_t = 1024, value_parser = parse_u32)]
     pub width: u32,
     /// Frame height (1–16384).
-    #[arg(long, default_value_t = 768)]
+    #[arg(long, default_value_t = 768, value_parser = parse_u32)]
     pub height: u32,
     /// Frames to time (1–10000; all frames of one run cover at most 2^31 pixels and draw at
     /// most 2^31 triangles).
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = 60, value_parser = parse_u64)]
     pub frames: u64,
     /// Distance of the eye from the mesh's centre (above 0.1, at most 1e6).
-    #[arg(long, default_value_t = 3.6, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 3.6, value_parser = parse_real, allow_hyphen_values = true)]
     pub distance: f64,
     /// Worker threads (0: one per core; at most 256).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = parse_usize)]
     pub threads: usize,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
@@ -228,46 +235,8 @@ pub enum BenchFormat {
     Json,
 }
 
-/// Parses `X,Y,Z` as three finite numbers.
-pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        return Err(format!(
-            "expected 3 comma-separated numbers, got {}",
-            parts.len()
-        ));
-    }
-    let mut out = [0.0; 3];
-    for (o, p) in out.iter_mut().zip(&parts) {
-        let v: f64 = p.parse().map_err(|_| format!("'{p}' is not a number"))?;
-        if !v.is_finite() {
-            return Err(format!("'{p}' is not a finite number"));
-        }
-        *o = v;
-    }
-    Ok(out)
-}
-
-/// Parses `W,H` as two whole numbers.
-pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 2 {
-        return Err(format!(
-            "expected W,H as 2 comma-separated whole numbers, got {}",
-            parts.len()
-        ));
-    }
-    let mut out = [0u32; 2];
-    for (o, p) in out.iter_mut().zip(&parts) {
-        *o = p
-            .parse()
-            .map_err(|_| format!("'{p}' is not a whole number of pixels"))?;
-    }
-    Ok(out)
-}
-
 /// Reads a mesh file: OBJ (with the MTL files it names, beside it) or OFF. Every file is
-/// read with a size limit and only when it is a regular file (see [`crate::cli_input`]).
+/// read with a size limit and only when it is a regular file (see [`super::input`]).
 pub fn load_mesh(path: &Path) -> Result<Mesh, Failure> {
     let ext = path
         .extension()
@@ -387,7 +356,12 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
             cg_core::render::Scene::single(mesh, fit, scene::default_light())
         }
         (None, Some(name)) => scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?,
-        (None, None) => return Err(Failure::Input("give --mesh FILE or --scene NAME".into())),
+        (None, None) => {
+            return Err(Failure::refused(
+                "give --mesh FILE or --scene NAME",
+                "--mesh DATEI oder --scene NAME angeben",
+            ));
+        }
     };
     let settings = RenderSettings {
         shading: match a.shading {
@@ -489,8 +463,9 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     // At most MAX_FRAMES, so the timings below are small.
     let frames = a.frames as usize;
     if !(a.distance.is_finite() && a.distance > 0.1) {
-        return Err(Failure::Input(
-            "--distance must be a finite number greater than the near distance 0.1".into(),
+        return Err(Failure::refused(
+            "--distance must be a finite number greater than the near distance 0.1",
+            "--distance muss eine endliche Zahl größer als der near-Abstand 0.1 sein",
         ));
     }
     if a.distance > MAX_DISTANCE {

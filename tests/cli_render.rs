@@ -325,3 +325,121 @@ fn render_draws_the_utah_teapot() {
     // of which the teapot fills a good half.
     assert!((300..800).contains(&covered), "{covered}");
 }
+
+/// The cube `[−1, 1]³` moved by `(dx, dy, dz)`, as OFF (faces counter-clockwise from outside).
+fn cube_off(d: [f64; 3]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from("OFF\n8 6 0\n");
+    for i in 0..8 {
+        let c = |bit: usize, k: usize| {
+            if i >> bit & 1 == 1 {
+                1.0 + d[k]
+            } else {
+                -1.0 + d[k]
+            }
+        };
+        writeln!(s, "{} {} {}", c(0, 0), c(1, 1), c(2, 2)).unwrap();
+    }
+    for f in [
+        "0 2 3 1", "4 5 7 6", "0 1 5 4", "2 6 7 3", "0 4 6 2", "1 3 7 5",
+    ] {
+        writeln!(s, "4 {f}").unwrap();
+    }
+    s
+}
+
+/// Renders `mesh` at 64 × 64 with `extra` flags; the pixels as RGB.
+fn render_mesh(mesh: &std::path::Path, extra: &[&str]) -> Vec<[u8; 3]> {
+    let out = mesh.with_extension(format!("{}.png", extra.len()));
+    let mut args = vec![
+        "render",
+        "--mesh",
+        mesh.to_str().unwrap(),
+        "--width",
+        "64",
+        "--height",
+        "64",
+        "--no-cull",
+        "-o",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    let png = read_png(&out);
+    png.pixels()
+        .iter()
+        .map(|p| [p.red(), p.green(), p.blue()])
+        .collect()
+}
+
+#[test]
+fn mesh_camera_in_its_own_coordinates_unless_fitted() {
+    let dir = tempfile::tempdir().unwrap();
+    let far = dir.path().join("far.off");
+    std::fs::write(&far, cube_off([1000.0, 2000.0, -3000.0])).unwrap();
+    let origin = dir.path().join("origin.off");
+    std::fs::write(&origin, cube_off([0.0; 3])).unwrap();
+    // The default background 0.2, 0.2, 0.25.
+    let bg = [51, 51, 64];
+    let px = |img: &[[u8; 3]], x: usize, y: usize| img[y * 64 + x];
+    // Eye 9 in front of the cube's front face z = −2999 looking along −z: the face's half
+    // side 1 at distance 9 with a 45° field of view spans |ndc| ≤ 1 / (9 tan 22.5°) = 0.268,
+    // about 8.6 pixels around the centre.
+    let own = render_mesh(
+        &far,
+        &["--eye", "1000,2000,-2990", "--target", "1000,2000,-3000"],
+    );
+    assert_ne!(px(&own, 32, 32), bg);
+    assert_ne!(px(&own, 32, 26), bg);
+    assert_ne!(px(&own, 38, 32), bg);
+    assert_eq!(px(&own, 32, 20), bg);
+    assert_eq!(px(&own, 44, 32), bg);
+    assert_eq!(px(&own, 2, 2), bg);
+    // The same camera in fitted coordinates sees nothing: the fitted cube is at the origin.
+    let fitted = render_mesh(
+        &far,
+        &[
+            "--eye",
+            "1000,2000,-2990",
+            "--target",
+            "1000,2000,-3000",
+            "--fit",
+        ],
+    );
+    assert!(fitted.iter().all(|&p| p == bg));
+    // Without camera flags the mesh is fitted: the far cube looks like the cube at the
+    // origin seen by the default camera, pixel for pixel.
+    // (Shading may differ by one level: the renderer works partly in model coordinates,
+    // where 3.6 − 3000 rounds.)
+    let default = render_mesh(&far, &[]);
+    let reference = render_mesh(&origin, &["--no-fit", "--eye", "0,0,3.6"]);
+    let covered = |img: &[[u8; 3]]| img.iter().map(|&p| p != bg).collect::<Vec<_>>();
+    assert!(
+        covered(&default) == covered(&reference),
+        "the same pixels are covered"
+    );
+    let worst = default
+        .iter()
+        .zip(&reference)
+        .flat_map(|(a, b)| (0..3).map(move |k| a[k].abs_diff(b[k])))
+        .max();
+    assert!(worst <= Some(1), "{worst:?}");
+    assert_ne!(px(&default, 32, 32), bg);
+    // --no-fit keeps the far cube where it is, out of the default camera's view.
+    let unfitted = render_mesh(&far, &["--no-fit"]);
+    assert!(unfitted.iter().all(|&p| p == bg), "nothing is seen");
+}
+
+#[test]
+fn fit_flags_are_explained_and_checked() {
+    let (code, out, _) = run(&["render", "--help"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("--fit") && out.contains("--no-fit"), "{out}");
+    assert!(out.contains("own coordinates"), "{out}");
+    let (code, _, err) = run(&[
+        "render", "--scene", "cube", "--width", "8", "--height", "8", "--fit", "-o", "x.png",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+}

@@ -23,12 +23,14 @@ pub struct CameraArgs {
     /// Perspective (`T_P`) or orthographic (`T_O`) projection.
     #[arg(long, value_enum, default_value = "perspective")]
     pub projection: ProjectionArg,
-    /// The eye position V.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,0,3.6")]
-    pub eye: [f64; 3],
-    /// The point looked at.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,0,0")]
-    pub target: [f64; 3],
+    /// The eye position V [default: 0,0,3.6]. With `render --mesh` it is in the mesh's own
+    /// coordinates (the mesh is not fitted unless --fit is given).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub eye: Option<[f64; 3]>,
+    /// The point looked at [default: 0,0,0]. With `render --mesh`, like --eye, in the mesh's own
+    /// coordinates.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub target: Option<[f64; 3]>,
     /// Roughly up.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,1,0")]
     pub up: [f64; 3],
@@ -85,8 +87,8 @@ impl CameraArgs {
                 ));
             }
         }
-        let eye = DVec3::from_array(self.eye);
-        let target = DVec3::from_array(self.target);
+        let eye = DVec3::from_array(self.eye.unwrap_or([0.0, 0.0, 3.6]));
+        let target = DVec3::from_array(self.target.unwrap_or([0.0; 3]));
         // The core would call an overflowing distance "eye = target".
         if !(target - eye).length().is_finite() {
             return Err(Failure::refused(
@@ -122,10 +124,21 @@ impl CameraArgs {
 #[derive(Debug, Args)]
 #[command(group = clap::ArgGroup::new("source").required(true).args(["mesh", "scene"]))]
 pub struct RenderArgs {
-    /// A mesh file (.obj with its .mtl, or .off), centred and scaled to extent 2. A regular
-    /// file of at most 256 MiB; each MTL file at most 16 MiB, all of them together 64 MiB.
+    /// A mesh file (.obj with its .mtl, or .off). A regular file of at most 256 MiB; each MTL
+    /// file at most 16 MiB, all of them together 64 MiB. Without --eye and --target the mesh
+    /// is fitted: centred on its bounding box and scaled to extent 2, seen by the default
+    /// camera; with --eye or --target the camera is in the mesh's own coordinates. --fit and
+    /// --no-fit choose either way explicitly.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
+    /// Fit the mesh (centre it, scale it to extent 2) even when --eye or --target is given:
+    /// the camera is then in the fitted coordinates.
+    #[arg(long, conflicts_with = "no_fit")]
+    pub fit: bool,
+    /// Keep the mesh's own coordinates even without --eye and --target (the default camera
+    /// at 0,0,3.6 looking at the origin).
+    #[arg(long)]
+    pub no_fit: bool,
     /// A built-in scene: cube, sphere, icosphere, torus, plane, table, teapot, bench.
     #[arg(long, value_name = "NAME")]
     pub scene: Option<String>,
@@ -166,6 +179,17 @@ pub enum ShadingArg {
     Gouraud,
     /// Lighting per fragment.
     Phong,
+}
+
+impl RenderArgs {
+    /// Whether `--mesh` is centred and scaled to extent 2: by --fit or --no-fit when given,
+    /// else exactly when no camera position (--eye, --target) is given.
+    pub fn fits_mesh(&self) -> bool {
+        if self.fit || self.no_fit {
+            return self.fit;
+        }
+        self.camera.eye.is_none() && self.camera.target.is_none()
+    }
 }
 
 /// `cg-workbench trace vertex`.
@@ -352,8 +376,18 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     let scene = match (&a.mesh, &a.scene) {
         (Some(path), _) => {
             let mesh = load_mesh(path)?;
-            let fit = mesh.fit_to_extent_2();
-            cg_core::render::Scene::single(mesh, fit, scene::default_light())
+            let world_from_model = if a.fits_mesh() {
+                mesh.fit_to_extent_2()
+            } else {
+                DMat4::IDENTITY
+            };
+            cg_core::render::Scene::single(mesh, world_from_model, scene::default_light())
+        }
+        (None, Some(_)) if a.fit || a.no_fit => {
+            return Err(Failure::refused(
+                "--fit and --no-fit apply to --mesh only (a --scene has its own coordinates)",
+                "--fit und --no-fit gelten nur für --mesh (eine --scene hat eigene Koordinaten)",
+            ));
         }
         (None, Some(name)) => scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?,
         (None, None) => {

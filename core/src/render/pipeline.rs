@@ -32,7 +32,6 @@ use super::mesh::{Material, Mesh};
 use super::transform::{self, TransformError, ViewFrame};
 use glam::{DMat4, DVec3, Mat3, Mat4, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
-use std::sync::Mutex;
 
 /// The largest width or height of a framebuffer.
 pub const MAX_SIZE: u32 = 16384;
@@ -85,24 +84,29 @@ impl Workers {
     /// thread; otherwise the items go one by one to a pool of `threads` threads that lives as
     /// long as the program (so the workers' caches and scratch buffers stay warm from frame to
     /// frame). If the pool cannot be started, the calling thread does the work.
+    ///
+    /// Without the `parallel` feature the calling thread does all the work.
     pub fn for_each<T: Send>(&self, items: &mut [T], f: impl Fn(&mut T) + Sync) {
-        use rayon::prelude::*;
-        if self.threads <= 1 || items.len() <= 1 {
-            items.iter_mut().for_each(f);
-            return;
-        }
-        match pool(self.threads) {
-            Some(pool) => {
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            if self.threads > 1
+                && items.len() > 1
+                && let Some(pool) = pool(self.threads)
+            {
                 let f = &f;
                 pool.install(|| items.par_iter_mut().with_max_len(1).for_each(f));
+                return;
             }
-            None => items.iter_mut().for_each(f),
         }
+        items.iter_mut().for_each(f);
     }
 }
 
 /// The thread pool with `threads` threads, started on first use.
+#[cfg(feature = "parallel")]
 fn pool(threads: usize) -> Option<std::sync::Arc<rayon::ThreadPool>> {
+    use std::sync::Mutex;
     static POOLS: Mutex<Vec<(usize, std::sync::Arc<rayon::ThreadPool>)>> = Mutex::new(Vec::new());
     let mut pools = POOLS.lock().ok()?;
     if let Some((_, p)) = pools.iter().find(|(n, _)| *n == threads) {
@@ -1156,11 +1160,15 @@ impl RowPlanes {
 
 /// [`light_point`] for a batch of pixels: the same operations in the same order, lane by lane.
 ///
-/// Compiled twice: for the baseline x86-64 (SSE2, four lanes per instruction) and with AVX2
-/// (eight lanes), chosen once at run time by the CPU's features (`multiversion`). The
+/// Compiled twice with the `simd` feature: for the baseline x86-64 (SSE2, four lanes per
+/// instruction) and with AVX2 (eight lanes), chosen once at run time by the CPU's features
+/// (`multiversion`); without the feature only the baseline. The
 /// operations are the same IEEE operations either way (Rust never fuses a multiply and an add
 /// on its own), so both give the same bits; a test compares them.
-#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+#[cfg_attr(
+    feature = "simd",
+    multiversion::multiversion(targets("x86_64+avx+avx2"))
+)]
 pub(crate) fn light_batch(
     b: &mut Batch,
     eye: Vec3,
@@ -1174,7 +1182,7 @@ pub(crate) fn light_batch(
 /// Which version of the Phong batch kernel (`light_batch`) runs on this CPU: `"avx2"` or
 /// `"baseline"` (the same bits either way), for benchmark reports.
 pub fn lighting_kernel() -> &'static str {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(feature = "simd", target_arch = "x86_64"))]
     {
         if std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("avx2")
         {

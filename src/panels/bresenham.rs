@@ -46,8 +46,7 @@ impl Default for BresenhamPanel {
 algorithm! {
     /// The midpoint algorithm of the core.
     BresenhamAlgo: BresenhamInput => Bresenham, BresenhamError;
-    run: bresenham::bresenham;
-    error: |error, _lang| error.to_string()
+    run: bresenham::bresenham
 }
 
 impl BresenhamPanel {

@@ -99,8 +99,7 @@ fn plane_index(plane: Edge) -> usize {
 algorithm! {
     /// Clipping in homogeneous clip space of the core.
     ClipHomogeneousAlgo: HomogeneousInput => HomogeneousClip, ClipError;
-    run: clip::clip_homogeneous;
-    error: |error, lang| error.message().render(lang)
+    run: clip::clip_homogeneous
 }
 
 impl ClipHomogeneousPanel {

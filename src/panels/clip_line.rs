@@ -33,8 +33,7 @@ pub struct ClipLinePanel {
 algorithm! {
     /// Line clipping of the core (outcodes or Liang–Barsky).
     ClipLineAlgo: LineClipInput => LineClip, ClipError;
-    run: clip::clip_line;
-    error: |error, _lang| error.to_string()
+    run: clip::clip_line
 }
 
 impl ClipLinePanel {

@@ -143,8 +143,7 @@ fn phase_of(run: &PolygonClip, step: usize) -> Phase {
 algorithm! {
     /// Polygon clipping of the core (Sutherland–Hodgman).
     ClipPolygonAlgo: PolygonClipInput => PolygonClip, ClipError;
-    run: clip::clip_polygon;
-    error: |error, lang| error.message().render(lang)
+    run: clip::clip_polygon
 }
 
 impl ClipPolygonPanel {

@@ -280,8 +280,7 @@ fn convert_kind(kind: LightKind, to: Kind, p: DVec3) -> LightKind {
 algorithm! {
     /// The Phong computation of the core.
     PhongAlgo: PhongInput => Phong, PhongError;
-    run: phong::phong;
-    error: |error, lang| error.text(lang)
+    run: phong::phong
 }
 
 impl PhongPanel {

@@ -138,20 +138,6 @@ fn to_f(p: [i64; 2]) -> [f64; 2] {
     [p[0] as f64, p[1] as f64]
 }
 
-/// The message for input the core refuses, in `lang` where the panel can cause it.
-fn error_text(e: &ScanlineError, lang: Lang) -> String {
-    match e {
-        ScanlineError::TooFewVertices(n) => format!(
-            "{} {n}",
-            lang.pick(
-                "A polygon needs at least 3 vertices; it has",
-                "Ein Polygon braucht mindestens 3 Eckpunkte; es hat"
-            )
-        ),
-        other => other.to_string(),
-    }
-}
-
 /// What the user did to the polygon this frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Edit {
@@ -166,8 +152,7 @@ enum Edit {
 algorithm! {
     /// The scanline fill of the core.
     ScanlineAlgo: ScanlineInput => ScanlineFill, ScanlineError;
-    run: scanline::scanline;
-    error: |error, lang| error_text(error, lang)
+    run: scanline::scanline
 }
 
 impl ScanlinePanel {

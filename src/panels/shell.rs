@@ -259,14 +259,13 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
 }
 
 /// Declares a unit struct that runs one core algorithm as an [`Algorithm`]: its input, run and
-/// error types, the core function, and how the error reads in a language. Every run keeps its
-/// trace in a field `trace`.
+/// error types and the core function. Every run keeps its trace in a field `trace`; every core
+/// error reads in a language through its `message()`.
 macro_rules! algorithm {
     (
         $(#[$doc:meta])*
         $name:ident: $input:ty => $run:ty, $error:ty;
-        run: $f:path;
-        error: |$e:ident, $lang:pat_param| $text:expr $(;)?
+        run: $f:path $(;)?
     ) => {
         $(#[$doc])*
         pub struct $name;
@@ -281,8 +280,8 @@ macro_rules! algorithm {
             fn trace(run: &$run) -> &cg_core::Trace {
                 &run.trace
             }
-            fn error_text($e: &$error, $lang: cg_core::Lang) -> String {
-                $text
+            fn error_text(error: &$error, lang: cg_core::Lang) -> String {
+                error.message().render(lang)
             }
         }
     };

@@ -39,8 +39,7 @@ impl Default for WtvPanel {
 algorithm! {
     /// The window-to-viewport mapping of the core.
     WtvAlgo: WtvInput => Wtv, WtvError;
-    run: wtv::wtv;
-    error: |error, _lang| error.to_string()
+    run: wtv::wtv
 }
 
 fn f(r: Rational) -> f64 {

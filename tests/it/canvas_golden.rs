@@ -12,7 +12,10 @@ use std::path::PathBuf;
 fn golden_path(panel: PanelId) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/goldens")
-        .join(format!("canvas_{}.png", format!("{panel:?}").to_lowercase()))
+        .join(format!(
+            "canvas_{}.png",
+            format!("{panel:?}").to_lowercase()
+        ))
 }
 
 /// The pixels (RGBA8) and size of a PNG.

@@ -4,8 +4,9 @@
 //! near ≤ 0 or near ≥ far, a zero size) prints one line to stderr and exits with status 2; a
 //! failed write exits with 1.
 
-use crate::cli::{Failure, LangArg, write_output};
-use crate::cli_input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
+use super::input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
+use super::numbers::{parse_real, parse_size, parse_u32, parse_u64, parse_usize, parse_vec3};
+use super::{Failure, LangArg, write_output};
 use cg_core::Trace;
 use cg_core::render::bench::{self, BenchScene};
 use cg_core::render::trace::{VertexInput, trace_vertex as core_trace_vertex};
@@ -22,12 +23,14 @@ pub struct CameraArgs {
     /// Perspective (`T_P`) or orthographic (`T_O`) projection.
     #[arg(long, value_enum, default_value = "perspective")]
     pub projection: ProjectionArg,
-    /// The eye position V.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,0,3.6")]
-    pub eye: [f64; 3],
-    /// The point looked at.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,0,0")]
-    pub target: [f64; 3],
+    /// The eye position V [default: 0,0,3.6]. With `render --mesh` it is in the mesh's own
+    /// coordinates (the mesh is not fitted unless --fit is given).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub eye: Option<[f64; 3]>,
+    /// The point looked at [default: 0,0,0]. With `render --mesh`, like --eye, in the mesh's own
+    /// coordinates.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
+    pub target: Option<[f64; 3]>,
     /// Roughly up.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, default_value = "0,1,0")]
     pub up: [f64; 3],
@@ -37,6 +40,7 @@ pub struct CameraArgs {
         long,
         value_name = "DEG",
         default_value_t = 45.0,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub fovy: f64,
@@ -45,6 +49,7 @@ pub struct CameraArgs {
         long,
         value_name = "N",
         default_value_t = 0.1,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub near: f64,
@@ -53,6 +58,7 @@ pub struct CameraArgs {
         long,
         value_name = "F",
         default_value_t = 10.0,
+        value_parser = parse_real,
         allow_hyphen_values = true
     )]
     pub far: f64,
@@ -75,11 +81,14 @@ impl CameraArgs {
             ("--far", self.far),
         ] {
             if !x.is_finite() {
-                return Err(Failure::Input(format!("{name} must be a finite number")));
+                return Err(Failure::refused(
+                    format!("{name} must be a finite number"),
+                    format!("{name} muss eine endliche Zahl sein"),
+                ));
             }
         }
-        let eye = DVec3::from_array(self.eye);
-        let target = DVec3::from_array(self.target);
+        let eye = DVec3::from_array(self.eye.unwrap_or([0.0, 0.0, 3.6]));
+        let target = DVec3::from_array(self.target.unwrap_or([0.0; 3]));
         // The core would call an overflowing distance "eye = target".
         if !(target - eye).length().is_finite() {
             return Err(Failure::refused(
@@ -106,7 +115,7 @@ impl CameraArgs {
         camera
             .view_from_world()
             .and_then(|_| camera.clip_from_view(1.0))
-            .map_err(|e| Failure::Input(format!("camera: {e}")))?;
+            .map_err(|e| Failure::core(cg_core::render::RenderError::Camera(e).message()))?;
         Ok(camera)
     }
 }
@@ -115,18 +124,29 @@ impl CameraArgs {
 #[derive(Debug, Args)]
 #[command(group = clap::ArgGroup::new("source").required(true).args(["mesh", "scene"]))]
 pub struct RenderArgs {
-    /// A mesh file (.obj with its .mtl, or .off), centred and scaled to extent 2. A regular
-    /// file of at most 256 MiB; each MTL file at most 16 MiB, all of them together 64 MiB.
+    /// A mesh file (.obj with its .mtl, or .off). A regular file of at most 256 MiB; each MTL
+    /// file at most 16 MiB, all of them together 64 MiB. Without --eye and --target the mesh
+    /// is fitted: centred on its bounding box and scaled to extent 2, seen by the default
+    /// camera; with --eye or --target the camera is in the mesh's own coordinates. --fit and
+    /// --no-fit choose either way explicitly.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
+    /// Fit the mesh (centre it, scale it to extent 2) even when --eye or --target is given:
+    /// the camera is then in the fitted coordinates.
+    #[arg(long, conflicts_with = "no_fit")]
+    pub fit: bool,
+    /// Keep the mesh's own coordinates even without --eye and --target (the default camera
+    /// at 0,0,3.6 looking at the origin).
+    #[arg(long)]
+    pub no_fit: bool,
     /// A built-in scene: cube, sphere, icosphere, torus, plane, table, teapot, bench.
     #[arg(long, value_name = "NAME")]
     pub scene: Option<String>,
     /// Image width in pixels (1–16384).
-    #[arg(long, value_name = "W")]
+    #[arg(long, value_name = "W", value_parser = parse_u32)]
     pub width: u32,
     /// Image height in pixels (1–16384).
-    #[arg(long, value_name = "H")]
+    #[arg(long, value_name = "H", value_parser = parse_u32)]
     pub height: u32,
     /// Where lighting happens.
     #[arg(long, value_enum, default_value = "phong")]
@@ -161,6 +181,17 @@ pub enum ShadingArg {
     Phong,
 }
 
+impl RenderArgs {
+    /// Whether `--mesh` is centred and scaled to extent 2: by --fit or --no-fit when given,
+    /// else exactly when no camera position (--eye, --target) is given.
+    pub fn fits_mesh(&self) -> bool {
+        if self.fit || self.no_fit {
+            return self.fit;
+        }
+        self.camera.eye.is_none() && self.camera.target.is_none()
+    }
+}
+
 /// `cg-workbench trace vertex`.
 #[derive(Debug, Args)]
 pub struct VertexArgs {
@@ -183,20 +214,20 @@ pub struct BenchArgs {
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
     /// Frame width (1–16384).
-    #[arg(long, default_value_t = 1024)]
+    #[arg(long, default_value_t = 1024, value_parser = parse_u32)]
     pub width: u32,
     /// Frame height (1–16384).
-    #[arg(long, default_value_t = 768)]
+    #[arg(long, default_value_t = 768, value_parser = parse_u32)]
     pub height: u32,
     /// Frames to time (1–10000; all frames of one run cover at most 2^31 pixels and draw at
     /// most 2^31 triangles).
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = 60, value_parser = parse_u64)]
     pub frames: u64,
     /// Distance of the eye from the mesh's centre (above 0.1, at most 1e6).
-    #[arg(long, default_value_t = 3.6, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 3.6, value_parser = parse_real, allow_hyphen_values = true)]
     pub distance: f64,
     /// Worker threads (0: one per core; at most 256).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = parse_usize)]
     pub threads: usize,
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
@@ -228,46 +259,8 @@ pub enum BenchFormat {
     Json,
 }
 
-/// Parses `X,Y,Z` as three finite numbers.
-pub fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        return Err(format!(
-            "expected 3 comma-separated numbers, got {}",
-            parts.len()
-        ));
-    }
-    let mut out = [0.0; 3];
-    for (o, p) in out.iter_mut().zip(&parts) {
-        let v: f64 = p.parse().map_err(|_| format!("'{p}' is not a number"))?;
-        if !v.is_finite() {
-            return Err(format!("'{p}' is not a finite number"));
-        }
-        *o = v;
-    }
-    Ok(out)
-}
-
-/// Parses `W,H` as two whole numbers.
-pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    if parts.len() != 2 {
-        return Err(format!(
-            "expected W,H as 2 comma-separated whole numbers, got {}",
-            parts.len()
-        ));
-    }
-    let mut out = [0u32; 2];
-    for (o, p) in out.iter_mut().zip(&parts) {
-        *o = p
-            .parse()
-            .map_err(|_| format!("'{p}' is not a whole number of pixels"))?;
-    }
-    Ok(out)
-}
-
 /// Reads a mesh file: OBJ (with the MTL files it names, beside it) or OFF. Every file is
-/// read with a size limit and only when it is a regular file (see [`crate::cli_input`]).
+/// read with a size limit and only when it is a regular file (see [`super::input`]).
 pub fn load_mesh(path: &Path) -> Result<Mesh, Failure> {
     let ext = path
         .extension()
@@ -350,7 +343,7 @@ fn framebuffer(width: u32, height: u32) -> Result<Framebuffer, Failure> {
                 bytes >> 20
             ),
         ),
-        other => Failure::Input(other.to_string()),
+        other => Failure::core(other.message()),
     })
 }
 
@@ -383,13 +376,26 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     let scene = match (&a.mesh, &a.scene) {
         (Some(path), _) => {
             let mesh = load_mesh(path)?;
-            let fit = mesh.fit_to_extent_2();
-            cg_core::render::Scene::single(mesh, fit, scene::default_light())
+            let world_from_model = if a.fits_mesh() {
+                mesh.fit_to_extent_2()
+            } else {
+                DMat4::IDENTITY
+            };
+            cg_core::render::Scene::single(mesh, world_from_model, scene::default_light())
         }
-        (None, Some(name)) => {
-            scene::preset_scene(name).map_err(|e| Failure::Input(e.to_string()))?
+        (None, Some(_)) if a.fit || a.no_fit => {
+            return Err(Failure::refused(
+                "--fit and --no-fit apply to --mesh only (a --scene has its own coordinates)",
+                "--fit und --no-fit gelten nur für --mesh (eine --scene hat eigene Koordinaten)",
+            ));
         }
-        (None, None) => return Err(Failure::Input("give --mesh FILE or --scene NAME".into())),
+        (None, Some(name)) => scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?,
+        (None, None) => {
+            return Err(Failure::refused(
+                "give --mesh FILE or --scene NAME",
+                "--mesh DATEI oder --scene NAME angeben",
+            ));
+        }
     };
     let settings = RenderSettings {
         shading: match a.shading {
@@ -404,7 +410,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
     };
     Renderer::new(Workers::new(0))
         .render(&scene, &camera, &settings, &mut fb)
-        .map_err(|e| Failure::Input(e.to_string()))?;
+        .map_err(|e| Failure::core(e.message()))?;
     write_png(&a.out, &fb)?;
     Ok(())
 }
@@ -440,7 +446,7 @@ pub fn trace_vertex(a: &VertexArgs) -> Result<Trace, Failure> {
     };
     core_trace_vertex(&input)
         .map(|t| t.trace)
-        .map_err(|e| Failure::Input(e.to_string()))
+        .map_err(|e| Failure::core(e.message()))
 }
 
 /// User plus system CPU time of this process (all threads) from `/proc/self/stat`, where the
@@ -491,8 +497,9 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     // At most MAX_FRAMES, so the timings below are small.
     let frames = a.frames as usize;
     if !(a.distance.is_finite() && a.distance > 0.1) {
-        return Err(Failure::Input(
-            "--distance must be a finite number greater than the near distance 0.1".into(),
+        return Err(Failure::refused(
+            "--distance must be a finite number greater than the near distance 0.1",
+            "--distance muss eine endliche Zahl größer als der near-Abstand 0.1 sein",
         ));
     }
     if a.distance > MAX_DISTANCE {
@@ -531,7 +538,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     // Warm up the scratch buffers, then time.
     bench_scene
         .render(&mut renderer, 0, &mut fb)
-        .map_err(|e| Failure::Input(e.to_string()))?;
+        .map_err(|e| Failure::core(e.message()))?;
     let mut frame_ms = Vec::with_capacity(frames);
     let mut last = None;
     let cpu_start = process_cpu_seconds();
@@ -539,7 +546,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         let t = std::time::Instant::now();
         let frame = bench_scene
             .render(&mut renderer, i, &mut fb)
-            .map_err(|e| Failure::Input(e.to_string()))?;
+            .map_err(|e| Failure::core(e.message()))?;
         frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
         last = Some(frame);
     }

@@ -293,3 +293,32 @@ fn number_errors_name_the_flag_in_the_chosen_language() {
         &["Fehler: --value: 'NaN' ist keine endliche Zahl"],
     );
 }
+
+#[test]
+fn clap_usage_errors_in_german() {
+    german(
+        &["trace", "bresenham", "--frm", "0,0", "--to", "1,1"],
+        &["unbekanntes Argument", "--frm"],
+    );
+    german(
+        &["trace", "bresenham", "--from", "0,0"],
+        &["es fehlen die Argumente", "--to"],
+    );
+    german(
+        &[
+            "trace",
+            "bresenham",
+            "--from",
+            "0,0",
+            "--to",
+            "1,1",
+            "--format",
+            "pdf",
+        ],
+        &["ungültiger Wert 'pdf'", "--format"],
+    );
+    german(
+        &["trace", "bresenhem"],
+        &["unbekannter Unterbefehl 'bresenhem'"],
+    );
+}

@@ -1507,6 +1507,7 @@ mod tests {
     /// Sutherland–Hodgman against NDC in doubles, with the edge's coordinate set exactly after
     /// each intersection (the lesson's snapping pitfall).
     fn sh_f64(poly: &[[f64; 2]]) -> Vec<[f64; 2]> {
+        #[allow(clippy::type_complexity)] // four edge functions, written inline
         let edges: [(fn([f64; 2]) -> f64, usize, f64); 4] = [
             (|p| p[0] + 1.0, 0, -1.0),
             (|p| 1.0 - p[0], 0, 1.0),

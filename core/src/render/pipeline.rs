@@ -2538,7 +2538,7 @@ mod tests {
     use proptest::prelude::*;
 
     /// A triangle from subpixel vertices (ordered so that it has positive area), with a
-    /// bounding box of `bx × by` pixels from the origin, as push_setup orders it.
+    /// bounding box of `bx × by` pixels from the origin, as `push_setup` orders it.
     fn tri(mut q: [(i64, i64); 3], bx: u16, by: u16) -> Option<SetupTri> {
         let area = (q[1].0 - q[0].0) * (q[2].1 - q[0].1) - (q[2].0 - q[0].0) * (q[1].1 - q[0].1);
         if area == 0 {

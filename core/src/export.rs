@@ -206,7 +206,9 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-fn csv_value(v: &Value, decimals: usize) -> String {
+/// A cell as the CSV export writes it: numbers machine-readable, fractions as decimals of six
+/// places, nothing as an empty field.
+pub fn csv_value(v: &Value, decimals: usize) -> String {
     // Numbers stay machine-readable; fractions are written as decimals.
     match v {
         Value::None => String::new(),

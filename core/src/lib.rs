@@ -15,6 +15,7 @@ pub mod rational;
 pub mod render;
 pub mod scanline;
 pub mod trace;
+pub mod trainer;
 pub mod value;
 pub mod wtv;
 
@@ -34,4 +35,5 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     colour::MESSAGES,
     phong::MESSAGES,
     render::MESSAGES,
+    trainer::MESSAGES,
 ];

@@ -9,6 +9,7 @@
 //! number grammar of every flag). `trace` uses `render` for `trace vertex`; `render` does not
 //! use `trace`.
 
+pub mod exam;
 pub mod input;
 pub mod numbers;
 pub mod render;
@@ -71,6 +72,11 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Measure the renderer on the bench scene.
     Bench(render::BenchArgs),
+    /// Write an exercise sheet of seeded tasks (JSON, Markdown or LaTeX), with or without the
+    /// solutions.
+    Exam(exam::ExamArgs),
+    /// Check a student's answers (the exam's JSON with the cells filled in) cell by cell.
+    Check(exam::CheckArgs),
 }
 
 /// Options shared by every trace.
@@ -236,6 +242,8 @@ impl Command {
             Command::Trace(a) => a.output.lang.into(),
             Command::Render(a) => a.lang.into(),
             Command::Bench(a) => a.lang.into(),
+            Command::Exam(a) => a.lang.into(),
+            Command::Check(a) => a.lang.into(),
         }
     }
 }
@@ -246,6 +254,8 @@ pub fn run(command: &Command) -> Result<(), Failure> {
         Command::Trace(args) => run_trace(args),
         Command::Render(args) => render::run_render(args),
         Command::Bench(args) => render::run_bench(args),
+        Command::Exam(args) => exam::run_exam(args),
+        Command::Check(args) => exam::run_check(args),
     }
 }
 

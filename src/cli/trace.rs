@@ -779,3 +779,30 @@ fn scanline_command(a: &ScanlineArgs) -> Result<Trace, Failure> {
         .map(|s| s.trace)
         .map_err(input_error)
 }
+
+/// The command line of a `trace` call, as `exam` writes it into a sheet, run again: the same
+/// parser and the same core as `cg-workbench trace …`. `argv` starts with `"trace"`.
+pub fn replay(argv: &[String]) -> Result<Trace, Failure> {
+    #[derive(Debug, clap::Parser)]
+    #[command(name = "trace")]
+    struct Replay {
+        #[command(subcommand)]
+        algorithm: TraceCommand,
+    }
+    use clap::Parser as _;
+    if argv.first().map(String::as_str) != Some("trace") {
+        return Err(Failure::refused(
+            "the task's command does not start with \"trace\"",
+            "der Befehl der Aufgabe beginnt nicht mit \"trace\"",
+        ));
+    }
+    let parsed = Replay::try_parse_from(argv).map_err(|e| {
+        let text = e.render().to_string();
+        let first = text.lines().next().unwrap_or("").trim().to_string();
+        Failure::refused(
+            format!("the task's command cannot be run: {first}"),
+            format!("der Befehl der Aufgabe lässt sich nicht ausführen: {first}"),
+        )
+    })?;
+    trace_command(&parsed.algorithm)
+}

@@ -26,10 +26,10 @@ pub struct ExamArgs {
     pub topics: String,
     /// The sheet's seed (a non-negative integer). The same arguments give the same sheet, byte
     /// for byte.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub seed: String,
     /// Tasks per topic (1–50) [default: 1].
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_hyphen_values = true)]
     pub count: Option<String>,
     /// How hard the tasks are.
     #[arg(long, value_enum, default_value = "exam")]

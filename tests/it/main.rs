@@ -15,6 +15,7 @@ mod cli_robust;
 mod cli_scanline;
 mod common;
 mod samples;
+mod trainer;
 mod ui;
 mod ui_clip;
 mod ui_clippoly;

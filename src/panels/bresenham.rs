@@ -397,6 +397,16 @@ impl SteppedPanel for BresenhamPanel {
     const ID: PanelId = PanelId::Bresenham;
     const SALT: &'static str = "bresenham";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        match serde_json::from_value(input.clone()) {
+            Ok(i) => {
+                self.input = i;
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     fn input(&self, _lang: Lang) -> Result<BresenhamInput, String> {
         Ok(self.input)
     }

@@ -1079,6 +1079,33 @@ impl SteppedPanel for ClipHomogeneousPanel {
     const ID: PanelId = PanelId::ClipHomogeneous;
     const SALT: &'static str = "clip-homogeneous";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        // The trace's input: `{ "primitive": "point" | "segment" | "triangle",
+        // "vertices": [[x, y, z, w], …], "bits" }`.
+        let exact = super::practice::numbers_as_text(input);
+        let Ok(vertices) = serde_json::from_value::<Vec<Point4>>(exact["vertices"].clone()) else {
+            return false;
+        };
+        let Ok(bits) = serde_json::from_value::<BitOrder>(exact["bits"].clone()) else {
+            return false;
+        };
+        let (kind, count) = match exact["primitive"].as_str() {
+            Some("point") => (PrimitiveKind::Point, 1),
+            Some("segment") => (PrimitiveKind::Segment, 2),
+            Some("triangle") => (PrimitiveKind::Triangle, 3),
+            _ => return false,
+        };
+        if vertices.len() != count {
+            return false;
+        }
+        self.kind = kind;
+        for (slot, v) in self.vertices.iter_mut().zip(vertices) {
+            *slot = v;
+        }
+        self.bits = bits;
+        true
+    }
+
     fn input(&self, _lang: Lang) -> Result<<ClipHomogeneousAlgo as Algorithm>::Input, String> {
         Ok(self.input())
     }

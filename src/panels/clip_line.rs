@@ -629,6 +629,16 @@ impl SteppedPanel for ClipLinePanel {
     const ID: PanelId = PanelId::ClipLine;
     const SALT: &'static str = "clip-line";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        match serde_json::from_value(super::practice::numbers_as_text(input)) {
+            Ok(i) => {
+                self.input = i;
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
         Ok(self.input)
     }

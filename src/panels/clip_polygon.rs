@@ -1459,6 +1459,26 @@ impl SteppedPanel for ClipPolygonPanel {
     const ID: PanelId = PanelId::ClipPolygon;
     const SALT: &'static str = "clip-polygon";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        let Ok(i) =
+            serde_json::from_value::<PolygonClipInput>(super::practice::numbers_as_text(input))
+        else {
+            return false;
+        };
+        self.subject = i.subject;
+        match i.clip {
+            ClipRegion::Window(w) => {
+                self.kind = ClipKind::Window;
+                self.window = w;
+            }
+            ClipRegion::Convex(p) => {
+                self.kind = ClipKind::Convex;
+                self.clip_polygon = p;
+            }
+        }
+        true
+    }
+
     fn input(&self, _lang: Lang) -> Result<<ClipPolygonAlgo as Algorithm>::Input, String> {
         Ok(self.input())
     }

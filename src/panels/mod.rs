@@ -10,6 +10,7 @@ pub mod clip_polygon;
 pub mod colour;
 pub mod phong;
 pub mod pipeline;
+pub mod practice;
 pub mod scanline;
 pub mod shell;
 pub mod wtv;

@@ -1764,6 +1764,16 @@ impl SteppedPanel for PhongPanel {
     const ID: PanelId = PanelId::Phong;
     const SALT: &'static str = "phong";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        match serde_json::from_value(input.clone()) {
+            Ok(i) => {
+                self.input = i;
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     fn input(&self, _lang: Lang) -> Result<<PhongAlgo as Algorithm>::Input, String> {
         Ok(self.input.clone())
     }

@@ -1648,6 +1648,19 @@ impl SteppedPanel for ScanlinePanel {
     const ID: PanelId = PanelId::Scanline;
     const SALT: &'static str = "scanline";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        let Ok(i) = serde_json::from_value::<cg_core::scanline::ScanlineInput>(input.clone())
+        else {
+            return false;
+        };
+        self.vertices = i.vertices;
+        self.rule = i.rule;
+        self.removal = i.removal;
+        self.gouraud = false;
+        self.closed = true;
+        true
+    }
+
     fn input(&self, lang: Lang) -> Result<ScanlineInput, String> {
         if !self.closed {
             return Err(format!(

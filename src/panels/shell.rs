@@ -134,6 +134,8 @@ pub struct Shell<A: Algorithm> {
     /// Where the canvas was last shown.
     #[serde(skip)]
     pub last_view: Option<CanvasView>,
+    /// Practising: the task, the student's cells and the progress.
+    pub practice: super::practice::Practice,
 }
 
 impl<A: Algorithm> Default for Shell<A> {
@@ -144,6 +146,7 @@ impl<A: Algorithm> Default for Shell<A> {
             canvas: CanvasTexture::default(),
             pending_step: None,
             last_view: None,
+            practice: super::practice::Practice::default(),
         }
     }
 }
@@ -182,6 +185,12 @@ pub trait SteppedPanel {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: Env);
     /// Fills the canvas region for `step`.
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env);
+    /// Sets the panel's input to a practice task's (the `input` of the task's trace);
+    /// `false` when the panel cannot take it.
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        let _ = input;
+        false
+    }
 
     /// Refreshes the run for the current input; the reason when there is nothing to run.
     fn refresh(&mut self, lang: Lang) -> Result<(), String> {
@@ -225,6 +234,38 @@ impl<P: SteppedPanel> Panel for P {
 /// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
 /// asked for (a new input starts at step 0, a drag shows its own step).
 fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
+    let topic = super::practice::topic_of(P::ID);
+    if let Some(topic) = topic {
+        let request = egui::Panel::top(format!("{}-practice", P::SALT))
+            .show(ui, |ui| {
+                ui.add_space(3.0);
+                let r = panel.shell_mut().practice.bar_ui(ui, topic, env.lang);
+                ui.add_space(2.0);
+                r
+            })
+            .inner;
+        if let super::practice::Request::Load(input) = request
+            && !panel.load_task(&input)
+        {
+            panel.shell_mut().practice.refuse(env.lang.pick(
+                "this panel cannot show the task",
+                "dieses Panel kann die Aufgabe nicht zeigen",
+            ));
+        }
+        let practice = &panel.shell().practice;
+        if practice.on && !practice.argv.is_empty() {
+            let room = ui.available_rect_before_wrap().height();
+            egui::Panel::bottom(format!("{}-practice-sheet", P::SALT))
+                .resizable(true)
+                .default_size((room * 0.34).clamp(120.0, 320.0))
+                .size_range(80.0..=(room * 0.6).max(100.0))
+                .show(ui, |ui| {
+                    ui.add_space(3.0);
+                    panel.shell_mut().practice.sheet_ui(ui, topic, env.lang);
+                });
+        }
+    }
+    let hide_working = !panel.shell().practice.reveals();
     let not_ready = panel.refresh(env.lang).err();
     let run = panel.shell().memo.result().map(|r| match r {
         Ok(r) => Ok(Arc::clone(r)),
@@ -232,6 +273,8 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
     });
     let (trace, error) = match (&run, &not_ready) {
         (_, Some(why)) => (None, Some(why.as_str())),
+        // While practising, the trace's working stays hidden until the solution is shown.
+        (Some(Ok(_)), None) if hide_working => (None, None),
         (Some(Ok(r)), None) => (Some(P::Algo::trace(r)), None),
         (Some(Err(e)), None) => (None, Some(e.as_str())),
         (None, None) => (None, None),

@@ -566,6 +566,16 @@ impl SteppedPanel for WtvPanel {
     const ID: PanelId = PanelId::Wtv;
     const SALT: &'static str = "wtv";
 
+    fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        match serde_json::from_value(super::practice::numbers_as_text(input)) {
+            Ok(i) => {
+                self.input = i;
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     fn input(&self, _lang: Lang) -> Result<<WtvAlgo as Algorithm>::Input, String> {
         Ok(self.input.clone())
     }

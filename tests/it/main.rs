@@ -23,5 +23,6 @@ mod ui_colour;
 mod ui_monkey;
 mod ui_phong;
 mod ui_pipeline;
+mod ui_practice;
 mod ui_scanline;
 mod ui_small;

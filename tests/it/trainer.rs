@@ -163,11 +163,13 @@ fn equal_forms_are_accepted_in_a_real_task() {
     assert!(w.explanation.contains("you wrote 1"), "{}", w.explanation);
 }
 
+#[allow(clippy::unwrap_used)] // a test helper: a missing flag is a failed test
 fn flag<'a>(argv: &'a [String], name: &str) -> &'a str {
     let i = argv.iter().position(|a| a == name).unwrap();
     &argv[i + 1]
 }
 
+#[allow(clippy::unwrap_used)] // a test helper
 fn ints(s: &str) -> Vec<i64> {
     s.split([',', ' ']).map(|p| p.parse().unwrap()).collect()
 }

@@ -1,0 +1,157 @@
+//! Practising in the panels: a seeded task, a wrong cell typed, checked and explained;
+//! snapshots of the Bresenham and scanline panels practising.
+
+use cg_core::Lang;
+use cg_workbench::WorkbenchApp;
+use cg_workbench::panels::PanelId;
+use egui_kittest::kittest::Queryable as _;
+
+use crate::common::harness;
+
+fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
+    let mut app = WorkbenchApp::default();
+    app.settings.lang = lang;
+    app.settings.panel = panel;
+    app
+}
+
+#[test]
+fn bresenham_practice_marks_the_first_wrong_cell() {
+    let mut h = harness(app(Lang::En, PanelId::Bresenham));
+    h.get_by_label("Practise").click();
+    h.run_steps(2);
+    h.get_by_label("🎲 New task").click();
+    h.run_steps(3);
+    let task = h.state().panels.bresenham.shell.practice.argv.clone();
+    assert_eq!(task[..2], ["trace".to_string(), "bresenham".to_string()]);
+    // The panel shows the task's line.
+    let input = h.state().panels.bresenham.input;
+    let from = format!("{},{}", input.from[0], input.from[1]);
+    let to = format!("{},{}", input.to[0], input.to[1]);
+    assert!(
+        task.contains(&from) && task.contains(&to),
+        "{task:?} vs {from} {to}"
+    );
+    // The trace's working is hidden: no steps to play before the solution.
+    assert_eq!(h.state().panels.bresenham.shell.player.step, 0);
+
+    // d of row 0 is 2Dy − Dx; type something else there, and the right x of row 1.
+    let trace = cg_workbench::cli::trace::replay(&task).unwrap();
+    let d = trace
+        .table
+        .columns
+        .iter()
+        .position(|c| c.key == "d")
+        .unwrap();
+    let x = trace
+        .table
+        .columns
+        .iter()
+        .position(|c| c.key == "x")
+        .unwrap();
+    let right_d = trace.table.rows[0].cells[d].format(4);
+    let right_x = trace.table.rows[1].cells[x].format(4);
+    let wrong_d = format!("{}", right_d.replace('−', "-").parse::<i64>().unwrap() + 1);
+    {
+        let p = &mut h.state_mut().panels.bresenham.shell.practice;
+        p.answers[0][0][d].clone_from(&wrong_d);
+        p.answers[0][1][x].clone_from(&right_x);
+    }
+    h.run_steps(2);
+    h.get_by_label("✔ Check").click();
+    h.run_steps(3);
+    let explanation = format!("expected {right_d}, you wrote {wrong_d}");
+    assert!(
+        h.query_by_label_contains(&explanation).is_some(),
+        "the first wrong cell is explained: {explanation}"
+    );
+    h.snapshot("practice_bresenham_en");
+
+    // A hint fills the next empty cell; the solution fills all and reveals the working.
+    h.get_by_label("💡 Hint").click();
+    h.run_steps(2);
+    assert_eq!(h.state().panels.bresenham.shell.practice.hints, 1);
+    h.get_by_label("Solution").click();
+    h.run_steps(3);
+    let p = &h.state().panels.bresenham.shell.practice;
+    assert!(p.solution_shown);
+    assert_eq!(p.answers[0][0][d], right_d.replace('−', "-"));
+    assert_eq!(p.progress.tried, 1);
+    assert_eq!(p.progress.solved_clean, 0);
+}
+
+#[test]
+fn scanline_practice_in_german_counts_a_clean_solve() {
+    let mut h = harness(app(Lang::De, PanelId::Scanline));
+    h.get_by_label("Üben").click();
+    h.run_steps(2);
+    h.get_by_label("🎲 Neue Aufgabe").click();
+    h.run_steps(3);
+    let task = h.state().panels.scanline.shell.practice.argv.clone();
+    assert_eq!(task[1], "scanline");
+    let trace = cg_workbench::cli::trace::replay(&task).unwrap();
+    let vertices: Vec<[i64; 2]> = serde_json::from_value(trace.input["vertices"].clone()).unwrap();
+    assert_eq!(h.state().panels.scanline.vertices, vertices);
+    // Type the whole solution as a student would (equal forms), then check.
+    {
+        let p = &mut h.state_mut().panels.scanline.shell.practice;
+        let tables = cg_core::trainer::task_tables(cg_core::trainer::Topic::Scanline, &trace);
+        for (t, table) in tables.iter().enumerate() {
+            for (r, row) in table.rows.iter().enumerate() {
+                for (c, v) in row.cells.iter().enumerate() {
+                    p.answers[t][r][c] = cg_core::export::csv_value(v, 4).replace(", ", ",");
+                }
+            }
+        }
+    }
+    h.get_by_label("✔ Prüfen").click();
+    h.run_steps(3);
+    assert!(h.query_by_label_contains("Jede Zelle stimmt").is_some());
+    assert_eq!(
+        h.state()
+            .panels
+            .scanline
+            .shell
+            .practice
+            .progress
+            .solved_clean,
+        1
+    );
+    h.snapshot("practice_scanline_de");
+}
+
+#[test]
+fn every_practice_panel_takes_its_tasks() {
+    use cg_core::trainer::{Difficulty, Topic, task};
+    use cg_workbench::panels::shell::SteppedPanel as _;
+    let mut panels = cg_workbench::panels::Panels::default();
+    for seed in 0..10 {
+        for level in Difficulty::ALL {
+            for topic in Topic::ALL {
+                let t = task(topic, seed, level);
+                let Ok(trace) = cg_workbench::cli::trace::replay(&t.argv) else {
+                    panic!("{:?}", t.argv);
+                };
+                let taken = match topic {
+                    Topic::Bresenham => panels.bresenham.load_task(&trace.input),
+                    Topic::Scanline => panels.scanline.load_task(&trace.input),
+                    Topic::ClipLine => panels.clip_line.load_task(&trace.input),
+                    Topic::ClipPolygon => panels.clip_polygon.load_task(&trace.input),
+                    Topic::ClipHomogeneous => panels.clip_homogeneous.load_task(&trace.input),
+                    Topic::Wtv => panels.wtv.load_task(&trace.input),
+                    Topic::Phong => panels.phong.load_task(&trace.input),
+                    // Colour and vertex tasks are practised on the sheet (no stepped panel).
+                    Topic::Color | Topic::Vertex => true,
+                };
+                assert!(taken, "{:?}", t.argv);
+            }
+        }
+    }
+    // The panel then runs exactly the task's trace.
+    let t = task(Topic::ClipLine, 3, Difficulty::Exam);
+    let trace = cg_workbench::cli::trace::replay(&t.argv).unwrap();
+    assert!(panels.clip_line.load_task(&trace.input));
+    // Its run is the task's trace, cell for cell.
+    let run = cg_core::clip::clip_line(&panels.clip_line.input(Lang::En).unwrap()).unwrap();
+    assert_eq!(run.trace.table, trace.table);
+}

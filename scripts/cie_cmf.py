@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes assets/cie1931_2deg_cmf.csv: the CIE 1931 2° standard observer, 380–780 nm, 1 nm.
+"""Writes core/data/cie1931_2deg_cmf.csv: the CIE 1931 2° standard observer, 380–780 nm, 1 nm.
 
 The numbers are taken unchanged from the colour-science package
 (`colour.MSDS_CMFS["CIE 1931 2 Degree Standard Observer"]`), which carries the CIE 1931 table
@@ -17,7 +17,7 @@ warnings.filterwarnings("ignore")
 import colour  # noqa: E402
 from colour.colorimetry.datasets.cmfs import DATA_CMFS_STANDARD_OBSERVER  # noqa: E402
 
-OUT = pathlib.Path(__file__).resolve().parent.parent / "assets" / "cie1931_2deg_cmf.csv"
+OUT = pathlib.Path(__file__).resolve().parent.parent / "core" / "data" / "cie1931_2deg_cmf.csv"
 
 
 def main() -> None:

@@ -1,6 +1,6 @@
 """Independent reference for the teapot tessellation (core/src/render/teapot.rs).
 
-Reads assets/newell_teapot.txt, evaluates every bicubic patch with de Casteljau's algorithm
+Reads core/data/newell_teapot.txt, evaluates every bicubic patch with de Casteljau's algorithm
 (the Rust code uses the Bernstein form) and prints, in the renderer's y-up frame
 (x, z, -y of the data):
 - the bounding box of the vertices of an n x n grid per patch, for n = 8 and 16;
@@ -17,7 +17,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 def load():
     lines = [
         l.strip()
-        for l in open(os.path.join(HERE, "..", "assets", "newell_teapot.txt"))
+        for l in open(os.path.join(HERE, "..", "core", "data", "newell_teapot.txt"))
         if l.strip() and not l.startswith("#")
     ]
     n = int(lines[0])

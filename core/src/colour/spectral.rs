@@ -1,6 +1,6 @@
 //! The CIE 1931 2° colour matching functions, the spectral locus and gamut tests.
 //!
-//! The table `assets/cie1931_2deg_cmf.csv` (380–780 nm, 1 nm) is compiled in and parsed once.
+//! The table `core/data/cie1931_2deg_cmf.csv` (380–780 nm, 1 nm) is compiled in and parsed once.
 //! Between two rows the functions are interpolated linearly. The chromaticity of a spectral
 //! colour is `x = x̄/(x̄ + ȳ + z̄)`, `y = ȳ/(x̄ + ȳ + z̄)`; its CIE RGB weights are
 //! `(r̄, ḡ, b̄) = rgb_from_xyz · (x̄, ȳ, z̄)`. A negative weight means that no mixture of the
@@ -11,7 +11,7 @@ use super::matrix::{self, Mat3, RgbSpace};
 use serde::Serialize;
 use std::sync::OnceLock;
 
-const CSV: &str = include_str!("../../../assets/cie1931_2deg_cmf.csv");
+const CSV: &str = include_str!("../../data/cie1931_2deg_cmf.csv");
 
 /// First wavelength of the table, nm.
 pub const NM_MIN: f64 = 380.0;

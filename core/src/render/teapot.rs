@@ -8,7 +8,7 @@
 //! along their borders are welded, triangles that collapse at a pole (the lid's knob, the
 //! bottom's centre) are dropped, and the vertex normals are the averaged face normals.
 //!
-//! The data (`assets/newell_teapot.txt`, see `assets/README.md`) has z up; the mesh turns it
+//! The data (`core/data/newell_teapot.txt`, see `core/data/README.md`) has z up; the mesh turns it
 //! into the renderer's frame with y up, `(x, y, z) ↦ (x, z, −y)`, so the spout points along +x.
 //! The teapot is open where Newell left it open: the lid sits loosely in the body, and the
 //! handle and spout are tubes pushed into the body.
@@ -18,7 +18,7 @@ use glam::{DVec3, Vec3};
 use std::collections::HashMap;
 
 /// The data file, compiled in.
-const DATA: &str = include_str!("../../../assets/newell_teapot.txt");
+const DATA: &str = include_str!("../../data/newell_teapot.txt");
 
 /// The most grid cells per patch side of [`Mesh::teapot`].
 pub const MAX_SUBDIVISIONS: u32 = 64;

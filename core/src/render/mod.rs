@@ -5,8 +5,11 @@
 //! - [`scene`]: a scene graph (DAG) walked with a matrix stack.
 //! - [`mesh`]: OBJ + MTL, OFF and procedural meshes; [`solids`]: the colour solids.
 //! - [`teapot`]: Newell's teapot, 32 bicubic Bézier patches tessellated into a mesh.
-//! - [`pipeline`]: vertex stage, homogeneous clipping, divide, viewport, culling, z-buffer
-//!   rasterisation, shading, framebuffer.
+//! - [`pipeline`]: the renderer, [`Renderer::render`] reads as the sequence of its stages, each
+//!   in its own module: `workers` (the threads), `camera`, `light` (lights, the scalar lighting
+//!   and the batch kernel), `vertex` (the vertex stage), `clip` (homogeneous clipping), `setup`
+//!   (divide, viewport, culling, edge functions, attribute planes, binning), `raster`
+//!   (rasterisation, z-buffer), `shade` (the fragment stage) and `framebuffer`.
 //! - [`trace`]: one vertex through every space; one pixel through every test.
 //! - [`overlay`]: wireframe, near-plane cuts and the view volume, for panels to draw.
 //!
@@ -14,14 +17,23 @@
 //! camera give an RGBA8 [`Framebuffer`].
 
 pub mod bench;
+mod camera;
+mod clip;
+mod framebuffer;
+mod light;
 pub mod mesh;
 pub mod overlay;
 pub mod pipeline;
+mod raster;
 pub mod scene;
+mod setup;
+mod shade;
 pub mod solids;
 pub mod teapot;
 pub mod trace;
 pub mod transform;
+mod vertex;
+mod workers;
 
 pub use mesh::{Material, Mesh, MeshError};
 pub use pipeline::{

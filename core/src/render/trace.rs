@@ -11,10 +11,13 @@
 //! front triangle.
 
 use super::pipeline::{
-    self, Camera, ChunkOut, FrameCtx, LightTerms, NO_FACE, Projected, RenderError, RenderSettings,
-    Scene, SetupFate, Shading, Varying,
+    self, Camera, FrameCtx, LightTerms, NO_FACE, RenderError, RenderSettings, Scene, Shading,
+    Varying,
 };
+use super::setup::{self, ChunkOut, SetupFate};
 use super::transform::{self, rows};
+use super::vertex::{self, Projected};
+use super::{light, raster, shade};
 use crate::i18n::Message;
 use crate::trace::{Step, Table, Trace, Value};
 use glam::{DMat4, DVec3, DVec4, Vec3};
@@ -381,7 +384,7 @@ pub fn trace_pixel(
     for (item, it) in scene.items.iter().enumerate() {
         let mesh = &scene.meshes[it.mesh];
         for v in 0..mesh.positions.len() {
-            let (p, a) = pipeline::vertex_stage(&ctx, item, mesh, v);
+            let (p, a) = vertex::vertex_stage(&ctx, item, mesh, v);
             proj[ctx.vertex_base[item] + v] = p;
             vary[ctx.vertex_base[item] + v] = a;
         }
@@ -395,7 +398,7 @@ pub fn trace_pixel(
         for t in 0..scene.meshes[it.mesh].triangles.len() {
             out.reset(1);
             let (fate, clipped) =
-                pipeline::setup_triangle(&ctx, item, t, &proj, &vary, &mut out, u32::MAX);
+                setup::setup_triangle(&ctx, item, t, &proj, &vary, &mut out, u32::MAX);
             if fate == SetupFate::Culled {
                 culled += 1;
             }
@@ -409,7 +412,7 @@ pub fn trace_pixel(
                     continue;
                 }
                 let mut hit = None;
-                pipeline::rasterise(&tri, y..y + 1, |px, _, e, z| {
+                raster::rasterise(&tri, y..y + 1, |px, _, e, z| {
                     if px == x {
                         hit = Some((*e, z));
                     }
@@ -452,7 +455,7 @@ pub fn trace_pixel(
             match settings.shading {
                 Shading::Phong => {
                     let (dx, dy) = tri.offset(x, y);
-                    let (_, w, n) = pipeline::eval_attributes(&keep.planes[0], dx, dy);
+                    let (_, w, n) = setup::eval_attributes(&keep.planes[0], dx, dy);
                     world_normal = Some((w, n));
                 }
                 Shading::Flat => {
@@ -464,12 +467,12 @@ pub fn trace_pixel(
                     let n = (w[1] - w[0]).cross(w[2] - w[0]);
                     let c = (w[0] + w[1] + w[2]) / 3.0;
                     let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
-                    pipeline::light_point(c, n, ctx.eye, mat, &scene.lights, settings, &mut lights);
+                    light::light_point(c, n, ctx.eye, mat, &scene.lights, settings, &mut lights);
                     world_normal = Some((c, n));
                 }
                 _ => {}
             }
-            pipeline::shade_fragment(&ctx, keep, 0, x, y, &mut lights)
+            shade::shade_fragment(&ctx, keep, 0, x, y, &mut lights)
         }
     };
     let win_index = winner.as_ref().map(|(i, _, _)| *i);

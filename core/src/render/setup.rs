@@ -1,0 +1,505 @@
+//! Triangle setup: trivial rejection by outcodes, clipping, the divide, culling, integer edge
+//! functions on the sub-pixel grid with the top-left rule, the attribute planes, and binning
+//! into strips.
+
+// The plane evaluation is forced inline so the scalar and the batch paths compile to the same
+// operations.
+#![allow(clippy::inline_always)]
+
+use super::clip::{ClipVertex, MAX_CLIPPED, clip_polygon};
+use super::framebuffer::to_rgba8;
+use super::light::{NoRecord, light_point};
+use super::pipeline::{ClippedTriangle, FrameCtx, FrameStats, RenderError, STRIP_ROWS, Shading};
+use super::raster::CHUNK_SHIFT;
+use super::vertex::{
+    NON_FINITE, PLANE_NAMES, Projected, RasterVertex, SUBPIXEL, Varying, to_raster,
+};
+use super::workers::Workers;
+use glam::Vec3;
+
+/// An edge function `E(px, py) = a·px + b·py + c` over pixel indices, exact in integers, in
+/// units of (1/256 pixel)²; `c` includes the top-left bias.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(crate) struct EdgeFn {
+    pub(crate) a: i64,
+    pub(crate) b: i64,
+    pub(crate) c: i64,
+    /// 0 for a top or left edge, −1 otherwise (a sample on the edge is then outside).
+    pub(crate) bias: i64,
+}
+
+impl EdgeFn {
+    /// The edge from `p` to `q`, for a triangle that lies where the function is positive.
+    pub(crate) fn new(p: (i64, i64), q: (i64, i64)) -> Self {
+        let dx = q.0 - p.0;
+        let dy = q.1 - p.1;
+        let top_left = dy < 0 || (dy == 0 && dx > 0);
+        let bias = if top_left { 0 } else { -1 };
+        let s = i64::from(SUBPIXEL);
+        let h = s / 2;
+        // E(p) = dx·(y − p.y) − dy·(x − p.x) at the sample (256·px + 128, 256·py + 128).
+        Self {
+            a: -dy * s,
+            b: dx * s,
+            c: dx * (h - p.1) - dy * (h - p.0) + bias,
+            bias,
+        }
+    }
+
+    #[inline]
+    pub(crate) fn at(&self, px: i64, py: i64) -> i64 {
+        self.a * px + self.b * py + self.c
+    }
+}
+
+/// A triangle ready for the rasteriser.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct SetupTri {
+    /// Edge functions; edge i is opposite vertex i, so `λ_i = (E_i − bias_i)/area`.
+    pub(crate) edges: [EdgeFn; 3],
+    /// Pixel bounding box, inclusive, clamped to the framebuffer.
+    pub(crate) x0: u16,
+    pub(crate) x1: u16,
+    pub(crate) y0: u16,
+    pub(crate) y1: u16,
+    pub(crate) inv_area: f32,
+    pub(crate) z0: f32,
+    pub(crate) kz1: f32,
+    pub(crate) kz2: f32,
+    pub(crate) inv_w: [f32; 3],
+    /// The vertices' varyings: below `EXTRA` in the frame's vertex array, else in the chunk's
+    /// extra list (`r − EXTRA`).
+    pub(crate) refs: [u32; 3],
+    /// The scene face.
+    pub(crate) face: u32,
+    /// Global material index.
+    pub(crate) material: u32,
+    /// The flat or unlit colour.
+    pub(crate) flat: [u8; 4],
+    /// Clockwise on screen (a back face; only drawn with culling off).
+    pub(crate) back: bool,
+}
+
+pub(crate) const EXTRA: u32 = 1 << 31;
+
+impl SetupTri {
+    /// The biased edge values at a pixel; the sample is covered when all are `≥ 0`.
+    #[inline]
+    pub(crate) fn edge_values(&self, px: i64, py: i64) -> [i64; 3] {
+        [
+            self.edges[0].at(px, py),
+            self.edges[1].at(px, py),
+            self.edges[2].at(px, py),
+        ]
+    }
+
+    /// Depth at a pixel from its biased edge values (affine on screen).
+    #[inline]
+    pub(crate) fn depth(&self, e: &[i64; 3]) -> f32 {
+        self.z0 + e[1] as f32 * self.kz1 + e[2] as f32 * self.kz2
+    }
+
+    /// The offset of a pixel from the bounding-box corner, for the attribute planes.
+    #[inline]
+    pub(crate) fn offset(&self, px: u32, py: u32) -> (f32, f32) {
+        (
+            (px as i32 - i32::from(self.x0)) as f32,
+            (py as i32 - i32::from(self.y0)) as f32,
+        )
+    }
+
+    /// Screen barycentrics `λ` and perspective-correct weights `μ_i = (λ_i/w_i)/Σ λ_j/w_j`.
+    #[inline]
+    pub(crate) fn weights(&self, e: &[i64; 3]) -> ([f32; 3], [f32; 3]) {
+        let l = [
+            (e[0] - self.edges[0].bias) as f32 * self.inv_area,
+            (e[1] - self.edges[1].bias) as f32 * self.inv_area,
+            (e[2] - self.edges[2].bias) as f32 * self.inv_area,
+        ];
+        let q = [
+            l[0] * self.inv_w[0],
+            l[1] * self.inv_w[1],
+            l[2] * self.inv_w[2],
+        ];
+        let s = q[0] + q[1] + q[2];
+        let k = if s > 0.0 { 1.0 / s } else { 0.0 };
+        (l, [q[0] * k, q[1] * k, q[2] * k])
+    }
+}
+
+/// Affine functions on screen, relative to the triangle's bounding-box corner `(x0, y0)`:
+/// plane 0 is `1/w`, planes 1–3 `world/w` (Phong) or `colour/w` (Gouraud), planes 4–6
+/// `normal/w`. Each is `[a, b_x, b_y]`, evaluated as `(a + b_y·dy) + b_x·dx`.
+pub(crate) type AttrPlanes = [[f32; 3]; 7];
+
+/// Evaluates a plane at offset `(dx, dy)` from the corner.
+#[inline(always)]
+pub(crate) fn eval_plane(p: &[f32; 3], dx: f32, dy: f32) -> f32 {
+    (p[0] + p[2] * dy) + p[1] * dx
+}
+
+/// The perspective-correct values at offset `(dx, dy)`: `(1/w, first, second)` with
+/// `first = (world or colour)`, `second = normal`, each as `(S/w)·(1/(1/w))`.
+#[inline(always)]
+pub(crate) fn eval_attributes(pl: &AttrPlanes, dx: f32, dy: f32) -> (f32, Vec3, Vec3) {
+    let q = eval_plane(&pl[0], dx, dy);
+    let rq = 1.0 / q;
+    let a = Vec3::new(
+        eval_plane(&pl[1], dx, dy) * rq,
+        eval_plane(&pl[2], dx, dy) * rq,
+        eval_plane(&pl[3], dx, dy) * rq,
+    );
+    let b = Vec3::new(
+        eval_plane(&pl[4], dx, dy) * rq,
+        eval_plane(&pl[5], dx, dy) * rq,
+        eval_plane(&pl[6], dx, dy) * rq,
+    );
+    (q, a, b)
+}
+
+/// The output of setting up one chunk of triangles.
+#[derive(Debug, Default)]
+pub(crate) struct ChunkOut {
+    pub(crate) item: usize,
+    pub(crate) start: usize,
+    pub(crate) end: usize,
+    pub(crate) tris: Vec<SetupTri>,
+    /// Attribute planes of each triangle (Gouraud and Phong only), parallel to `tris`.
+    pub(crate) planes: Vec<AttrPlanes>,
+    pub(crate) extra: Vec<Varying>,
+    /// For each strip, the indices into `tris` that touch it, in order.
+    pub(crate) bins: Vec<Vec<u32>>,
+    pub(crate) stats: FrameStats,
+    pub(crate) clipped: Vec<ClippedTriangle>,
+}
+
+impl ChunkOut {
+    pub(crate) fn reset(&mut self, strips: usize) {
+        self.tris.clear();
+        self.planes.clear();
+        self.extra.clear();
+        self.bins.resize_with(strips, Vec::new);
+        for b in &mut self.bins {
+            b.clear();
+        }
+        self.stats = FrameStats::default();
+        self.clipped.clear();
+    }
+}
+
+/// What the pixel trace learns about a triangle while it is set up.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub(crate) enum SetupFate {
+    #[default]
+    Drawn,
+    NonFinite,
+    Outside,
+    Degenerate,
+    Culled,
+}
+
+/// Sets up one triangle (index `t` of the item's mesh): rejection, clipping, divide,
+/// culling, edge functions; pushes the resulting triangles onto `out`. Returns the fate of
+/// the input triangle and whether it was clipped.
+pub(crate) fn setup_triangle(
+    ctx: &FrameCtx<'_>,
+    item: usize,
+    t: usize,
+    proj: &[Projected],
+    vary: &[Varying],
+    out: &mut ChunkOut,
+    strip_rows: u32,
+) -> (SetupFate, bool) {
+    let mesh_index = ctx.scene.items[item].mesh;
+    let mesh = &ctx.scene.meshes[mesh_index];
+    let base = ctx.vertex_base[item];
+    let tri = mesh.triangles[t];
+    let gi = tri.map(|i| base + i as usize);
+    let p = gi.map(|i| &proj[i]);
+    let face = ctx.face_base[item] + t as u32;
+    let material = ctx.material_base[mesh_index] + mesh.face_material.get(t).copied().unwrap_or(0);
+    out.stats.triangles += 1;
+    let or = p[0].outcode | p[1].outcode | p[2].outcode;
+    if or & NON_FINITE != 0 {
+        out.stats.non_finite += 1;
+        return (SetupFate::NonFinite, false);
+    }
+    if p[0].outcode & p[1].outcode & p[2].outcode != 0 {
+        out.stats.outside += 1;
+        return (SetupFate::Outside, false);
+    }
+    let flat = |ctx: &FrameCtx<'_>| -> [u8; 4] {
+        let mat = &ctx.materials[(material as usize).min(ctx.materials.len() - 1)];
+        match ctx.settings.shading {
+            Shading::Flat => {
+                let w = gi.map(|i| vary[i].world);
+                let n = (w[1] - w[0]).cross(w[2] - w[0]);
+                let centroid = (w[0] + w[1] + w[2]) / 3.0;
+                to_rgba8(light_point(
+                    centroid,
+                    n,
+                    ctx.eye,
+                    mat,
+                    &ctx.scene.lights,
+                    &ctx.settings,
+                    &mut NoRecord,
+                ))
+            }
+            _ => to_rgba8(mat.diffuse),
+        }
+    };
+    if or == 0 {
+        let r = p.map(|q| q.raster);
+        let refs = gi.map(|i| i as u32);
+        let vs = gi.map(|i| &vary[i]);
+        let fate = push_setup(ctx, r, vs, refs, face, material, &flat, out, strip_rows);
+        return (fate, false);
+    }
+    // Clip in homogeneous coordinates.
+    out.stats.clipped += 1;
+    let mut poly = [ClipVertex::default(); MAX_CLIPPED];
+    for k in 0..3 {
+        poly[k] = ClipVertex {
+            clip: p[k].clip,
+            vary: vary[gi[k]],
+        };
+    }
+    let n = clip_polygon(&mut poly, 3, or);
+    if ctx.settings.record_clipping && out.clipped.len() < 4096 {
+        out.clipped.push(ClippedTriangle {
+            face,
+            input: [p[0].clip, p[1].clip, p[2].clip],
+            output: poly[..n].iter().map(|v| v.clip).collect(),
+            planes: (0..6)
+                .filter(|k| or & (1 << k) != 0)
+                .map(|k| PLANE_NAMES[k].to_string())
+                .collect(),
+        });
+    }
+    if n < 3 {
+        out.stats.outside += 1;
+        return (SetupFate::Outside, true);
+    }
+    if poly[..n]
+        .iter()
+        .any(|v| v.clip.w.is_nan() || v.clip.w <= 1e-30)
+    {
+        out.stats.degenerate += 1;
+        return (SetupFate::Degenerate, true);
+    }
+    // New vertices go to the chunk's extra list; the polygon is drawn as a fan.
+    let first = out.extra.len() as u32 + EXTRA;
+    let mut raster = [RasterVertex::default(); MAX_CLIPPED];
+    for (r, v) in raster.iter_mut().zip(&poly[..n]) {
+        *r = to_raster(v.clip, ctx.width, ctx.height);
+    }
+    out.extra.extend(poly[..n].iter().map(|v| v.vary));
+    let mut any = SetupFate::Degenerate;
+    let mut culled = 0;
+    let before = out.stats;
+    for j in 1..n - 1 {
+        let refs = [first, first + j as u32, first + j as u32 + 1];
+        match push_setup(
+            ctx,
+            [raster[0], raster[j], raster[j + 1]],
+            [&poly[0].vary, &poly[j].vary, &poly[j + 1].vary],
+            refs,
+            face,
+            material,
+            &flat,
+            out,
+            strip_rows,
+        ) {
+            SetupFate::Drawn => any = SetupFate::Drawn,
+            SetupFate::Culled => culled += 1,
+            _ => {}
+        }
+    }
+    // Count the input triangle once.
+    out.stats.culled = before.culled;
+    out.stats.degenerate = before.degenerate;
+    let fate = match any {
+        SetupFate::Drawn => SetupFate::Drawn,
+        _ if culled > 0 => SetupFate::Culled,
+        _ => SetupFate::Degenerate,
+    };
+    match fate {
+        SetupFate::Culled => out.stats.culled += 1,
+        SetupFate::Degenerate => out.stats.degenerate += 1,
+        _ => {}
+    }
+    (fate, true)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn push_setup(
+    ctx: &FrameCtx<'_>,
+    r: [RasterVertex; 3],
+    vs: [&Varying; 3],
+    refs: [u32; 3],
+    face: u32,
+    material: u32,
+    flat: &dyn Fn(&FrameCtx<'_>) -> [u8; 4],
+    out: &mut ChunkOut,
+    strip_rows: u32,
+) -> SetupFate {
+    let pt = r.map(|v| (i64::from(v.x), i64::from(v.y)));
+    // Twice the signed area on the y-down raster: negative for counter-clockwise in NDC.
+    let area =
+        (pt[1].0 - pt[0].0) * (pt[2].1 - pt[0].1) - (pt[2].0 - pt[0].0) * (pt[1].1 - pt[0].1);
+    if area == 0 {
+        out.stats.degenerate += 1;
+        return SetupFate::Degenerate;
+    }
+    let back = area > 0;
+    if back && ctx.settings.cull_back_faces {
+        out.stats.culled += 1;
+        return SetupFate::Culled;
+    }
+    // Order the vertices so the triangle lies where the edge functions are positive.
+    let (order, area) = if area > 0 {
+        ([0, 1, 2], area)
+    } else {
+        ([0, 2, 1], -area)
+    };
+    let v = order.map(|i| r[i]);
+    let q = order.map(|i| pt[i]);
+    let refs = order.map(|i| refs[i]);
+    let edges = [
+        EdgeFn::new(q[1], q[2]),
+        EdgeFn::new(q[2], q[0]),
+        EdgeFn::new(q[0], q[1]),
+    ];
+    let s = i64::from(SUBPIXEL);
+    let h = s / 2;
+    let min_x = q.iter().map(|p| p.0).min().unwrap_or(0);
+    let max_x = q.iter().map(|p| p.0).max().unwrap_or(0);
+    let min_y = q.iter().map(|p| p.1).min().unwrap_or(0);
+    let max_y = q.iter().map(|p| p.1).max().unwrap_or(0);
+    // Pixels whose centre 256·p + 128 lies in [min, max].
+    let px0 = (min_x - h + s - 1).div_euclid(s).max(0);
+    let px1 = (max_x - h).div_euclid(s).min(i64::from(ctx.width) - 1);
+    let py0 = (min_y - h + s - 1).div_euclid(s).max(0);
+    let py1 = (max_y - h).div_euclid(s).min(i64::from(ctx.height) - 1);
+    if px0 > px1 || py0 > py1 {
+        // Covers no sample centre; not an error, just nothing to draw.
+        out.stats.rasterised += 1;
+        return SetupFate::Drawn;
+    }
+    let inv_area_f64 = 1.0 / area as f64;
+    let tri = SetupTri {
+        edges,
+        x0: px0 as u16,
+        x1: px1 as u16,
+        y0: py0 as u16,
+        y1: py1 as u16,
+        inv_area: inv_area_f64 as f32,
+        z0: v[0].z,
+        kz1: (f64::from(v[1].z - v[0].z) * inv_area_f64) as f32,
+        kz2: (f64::from(v[2].z - v[0].z) * inv_area_f64) as f32,
+        inv_w: v.map(|x| x.inv_w),
+        refs,
+        face,
+        material,
+        flat: flat(ctx),
+        back,
+    };
+    let index = out.tris.len() as u32;
+    match ctx.settings.shading {
+        Shading::Phong | Shading::Gouraud | Shading::VertexColour => {
+            let vs = order.map(|i| vs[i]);
+            let mut pl = [[0f32; 3]; 7];
+            let e0 = tri.edge_values(px0, py0);
+            let lam0: [f64; 3] =
+                std::array::from_fn(|i| (e0[i] - edges[i].bias) as f64 * inv_area_f64);
+            let mut plane = |k: usize, q: [f64; 3]| {
+                let mut p = [0f64; 3];
+                for i in 0..3 {
+                    p[0] += q[i] * lam0[i];
+                    p[1] += q[i] * edges[i].a as f64 * inv_area_f64;
+                    p[2] += q[i] * edges[i].b as f64 * inv_area_f64;
+                }
+                pl[k] = p.map(|x| x as f32);
+            };
+            let iw = v.map(|x| f64::from(x.inv_w));
+            plane(0, iw);
+            let first = |i: usize| {
+                if ctx.settings.shading == Shading::Phong {
+                    vs[i].world
+                } else {
+                    vs[i].colour
+                }
+            };
+            for c in 0..3 {
+                plane(
+                    1 + c,
+                    std::array::from_fn(|i| f64::from(first(i)[c]) * iw[i]),
+                );
+                plane(
+                    4 + c,
+                    std::array::from_fn(|i| f64::from(vs[i].normal[c]) * iw[i]),
+                );
+            }
+            out.planes.push(pl);
+        }
+        _ => {}
+    }
+    out.tris.push(tri);
+    out.stats.rasterised += 1;
+    let (s0, s1) = (py0 as u32 / strip_rows, py1 as u32 / strip_rows);
+    for strip in s0..=s1 {
+        if let Some(bin) = out.bins.get_mut(strip as usize) {
+            bin.push(index);
+        }
+    }
+    SetupFate::Drawn
+}
+
+/// The setup of the frame: the triangles of every draw item in chunks of about 2048 (more for
+/// very large scenes, at most 2^12 chunks), each chunk set up by one worker into `chunks`
+/// (kept from frame to frame for their buffers).
+pub(crate) fn run(
+    ctx: &FrameCtx<'_>,
+    workers: Workers,
+    proj: &[Projected],
+    vary: &[Varying],
+    chunks: &mut Vec<ChunkOut>,
+) -> Result<(), RenderError> {
+    let scene = ctx.scene;
+    let strips = ctx.height.div_ceil(STRIP_ROWS) as usize;
+    let total: usize = scene
+        .items
+        .iter()
+        .map(|it| scene.meshes[it.mesh].triangles.len())
+        .sum();
+    let chunk_size = (total / 2048 + 1).max(2048);
+    let mut n_chunks = 0;
+    for (item, it) in scene.items.iter().enumerate() {
+        let count = scene.meshes[it.mesh].triangles.len();
+        let mut start = 0;
+        while start < count {
+            let end = (start + chunk_size).min(count);
+            if chunks.len() <= n_chunks {
+                chunks.push(ChunkOut::default());
+            }
+            let c = &mut chunks[n_chunks];
+            c.reset(strips);
+            (c.item, c.start, c.end) = (item, start, end);
+            n_chunks += 1;
+            start = end;
+        }
+    }
+    if n_chunks >= (1 << (32 - CHUNK_SHIFT)) {
+        return Err(RenderError::TooLarge);
+    }
+    chunks.truncate(n_chunks.max(1));
+    if n_chunks == 0 {
+        chunks.clear();
+    }
+    workers.for_each(chunks, |c| {
+        for t in c.start..c.end {
+            setup_triangle(ctx, c.item, t, proj, vary, c, STRIP_ROWS);
+        }
+    });
+    Ok(())
+}

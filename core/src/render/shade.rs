@@ -1,0 +1,159 @@
+//! The fragment stage: the colour of a covered pixel (unlit, flat, Gouraud, vertex colours
+//! or Phong), and the shading pass of a strip, which shades each pixel once.
+
+use super::framebuffer::{NO_FACE, Strip, channel32, fill_run, put_run, to_rgba8};
+use super::light::{
+    BACKGROUND_RUN, BATCH, Batch, LANES, NoRecord, PAD, Recorder, RowPlanes, light_batch,
+    light_point,
+};
+use super::pipeline::{FrameCtx, Shading};
+use super::raster::{CHUNK_SHIFT, TRI_MASK};
+use super::setup::{ChunkOut, eval_attributes};
+
+/// Shades one covered pixel `(px, py)` of triangle `ti` of `chunk`.
+#[inline]
+pub(crate) fn shade_fragment<R: Recorder>(
+    ctx: &FrameCtx<'_>,
+    chunk: &ChunkOut,
+    ti: usize,
+    px: u32,
+    py: u32,
+    rec: &mut R,
+) -> [u8; 4] {
+    let tri = &chunk.tris[ti];
+    match ctx.settings.shading {
+        Shading::Unlit | Shading::Flat => tri.flat,
+        Shading::Gouraud | Shading::VertexColour => {
+            let (dx, dy) = tri.offset(px, py);
+            let (_, colour, _) = eval_attributes(&chunk.planes[ti], dx, dy);
+            to_rgba8(colour)
+        }
+        Shading::Phong => {
+            let (dx, dy) = tri.offset(px, py);
+            let (_, world, normal) = eval_attributes(&chunk.planes[ti], dx, dy);
+            let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
+            to_rgba8(light_point(
+                world,
+                normal,
+                ctx.eye,
+                mat,
+                &ctx.scene.lights,
+                &ctx.settings,
+                rec,
+            ))
+        }
+    }
+}
+
+/// The shading pass of strip `s`, after [`depth_pass`](super::raster::depth_pass): every pixel
+/// once, from its front triangle in `ids_buf` (or the background), into the strip's colour and
+/// face buffers.
+pub(crate) fn shade_pass(
+    ctx: &FrameCtx<'_>,
+    chunks: &[ChunkOut],
+    s: &mut Strip<'_>,
+    ids_buf: &[u32],
+) {
+    let width = ctx.width as usize;
+    // Each pixel once, run by run (a run: consecutive pixels of one row with the
+    // same front triangle). Phong lights batches of pixels of one material.
+    let mut covered = 0u64;
+    let phong = ctx.settings.shading == Shading::Phong;
+    let mut batch = Batch::new();
+    let background = [ctx.background; PAD];
+    let flush = |batch: &mut Batch, colour: &mut [u8]| {
+        let mut rgba = [[0u8; 4]; LANES];
+        if batch.n > 0 {
+            let mat = &ctx.materials[(batch.material as usize).min(ctx.materials.len() - 1)];
+            light_batch(batch, ctx.eye, mat, &ctx.scene.lights, &ctx.settings);
+            // Packed as RGBA8 in a loop that vectorises (each channel as `channel` gives it).
+            for (k, px) in rgba[..BATCH].iter_mut().enumerate() {
+                *px = (channel32(batch.out[0][k])
+                    | (channel32(batch.out[1][k]) << 8)
+                    | (channel32(batch.out[2][k]) << 16)
+                    | 0xff00_0000)
+                    .to_le_bytes();
+            }
+        }
+        // The runs in the order they were found, each in whole blocks of PAD pixels: a block
+        // that spills past its run is overwritten by the runs that follow.
+        for &(target, lane, len) in &batch.runs[..batch.n_runs] {
+            let (t, len) = (target as usize, len as usize);
+            if lane == BACKGROUND_RUN {
+                put_run(colour, t, len, |_| &background);
+            } else {
+                let l = lane as usize;
+                put_run(colour, t, len, |o| {
+                    let lanes = &rgba[l + o..l + o + PAD];
+                    lanes.try_into().unwrap_or(&background)
+                });
+            }
+        }
+        batch.n = 0;
+        batch.n_runs = 0;
+    };
+    for py in s.rows.clone() {
+        let base = (py - s.rows.start) as usize * width;
+        let mut px = 0;
+        while px < width {
+            let id = ids_buf[base + px];
+            let run = ids_buf[base + px + 1..base + width]
+                .iter()
+                .position(|&j| j != id)
+                .map_or(width - px, |k| k + 1);
+            let a = base + px;
+            if phong && batch.runs_full() {
+                flush(&mut batch, s.colour);
+            }
+            if id == NO_FACE {
+                if phong {
+                    #[allow(clippy::cast_possible_truncation)]
+                    batch.push_background(a as u32, run);
+                } else {
+                    for c in s.colour[4 * a..4 * (a + run)].chunks_exact_mut(4) {
+                        c.copy_from_slice(&ctx.background);
+                    }
+                }
+                fill_run(s.face, a, run, NO_FACE);
+                px += run;
+                continue;
+            }
+            covered += run as u64;
+            let chunk = &chunks[(id >> CHUNK_SHIFT) as usize];
+            let ti = (id & TRI_MASK) as usize;
+            let tri = &chunk.tris[ti];
+            fill_run(s.face, a, run, tri.face);
+            #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+            let (px32, py32) = (px as u32, py);
+            if phong {
+                if batch.material != tri.material {
+                    flush(&mut batch, s.colour);
+                    batch.material = tri.material;
+                }
+                let (_, dy) = tri.offset(px32, py32);
+                let row = RowPlanes::new(&chunk.planes[ti], dy);
+                #[allow(clippy::cast_possible_wrap)]
+                let dx0 = px32 as i32 - i32::from(tri.x0);
+                let mut done = 0;
+                while done < run {
+                    let take = (run - done).min(batch.room());
+                    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+                    batch.push_run((a + done) as u32, &row, dx0 + done as i32, take);
+                    done += take;
+                    if batch.room() == 0 || batch.runs_full() {
+                        flush(&mut batch, s.colour);
+                    }
+                }
+            } else {
+                for k in 0..run {
+                    #[allow(clippy::cast_possible_truncation)]
+                    let c = shade_fragment(ctx, chunk, ti, px32 + k as u32, py32, &mut NoRecord);
+                    s.colour[4 * (a + k)..4 * (a + k) + 4].copy_from_slice(&c);
+                }
+            }
+            px += run;
+        }
+    }
+    flush(&mut batch, s.colour);
+    s.stats.covered_pixels = covered;
+}

@@ -1,0 +1,180 @@
+//! The vertex stage: every vertex once, from model coordinates to clip coordinates, its
+//! outcode against the six clipping planes, and (inside) the divide and window-to-viewport to
+//! a snapped raster position; the varyings in world coordinates.
+
+use super::light::{NoRecord, light_point};
+use super::mesh::Mesh;
+use super::pipeline::{FrameCtx, Shading};
+use super::workers::Workers;
+use glam::{Vec3, Vec4};
+use serde::{Deserialize, Serialize};
+
+/// Sub-pixel precision: vertices are snapped to `1/SUBPIXEL` of a pixel.
+pub const SUBPIXEL: i32 = 256;
+
+/// A vertex after the vertex stage: clip coordinates, its outcode, and (when inside) its
+/// snapped raster position.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Projected {
+    pub(crate) clip: Vec4,
+    /// Bit k set when plane k (`w+x, w−x, w+y, w−y, w+z, w−z`) is negative; bit 6: non-finite.
+    pub(crate) outcode: u8,
+    pub(crate) raster: RasterVertex,
+}
+
+/// A vertex on screen: snapped position (1/256 pixel), depth in [0, 1] and `1/w`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct RasterVertex {
+    pub(crate) x: i32,
+    pub(crate) y: i32,
+    pub(crate) z: f32,
+    pub(crate) inv_w: f32,
+}
+
+/// The values interpolated across a triangle.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Varying {
+    /// Position in world coordinates.
+    pub world: Vec3,
+    /// Normal in world coordinates (unit at the vertices).
+    pub normal: Vec3,
+    /// Colour from per-vertex lighting (Gouraud) or the material's `k_d`.
+    pub colour: Vec3,
+}
+
+pub(crate) const NON_FINITE: u8 = 1 << 6;
+
+/// The names of the clipping planes, in outcode bit order.
+pub const PLANE_NAMES: [&str; 6] = ["w+x", "w−x", "w+y", "w−y", "w+z", "w−z"];
+
+#[inline]
+pub(crate) fn plane_distances(c: Vec4) -> [f32; 6] {
+    [
+        c.w + c.x,
+        c.w - c.x,
+        c.w + c.y,
+        c.w - c.y,
+        c.w + c.z,
+        c.w - c.z,
+    ]
+}
+
+#[inline]
+pub(crate) fn outcode(c: Vec4) -> u8 {
+    if !c.is_finite() {
+        return NON_FINITE;
+    }
+    let d = plane_distances(c);
+    let mut code = 0u8;
+    for (k, dk) in d.iter().enumerate() {
+        if *dk < 0.0 {
+            code |= 1 << k;
+        }
+    }
+    code
+}
+
+/// The divide and window-to-viewport of a clip-space point inside the frustum.
+#[inline]
+pub(crate) fn to_raster(c: Vec4, width: u32, height: u32) -> RasterVertex {
+    let inv_w = 1.0 / c.w;
+    let ndc = c.truncate() * inv_w;
+    let xr = (ndc.x + 1.0) * 0.5 * width as f32;
+    let yr = (1.0 - ndc.y) * 0.5 * height as f32;
+    let s = SUBPIXEL as f32;
+    // Clipping keeps points inside; the clamp only guards rounding at the border.
+    let lim_x = (width as f32 + 1.0) * s;
+    let lim_y = (height as f32 + 1.0) * s;
+    RasterVertex {
+        x: (xr * s).round().clamp(-s, lim_x) as i32,
+        y: (yr * s).round().clamp(-s, lim_y) as i32,
+        z: ((ndc.z + 1.0) * 0.5).clamp(0.0, 1.0),
+        inv_w,
+    }
+}
+
+/// The vertex stage of one vertex.
+#[inline]
+pub(crate) fn vertex_stage(
+    ctx: &FrameCtx<'_>,
+    item: usize,
+    mesh: &Mesh,
+    v: usize,
+) -> (Projected, Varying) {
+    let m = &ctx.items[item];
+    let p = mesh.positions[v];
+    let clip = m.clip_from_model * p.extend(1.0);
+    let world = m.world_from_model.transform_point3(p);
+    let normal = (m.normal * mesh.normals[v]).normalize_or_zero();
+    let code = outcode(clip);
+    let raster = if code == 0 {
+        to_raster(clip, ctx.width, ctx.height)
+    } else {
+        RasterVertex::default()
+    };
+    let mat_local = mesh.vertex_material.get(v).copied().unwrap_or(0);
+    let mat = ctx.material(ctx.scene.items[item].mesh, mat_local);
+    let colour = if ctx.settings.shading == Shading::VertexColour {
+        mesh.colours.get(v).copied().unwrap_or(mat.diffuse)
+    } else if ctx.settings.shading == Shading::Gouraud {
+        light_point(
+            world,
+            normal,
+            ctx.eye,
+            mat,
+            &ctx.scene.lights,
+            &ctx.settings,
+            &mut NoRecord,
+        )
+    } else {
+        mat.diffuse
+    };
+    (
+        Projected {
+            clip,
+            outcode: code,
+            raster,
+        },
+        Varying {
+            world,
+            normal,
+            colour,
+        },
+    )
+}
+
+/// The vertex stage of the frame: every vertex of every draw item once, in tasks of 8192
+/// vertices, into `proj` and `vary` (one entry per vertex, items one after another).
+pub(crate) fn run(
+    ctx: &FrameCtx<'_>,
+    workers: Workers,
+    proj: &mut Vec<Projected>,
+    vary: &mut Vec<Varying>,
+) {
+    let scene = ctx.scene;
+    let nv = ctx.vertex_base.last().copied().unwrap_or(0);
+    proj.resize(nv, Projected::default());
+    vary.resize(nv, Varying::default());
+    let mut tasks = Vec::new();
+    let mut proj: &mut [Projected] = proj;
+    let mut vary: &mut [Varying] = vary;
+    for (item, it) in scene.items.iter().enumerate() {
+        let count = scene.meshes[it.mesh].positions.len();
+        let mut start = 0;
+        while start < count {
+            let len = (count - start).min(8192);
+            let (p, prest) = std::mem::take(&mut proj).split_at_mut(len);
+            let (v, vrest) = std::mem::take(&mut vary).split_at_mut(len);
+            proj = prest;
+            vary = vrest;
+            tasks.push((item, start, p, v));
+            start += len;
+        }
+    }
+    workers.for_each(&mut tasks, |(item, start, p, v)| {
+        let mesh = &ctx.scene.meshes[ctx.scene.items[*item].mesh];
+        for (k, (po, vo)) in p.iter_mut().zip(v.iter_mut()).enumerate() {
+            (*po, *vo) = vertex_stage(ctx, *item, mesh, *start + k);
+        }
+    });
+}

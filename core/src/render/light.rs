@@ -9,7 +9,7 @@
 
 use super::mesh::Material;
 use super::pipeline::{Reflection, RenderSettings};
-use super::setup::AttrPlanes;
+use super::setup::{AttrPlanes, Attributes};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
@@ -264,11 +264,9 @@ pub(crate) struct Batch {
     /// background pixels.
     pub(crate) runs: [(u32, u32, u32); RUNS],
     pub(crate) n_runs: usize,
-    /// The planes' values per lane (`1/w`, position/w, normal/w), with `PAD` spare lanes so
+    /// The planes' values per lane (`1/w`, world/w, normal/w), with `PAD` spare lanes so
     /// that runs are written in whole blocks of `PAD` lanes.
-    pub(crate) q: [f32; LANES],
-    pub(crate) p: [[f32; LANES]; 3],
-    pub(crate) nrm: [[f32; LANES]; 3],
+    pub(crate) lanes: Attributes<[f32; LANES]>,
     pub(crate) out: [[f32; BATCH]; 3],
 }
 
@@ -305,9 +303,11 @@ impl Batch {
             material: u32::MAX,
             runs: [(0, 0, 0); RUNS],
             n_runs: 0,
-            q: [1.0; LANES],
-            p: [[0.0; LANES]; 3],
-            nrm: [[0.0; LANES]; 3],
+            lanes: Attributes {
+                inv_w: [1.0; LANES],
+                world_or_colour: [[0.0; LANES]; 3],
+                normal: [[0.0; LANES]; 3],
+            },
             out: [[0.0; BATCH]; 3],
         }
     }
@@ -336,7 +336,7 @@ impl Batch {
 
     /// Adds `len ≤ room()` consecutive pixels of one triangle on one row, the first at pixel
     /// index `target` and column offset `dx0` from the triangle's corner, given the row part
-    /// `row[c] = a + b_y·dy` of each plane ([`RowPlanes`]). Each lane gets the planes' values
+    /// `a + b_y·dy` of each plane ([`RowPlanes`]). Each lane gets the planes' values
     /// (still divided by w) by the same operations as [`eval_plane`], so the same bits; the
     /// loops run over whole lanes and vectorise.
     #[inline]
@@ -350,13 +350,11 @@ impl Batch {
         // `(dx0 + k) as f32` as the sum of two exact integers in f32: the same value.
         #[allow(clippy::cast_precision_loss)]
         let x0 = dx0 as f32;
-        let [p0, p1, p2] = &mut self.p;
-        let [n0, n1, n2] = &mut self.nrm;
-        let mut planes = [&mut self.q, p0, p1, p2, n0, n1, n2];
+        let mut lanes = self.lanes.each_mut();
+        let (base, bx) = (row.base.each(), row.bx.each());
         for o in (0..len).step_by(PAD) {
             let k = &IOTA[o..o + PAD];
-            for (c, dst) in planes.iter_mut().enumerate() {
-                let (a, b) = (row.base[c], row.bx[c]);
+            for ((dst, &a), &b) in lanes.iter_mut().zip(base).zip(bx) {
                 for (d, &k) in dst[n + o..n + o + PAD].iter_mut().zip(k) {
                     *d = a + b * (x0 + k);
                 }
@@ -370,8 +368,8 @@ impl Batch {
 /// pixels of the triangle on that row, and `b_x`.
 #[derive(Clone, Copy)]
 pub(crate) struct RowPlanes {
-    base: [f32; 7],
-    bx: [f32; 7],
+    base: Attributes<f32>,
+    bx: Attributes<f32>,
 }
 
 impl RowPlanes {
@@ -434,14 +432,17 @@ fn light_batch_body(
     let mut vy = [0f32; BATCH];
     let mut vz = [0f32; BATCH];
     for i in 0..BATCH {
-        let rq = 1.0 / b.q[i];
+        let rq = 1.0 / b.lanes.inv_w[i];
         for c in 0..3 {
-            b.p[c][i] *= rq;
+            b.lanes.world_or_colour[c][i] *= rq;
         }
-        (nx[i], ny[i], nz[i]) = nrm3(b.nrm[0][i] * rq, b.nrm[1][i] * rq, b.nrm[2][i] * rq);
-        (vx[i], vy[i], vz[i]) = nrm3(eye.x - b.p[0][i], eye.y - b.p[1][i], eye.z - b.p[2][i]);
+        let nw = &b.lanes.normal;
+        (nx[i], ny[i], nz[i]) = nrm3(nw[0][i] * rq, nw[1][i] * rq, nw[2][i] * rq);
+        let p = &b.lanes.world_or_colour;
+        (vx[i], vy[i], vz[i]) = nrm3(eye.x - p[0][i], eye.y - p[1][i], eye.z - p[2][i]);
     }
     b.out = [[0.0; BATCH]; 3];
+    let p = &b.lanes.world_or_colour;
     let mut ndl = [0f32; BATCH];
     let mut sd = [0f32; BATCH];
     let mut spot = [1f32; BATCH];
@@ -453,9 +454,9 @@ fn light_batch_body(
             LightKind::Point { position } => {
                 for i in 0..BATCH {
                     (lx[i], ly[i], lz[i]) = nrm3(
-                        position.x - b.p[0][i],
-                        position.y - b.p[1][i],
-                        position.z - b.p[2][i],
+                        position.x - p[0][i],
+                        position.y - p[1][i],
+                        position.z - p[2][i],
                     );
                 }
                 spot = [1.0; BATCH];
@@ -477,9 +478,9 @@ fn light_batch_body(
                 let cc = cutoff.cos();
                 for i in 0..BATCH {
                     (lx[i], ly[i], lz[i]) = nrm3(
-                        position.x - b.p[0][i],
-                        position.y - b.p[1][i],
-                        position.z - b.p[2][i],
+                        position.x - p[0][i],
+                        position.y - p[1][i],
+                        position.z - p[2][i],
                     );
                     let cos = -(d0.x * lx[i] + d0.y * ly[i] + d0.z * lz[i]);
                     spot[i] = spot_factor(cos, cc, exponent);
@@ -601,10 +602,10 @@ mod tests {
         ) {
             let mut b = Batch::new();
             for i in 0..BATCH {
-                b.q[i] = q[i];
+                b.lanes.inv_w[i] = q[i];
                 for c in 0..3 {
-                    b.p[c][i] = pw[i][c];
-                    b.nrm[c][i] = if zero_normal[i] && i % 7 == 0 { 0.0 } else { nw[i][c] };
+                    b.lanes.world_or_colour[c][i] = pw[i][c];
+                    b.lanes.normal[c][i] = if zero_normal[i] && i % 7 == 0 { 0.0 } else { nw[i][c] };
                 }
             }
             let mat = ShadeMaterial {
@@ -619,15 +620,15 @@ mod tests {
                 ..RenderSettings::default()
             };
             let eye = Vec3::new(0.3, 0.5, 3.6);
-            let input = (b.q, b.p, b.nrm);
+            let input = b.lanes;
             light_batch(&mut b, eye, &mat, &lights, &settings);
             let mut base = Batch::new();
-            (base.q, base.p, base.nrm) = input;
+            base.lanes = input;
             light_batch_body(&mut base, eye, &mat, &lights, &settings);
             for i in 0..BATCH {
-                let rq = 1.0 / input.0[i];
-                let p = Vec3::new(input.1[0][i] * rq, input.1[1][i] * rq, input.1[2][i] * rq);
-                let n = Vec3::new(input.2[0][i] * rq, input.2[1][i] * rq, input.2[2][i] * rq);
+                let rq = 1.0 / input.inv_w[i];
+                let p = Vec3::from_array(input.world_or_colour.map(|c| c[i] * rq));
+                let n = Vec3::from_array(input.normal.map(|c| c[i] * rq));
                 let want = light_point(p, n, eye, &mat, &lights, &settings, &mut NoRecord);
                 for c in 0..3 {
                     prop_assert_eq!(b.out[c][i].to_bits(), want[c].to_bits(), "lane {} channel {}", i, c);

@@ -127,34 +127,99 @@ impl SetupTri {
     }
 }
 
-/// Affine functions on screen, relative to the triangle's bounding-box corner `(x0, y0)`:
-/// plane 0 is `1/w`, planes 1–3 `world/w` (Phong) or `colour/w` (Gouraud), planes 4–6
-/// `normal/w`. Each is `[a, b_x, b_y]`, evaluated as `(a + b_y·dy) + b_x·dx`.
-pub(crate) type AttrPlanes = [[f32; 3]; 7];
+/// The attributes interpolated across a triangle: `1/w` and the varyings, which are
+/// interpolated perspective-correctly as `S/w` (with `1/w`, affine on screen).
+///
+/// One struct for every form they take, so that a new varying (texture coordinates) is one
+/// field here and its place in [`Attributes::each`], [`Attributes::each_mut`] and
+/// [`Attributes::from_array`]: the planes of a triangle ([`AttrPlanes`]), their part for one
+/// row ([`RowPlanes`](super::light::RowPlanes)), the lanes of the batch kernel
+/// ([`Batch`](super::light::Batch)) and the values at one pixel ([`eval_attributes`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct Attributes<T> {
+    /// `1/w` (at a pixel: `1/w` itself; the varyings are then divided by it).
+    pub(crate) inv_w: T,
+    /// `world/w` (Phong) or `colour/w` (Gouraud, vertex colours).
+    pub(crate) world_or_colour: [T; 3],
+    /// `normal/w`.
+    pub(crate) normal: [T; 3],
+}
+
+/// The number of scalar attributes (`1/w` first).
+pub(crate) const ATTRIBUTES: usize = 7;
+
+impl<T> Attributes<T> {
+    /// The attributes from the order of [`Attributes::each`].
+    #[inline(always)]
+    pub(crate) fn from_array(a: [T; ATTRIBUTES]) -> Self {
+        let [inv_w, p0, p1, p2, n0, n1, n2] = a;
+        Self {
+            inv_w,
+            world_or_colour: [p0, p1, p2],
+            normal: [n0, n1, n2],
+        }
+    }
+
+    /// Every scalar attribute, `1/w` first.
+    #[inline(always)]
+    pub(crate) fn each(&self) -> [&T; ATTRIBUTES] {
+        let [p0, p1, p2] = &self.world_or_colour;
+        let [n0, n1, n2] = &self.normal;
+        [&self.inv_w, p0, p1, p2, n0, n1, n2]
+    }
+
+    /// Every scalar attribute, `1/w` first, to write.
+    #[inline(always)]
+    pub(crate) fn each_mut(&mut self) -> [&mut T; ATTRIBUTES] {
+        let [p0, p1, p2] = &mut self.world_or_colour;
+        let [n0, n1, n2] = &mut self.normal;
+        [&mut self.inv_w, p0, p1, p2, n0, n1, n2]
+    }
+
+    /// `f` of each attribute.
+    #[inline(always)]
+    pub(crate) fn map<U>(&self, f: impl FnMut(&T) -> U) -> Attributes<U> {
+        Attributes::from_array(self.each().map(f))
+    }
+}
+
+/// An affine function on screen, relative to the triangle's bounding-box corner `(x0, y0)`:
+/// `[a, b_x, b_y]`, evaluated as `(a + b_y·dy) + b_x·dx`.
+pub(crate) type Plane = [f32; 3];
+
+/// The attribute planes of a triangle.
+pub(crate) type AttrPlanes = Attributes<Plane>;
 
 /// Evaluates a plane at offset `(dx, dy)` from the corner.
 #[inline(always)]
-pub(crate) fn eval_plane(p: &[f32; 3], dx: f32, dy: f32) -> f32 {
+pub(crate) fn eval_plane(p: &Plane, dx: f32, dy: f32) -> f32 {
     (p[0] + p[2] * dy) + p[1] * dx
 }
 
-/// The perspective-correct values at offset `(dx, dy)`: `(1/w, first, second)` with
-/// `first = (world or colour)`, `second = normal`, each as `(S/w)·(1/(1/w))`.
+/// The perspective-correct values at offset `(dx, dy)`: `1/w`, and each varying as
+/// `(S/w)·(1/(1/w))`.
 #[inline(always)]
-pub(crate) fn eval_attributes(pl: &AttrPlanes, dx: f32, dy: f32) -> (f32, Vec3, Vec3) {
-    let q = eval_plane(&pl[0], dx, dy);
+pub(crate) fn eval_attributes(pl: &AttrPlanes, dx: f32, dy: f32) -> Attributes<f32> {
+    let q = eval_plane(&pl.inv_w, dx, dy);
     let rq = 1.0 / q;
-    let a = Vec3::new(
-        eval_plane(&pl[1], dx, dy) * rq,
-        eval_plane(&pl[2], dx, dy) * rq,
-        eval_plane(&pl[3], dx, dy) * rq,
-    );
-    let b = Vec3::new(
-        eval_plane(&pl[4], dx, dy) * rq,
-        eval_plane(&pl[5], dx, dy) * rq,
-        eval_plane(&pl[6], dx, dy) * rq,
-    );
-    (q, a, b)
+    let varying = |p: &Plane| eval_plane(p, dx, dy) * rq;
+    Attributes {
+        inv_w: q,
+        world_or_colour: pl.world_or_colour.each_ref().map(varying),
+        normal: pl.normal.each_ref().map(varying),
+    }
+}
+
+impl Attributes<f32> {
+    /// The world position or colour (at a pixel, after [`eval_attributes`]).
+    pub(crate) fn world_or_colour(&self) -> Vec3 {
+        Vec3::from_array(self.world_or_colour)
+    }
+
+    /// The normal (at a pixel, after [`eval_attributes`]).
+    pub(crate) fn normal(&self) -> Vec3 {
+        Vec3::from_array(self.normal)
+    }
 }
 
 /// The output of setting up one chunk of triangles.
@@ -408,39 +473,38 @@ fn push_setup(
     match ctx.settings.shading {
         Shading::Phong | Shading::Gouraud | Shading::VertexColour => {
             let vs = order.map(|i| vs[i]);
-            let mut pl = [[0f32; 3]; 7];
             let e0 = tri.edge_values(px0, py0);
             let lam0: [f64; 3] =
                 std::array::from_fn(|i| (e0[i] - edges[i].bias) as f64 * inv_area_f64);
-            let mut plane = |k: usize, q: [f64; 3]| {
+            // The plane through the values `q` at the three vertices, in f64.
+            let plane = |q: [f64; 3]| -> Plane {
                 let mut p = [0f64; 3];
                 for i in 0..3 {
                     p[0] += q[i] * lam0[i];
                     p[1] += q[i] * edges[i].a as f64 * inv_area_f64;
                     p[2] += q[i] * edges[i].b as f64 * inv_area_f64;
                 }
-                pl[k] = p.map(|x| x as f32);
+                p.map(|x| x as f32)
             };
-            let iw = v.map(|x| f64::from(x.inv_w));
-            plane(0, iw);
-            let first = |i: usize| {
-                if ctx.settings.shading == Shading::Phong {
+            // The attributes over w at each vertex.
+            let at: [Attributes<f64>; 3] = std::array::from_fn(|i| {
+                let iw = f64::from(v[i].inv_w);
+                let first = if ctx.settings.shading == Shading::Phong {
                     vs[i].world
                 } else {
                     vs[i].colour
+                };
+                Attributes {
+                    inv_w: iw,
+                    world_or_colour: first.to_array().map(|x| f64::from(x) * iw),
+                    normal: vs[i].normal.to_array().map(|x| f64::from(x) * iw),
                 }
-            };
-            for c in 0..3 {
-                plane(
-                    1 + c,
-                    std::array::from_fn(|i| f64::from(first(i)[c]) * iw[i]),
-                );
-                plane(
-                    4 + c,
-                    std::array::from_fn(|i| f64::from(vs[i].normal[c]) * iw[i]),
-                );
-            }
-            out.planes.push(pl);
+            });
+            let [a0, a1, a2] = at.each_ref().map(Attributes::each);
+            out.planes
+                .push(Attributes::from_array(std::array::from_fn(|k| {
+                    plane([*a0[k], *a1[k], *a2[k]])
+                })));
         }
         _ => {}
     }

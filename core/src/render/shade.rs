@@ -25,12 +25,13 @@ pub(crate) fn shade_fragment<R: Recorder>(
         Shading::Unlit | Shading::Flat => tri.flat,
         Shading::Gouraud | Shading::VertexColour => {
             let (dx, dy) = tri.offset(px, py);
-            let (_, colour, _) = eval_attributes(&chunk.planes[ti], dx, dy);
+            let colour = eval_attributes(&chunk.planes[ti], dx, dy).world_or_colour();
             to_rgba8(colour)
         }
         Shading::Phong => {
             let (dx, dy) = tri.offset(px, py);
-            let (_, world, normal) = eval_attributes(&chunk.planes[ti], dx, dy);
+            let at = eval_attributes(&chunk.planes[ti], dx, dy);
+            let (world, normal) = (at.world_or_colour(), at.normal());
             let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
             to_rgba8(light_point(
                 world,

@@ -455,8 +455,8 @@ pub fn trace_pixel(
             match settings.shading {
                 Shading::Phong => {
                     let (dx, dy) = tri.offset(x, y);
-                    let (_, w, n) = setup::eval_attributes(&keep.planes[0], dx, dy);
-                    world_normal = Some((w, n));
+                    let at = setup::eval_attributes(&keep.planes[0], dx, dy);
+                    world_normal = Some((at.world_or_colour(), at.normal()));
                 }
                 Shading::Flat => {
                     // Recompute the flat lighting with the recorder to show its terms.

@@ -10,7 +10,6 @@ pub mod colour;
 pub mod export;
 pub mod i18n;
 pub mod phong;
-pub mod phong_scene;
 pub mod rational;
 pub mod render;
 pub mod scanline;
@@ -20,6 +19,8 @@ pub mod wtv;
 
 pub use export::Format;
 pub use i18n::{Lang, Message};
+/// The Phong panel's sphere scene, under its old path.
+pub use phong::scene as phong_scene;
 pub use rational::Rational;
 pub use trace::{Step, Table, Trace, Value};
 

@@ -17,11 +17,16 @@
 mod legs;
 pub mod matrix;
 mod messages;
+mod presets;
+pub mod solids;
 pub mod spectral;
+mod wavelength;
 
 pub use matrix::{Mat3, MatrixChoice, MatrixDirection, RgbSpace};
 pub(crate) use messages::MESSAGES;
+pub use presets::presets;
 pub use spectral::{GamutTest, GamutTriangle, LocusPoint};
+pub use wavelength::{Spectral, spectral_colour};
 
 use crate::i18n::Message;
 use crate::trace::{Step, Table, Trace, Value};
@@ -1017,138 +1022,6 @@ fn summarise(c: &mut Conversion, input: &ColourInput) {
     });
 }
 
-/// A traced spectral colour: wavelength → x̄ȳz̄ → xy and its CIE RGB weights.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Spectral {
-    /// The trace.
-    pub trace: Trace,
-    /// `x̄, ȳ, z̄` at the wavelength.
-    pub cmf: [f64; 3],
-    /// Its chromaticity.
-    pub xy: [f64; 2],
-    /// The CIE RGB weights `(r̄, ḡ, b̄)`.
-    pub cie_rgb: [f64; 3],
-    /// Which weight is negative.
-    pub negative: [bool; 3],
-}
-
-/// Traces the spectral colour of wavelength `nm` (380–780 nm).
-pub fn spectral_colour(nm: f64) -> Result<Spectral, ColourError> {
-    let Some(cmf) = spectral::cmf_at(nm) else {
-        return Err(ColourError::Wavelength(fmt(nm)));
-    };
-    let space = resolve_space(&MatrixChoice::CieRgb)?;
-    let mut t = Tracer::new(serde_json::json!({"nm": nm}));
-    t.trace.algorithm = "colour-spectral".into();
-    t.trace.title = "colour.spectral.title".into();
-    t.block(
-        format!("λ = {} nm", fmt(nm)),
-        &[
-            "colour.code.spectral.0",
-            "colour.code.spectral.1",
-            "colour.code.spectral.2",
-            "colour.code.spectral.3",
-        ],
-    );
-    let lo = nm.floor();
-    t.fact(
-        0,
-        Message::new("colour.msg.spectral.cmf")
-            .arg("nm", nm)
-            .arg("lo", lo)
-            .arg("hi", (lo + 1.0).min(spectral::NM_MAX)),
-        "(x̄, ȳ, z̄)",
-        "table",
-        tuple(&cmf),
-    );
-    let s = t.calc(
-        1,
-        Message::new("colour.msg.xyy.sum"),
-        "s",
-        "{x̄} + {ȳ} + {z̄}",
-        &[("x̄", cmf[0]), ("ȳ", cmf[1]), ("z̄", cmf[2])],
-        cmf[0] + cmf[1] + cmf[2],
-    );
-    let x = t.calc(
-        1,
-        Message::new("colour.msg.xyy.x"),
-        "x",
-        "{x̄}/{s}",
-        &[("x̄", cmf[0]), ("s", s)],
-        cmf[0] / s,
-    );
-    let y = t.calc(
-        1,
-        Message::new("colour.msg.xyy.y"),
-        "y",
-        "{ȳ}/{s}",
-        &[("ȳ", cmf[1]), ("s", s)],
-        cmf[1] / s,
-    );
-    let mat = space.rgb_from_xyz;
-    let mut w = [0.0; 3];
-    for (i, q) in ["r̄", "ḡ", "b̄"].iter().enumerate() {
-        let n = legs::entry_names(i);
-        let args = [
-            (n[0].as_str(), mat[i][0]),
-            (n[1].as_str(), mat[i][1]),
-            (n[2].as_str(), mat[i][2]),
-            ("x̄", cmf[0]),
-            ("ȳ", cmf[1]),
-            ("z̄", cmf[2]),
-        ];
-        w[i] = t.calc(
-            2,
-            Message::new("colour.msg.row").arg("row", (i + 1) as i64),
-            q,
-            &format!(
-                "{{{}}}·{{x̄}} + {{{}}}·{{ȳ}} + {{{}}}·{{z̄}}",
-                n[0], n[1], n[2]
-            ),
-            &args,
-            mat[i][0] * cmf[0] + mat[i][1] * cmf[1] + mat[i][2] * cmf[2],
-        );
-    }
-    let negative = spectral::negative_weights(w);
-    let names: Vec<&str> = ["R", "G", "B"]
-        .iter()
-        .zip(negative)
-        .filter_map(|(n, b)| b.then_some(*n))
-        .collect();
-    if names.is_empty() {
-        t.fact(
-            3,
-            Message::new("colour.msg.spectral.inside"),
-            "RGB",
-            "≥ 0",
-            Value::Bool(true),
-        );
-    } else {
-        t.fact(
-            3,
-            Message::new("colour.msg.spectral.negative").arg("channels", names.join(", ")),
-            "RGB",
-            "< 0",
-            Value::from(names.join(", ")),
-        );
-    }
-    t.trace.result =
-        serde_json::json!({"nm": nm, "cmf": cmf, "xy": [x, y], "cie_rgb": w, "negative": negative});
-    t.trace.summary.push(
-        Message::new("colour.sum.spectral")
-            .arg("nm", nm)
-            .arg("xy", tuple(&[x, y]))
-            .arg("rgb", tuple(&w)),
-    );
-    Ok(Spectral {
-        trace: t.trace,
-        cmf,
-        xy: [x, y],
-        cie_rgb: w,
-        negative,
-    })
-}
-
 /// A step's formula template, its named operands and its value.
 type Operands<'a> = (&'a str, Vec<(&'a str, f64)>, f64);
 
@@ -1180,118 +1053,6 @@ pub fn equation(step: &Step, decimals: usize) -> Option<String> {
     let (template, ops, value) = step_operands(step)?;
     let q = step.data.get("quantity")?.as_str()?;
     Some(legs::equation_with(q, template, &ops, value, decimals))
-}
-
-/// Named example inputs, including the edge cases of the lesson: `(message key, input)`.
-pub fn presets() -> Vec<(&'static str, ColourInput)> {
-    let p = |key, from, to, value: &[f64]| {
-        (
-            key,
-            ColourInput {
-                from,
-                to,
-                value: value.to_vec(),
-                ..ColourInput::default()
-            },
-        )
-    };
-    let with =
-        |(key, input): (&'static str, ColourInput), matrix| (key, ColourInput { matrix, ..input });
-    vec![
-        p(
-            "colour.preset.exam_hls",
-            Model::Rgb,
-            Model::Hls,
-            &[0.8, 0.2, 0.4],
-        ),
-        p(
-            "colour.preset.hls_back",
-            Model::Hls,
-            Model::Rgb,
-            &[210.0, 0.25, 0.8],
-        ),
-        p(
-            "colour.preset.grey",
-            Model::Rgb,
-            Model::Hls,
-            &[0.5, 0.5, 0.5],
-        ),
-        p(
-            "colour.preset.black",
-            Model::Rgb,
-            Model::Hsi,
-            &[0.0, 0.0, 0.0],
-        ),
-        p(
-            "colour.preset.white",
-            Model::Rgb,
-            Model::Cmyk,
-            &[1.0, 1.0, 1.0],
-        ),
-        p(
-            "colour.preset.pure_green",
-            Model::Hls,
-            Model::Rgb,
-            &[120.0, 0.5, 1.0],
-        ),
-        p(
-            "colour.preset.hsv",
-            Model::Rgb,
-            Model::Hsv,
-            &[0.2, 0.6, 0.4],
-        ),
-        p(
-            "colour.preset.hsi",
-            Model::Rgb,
-            Model::Hsi,
-            &[0.8, 0.4, 0.2],
-        ),
-        p(
-            "colour.preset.cmyk",
-            Model::Rgb,
-            Model::Cmyk,
-            &[0.8, 0.4, 0.2],
-        ),
-        p(
-            "colour.preset.white_e",
-            Model::Xyz,
-            Model::Rgb,
-            &[1.0, 1.0, 1.0],
-        ),
-        p(
-            "colour.preset.chain",
-            Model::Hls,
-            Model::Xyy,
-            &[30.0, 0.5, 0.6],
-        ),
-        p(
-            "colour.preset.out_of_gamut",
-            Model::Xyy,
-            Model::Rgb,
-            &[0.0082, 0.5384, 0.3230],
-        ),
-        with(
-            p(
-                "colour.preset.pitfall",
-                Model::Xyz,
-                Model::Rgb,
-                &[1.0, 1.0, 1.0],
-            ),
-            MatrixChoice::Custom {
-                matrix: matrix::PITFALL_RGB_FROM_XYZ,
-                direction: MatrixDirection::XyzToRgb,
-            },
-        ),
-        with(
-            p(
-                "colour.preset.srgb_orange",
-                Model::Rgb,
-                Model::Xyz,
-                &[1.0, 0.5, 0.0],
-            ),
-            MatrixChoice::Srgb,
-        ),
-    ]
 }
 
 #[cfg(test)]

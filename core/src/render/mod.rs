@@ -3,7 +3,8 @@
 //! - [`transform`]: translation, scaling, rotations, the normal matrix, `T_V`, `T_O`, `T_P` and
 //!   OpenGL's glOrtho / glFrustum / gluPerspective.
 //! - [`scene`]: a scene graph (DAG) walked with a matrix stack.
-//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes; [`solids`]: the colour solids.
+//! - [`mesh`]: OBJ + MTL, OFF and procedural meshes (the colour solids are in
+//!   [`crate::colour::solids`]).
 //! - [`teapot`]: Newell's teapot, 32 bicubic Bézier patches tessellated into a mesh.
 //! - [`pipeline`]: the renderer, [`Renderer::render`] reads as the sequence of its stages, each
 //!   in its own module: `workers` (the threads), `camera`, `light` (lights, the scalar lighting
@@ -28,13 +29,14 @@ mod raster;
 pub mod scene;
 mod setup;
 mod shade;
-pub mod solids;
 pub mod teapot;
 pub mod trace;
 pub mod transform;
 mod vertex;
 mod workers;
 
+/// The colour solids, under their old path (they live in [`crate::colour::solids`]).
+pub use crate::colour::solids;
 pub use mesh::{Material, Mesh, MeshError};
 pub use pipeline::{
     Camera, DrawItem, Frame, FrameStats, Framebuffer, Light, LightKind, Projection, Reflection,

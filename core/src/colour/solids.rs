@@ -10,7 +10,7 @@
 //! between the corners of the hue function at multiples of 60°, which are always vertices), so
 //! interpolating the vertex colours reproduces the model's colours.
 
-use super::mesh::{Mesh, MeshError, face_normal};
+use crate::render::mesh::{Mesh, MeshError, face_normal};
 use glam::Vec3;
 
 /// The wedge removed by a cut, in degrees: from the hue `H` counter-clockwise to `H + 90°`.

@@ -430,6 +430,10 @@ fn tokens(s: &str) -> Vec<Token> {
             }
             let w: String = chars[start..i].iter().collect();
             out.push(Token::Word(canonical_word(&w)));
+        } else if matches!(c, '✓' | '✗') {
+            // A tick is a word: "ja", "yes" and "✓" are one answer.
+            out.push(Token::Word(c.to_string()));
+            i += 1;
         } else {
             out.push(Token::Symbol(c));
             i += 1;

@@ -409,14 +409,24 @@ impl WorkbenchApp {
     fn lesson_ui(&mut self, ui: &mut egui::Ui) {
         let lang = self.settings.lang;
         let panel = self.settings.panel;
+        // Practising adds the lesson on how tasks are checked, and opens it.
+        let practising = self.panels.get(panel).practising();
+        let mut tabs: Vec<&'static str> = panel.lessons().to_vec();
+        if practising {
+            if tabs.is_empty() {
+                tabs.push(panel.lesson());
+            }
+            tabs.push("practice");
+        }
         let mut name = match self.lesson_tab {
-            Some((p, n)) if p == panel => n,
+            Some((p, n)) if p == panel && tabs.contains(&n) => n,
+            _ if practising => "practice",
             _ => panel.lesson(),
         };
-        if !panel.lessons().is_empty() {
+        if !tabs.is_empty() {
             ui.add_space(4.0);
             ui.horizontal_wrapped(|ui| {
-                for &n in panel.lessons() {
+                for &n in &tabs {
                     let title = crate::lessons::lesson(n, lang)
                         .and_then(|md| md.lines().next())
                         .map_or(n, |l| l.trim_start_matches("# "));

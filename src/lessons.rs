@@ -27,13 +27,15 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("viewing", Lang::De) => include_str!("../lessons/viewing/de.md"),
         ("shading", Lang::En) => include_str!("../lessons/shading/en.md"),
         ("shading", Lang::De) => include_str!("../lessons/shading/de.md"),
+        ("practice", Lang::En) => include_str!("../lessons/practice/en.md"),
+        ("practice", Lang::De) => include_str!("../lessons/practice/de.md"),
         _ => return None,
     };
     Some(text)
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 11] = [
+pub const LESSONS: [&str; 12] = [
     "bresenham",
     "window-viewport",
     "clipping-lines",
@@ -45,6 +47,7 @@ pub const LESSONS: [&str; 11] = [
     "transformations",
     "viewing",
     "shading",
+    "practice",
 ];
 
 #[cfg(test)]

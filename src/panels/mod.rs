@@ -231,6 +231,10 @@ pub trait Panel {
     fn ui(&mut self, ui: &mut egui::Ui, env: Env);
     /// The canvas as last drawn, PNG-encoded.
     fn canvas_png(&self) -> Option<&[u8]>;
+    /// Whether the panel is practising (the lesson pane then offers "How tasks are checked").
+    fn practising(&self) -> bool {
+        false
+    }
 }
 
 /// The regions of the shared layout a panel fills itself.

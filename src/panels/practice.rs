@@ -61,6 +61,12 @@ pub struct Practice {
     /// Focus this cell next frame.
     #[serde(skip)]
     focus: Option<(usize, usize, usize)>,
+    /// The rows of the main table checked right from the top: the player may show the steps
+    /// up to them.
+    pub solved_rows: usize,
+    /// The trace cut to the solved rows, for the player and the pseudocode.
+    #[serde(skip)]
+    partial: Option<(usize, Arc<Trace>)>,
 }
 
 /// What the practice bar asks of its panel this frame.
@@ -95,6 +101,35 @@ impl Practice {
         self.error = Some(why.to_string());
         self.argv.clear();
         self.trace = None;
+    }
+
+    /// The trace as far as the student has solved it: the steps before the first row not yet
+    /// checked right, the main table's rows above it, no other tables. The whole trace once
+    /// the solution is shown.
+    pub fn visible_trace(&mut self, lang: Lang) -> Option<Arc<Trace>> {
+        let full = self.trace(lang)?;
+        if self.solution_shown {
+            return Some(full);
+        }
+        let k = self.solved_rows;
+        if let Some((rows, t)) = &self.partial
+            && *rows == k
+        {
+            return Some(Arc::clone(t));
+        }
+        let mut t = (*full).clone();
+        t.steps = full
+            .steps
+            .iter()
+            .take_while(|s| s.row.is_none_or(|r| r < k))
+            .cloned()
+            .collect();
+        t.table.rows.truncate(k);
+        t.tables.clear();
+        t.summary.clear();
+        let t = Arc::new(t);
+        self.partial = Some((k, Arc::clone(&t)));
+        Some(t)
     }
 
     /// Whether the trace views may show the task's working (only once the solution is shown).
@@ -141,6 +176,8 @@ impl Practice {
                 self.solution_shown = false;
                 self.checked = None;
                 self.first_wrong = None;
+                self.solved_rows = 0;
+                self.partial = None;
                 self.progress.tried += 1;
                 self.progress.last_seed = Some(self.seed);
                 // The next task: the next seed, unless the student types another.
@@ -207,6 +244,15 @@ impl Practice {
             ((t, r, c), text)
         });
         self.focus = first;
+        // Rows of the main table whose every counted cell is right, from the top.
+        self.solved_rows = verdicts.first().map_or(0, |rows| {
+            rows.iter()
+                .take_while(|row| {
+                    row.iter()
+                        .all(|v| matches!(v, CellVerdict::Given | CellVerdict::Right))
+                })
+                .count()
+        });
         if all_right && self.hints == 0 && !self.solution_shown {
             self.progress.solved_clean += 1;
         }
@@ -429,9 +475,16 @@ impl Practice {
                                         lang.pick("row", "Zeile"),
                                         r + 1
                                     );
+                                    // As wide as the answer needs (an AET list is long).
+                                    let chars =
+                                        cg_core::export::csv_value(&table.rows[r].cells[c], 4)
+                                            .chars()
+                                            .count();
+                                    let width =
+                                        (chars.max(4) as f32 * 8.0 + 12.0).clamp(48.0, 240.0);
                                     let mut edit = egui::TextEdit::singleline(cell)
                                         .id(id)
-                                        .desired_width(78.0)
+                                        .desired_width(width)
                                         .hint_text(if *role == CellRole::Working {
                                             "…"
                                         } else {

@@ -229,6 +229,10 @@ impl<P: SteppedPanel> Panel for P {
     fn canvas_png(&self) -> Option<&[u8]> {
         self.shell().canvas.last_png()
     }
+
+    fn practising(&self) -> bool {
+        self.shell().practice.on
+    }
 }
 
 /// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
@@ -265,7 +269,12 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
                 });
         }
     }
-    let hide_working = !panel.shell().practice.reveals();
+    // While practising, the player and the pseudocode reach as far as the student has solved.
+    let partial = if panel.shell().practice.reveals() {
+        None
+    } else {
+        panel.shell_mut().practice.visible_trace(env.lang)
+    };
     let not_ready = panel.refresh(env.lang).err();
     let run = panel.shell().memo.result().map(|r| match r {
         Ok(r) => Ok(Arc::clone(r)),
@@ -273,8 +282,7 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
     });
     let (trace, error) = match (&run, &not_ready) {
         (_, Some(why)) => (None, Some(why.as_str())),
-        // While practising, the trace's working stays hidden until the solution is shown.
-        (Some(Ok(_)), None) if hide_working => (None, None),
+        (Some(Ok(_)), None) if partial.is_some() => (partial.as_deref(), None),
         (Some(Ok(r)), None) => (Some(P::Algo::trace(r)), None),
         (Some(Err(e)), None) => (None, Some(e.as_str())),
         (None, None) => (None, None),

@@ -18,9 +18,11 @@ fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
 #[test]
 fn bresenham_practice_marks_the_first_wrong_cell() {
     let mut h = harness(app(Lang::En, PanelId::Bresenham));
-    h.get_by_label("Practise").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
     h.run_steps(2);
-    h.get_by_label("🎲 New task").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
     h.run_steps(3);
     let task = h.state().panels.bresenham.shell.practice.argv.clone();
     assert_eq!(task[..2], ["trace".to_string(), "bresenham".to_string()]);
@@ -32,8 +34,18 @@ fn bresenham_practice_marks_the_first_wrong_cell() {
         task.contains(&from) && task.contains(&to),
         "{task:?} vs {from} {to}"
     );
-    // The trace's working is hidden: no steps to play before the solution.
+    // The trace's working is hidden: the player reaches only the set-up before row 0.
     assert_eq!(h.state().panels.bresenham.shell.player.step, 0);
+    let shown = h
+        .state_mut()
+        .panels
+        .bresenham
+        .shell
+        .practice
+        .visible_trace(Lang::En)
+        .unwrap();
+    assert!(shown.table.rows.is_empty());
+    assert!(shown.steps.iter().all(|s| s.row.is_none()));
 
     // d of row 0 is 2Dy − Dx; type something else there, and the right x of row 1.
     let trace = cg_workbench::cli::trace::replay(&task).unwrap();
@@ -58,7 +70,8 @@ fn bresenham_practice_marks_the_first_wrong_cell() {
         p.answers[0][1][x].clone_from(&right_x);
     }
     h.run_steps(2);
-    h.get_by_label("✔ Check").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "✔ Check")
+        .click();
     h.run_steps(3);
     let explanation = format!("expected {right_d}, you wrote {wrong_d}");
     assert!(
@@ -68,10 +81,12 @@ fn bresenham_practice_marks_the_first_wrong_cell() {
     h.snapshot("practice_bresenham_en");
 
     // A hint fills the next empty cell; the solution fills all and reveals the working.
-    h.get_by_label("💡 Hint").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "💡 Hint")
+        .click();
     h.run_steps(2);
     assert_eq!(h.state().panels.bresenham.shell.practice.hints, 1);
-    h.get_by_label("Solution").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Solution")
+        .click();
     h.run_steps(3);
     let p = &h.state().panels.bresenham.shell.practice;
     assert!(p.solution_shown);
@@ -83,9 +98,11 @@ fn bresenham_practice_marks_the_first_wrong_cell() {
 #[test]
 fn scanline_practice_in_german_counts_a_clean_solve() {
     let mut h = harness(app(Lang::De, PanelId::Scanline));
-    h.get_by_label("Üben").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Üben")
+        .click();
     h.run_steps(2);
-    h.get_by_label("🎲 Neue Aufgabe").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 Neue Aufgabe")
+        .click();
     h.run_steps(3);
     let task = h.state().panels.scanline.shell.practice.argv.clone();
     assert_eq!(task[1], "scanline");
@@ -104,7 +121,8 @@ fn scanline_practice_in_german_counts_a_clean_solve() {
             }
         }
     }
-    h.get_by_label("✔ Prüfen").click();
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "✔ Prüfen")
+        .click();
     h.run_steps(3);
     assert!(h.query_by_label_contains("Jede Zelle stimmt").is_some());
     assert_eq!(

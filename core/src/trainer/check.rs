@@ -9,6 +9,7 @@
 //! - angles (hues) modulo 360°, and "undefined" where the hue is undefined (`S = 0`);
 //! - tuples with or without spaces and brackets, components separated by commas (or by
 //!   semicolons, then a decimal comma is allowed inside);
+//! - the edges taken in or removed at a scanline in any order (a set);
 //! - words and labels case-insensitively, in English or German (`E`, `NE`, `in → out`,
 //!   `innen → außen`, `✓`/`ja`/`yes`).
 
@@ -70,9 +71,18 @@ struct Kind {
     angle: bool,
     /// "undefined" is right as well (the hue of a grey).
     undefined_ok: bool,
+    /// A set written as a list: any order (the edges taken in or removed at a scanline).
+    unordered: bool,
 }
 
 fn cell_kind(topic: Topic, table: &Table, row: usize, column: usize) -> Kind {
+    if topic == Topic::Scanline {
+        let key = table.columns.get(column).map_or("", |c| c.key.as_str());
+        return Kind {
+            unordered: table.id == "trace" && matches!(key, "taken_in" | "removed"),
+            ..Kind::default()
+        };
+    }
     if topic != Topic::Color {
         return Kind::default();
     }
@@ -91,6 +101,7 @@ fn cell_kind(topic: Topic, table: &Table, row: usize, column: usize) -> Kind {
     Kind {
         angle,
         undefined_ok: angle && (formula.contains("S = 0") || formula.contains("max = min")),
+        unordered: false,
     }
 }
 
@@ -256,6 +267,21 @@ fn same(expected: &Value, got: &str, places: u32, kind: Kind) -> bool {
     let got = normalise_minus(got.trim());
     if kind.undefined_ok && is_undefined(&got) {
         return true;
+    }
+    if kind.unordered
+        && let Value::Text(t) = expected
+    {
+        let set = |s: &str| {
+            let mut parts: Vec<String> = s
+                .split([',', ';', ' '])
+                .map(str::trim)
+                .filter(|p| !p.is_empty())
+                .map(str::to_string)
+                .collect();
+            parts.sort();
+            parts
+        };
+        return set(t) == set(&got) || (is_dash(t) && is_dash(&got));
     }
     match expected {
         Value::None => is_dash(&got),
@@ -536,7 +562,7 @@ mod tests {
     fn angles_and_undefined_hue() {
         let angle = Kind {
             angle: true,
-            undefined_ok: false,
+            ..Kind::default()
         };
         assert!(same(&Value::Num(330.0), "-30", 3, angle));
         assert!(same(&Value::Num(0.0), "360", 3, angle));
@@ -544,7 +570,15 @@ mod tests {
         let grey = Kind {
             angle: true,
             undefined_ok: true,
+            unordered: false,
         };
+        let set = Kind {
+            unordered: true,
+            ..Kind::default()
+        };
+        assert!(same(&Value::Text("5, 1".into()), "1,5", 0, set));
+        assert!(!same(&Value::Text("5, 1".into()), "1", 0, set));
+        assert!(same(&Value::Text("—".into()), "-", 0, set));
         assert!(same(&Value::Num(0.0), "undefined", 3, grey));
         assert!(same(&Value::Num(0.0), "undefiniert", 3, grey));
     }

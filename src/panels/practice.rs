@@ -531,8 +531,42 @@ impl Practice {
     }
 }
 
-/// The practice frame of a stepped panel: the bar at the top, the sheet at the bottom; the
-/// panel's own views in between.
+/// The practice frame of a panel: the bar at the top and, with a task set, the sheet at the
+/// bottom; the panel's own views go in between. Returns the input of a task just drawn, for
+/// the panel to load.
+pub fn frame_ui(
+    ui: &mut egui::Ui,
+    salt: &str,
+    topic: Topic,
+    lang: Lang,
+    practice: &mut Practice,
+) -> Option<serde_json::Value> {
+    let request = egui::Panel::top(format!("{salt}-practice"))
+        .show(ui, |ui| {
+            ui.add_space(3.0);
+            let r = practice.bar_ui(ui, topic, lang);
+            ui.add_space(2.0);
+            r
+        })
+        .inner;
+    if practice.on && !practice.argv.is_empty() {
+        let room = ui.available_rect_before_wrap().height();
+        egui::Panel::bottom(format!("{salt}-practice-sheet"))
+            .resizable(true)
+            .default_size((room * 0.34).clamp(120.0, 320.0))
+            .size_range(80.0..=(room * 0.6).max(100.0))
+            .show(ui, |ui| {
+                ui.add_space(3.0);
+                practice.sheet_ui(ui, topic, lang);
+            });
+    }
+    match request {
+        Request::Load(input) => Some(input),
+        Request::None => None,
+    }
+}
+
+/// The topic a panel practises.
 pub fn topic_of(id: super::PanelId) -> Option<Topic> {
     use super::PanelId;
     Some(match id {
@@ -543,6 +577,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::ClipHomogeneous => Topic::ClipHomogeneous,
         PanelId::Wtv => Topic::Wtv,
         PanelId::Phong => Topic::Phong,
+        PanelId::Colour => Topic::Color,
         _ => return None,
     })
 }

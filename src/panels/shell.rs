@@ -238,35 +238,21 @@ impl<P: SteppedPanel> Panel for P {
 /// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
 /// asked for (a new input starts at step 0, a drag shows its own step).
 fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
-    let topic = super::practice::topic_of(P::ID);
-    if let Some(topic) = topic {
-        let request = egui::Panel::top(format!("{}-practice", P::SALT))
-            .show(ui, |ui| {
-                ui.add_space(3.0);
-                let r = panel.shell_mut().practice.bar_ui(ui, topic, env.lang);
-                ui.add_space(2.0);
-                r
-            })
-            .inner;
-        if let super::practice::Request::Load(input) = request
+    if let Some(topic) = super::practice::topic_of(P::ID) {
+        let load = super::practice::frame_ui(
+            ui,
+            P::SALT,
+            topic,
+            env.lang,
+            &mut panel.shell_mut().practice,
+        );
+        if let Some(input) = load
             && !panel.load_task(&input)
         {
             panel.shell_mut().practice.refuse(env.lang.pick(
                 "this panel cannot show the task",
                 "dieses Panel kann die Aufgabe nicht zeigen",
             ));
-        }
-        let practice = &panel.shell().practice;
-        if practice.on && !practice.argv.is_empty() {
-            let room = ui.available_rect_before_wrap().height();
-            egui::Panel::bottom(format!("{}-practice-sheet", P::SALT))
-                .resizable(true)
-                .default_size((room * 0.34).clamp(120.0, 320.0))
-                .size_range(80.0..=(room * 0.6).max(100.0))
-                .show(ui, |ui| {
-                    ui.add_space(3.0);
-                    panel.shell_mut().practice.sheet_ui(ui, topic, env.lang);
-                });
         }
     }
     // While practising, the player and the pseudocode reach as far as the student has solved.

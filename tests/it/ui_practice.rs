@@ -173,3 +173,31 @@ fn every_practice_panel_takes_its_tasks() {
     let run = cg_core::clip::clip_line(&panels.clip_line.input(Lang::En).unwrap()).unwrap();
     assert_eq!(run.trace.table, trace.table);
 }
+
+#[test]
+fn colour_practice_and_progress_survive_a_restart() {
+    let mut h = harness(app(Lang::En, PanelId::Colour));
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
+    h.run_steps(3);
+    let argv = h.state().panels.colour.practice.argv.clone();
+    assert_eq!(argv[1], "color");
+    let trace = cg_workbench::cli::trace::replay(&argv).unwrap();
+    // The panel converts the task's colour.
+    let input: cg_core::colour::ColourInput = serde_json::from_value(trace.input.clone()).unwrap();
+    assert_eq!(h.state().panels.colour.input, input);
+    // A typed answer survives a restart, and so does the progress.
+    h.state_mut().panels.colour.practice.answers[0][1][4] = "0.5".into();
+    let text = h.state().state_text();
+    let restored = WorkbenchApp::from_state_text(Some(&text));
+    let p = &restored.panels.colour.practice;
+    assert!(p.on);
+    assert_eq!(p.argv, argv);
+    assert_eq!(p.answers[0][1][4], "0.5");
+    assert_eq!(p.progress.tried, 1);
+    assert_eq!(p.progress.last_seed, Some(0));
+    assert_eq!(p.seed, 1, "the next task is the next seed");
+}

@@ -64,6 +64,8 @@ pub struct ColourPanel {
     pub custom_direction: MatrixDirection,
     /// The step shown.
     pub player: Player,
+    /// Practising: the task, the student's cells and the progress.
+    pub practice: super::practice::Practice,
     #[serde(skip)]
     run: Option<Result<Arc<Conversion>, ColourError>>,
     #[serde(skip)]
@@ -94,6 +96,7 @@ pub struct ColourPanel {
 impl Default for ColourPanel {
     fn default() -> Self {
         Self {
+            practice: super::practice::Practice::default(),
             input: ColourInput::default(),
             view: ColourView::Diagram,
             cone: Cone::Hls,
@@ -1099,9 +1102,32 @@ fn swatch(ui: &mut egui::Ui, colour: Option<[u8; 3]>, size: egui::Vec2) {
     p.rect_stroke(rect, 4.0, stroke, egui::StrokeKind::Inside);
 }
 
+impl ColourPanel {
+    /// Sets the input to a practice task's (the `input` of its trace).
+    fn load_task(&mut self, input: &serde_json::Value, lang: Lang) {
+        match serde_json::from_value::<ColourInput>(input.clone()) {
+            Ok(i) => {
+                if let cg_core::colour::MatrixChoice::Custom { matrix, direction } = i.matrix {
+                    self.custom = matrix;
+                    self.custom_direction = direction;
+                }
+                self.input = i;
+            }
+            Err(_) => self.practice.refuse(lang.pick(
+                "this panel cannot show the task",
+                "dieses Panel kann die Aufgabe nicht zeigen",
+            )),
+        }
+    }
+}
+
 impl Panel for ColourPanel {
     fn id(&self) -> PanelId {
         PanelId::Colour
+    }
+
+    fn practising(&self) -> bool {
+        self.practice.on
     }
 
     fn trace(&self) -> Option<&Trace> {
@@ -1116,6 +1142,12 @@ impl Panel for ColourPanel {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
+        let topic = cg_core::trainer::Topic::Color;
+        if let Some(input) =
+            super::practice::frame_ui(ui, "colour", topic, env.lang, &mut self.practice)
+        {
+            self.load_task(&input, env.lang);
+        }
         self.update();
         if self.shown.as_ref().map(|s| s.0) != Some(env.decimals)
             && let Some(c) = self.run()
@@ -1129,13 +1161,17 @@ impl Panel for ColourPanel {
         let shown = self.shown.take();
         let before = self.input.clone();
         let mut player = std::mem::take(&mut self.player);
-        self.layout_ui(
-            ui,
-            env,
-            shown.as_ref().map(|s| &s.1),
-            error.as_deref(),
-            &mut player,
-        );
+        // While practising, the trace reaches as far as the student has solved.
+        let partial = if self.practice.reveals() {
+            None
+        } else {
+            self.practice.visible_trace(env.lang)
+        };
+        let trace = match &partial {
+            Some(t) => Some(&**t),
+            None => shown.as_ref().map(|s| &s.1),
+        };
+        self.layout_ui(ui, env, trace, error.as_deref(), &mut player);
         if let Some(s) = self.pending_step.take() {
             player.step = s;
             player.playing = false;

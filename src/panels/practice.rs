@@ -578,7 +578,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Wtv => Topic::Wtv,
         PanelId::Phong => Topic::Phong,
         PanelId::Colour => Topic::Color,
-        _ => return None,
+        PanelId::Pipeline => return None,
     })
 }
 

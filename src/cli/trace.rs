@@ -352,8 +352,10 @@ pub struct PhongArgs {
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
     pub normal: [f64; 3],
     /// The light's position L; for a directional light the direction towards the light.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
-    pub light: [f64; 3],
+    /// Repeat the flag for more lights (at most 16): every light has the same kind and the
+    /// same intensities L_a, L_d, L_s.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true, required = true)]
+    pub light: Vec<[f64; 3]>,
     /// The kind of light.
     #[arg(long, value_enum, default_value = "point")]
     pub light_type: LightTypeArg,
@@ -428,45 +430,43 @@ impl PhongArgs {
             ("--spot-exponent", self.spot_exponent.is_some()),
             ("--spot-cutoff", self.spot_cutoff.is_some()),
         ];
-        let kind = match self.light_type {
-            LightTypeArg::Spot => {
-                let (Some(direction), Some(exponent), Some(cutoff_deg)) =
-                    (self.spot_direction, self.spot_exponent, self.spot_cutoff)
-                else {
-                    let missing: Vec<&str> = spot_flags
-                        .iter()
-                        .filter(|(_, given)| !given)
-                        .map(|(name, _)| *name)
-                        .collect();
-                    return Err(Failure::refused(
-                        format!("--light-type spot needs {}", missing.join(", ")),
-                        format!("--light-type spot braucht {}", missing.join(", ")),
-                    ));
-                };
-                LightKind::Spot {
-                    position: v(self.light),
-                    direction: v(direction),
-                    exponent,
-                    cutoff_deg,
-                }
-            }
-            other => {
-                if let Some((name, _)) = spot_flags.iter().find(|(_, given)| *given) {
-                    return Err(Failure::refused(
-                        format!("{name} is only used with --light-type spot"),
-                        format!("{name} gilt nur mit --light-type spot"),
-                    ));
-                }
-                if other == LightTypeArg::Directional {
-                    LightKind::Directional {
-                        direction: v(self.light),
-                    }
-                } else {
-                    LightKind::Point {
-                        position: v(self.light),
+        let kind_at = |p: [f64; 3]| -> Result<LightKind, Failure> {
+            Ok(match self.light_type {
+                LightTypeArg::Spot => {
+                    let (Some(direction), Some(exponent), Some(cutoff_deg)) =
+                        (self.spot_direction, self.spot_exponent, self.spot_cutoff)
+                    else {
+                        let missing: Vec<&str> = spot_flags
+                            .iter()
+                            .filter(|(_, given)| !given)
+                            .map(|(name, _)| *name)
+                            .collect();
+                        return Err(Failure::refused(
+                            format!("--light-type spot needs {}", missing.join(", ")),
+                            format!("--light-type spot braucht {}", missing.join(", ")),
+                        ));
+                    };
+                    LightKind::Spot {
+                        position: v(p),
+                        direction: v(direction),
+                        exponent,
+                        cutoff_deg,
                     }
                 }
-            }
+                other => {
+                    if let Some((name, _)) = spot_flags.iter().find(|(_, given)| *given) {
+                        return Err(Failure::refused(
+                            format!("{name} is only used with --light-type spot"),
+                            format!("{name} gilt nur mit --light-type spot"),
+                        ));
+                    }
+                    if other == LightTypeArg::Directional {
+                        LightKind::Directional { direction: v(p) }
+                    } else {
+                        LightKind::Point { position: v(p) }
+                    }
+                }
+            })
         };
         Ok(PhongInput {
             point: v(self.point),
@@ -478,12 +478,18 @@ impl PhongArgs {
                 specular: self.ks,
                 shininess: self.shininess,
             },
-            lights: vec![Light {
-                kind,
-                ambient: self.la,
-                diffuse: self.ld,
-                specular: self.ls,
-            }],
+            lights: self
+                .light
+                .iter()
+                .map(|p| {
+                    Ok(Light {
+                        kind: kind_at(*p)?,
+                        ambient: self.la,
+                        diffuse: self.ld,
+                        specular: self.ls,
+                    })
+                })
+                .collect::<Result<Vec<_>, Failure>>()?,
             model: match self.model {
                 ModelArg::Phong => Model::Phong,
                 ModelArg::BlinnPhong => Model::BlinnPhong,

@@ -287,3 +287,22 @@ fn missing_flag_is_one_line_and_exit_2() {
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(err.contains("required"), "{err}");
 }
+
+#[test]
+fn two_lights_add_up() {
+    // The grey task with k_d = 0.2 and a second light at (0, 0, 5), by hand: light 1 gives
+    // I_a = 0.1, I_d = 0.2·0.8 = 0.16, I_s = 0.4·0.48² = 0.09216; light 2 has l̂ = n̂ = (0,0,1),
+    // cos Θ = 1, cos α = l̂·r̂_v = 0.6: I_a = 0.1, I_d = 0.2, I_s = 0.4·0.36 = 0.144.
+    // I = 0.2 + 0.36 + 0.23616 = 0.79616.
+    let v = json(&[("--kd", "0.2")], &["--light", "0,0,5"]);
+    let lights = v["result"]["lights"].as_array().expect("lights");
+    assert_eq!(lights.len(), 2);
+    close(&v["result"]["total"], [0.79616; 3]);
+    close(&lights[1]["specular"], [0.144; 3]);
+    // Seventeen lights are refused in one line.
+    let mut many = Vec::new();
+    for _ in 0..16 {
+        many.extend(["--light", "1,0,1"]);
+    }
+    fails(&[], &many, "16");
+}

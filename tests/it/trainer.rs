@@ -283,6 +283,21 @@ fn tasks_vary_over_forty_seeds() {
         let p = ints(flag(&t.argv, "--point"));
         l[2] < p[2]
     }));
+    // Phong: two lights in some exam tasks, never in the same place.
+    let two = (0..40)
+        .map(|s| trainer::task(Topic::Phong, s, Difficulty::Exam))
+        .filter(|t| t.argv.iter().filter(|a| *a == "--light").count() == 2)
+        .inspect(|t| {
+            let at: Vec<&String> = t
+                .argv
+                .windows(2)
+                .filter(|w| w[0] == "--light")
+                .map(|w| &w[1])
+                .collect();
+            assert_ne!(at[0], at[1], "{:?}", t.argv);
+        })
+        .count();
+    assert!(two >= 5, "{two} tasks with two lights");
     // Homogeneous clipping: a segment crossing w = 0 among the tricky tasks.
     assert!((0..40).any(|s| {
         let t = trainer::task(Topic::ClipHomogeneous, s, Difficulty::Tricky);

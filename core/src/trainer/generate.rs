@@ -895,6 +895,21 @@ fn phong(r: &mut Rng, level: Difficulty) -> Generated {
         ),
     };
     let keep = behind && r.chance(1, 2);
+    // A second light in some exam and tricky tasks, always in front of the surface (drawn
+    // last, so the rest of a seed's task stays as it was).
+    let second = (level != Difficulty::WarmUp && r.chance(1, 3)).then(|| {
+        let mut l2 = *r.pick(&PYTHAGOREAN);
+        l2[2] = l2[2].abs();
+        if l2 == l {
+            // A quarter turn about the normal; an axis direction gives way to (2, 1, 2).
+            l2 = [-l2[1], l2[0], l2[2]];
+            if l2 == l {
+                l2 = [2, 1, 2];
+            }
+        }
+        [p[0] + l2[0], p[1] + l2[1], p[2] + l2[2]]
+    });
+    let l2a = second.map(vec3_arg);
     let (pa, na, la_, va) = (
         vec3_arg(p),
         vec3_arg(normal),
@@ -925,6 +940,9 @@ fn phong(r: &mut Rng, level: Difficulty) -> Generated {
         "--ls",
         ld.as_str(),
     ];
+    if let Some(l2) = &l2a {
+        rest.extend(["--light", l2.as_str()]);
+    }
     if keep {
         rest.push("--keep-unlit-specular");
     }
@@ -937,7 +955,16 @@ fn phong(r: &mut Rng, level: Difficulty) -> Generated {
         })
         .arg("p", vec3_text(p))
         .arg("n", vec3_text(normal))
+        .arg(
+            "lights",
+            if second.is_some() {
+                "trainer.q.light2"
+            } else {
+                "trainer.q.light1"
+            },
+        )
         .arg("l", vec3_text(light))
+        .arg("l2", second.map(vec3_text).unwrap_or_default())
         .arg("v", vec3_text(viewer))
         .arg("ka", ka.clone())
         .arg("kd", kd.clone())

@@ -86,13 +86,23 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "trainer.q.phong",
-        "Compute the Phong intensity at P = {p} with the normal n = {n}, a point light at L = {l} and the viewer at V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, exponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. The specular term is dropped where n̂·l̂ ≤ 0.",
-        "Berechnen Sie die Phong-Intensität in P = {p} mit der Normalen n = {n}, einer Punktlichtquelle in L = {l} und dem Beobachterpunkt V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, Reflexionsexponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Wo n̂·l̂ ≤ 0 ist, entfällt der spiegelnde Anteil.",
+        "Compute the Phong intensity at P = {p} with the normal n = {n}, {@lights} and the viewer at V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, exponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. The specular term is dropped where n̂·l̂ ≤ 0.",
+        "Berechnen Sie die Phong-Intensität in P = {p} mit der Normalen n = {n}, {@lights} und dem Beobachterpunkt V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, Reflexionsexponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Wo n̂·l̂ ≤ 0 ist, entfällt der spiegelnde Anteil.",
     ),
     e(
         "trainer.q.phong.keep",
-        "Compute the Phong intensity at P = {p} with the normal n = {n}, a point light at L = {l} and the viewer at V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, exponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Use the formula as written: the specular term stays even where n̂·l̂ ≤ 0.",
-        "Berechnen Sie die Phong-Intensität in P = {p} mit der Normalen n = {n}, einer Punktlichtquelle in L = {l} und dem Beobachterpunkt V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, Reflexionsexponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Rechnen Sie mit der Formel, wie sie dasteht: der spiegelnde Anteil bleibt auch, wo n̂·l̂ ≤ 0 ist.",
+        "Compute the Phong intensity at P = {p} with the normal n = {n}, {@lights} and the viewer at V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, exponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Use the formula as written: the specular term stays even where n̂·l̂ ≤ 0.",
+        "Berechnen Sie die Phong-Intensität in P = {p} mit der Normalen n = {n}, {@lights} und dem Beobachterpunkt V = {v}: k_a = {ka}, k_d = {kd}, k_s = {ks}, Reflexionsexponent n = {shininess}, L_a = {la}, L_d = L_s = {ld}. Rechnen Sie mit der Formel, wie sie dasteht: der spiegelnde Anteil bleibt auch, wo n̂·l̂ ≤ 0 ist.",
+    ),
+    e(
+        "trainer.q.light1",
+        "a point light at L = {l}",
+        "einer Punktlichtquelle in L = {l}",
+    ),
+    e(
+        "trainer.q.light2",
+        "two point lights at L₁ = {l} and L₂ = {l2} (each with these intensities)",
+        "zwei Punktlichtquellen in L₁ = {l} und L₂ = {l2} (jede mit diesen Intensitäten)",
     ),
     e(
         "trainer.q.vertex",

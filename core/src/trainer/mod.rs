@@ -211,7 +211,6 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
     let given_cols: &[&str] = match (topic, index) {
         (Topic::Bresenham, 0) => &["i"],
         (Topic::Scanline, 0) => &["y"],
-        (Topic::Scanline, _) => &["id"],
         (Topic::ClipLine | Topic::ClipPolygon | Topic::ClipHomogeneous, 0) => &["edge", "k"],
         (Topic::Wtv, 0) => &["i", "px", "py"],
         (Topic::Color, _) => &["leg", "quantity", "formula"],
@@ -249,11 +248,11 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
                         (Topic::Vertex | Topic::Color, 0) => r == 0,
                         _ => false,
                     };
-                    if matches!(value, crate::trace::Value::None)
-                        || given_cols.contains(&key)
-                        || given_here
-                        || is_blank(value)
-                    {
+                    // A dash is an answer where the scanline asks which edges come and go
+                    // ("none"); elsewhere an empty cell has nothing to compute.
+                    let nothing = matches!(value, crate::trace::Value::None)
+                        || (is_blank(value) && topic != Topic::Scanline);
+                    if nothing || given_cols.contains(&key) || given_here {
                         CellRole::Given
                     } else if working_cols.contains(&key) {
                         CellRole::Working

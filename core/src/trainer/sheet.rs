@@ -144,11 +144,13 @@ pub fn figure(task: &Task) -> Option<Figure> {
     }
 }
 
-/// The figure as `TikZ` (one unit per centimetre, at most 12 cm wide).
+/// The figure as `TikZ`: at most 10 cm wide and 5 cm high, so that the task's table fits
+/// below it on the same page.
 pub fn tikz(f: &Figure) -> String {
     let [x0, y0, x1, y1] = f.bounds;
     let width = (x1 - x0).max(1) as f64;
-    let scale = (12.0 / width).min(0.8);
+    let height = (y1 - y0).max(1) as f64;
+    let scale = (10.0 / width).min(5.0 / height).min(0.8);
     let mut s = String::new();
     let _ = writeln!(s, "\\begin{{tikzpicture}}[scale={scale:.3}]");
     if f.pixels {
@@ -429,7 +431,7 @@ pub fn latex(sheet: &Sheet, tasks: &[Task], lang: Lang, solutions: bool) -> Stri
     );
     let _ = writeln!(
         s,
-        "\\setlength{{\\parindent}}{{0pt}}\n\\renewcommand{{\\arraystretch}}{{1.6}}"
+        "\\setlength{{\\parindent}}{{0pt}}\n\\renewcommand{{\\arraystretch}}{{1.3}}"
     );
     let _ = writeln!(s, "\\begin{{document}}");
     let _ = writeln!(
@@ -438,6 +440,10 @@ pub fn latex(sheet: &Sheet, tasks: &[Task], lang: Lang, solutions: bool) -> Stri
         tex_escape(&heading(sheet, lang, solutions))
     );
     for (i, t) in sheet.tasks.iter().enumerate() {
+        // One task per page: room to work beside the table.
+        if i > 0 {
+            let _ = writeln!(s, "\\clearpage");
+        }
         let _ = writeln!(
             s,
             "\\subsection*{{{} {} \\texttt{{({})}}}}",
@@ -450,6 +456,8 @@ pub fn latex(sheet: &Sheet, tasks: &[Task], lang: Lang, solutions: bool) -> Stri
             let _ = writeln!(s, "\\begin{{center}}\n{}\\end{{center}}\n", tikz(&f));
         }
         for table in &t.tables {
+            // A title and its table stay together on one page.
+            let _ = writeln!(s, "\\par\\noindent\\begin{{minipage}}{{\\linewidth}}");
             if let Some(title) = table_title(&table.id, lang) {
                 let _ = writeln!(s, "\\textbf{{{}}}\\\\[2pt]", tex_escape(&title));
             }
@@ -475,7 +483,7 @@ pub fn latex(sheet: &Sheet, tasks: &[Task], lang: Lang, solutions: bool) -> Stri
                     .collect();
                 let _ = writeln!(s, "{} \\\\", cells.join(" & "));
             }
-            let _ = writeln!(s, "\\bottomrule\n\\end{{tabular}}}}\n");
+            let _ = writeln!(s, "\\bottomrule\n\\end{{tabular}}}}\n\\end{{minipage}}\n");
         }
         let _ = writeln!(s, "\\bigskip");
     }

@@ -34,12 +34,32 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
                 })
                 .inner_margin(egui::Margin::symmetric(4, 1))
                 .corner_radius(3.0);
-            frame.show(ui, |ui| {
+            let shown = frame.show(ui, |ui| {
                 ui.set_min_width(ui.available_width());
                 ui.label(rich);
             });
+            // The current line comes into view whenever it changes (not only while playing).
+            if is_current && changed(ui, ("pseudocode-line", &trace.algorithm), Some(i)) {
+                shown.response.scroll_to_me(Some(egui::Align::Center));
+            }
         }
     });
+}
+
+/// Whether `value` differs from what it was the last time this was asked for `key` (true the
+/// first time): a view scrolls to its current row or line once per change.
+fn changed<T: Clone + PartialEq + Send + Sync + 'static>(
+    ui: &egui::Ui,
+    key: impl std::hash::Hash + std::fmt::Debug,
+    value: T,
+) -> bool {
+    let id = egui::Id::unique(("trace-view-last", key));
+    let last: Option<T> = ui.data(|d| d.get_temp(id));
+    if last.as_ref() == Some(&value) {
+        return false;
+    }
+    ui.data_mut(|d| d.insert_temp(id, value));
+    true
 }
 
 /// The explanation of the current step, decimals with at most `decimals` places.
@@ -133,6 +153,7 @@ pub fn table_ui_fill(
     let hl = highlight(ui);
     let row_height = ui.text_style_height(&egui::TextStyle::Monospace) + 6.0;
     ui.push_id(&table.id, |ui| {
+        let moved = changed(ui, ("table-row", &table.id, &table.title), current_row);
         let mut builder = TableBuilder::new(ui)
             .striped(true)
             .resizable(false)
@@ -147,7 +168,9 @@ pub fn table_ui_fill(
         } else {
             Column::exact(0.0)
         });
-        if let (true, Some(r)) = (scroll_to_current, current_row) {
+        // While playing, and once whenever the current row changes (End, →, a click, a new
+        // input), the current row is scrolled into view.
+        if let (true, Some(r)) = (scroll_to_current || moved, current_row) {
             builder = builder.scroll_to_row(r, Some(egui::Align::Center));
         }
         builder

@@ -1153,7 +1153,7 @@ impl PipelinePanel {
                 "{}  ({w} × {h})",
                 lang.pick(
                     "Window to viewport, NDC → RC",
-                    "Fenster → Sichtbereich, NDC → RC"
+                    "Window-to-Viewport-Mapping, NDC → RC"
                 )
             ),
             &m.raster_from_ndc,

@@ -68,7 +68,7 @@ impl WtvPanel {
                 }
             });
             ui.horizontal(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Viewport", "Sichtbereich")).strong());
+                ui.label(egui::RichText::new("Viewport").strong());
                 let names = ["x_min", "y_min", "x_max", "y_max"];
                 for (i, n) in names.iter().enumerate() {
                     rational_edit(
@@ -444,11 +444,11 @@ fn draw(
     let title = match input.y_axis {
         YAxis::Up => lang.pick(
             "Viewport (device, y up)",
-            "Sichtbereich (Gerät, y nach oben)",
+            "Viewport (Gerät, y nach oben)",
         ),
         YAxis::Down => lang.pick(
             "Viewport (device, y down)",
-            "Sichtbereich (Gerät, y nach unten)",
+            "Viewport (Gerät, y nach unten)",
         ),
     };
     p.text(

@@ -779,7 +779,7 @@ mod tests {
         bresenham(&BresenhamInput { from, to, ties }).unwrap()
     }
 
-    /// Worked by hand: (0,0) → (8,3), Dx = 8, Dy = 3, d0 = −2, inc_E = 6, inc_NE = −10.
+    /// Worked by hand: (0,0) → (8,3), Dx = 8, Dy = 3, d0 = −2, `inc_E` = 6, `inc_NE` = −10.
     #[test]
     fn hand_worked_table() {
         let b = run([0, 0], [8, 3], Ties::Ne);

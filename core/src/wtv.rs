@@ -638,7 +638,7 @@ mod tests {
         Rational::parse(s).unwrap()
     }
 
-    /// Worked by hand: window [−1,3]×[−1,2] onto [0,400]×[0,300]: s_x = 100, s_y = 100,
+    /// Worked by hand: window [−1,3]×[−1,2] onto [0,400]×[0,300]: `s_x` = 100, `s_y` = 100,
     /// t = (100, 100); P = (2, 1.5) ↦ (300, 250).
     #[test]
     fn hand_worked() {

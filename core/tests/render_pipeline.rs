@@ -447,7 +447,7 @@ fn pixel_trace_matches_the_framebuffer_in_every_shading_model() {
                     fb.pixel(x, y),
                     "{shading:?} {reflection:?} ({x}, {y})"
                 );
-                assert_eq!(t.depth, fb.depth[i]);
+                assert_eq!(t.depth.to_bits(), fb.depth[i].to_bits());
                 let face = t.winner.map_or(NO_FACE, |w| t.fragments[w].face);
                 assert_eq!(face, fb.face[i]);
                 if shading == Shading::Phong && face != NO_FACE {

@@ -333,7 +333,7 @@ mod tests {
         // The cut point has depth 0: it lies on the near plane z_VC = −n = −0.1, at
         // z_WC = 3.5, x = 0.2·3.5/5 = 0.14 → x_NDC = 0.14/(b/2) with b = h = 2n·tan(0.4).
         let half = 0.1 * 0.4f64.tan();
-        let x_raster = (0.14 / half + 1.0) / 2.0 * 100.0;
+        let x_raster = f64::midpoint(0.14 / half, 1.0) * 100.0;
         assert!(
             (f64::from(s[1][0]) - x_raster).abs() < 1e-3,
             "{s:?} {x_raster}"

@@ -388,11 +388,8 @@ mod tests {
         let mut text = String::from("1\n1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16\n16\n");
         for i in 0..4 {
             for j in 0..4 {
-                text.push_str(&format!(
-                    "{},{},0\n",
-                    f64::from(i) / 3.0,
-                    f64::from(j) / 3.0
-                ));
+                let (x, y) = (f64::from(i) / 3.0, f64::from(j) / 3.0);
+                std::fmt::Write::write_fmt(&mut text, format_args!("{x},{y},0\n")).unwrap();
             }
         }
         let p = BezierPatches::parse(&text).unwrap();

@@ -272,7 +272,9 @@ fn bad_clip_polygons_are_refused() {
 /// Sutherland–Hodgman against NDC in doubles, with the edge's coordinate set exactly after
 /// each intersection (the lesson's snapping pitfall).
 fn sh_f64(poly: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let edges: [(fn([f64; 2]) -> f64, usize, f64); 4] = [
+    /// An edge: its window edge coordinate, the axis it bounds and the value on it.
+    type NdcEdge = (fn([f64; 2]) -> f64, usize, f64);
+    let edges: [NdcEdge; 4] = [
         (|p| p[0] + 1.0, 0, -1.0),
         (|p| 1.0 - p[0], 0, 1.0),
         (|p| p[1] + 1.0, 1, -1.0),

@@ -210,7 +210,7 @@ fn csv_value(v: &Value, decimals: usize) -> String {
     // Numbers stay machine-readable; fractions are written as decimals.
     match v {
         Value::None => String::new(),
-        Value::Frac(_) => v.as_f64().map_or_else(String::new, |x| {
+        Value::Frac(_) | Value::LongFrac(_) => v.as_f64().map_or_else(String::new, |x| {
             crate::trace::format_decimal(x, decimals.max(6))
         }),
         other => other.format(decimals.max(6)),
@@ -421,7 +421,7 @@ pub fn tex_escape(s: &str) -> String {
 
 fn tex_value(v: &Value, decimals: usize) -> String {
     match v {
-        Value::Frac(f) if f.den != 1 => {
+        Value::Frac(f) if f.den != 1 && !f.is_long() => {
             let sign = if f.num < 0 { "-" } else { "" };
             format!("${sign}\\frac{{{}}}{{{}}}$", f.num.unsigned_abs(), f.den)
         }

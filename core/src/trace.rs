@@ -9,7 +9,7 @@
 //! The JSON form is versioned by [`SCHEMA_VERSION`] and documented in `docs/trace-schema.md`.
 
 use crate::i18n::{Entry, Lang, Message, e};
-pub use crate::value::{Frac, MAX_FORMAT_DECIMALS, Value, format_decimal};
+pub use crate::value::{Frac, LongFrac, MAX_FORMAT_DECIMALS, Value, format_decimal};
 use serde::{Deserialize, Serialize};
 
 /// The version of the JSON schema written by this build.

@@ -25,6 +25,8 @@ pub enum Value {
     List(Vec<Value>),
     /// An exact fraction.
     Frac(Frac),
+    /// An exact fraction whose numerator or denominator does not fit in `i64`.
+    LongFrac(LongFrac),
 }
 
 /// An exact fraction as stored in JSON: `{"num": 3, "den": 2}`.
@@ -34,6 +36,44 @@ pub struct Frac {
     pub num: i64,
     /// Denominator (positive).
     pub den: i64,
+}
+
+/// An exact fraction too long for [`Frac`], as stored in JSON:
+/// `{"num": "-12345678901234567890123", "den": "1000000000000000000000"}` (decimal digits).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LongFrac {
+    /// Numerator, decimal digits with an optional `-`.
+    pub num: String,
+    /// Denominator (positive), decimal digits.
+    pub den: String,
+}
+
+impl LongFrac {
+    /// The most characters of a numerator or denominator read back (a loaded trace is
+    /// untrusted input).
+    const MAX_LEN: usize = 4096;
+
+    /// The exact value, where the digits read as one.
+    pub fn to_rational(&self) -> Option<Rational> {
+        let digits = |s: &str| {
+            let t = s.strip_prefix('-').unwrap_or(s);
+            s.len() <= Self::MAX_LEN && !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit())
+        };
+        if !digits(&self.num) || !digits(&self.den) || self.den.starts_with('-') {
+            return None;
+        }
+        Rational::from_big(self.num.parse().ok()?, self.den.parse().ok()?).ok()
+    }
+}
+
+impl Frac {
+    /// True when the numerator or the denominator has more than
+    /// [`SHORT_DIGITS`](crate::rational::SHORT_DIGITS) digits: shown rounded, marked `≈`.
+    pub fn is_long(&self) -> bool {
+        let lim = 10i64.pow(crate::rational::SHORT_DIGITS as u32);
+        self.num.unsigned_abs() >= lim.unsigned_abs()
+            || self.den.unsigned_abs() >= lim.unsigned_abs()
+    }
 }
 
 impl Value {
@@ -62,8 +102,13 @@ impl Value {
             Value::Int(i) => i.to_string(),
             Value::Num(x) => format_decimal(*x, decimals),
             Value::Frac(f) => match Rational::new(i128::from(f.num), i128::from(f.den)) {
+                Ok(r) if f.is_long() => format!("≈{}", format_decimal(r.to_f64(), decimals)),
                 Ok(r) => r.to_string(),
                 Err(_) => format!("{}/{}", f.num, f.den),
+            },
+            Value::LongFrac(f) => match f.to_rational() {
+                Some(r) => format!("≈{}", format_decimal(r.to_f64(), decimals)),
+                None => format!("{}/{}", f.num, f.den),
             },
             Value::Text(s) => s.clone(),
             Value::List(items) => {
@@ -79,6 +124,7 @@ impl Value {
             Value::Int(i) => Some(*i as f64),
             Value::Num(x) => Some(*x),
             Value::Frac(f) if f.den != 0 => Some(f.num as f64 / f.den as f64),
+            Value::LongFrac(f) => f.to_rational().map(|r| r.to_f64()),
             _ => None,
         }
     }
@@ -162,10 +208,13 @@ impl From<String> for Value {
 }
 impl From<Rational> for Value {
     fn from(r: Rational) -> Self {
-        match (i64::try_from(r.num), i64::try_from(r.den)) {
-            (Ok(num), Ok(1)) => Value::Int(num),
-            (Ok(num), Ok(den)) => Value::Frac(Frac { num, den }),
-            _ => Value::Num(r.to_f64()),
+        match r.to_i64_parts() {
+            Some((num, 1)) => Value::Int(num),
+            Some((num, den)) => Value::Frac(Frac { num, den }),
+            None => Value::LongFrac(LongFrac {
+                num: r.numer().to_string(),
+                den: r.denom().to_string(),
+            }),
         }
     }
 }

@@ -101,7 +101,11 @@ impl WtvError {
             WtvError::Arithmetic(RationalError::DivisionByZero) => {
                 Message::new("wtv.err.division_by_zero")
             }
-            WtvError::Arithmetic(RationalError::Overflow) => Message::new("wtv.err.overflow"),
+            WtvError::Arithmetic(RationalError::ExponentOutOfRange(text)) => {
+                Message::new("wtv.err.exponent")
+                    .arg("text", text.as_str())
+                    .arg("max", i64::from(crate::rational::MAX_EXPONENT))
+            }
             WtvError::Arithmetic(RationalError::Parse(text)) => {
                 Message::new("wtv.err.parse").arg("text", text.as_str())
             }
@@ -135,7 +139,10 @@ pub struct Wtv {
 }
 
 fn check_rect(what: &'static str, r: &[Rational; 4]) -> Result<(), WtvError> {
-    for (axis, lo, hi) in [("x", r[0], r[2]), ("y", r[1], r[3])] {
+    for (axis, lo, hi) in [
+        ("x", r[0].clone(), r[2].clone()),
+        ("y", r[1].clone(), r[3].clone()),
+    ] {
         if lo >= hi {
             return Err(WtvError::Degenerate {
                 what,
@@ -168,41 +175,51 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
     if input.points.len() > MAX_POINTS {
         return Err(WtvError::TooManyPoints);
     }
-    let [wx0, wy0, wx1, wy1] = input.window;
-    let [vx0, vy0, vx1, vy1] = input.viewport;
+    let [wx0, wy0, wx1, wy1] = &input.window;
+    let [vx0, vy0, vx1, vy1] = &input.viewport;
     let wdx = wx1.checked_sub(wx0)?;
     let wdy = wy1.checked_sub(wy0)?;
     let vdx = vx1.checked_sub(vx0)?;
     let vdy = vy1.checked_sub(vy0)?;
-    let sx0 = vdx.checked_div(wdx)?;
-    let sy0 = vdy.checked_div(wdy)?;
-    let aspect_w = wdx.checked_div(wdy)?;
-    let aspect_v = vdx.checked_div(vdy)?;
+    let sx0 = vdx.checked_div(&wdx)?;
+    let sy0 = vdy.checked_div(&wdy)?;
+    let aspect_w = wdx.checked_div(&wdy)?;
+    let aspect_v = vdx.checked_div(&vdy)?;
     let aspect_equal = aspect_w == aspect_v;
     let (sx, sy, ox, oy) = if input.letterbox {
-        let s = sx0.min(sy0);
+        let s = sx0.clone().min(sy0.clone());
         let two = Rational::int(2);
-        let ox = vdx.checked_sub(s.checked_mul(wdx)?)?.checked_div(two)?;
-        let oy = vdy.checked_sub(s.checked_mul(wdy)?)?.checked_div(two)?;
-        (s, s, ox, oy)
+        let ox = vdx.checked_sub(s.checked_mul(&wdx)?)?.checked_div(&two)?;
+        let oy = vdy.checked_sub(s.checked_mul(&wdy)?)?.checked_div(two)?;
+        (s.clone(), s, ox, oy)
     } else {
-        (sx0, sy0, Rational::ZERO, Rational::ZERO)
+        (sx0.clone(), sy0.clone(), Rational::ZERO, Rational::ZERO)
     };
     let down = input.y_axis == YAxis::Down;
     // q = t + S·p with t from the fixed points of each axis.
-    let tx = vx0.checked_add(ox)?.checked_sub(sx.checked_mul(wx0)?)?;
+    let tx = vx0.checked_add(&ox)?.checked_sub(sx.checked_mul(wx0)?)?;
     let (myy, ty) = if down {
-        (-sy, vy0.checked_add(oy)?.checked_add(sy.checked_mul(wy1)?)?)
+        (
+            -sy.clone(),
+            vy0.checked_add(&oy)?.checked_add(sy.checked_mul(wy1)?)?,
+        )
     } else {
-        (sy, vy0.checked_add(oy)?.checked_sub(sy.checked_mul(wy0)?)?)
+        (
+            sy.clone(),
+            vy0.checked_add(&oy)?.checked_sub(sy.checked_mul(wy0)?)?,
+        )
     };
     let z = Rational::ZERO;
-    let m = [[sx, z, tx], [z, myy, ty], [z, z, Rational::ONE]];
+    let m = [
+        [sx.clone(), z.clone(), tx.clone()],
+        [z.clone(), myy.clone(), ty.clone()],
+        [z.clone(), z, Rational::ONE],
+    ];
     let image_rect = [
-        vx0.checked_add(ox)?,
-        vy0.checked_add(oy)?,
-        vx0.checked_add(ox)?.checked_add(sx.checked_mul(wdx)?)?,
-        vy0.checked_add(oy)?.checked_add(sy.checked_mul(wdy)?)?,
+        vx0.checked_add(&ox)?,
+        vy0.checked_add(&oy)?,
+        vx0.checked_add(&ox)?.checked_add(sx.checked_mul(&wdx)?)?,
+        vy0.checked_add(&oy)?.checked_add(sy.checked_mul(&wdy)?)?,
     ];
 
     let table = Table::new(
@@ -218,9 +235,9 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
         ],
     );
     let input_json = serde_json::json!({
-        "window": input.window.map(Rational::to_f64),
-        "viewport": input.viewport.map(Rational::to_f64),
-        "points": input.points.iter().map(|p| p.map(Rational::to_f64)).collect::<Vec<_>>(),
+        "window": input.window.each_ref().map(Rational::to_f64),
+        "viewport": input.viewport.each_ref().map(Rational::to_f64),
+        "points": input.points.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
         "y_axis": input.y_axis,
         "letterbox": input.letterbox,
     });
@@ -231,15 +248,15 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
         Step::new(
             0,
             Message::new("wtv.msg.deltas")
-                .arg("wdx", ex(wdx))
-                .arg("wdy", ex(wdy))
-                .arg("vdx", ex(vdx))
-                .arg("vdy", ex(vdy)),
+                .arg("wdx", ex(wdx.clone()))
+                .arg("wdy", ex(wdy.clone()))
+                .arg("vdx", ex(vdx.clone()))
+                .arg("vdy", ex(vdy.clone())),
         )
-        .var("Δx_W", ex(wdx))
-        .var("Δy_W", ex(wdy))
-        .var("Δx_V", ex(vdx))
-        .var("Δy_V", ex(vdy)),
+        .var("Δx_W", ex(wdx.clone()))
+        .var("Δy_W", ex(wdy.clone()))
+        .var("Δx_V", ex(vdx.clone()))
+        .var("Δy_V", ex(vdy.clone())),
     );
     trace.push(
         Step::new(
@@ -247,42 +264,42 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
             Message::new("wtv.msg.scale")
                 .arg("vdx", ex(vdx))
                 .arg("wdx", ex(wdx))
-                .arg("sx", ex(sx0))
+                .arg("sx", ex(sx0.clone()))
                 .arg("vdy", ex(vdy))
                 .arg("wdy", ex(wdy))
-                .arg("sy", ex(sy0)),
+                .arg("sy", ex(sy0.clone())),
         )
-        .var("s_x", ex(sx0))
-        .var("s_y", ex(sy0)),
+        .var("s_x", ex(sx0.clone()))
+        .var("s_y", ex(sy0.clone())),
     );
     let aspect_msg = if aspect_equal {
         Message::new("wtv.msg.aspect_equal")
-            .arg("aw", ex(aspect_w))
-            .arg("av", ex(aspect_v))
+            .arg("aw", ex(aspect_w.clone()))
+            .arg("av", ex(aspect_v.clone()))
     } else {
         Message::new("wtv.msg.aspect_differs")
-            .arg("aw", ex(aspect_w))
-            .arg("av", ex(aspect_v))
-            .arg("ratio", ex(sx0.checked_div(sy0)?))
+            .arg("aw", ex(aspect_w.clone()))
+            .arg("av", ex(aspect_v.clone()))
+            .arg("ratio", ex(sx0.checked_div(&sy0)?))
     };
     trace.push(
         Step::new(2, aspect_msg)
             .var("Δx_W/Δy_W", ex(aspect_w))
             .var("Δx_V/Δy_V", ex(aspect_v))
-            .var("s_x/s_y", ex(sx0.checked_div(sy0)?)),
+            .var("s_x/s_y", ex(sx0.checked_div(&sy0)?)),
     );
     if input.letterbox {
         trace.push(
             Step::new(
                 3,
                 Message::new("wtv.msg.letterbox")
-                    .arg("s", ex(sx))
-                    .arg("ox", ex(ox))
-                    .arg("oy", ex(oy)),
+                    .arg("s", ex(sx.clone()))
+                    .arg("ox", ex(ox.clone()))
+                    .arg("oy", ex(oy.clone())),
             )
-            .var("s", ex(sx))
-            .var("o_x", ex(ox))
-            .var("o_y", ex(oy)),
+            .var("s", ex(sx.clone()))
+            .var("o_x", ex(ox.clone()))
+            .var("o_y", ex(oy.clone())),
         );
     }
     let mut matrix = Table::new(
@@ -291,7 +308,7 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
         &[("c0", "·"), ("c1", "·"), ("c2", "·")],
     );
     for row in &m {
-        matrix.push(None, row.iter().map(|r| ex(*r)).collect());
+        matrix.push(None, row.iter().map(|r| ex(r.clone())).collect());
     }
     let mut mstep = Step::new(
         4,
@@ -300,15 +317,15 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
         } else {
             "wtv.msg.matrix"
         })
-        .arg("sx", ex(sx))
-        .arg("sy", ex(sy))
-        .arg("tx", ex(tx))
-        .arg("ty", ex(ty)),
+        .arg("sx", ex(sx.clone()))
+        .arg("sy", ex(sy.clone()))
+        .arg("tx", ex(tx.clone()))
+        .arg("ty", ex(ty.clone())),
     )
-    .var("s_x", ex(sx))
-    .var("s_y", ex(myy))
-    .var("t_x", ex(tx))
-    .var("t_y", ex(ty));
+    .var("s_x", ex(sx.clone()))
+    .var("s_y", ex(myy.clone()))
+    .var("t_x", ex(tx.clone()))
+    .var("t_y", ex(ty.clone()));
     mstep.tables.push(matrix.clone());
     trace.push(mstep);
     trace.tables.push(matrix);
@@ -316,9 +333,9 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
     let mut images = Vec::with_capacity(input.points.len());
     let mut outside = Vec::new();
     for (i, p) in input.points.iter().enumerate() {
-        let [px, py] = *p;
-        let qx = m[0][0].checked_mul(px)?.checked_add(m[0][2])?;
-        let qy = m[1][1].checked_mul(py)?.checked_add(m[1][2])?;
+        let [px, py] = p;
+        let qx = m[0][0].checked_mul(px)?.checked_add(m[0][2].clone())?;
+        let qy = m[1][1].checked_mul(py)?.checked_add(m[1][2].clone())?;
         let inside = px >= wx0 && px <= wx1 && py >= wy0 && py <= wy1;
         if !inside {
             outside.push(i + 1);
@@ -333,30 +350,37 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
             5,
             Message::new(key)
                 .arg("i", i + 1)
-                .arg("px", ex(px))
-                .arg("py", ex(py))
-                .arg("vx", ex(vx0.checked_add(ox)?))
-                .arg("vy", ex(vy0.checked_add(oy)?))
-                .arg("sx", ex(sx))
-                .arg("sy", ex(sy))
-                .arg("wx", sub(wx0))
-                .arg("wy", if down { ex(yref) } else { sub(yref) })
-                .arg("py_sub", sub(py))
-                .arg("qx", ex(qx))
-                .arg("qy", ex(qy)),
+                .arg("px", ex(px.clone()))
+                .arg("py", ex(py.clone()))
+                .arg("vx", ex(vx0.checked_add(&ox)?))
+                .arg("vy", ex(vy0.checked_add(&oy)?))
+                .arg("sx", ex(sx.clone()))
+                .arg("sy", ex(sy.clone()))
+                .arg("wx", sub(wx0.clone()))
+                .arg(
+                    "wy",
+                    if down {
+                        ex(yref.clone())
+                    } else {
+                        sub(yref.clone())
+                    },
+                )
+                .arg("py_sub", sub(py.clone()))
+                .arg("qx", ex(qx.clone()))
+                .arg("qy", ex(qy.clone())),
         )
-        .var("P", Value::tuple([ex(px), ex(py)]))
-        .var("Q", Value::tuple([ex(qx), ex(qy)]))
+        .var("P", Value::tuple([ex(px.clone()), ex(py.clone())]))
+        .var("Q", Value::tuple([ex(qx.clone()), ex(qy.clone())]))
         .row(i);
         let s = trace.push(step);
         trace.table.push(
             Some(s),
             vec![
                 Value::from(i + 1),
-                ex(px),
-                ex(py),
-                ex(qx),
-                ex(qy),
+                ex(px.clone()),
+                ex(py.clone()),
+                ex(qx.clone()),
+                ex(qy.clone()),
                 Value::from(if inside { "✓" } else { "✗" }),
             ],
         );
@@ -365,15 +389,15 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
 
     trace.summary.push(
         Message::new("wtv.sum.matrix")
-            .arg("sx", ex(sx))
-            .arg("sy", ex(myy))
+            .arg("sx", ex(sx.clone()))
+            .arg("sy", ex(myy.clone()))
             .arg("tx", ex(tx))
             .arg("ty", ex(ty)),
     );
     if !aspect_equal && !input.letterbox {
         trace
             .summary
-            .push(Message::new("wtv.sum.distorted").arg("ratio", ex(sx0.checked_div(sy0)?)));
+            .push(Message::new("wtv.sum.distorted").arg("ratio", ex(sx0.checked_div(&sy0)?)));
     }
     if !outside.is_empty() {
         let list: Vec<String> = outside.iter().map(ToString::to_string).collect();
@@ -382,12 +406,12 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
             .push(Message::new("wtv.sum.outside").arg("list", list.join(", ")));
     }
     trace.result = serde_json::json!({
-        "points": images.iter().map(|q| q.map(Rational::to_f64)).collect::<Vec<_>>(),
-        "points_exact": images.iter().map(|q| q.map(|r| r.to_string())).collect::<Vec<_>>(),
-        "matrix": m.map(|row| row.map(Rational::to_f64)),
+        "points": images.iter().map(|q| q.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
+        "points_exact": images.iter().map(|q| q.each_ref().map(ToString::to_string)).collect::<Vec<_>>(),
+        "matrix": m.clone().map(|row| row.each_ref().map(Rational::to_f64)),
         "scale": [sx.to_f64(), myy.to_f64()],
         "aspect_equal": aspect_equal,
-        "image_rect": image_rect.map(Rational::to_f64),
+        "image_rect": image_rect.each_ref().map(Rational::to_f64),
     });
     for (i, step) in trace.steps.iter_mut().enumerate() {
         let _ = i;
@@ -482,9 +506,9 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Division durch null",
     ),
     e(
-        "wtv.err.overflow",
-        "the numbers are too large for exact arithmetic",
-        "die Zahlen sind zu groß für exakte Arithmetik",
+        "wtv.err.exponent",
+        "the exponent of '{text}' is beyond ±{max}",
+        "der Exponent von '{text}' liegt jenseits von ±{max}",
     ),
     e(
         "wtv.err.parse",

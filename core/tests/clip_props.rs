@@ -2,6 +2,8 @@
 //! (points on edges, along edges, through corners, point segments, repeated vertices), with
 //! exact oracles that do not reuse the algorithms under test.
 #![allow(clippy::unwrap_used)]
+// The oracle helpers take their numbers by value so the formulas read as on paper.
+#![allow(clippy::needless_pass_by_value)]
 
 use cg_core::Rational;
 use cg_core::clip::line::outcode_clip_f64;
@@ -39,14 +41,23 @@ fn coord(lo: Rational, hi: Rational) -> impl Strategy<Value = Rational> {
 }
 
 fn point_near(w: [Rational; 4]) -> impl Strategy<Value = Point> {
-    (coord(w[0], w[2]), coord(w[1], w[3])).prop_map(|(x, y)| [x, y])
+    (
+        coord(w[0].clone(), w[2].clone()),
+        coord(w[1].clone(), w[3].clone()),
+    )
+        .prop_map(|(x, y)| [x, y])
 }
 
 /// A window and a segment near it; one case in ten is a point segment.
 fn line_case() -> impl Strategy<Value = ([Rational; 4], Point, Point)> {
     window().prop_flat_map(|w| {
-        (Just(w), point_near(w), point_near(w), 0u8..10)
-            .prop_map(|(w, a, b, k)| if k == 0 { (w, a, a) } else { (w, a, b) })
+        (
+            Just(w.clone()),
+            point_near(w.clone()),
+            point_near(w),
+            0u8..10,
+        )
+            .prop_map(|(w, a, b, k)| if k == 0 { (w, a.clone(), a) } else { (w, a, b) })
     })
 }
 
@@ -62,8 +73,11 @@ fn add(a: Rational, b: Rational) -> Rational {
 
 fn at(p1: Point, p2: Point, t: Rational) -> Point {
     [
-        add(p1[0], mul(t, sub(p2[0], p1[0]))),
-        add(p1[1], mul(t, sub(p2[1], p1[1]))),
+        add(
+            p1[0].clone(),
+            mul(t.clone(), sub(p2[0].clone(), p1[0].clone())),
+        ),
+        add(p1[1].clone(), mul(t, sub(p2[1].clone(), p1[1].clone()))),
     ]
 }
 
@@ -73,8 +87,8 @@ fn param(p1: Point, p2: Point, p: Point) -> Rational {
     if p1[axis] == p2[axis] {
         return Rational::ZERO;
     }
-    sub(p[axis], p1[axis])
-        .checked_div(sub(p2[axis], p1[axis]))
+    sub(p[axis].clone(), p1[axis].clone())
+        .checked_div(sub(p2[axis].clone(), p1[axis].clone()))
         .unwrap()
 }
 
@@ -85,20 +99,39 @@ fn inside(w: &[Rational; 4], p: Point) -> bool {
 /// Does the closed segment meet the closed window? Separating-axis test, exact: the window's
 /// two axes and the segment's normal.
 fn meets(w: &[Rational; 4], p1: Point, p2: Point) -> bool {
-    let (lo_x, hi_x) = (p1[0].min(p2[0]), p1[0].max(p2[0]));
-    let (lo_y, hi_y) = (p1[1].min(p2[1]), p1[1].max(p2[1]));
+    let (lo_x, hi_x) = (
+        p1[0].clone().min(p2[0].clone()),
+        p1[0].clone().max(p2[0].clone()),
+    );
+    let (lo_y, hi_y) = (
+        p1[1].clone().min(p2[1].clone()),
+        p1[1].clone().max(p2[1].clone()),
+    );
     if hi_x < w[0] || lo_x > w[2] || hi_y < w[1] || lo_y > w[3] {
         return false;
     }
     if p1 == p2 {
         return true;
     }
-    let n = [sub(p2[1], p1[1]), sub(p1[0], p2[0])];
-    let side = |c: Point| add(mul(n[0], sub(c[0], p1[0])), mul(n[1], sub(c[1], p1[1])));
-    let s: Vec<Rational> = [[w[0], w[1]], [w[2], w[1]], [w[2], w[3]], [w[0], w[3]]]
-        .into_iter()
-        .map(side)
-        .collect();
+    let n = [
+        sub(p2[1].clone(), p1[1].clone()),
+        sub(p1[0].clone(), p2[0].clone()),
+    ];
+    let side = |c: Point| {
+        add(
+            mul(n[0].clone(), sub(c[0].clone(), p1[0].clone())),
+            mul(n[1].clone(), sub(c[1].clone(), p1[1].clone())),
+        )
+    };
+    let s: Vec<Rational> = [
+        [w[0].clone(), w[1].clone()],
+        [w[2].clone(), w[1].clone()],
+        [w[2].clone(), w[3].clone()],
+        [w[0].clone(), w[3].clone()],
+    ]
+    .into_iter()
+    .map(side)
+    .collect();
     !(s.iter().all(|v| *v > Rational::ZERO) || s.iter().all(|v| *v < Rational::ZERO))
 }
 
@@ -111,23 +144,23 @@ proptest! {
     #[test]
     fn line_clipping_is_exact_and_maximal((w, p1, p2) in line_case(), tbrl in any::<bool>()) {
         let bits = if tbrl { BitOrder::Tbrl } else { BitOrder::Lrbt };
-        let input = LineClipInput { window: w, from: p1, to: p2, method: LineMethod::Outcode, bits };
+        let input = LineClipInput { window: w.clone(), from: p1.clone(), to: p2.clone(), method: LineMethod::Outcode, bits };
         let oc = clip_line(&input).unwrap();
         let lb = clip_line(&LineClipInput { method: LineMethod::LiangBarsky, ..input }).unwrap();
-        prop_assert_eq!(oc.visible, lb.visible);
+        prop_assert_eq!(&oc.visible, &lb.visible);
         prop_assert_eq!(oc.frames.len(), oc.trace.steps.len());
         prop_assert_eq!(lb.frames.len(), lb.trace.steps.len());
-        prop_assert_eq!(oc.visible.is_some(), meets(&w, p1, p2));
-        if let Some([a, b]) = oc.visible {
-            prop_assert!(inside(&w, a) && inside(&w, b));
-            let (ta, tb) = (param(p1, p2, a), param(p1, p2, b));
-            prop_assert_eq!(at(p1, p2, ta), a);
-            prop_assert_eq!(at(p1, p2, tb), b);
+        prop_assert_eq!(oc.visible.is_some(), meets(&w, p1.clone(), p2.clone()));
+        if let Some([a, b]) = oc.visible.clone() {
+            prop_assert!(inside(&w, a.clone()) && inside(&w, b.clone()));
+            let (ta, tb) = (param(p1.clone(), p2.clone(), a.clone()), param(p1.clone(), p2.clone(), b.clone()));
+            prop_assert_eq!(at(p1.clone(), p2.clone(), ta.clone()), a);
+            prop_assert_eq!(at(p1.clone(), p2.clone(), tb.clone()), b);
             prop_assert!(Rational::ZERO <= ta && ta <= tb && tb <= Rational::ONE);
             if p1 != p2 {
                 let eps = rq(1, 1_000_000_000);
                 if ta > Rational::ZERO {
-                    prop_assert!(!inside(&w, at(p1, p2, sub(ta, eps))));
+                    prop_assert!(!inside(&w, at(p1.clone(), p2.clone(), sub(ta, eps.clone()))));
                 }
                 if tb < Rational::ONE {
                     prop_assert!(!inside(&w, at(p1, p2, add(tb, eps))));
@@ -145,7 +178,7 @@ proptest! {
     /// Reversing the segment reverses the visible part.
     #[test]
     fn reversing_reverses((w, p1, p2) in line_case()) {
-        let a = clip_line(&LineClipInput { window: w, from: p1, to: p2, ..LineClipInput::default() }).unwrap();
+        let a = clip_line(&LineClipInput { window: w.clone(), from: p1.clone(), to: p2.clone(), ..LineClipInput::default() }).unwrap();
         let b = clip_line(&LineClipInput { window: w, from: p2, to: p1, ..LineClipInput::default() }).unwrap();
         prop_assert_eq!(a.visible, b.visible.map(|[x, y]| [y, x]));
     }
@@ -173,11 +206,14 @@ fn star(center: Point, k: usize) -> impl Strategy<Value = Vec<Point>> {
         let mut out: Vec<Point> = Vec::new();
         if simple {
             for ((x, y), dup) in v {
-                let p = [add(center[0], rq(x, 8)), add(center[1], rq(y, 8))];
-                out.push(p);
+                let p = [
+                    add(center[0].clone(), rq(x, 8)),
+                    add(center[1].clone(), rq(y, 8)),
+                ];
                 if dup {
-                    out.push(p);
+                    out.push(p.clone());
                 }
+                out.push(p);
             }
         }
         out
@@ -222,20 +258,20 @@ proptest! {
     /// unchanged; clipping the result again changes nothing; area never grows.
     #[test]
     fn polygon_clipping_properties(s in subject(), w in window()) {
-        let c = run(&s, ClipRegion::Window(w));
+        let c = run(&s, ClipRegion::Window(w.clone()));
         prop_assert_eq!(c.frames.len(), c.trace.steps.len());
         for p in &c.polygon {
-            prop_assert!(inside(&w, *p));
+            prop_assert!(inside(&w, p.clone()));
         }
         for st in &c.stages {
             for p in &st.output {
-                prop_assert!(c.edges[st.edge].wec(*p).unwrap() >= Rational::ZERO);
+                prop_assert!(c.edges[st.edge].wec(p).unwrap() >= Rational::ZERO);
             }
         }
         prop_assert!(c.area <= abs(area2(&s)).checked_div(Rational::int(2)).unwrap());
-        let win_area = mul(sub(w[2], w[0]), sub(w[3], w[1]));
+        let win_area = mul(sub(w[2].clone(), w[0].clone()), sub(w[3].clone(), w[1].clone()));
         prop_assert!(c.area <= win_area);
-        if s.iter().all(|p| inside(&w, *p)) && c.area > Rational::ZERO {
+        if s.iter().all(|p| inside(&w, p.clone())) && c.area > Rational::ZERO {
             let mut d = s.clone();
             d.dedup();
             while d.len() > 1 && d.first() == d.last() { d.pop(); }
@@ -252,8 +288,8 @@ proptest! {
     /// exactly the same area as the window.
     #[test]
     fn window_as_convex_polygon(s in subject(), w in window(), start in 0usize..4, cw in any::<bool>()) {
-        let direct = run(&s, ClipRegion::Window(w));
-        let mut q = vec![[w[0], w[1]], [w[2], w[1]], [w[2], w[3]], [w[0], w[3]]];
+        let direct = run(&s, ClipRegion::Window(w.clone()));
+        let mut q = vec![[w[0].clone(), w[1].clone()], [w[2].clone(), w[1].clone()], [w[2].clone(), w[3].clone()], [w[0].clone(), w[3].clone()]];
         q.rotate_left(start);
         if cw { q.reverse(); }
         let convex = run(&s, ClipRegion::Convex(q));
@@ -269,8 +305,8 @@ proptest! {
         // subject, into two quadrilaterals.
         let (four, m4) = (Rational::int(8), Rational::int(-8));
         let (xa, xb) = (rq(a, 8), rq(b, 8));
-        let left = vec![[m4, m4], [xa, m4], [xb, four], [m4, four]];
-        let right = vec![[xa, m4], [four, m4], [four, four], [xb, four]];
+        let left = vec![[m4.clone(), m4.clone()], [xa.clone(), m4.clone()], [xb.clone(), four.clone()], [m4.clone(), four.clone()]];
+        let right = vec![[xa, m4.clone()], [four.clone(), m4], [four.clone(), four.clone()], [xb, four]];
         let l = run(&s, ClipRegion::Convex(left));
         let r = run(&s, ClipRegion::Convex(right));
         let whole = abs(area2(&s)).checked_div(Rational::int(2)).unwrap();
@@ -285,7 +321,7 @@ proptest! {
             Ok(c) => {
                 for p in &c.polygon {
                     for e in &c.edges {
-                        prop_assert!(e.wec(*p).unwrap() >= Rational::ZERO);
+                        prop_assert!(e.wec(p).unwrap() >= Rational::ZERO);
                     }
                 }
             }
@@ -312,7 +348,7 @@ fn vertex4() -> impl Strategy<Value = Point4> {
 }
 
 fn ndc_ring(h: &cg_core::clip::HomogeneousClip) -> Vec<[Rational; 3]> {
-    let mut v: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.unwrap()).collect();
+    let mut v: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.clone().unwrap()).collect();
     v.dedup();
     while v.len() > 1 && v.first() == v.last() {
         v.pop();
@@ -326,24 +362,24 @@ proptest! {
     /// In the plane z = 0, w = 1 homogeneous clipping is 2D clipping against NDC.
     #[test]
     fn homogeneous_in_the_plane_is_2d(s in subject(), (_, p1, p2) in line_case()) {
-        let tri = [s[0], s[1], s[2]];
-        let lift = |p: Point| [p[0], p[1], Rational::ZERO, Rational::ONE];
+        let tri = [s[0].clone(), s[1].clone(), s[2].clone()];
+        let lift = |p: Point| [p[0].clone(), p[1].clone(), Rational::ZERO, Rational::ONE];
         let h = clip_homogeneous(&HomogeneousInput {
-            primitive: Primitive::Triangle(tri.map(lift)),
+            primitive: Primitive::Triangle(tri.clone().map(lift)),
             bits: BitOrder::Lrbt,
         }).unwrap();
         let flat = run(&tri, ClipRegion::Window(Window::NDC.rect()));
         if flat.area > Rational::ZERO {
-            let ours: Vec<Point> = h.clipped.iter().map(|c| [c.clip[0], c.clip[1]]).collect();
+            let ours: Vec<Point> = h.clipped.iter().map(|c| [c.clip[0].clone(), c.clip[1].clone()]).collect();
             prop_assert_eq!(ours, flat.polygon);
         }
         let h = clip_homogeneous(&HomogeneousInput {
-            primitive: Primitive::Segment([lift(p1), lift(p2)]),
+            primitive: Primitive::Segment([lift(p1.clone()), lift(p2.clone())]),
             bits: BitOrder::Lrbt,
         }).unwrap();
         let l = clip_line(&LineClipInput { window: Window::NDC.rect(), from: p1, to: p2, ..LineClipInput::default() }).unwrap();
         let ours = (h.clipped.len() == 2).then(|| {
-            [[h.clipped[0].clip[0], h.clipped[0].clip[1]], [h.clipped[1].clip[0], h.clipped[1].clip[1]]]
+            [[h.clipped[0].clip[0].clone(), h.clipped[0].clip[1].clone()], [h.clipped[1].clip[0].clone(), h.clipped[1].clip[1].clone()]]
         });
         prop_assert_eq!(ours, l.visible);
     }
@@ -354,7 +390,7 @@ proptest! {
     fn homogeneous_properties(a in vertex4(), b in vertex4(), c in vertex4(), k in prop::array::uniform3(1i64..5)) {
         let run4 = |prim| clip_homogeneous(&HomogeneousInput { primitive: prim, bits: BitOrder::Lrbt }).unwrap();
         let scale = |p: Point4, s: i64| p.map(|x| mul(x, rq(s, 2)));
-        for prim in [Primitive::Triangle([a, b, c]), Primitive::Segment([a, b]), Primitive::Point(a)] {
+        for prim in [Primitive::Triangle([a.clone(), b.clone(), c.clone()]), Primitive::Segment([a.clone(), b.clone()]), Primitive::Point(a.clone())] {
             let h = run4(prim);
             prop_assert_eq!(h.frames.len(), h.trace.steps.len());
             for v in &h.clipped {
@@ -362,7 +398,7 @@ proptest! {
                     prop_assert!(wec >= Rational::ZERO);
                 }
                 prop_assert!(v.clip[3] > Rational::ZERO);
-                let ndc = v.ndc.unwrap();
+                let ndc = v.ndc.clone().unwrap();
                 prop_assert!(ndc.iter().all(|x| *x >= Rational::int(-1) && *x <= Rational::ONE));
             }
             // A vertex with w ≤ 0 is never inside.
@@ -372,10 +408,10 @@ proptest! {
                 }
             }
         }
-        let h = run4(Primitive::Triangle([a, b, c]));
-        let hs = run4(Primitive::Triangle([scale(a, k[0]), scale(b, k[1]), scale(c, k[2])]));
+        let h = run4(Primitive::Triangle([a.clone(), b.clone(), c.clone()]));
+        let hs = run4(Primitive::Triangle([scale(a.clone(), k[0]), scale(b.clone(), k[1]), scale(c, k[2])]));
         prop_assert_eq!(ndc_ring(&h), ndc_ring(&hs));
-        let h = run4(Primitive::Segment([a, b]));
+        let h = run4(Primitive::Segment([a.clone(), b.clone()]));
         let hs = run4(Primitive::Segment([scale(a, k[0]), scale(b, k[1])]));
         prop_assert_eq!(ndc_ring(&h), ndc_ring(&hs));
     }

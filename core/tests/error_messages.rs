@@ -49,7 +49,10 @@ fn bresenham_wtv_scanline() {
     };
     check(&e.to_string(), &e.message(), &["Fenster: x_max"]);
     for (e, w) in [
-        (W::Arithmetic(RationalError::Overflow), "exakte Arithmetik"),
+        (
+            W::Arithmetic(RationalError::ExponentOutOfRange("1e9999".into())),
+            "der Exponent von '1e9999'",
+        ),
         (
             W::Arithmetic(RationalError::DivisionByZero),
             "Division durch null",

@@ -200,7 +200,7 @@ proptest! {
                         + i128::from(e.delta_x) * i128::from(row.y - e.y_min),
                     i128::from(e.dy),
                 ).unwrap();
-                prop_assert_eq!(a.sx, want);
+                prop_assert_eq!(&a.sx, want);
             }
             prop_assert!(row.aet.windows(2).all(|w| w[0].sx <= w[1].sx));
             prop_assert_eq!(row.aet.len() % 2, 0);

@@ -1,3 +1,5 @@
+// The oracle helpers take their numbers by value so the formulas read as on paper.
+#![allow(clippy::needless_pass_by_value)]
 //! Window-to-viewport mapping: exact properties over random decimal input, and hand-worked exam
 //! tables with non-terminating fractions.
 //!
@@ -8,14 +10,13 @@
 //! centred and has the window's aspect ratio.
 
 use cg_core::Rational;
-use cg_core::rational::RationalError;
 use cg_core::trace::{Frac, Trace, Value};
 use cg_core::wtv::{Wtv, WtvError, WtvInput, YAxis, wtv};
 use proptest::prelude::*;
 use std::ops::{Add, Div, Mul, Sub};
 
 /// A rational with panicking operators, for readable test formulas (the inputs are small).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
 struct Q(Rational);
 
 impl Add for Q {
@@ -71,7 +72,7 @@ fn positive() -> impl Strategy<Value = Rational> {
 fn rect() -> impl Strategy<Value = [Rational; 4]> {
     (decimal(), decimal(), positive(), positive()).prop_map(|(x, y, w, h)| {
         let (x, y, w, h) = (Q(x), Q(y), Q(w), Q(h));
-        [x.0, y.0, (x + w).0, (y + h).0]
+        [x.0.clone(), y.0.clone(), (x + w).0, (y + h).0]
     })
 }
 
@@ -102,26 +103,31 @@ fn map(input: &WtvInput) -> Wtv {
 
 /// The formula of the course, without letterboxing.
 fn formula(input: &WtvInput, p: [Rational; 2]) -> [Q; 2] {
-    let [wx0, wy0, wx1, wy1] = qs(input.window);
-    let [vx0, vy0, vx1, vy1] = qs(input.viewport);
+    let [wx0, wy0, wx1, wy1] = qs(input.window.clone());
+    let [vx0, vy0, vx1, vy1] = qs(input.viewport.clone());
     let [px, py] = qs(p);
-    let qx = vx0 + (vx1 - vx0) / (wx1 - wx0) * (px - wx0);
+    let qx = vx0.clone() + (vx1 - vx0) / (wx1 - wx0.clone()) * (px - wx0);
     let qy = match input.y_axis {
-        YAxis::Up => vy0 + (vy1 - vy0) / (wy1 - wy0) * (py - wy0),
-        YAxis::Down => vy0 + (vy1 - vy0) / (wy1 - wy0) * (wy1 - py),
+        YAxis::Up => vy0.clone() + (vy1 - vy0) / (wy1 - wy0.clone()) * (py - wy0),
+        YAxis::Down => vy0.clone() + (vy1 - vy0) / (wy1.clone() - wy0) * (wy1 - py),
     };
     [qx, qy]
 }
 
 /// `M · (p, 1)` with the full 3×3 product.
 fn apply(m: &[[Rational; 3]; 3], p: [Rational; 2]) -> [Q; 3] {
-    let v = [Q(p[0]), Q(p[1]), qi(1)];
-    std::array::from_fn(|r| (0..3).fold(qi(0), |acc, c| acc + Q(m[r][c]) * v[c]))
+    let v = [Q(p[0].clone()), Q(p[1].clone()), qi(1)];
+    std::array::from_fn(|r| (0..3).fold(qi(0), |acc, c| acc + Q(m[r][c].clone()) * v[c].clone()))
 }
 
 /// The four window corners, as `[bottom-left, bottom-right, top-left, top-right]`.
 fn corners(r: [Rational; 4]) -> Vec<[Rational; 2]> {
-    vec![[r[0], r[1]], [r[2], r[1]], [r[0], r[3]], [r[2], r[3]]]
+    vec![
+        [r[0].clone(), r[1].clone()],
+        [r[2].clone(), r[1].clone()],
+        [r[0].clone(), r[3].clone()],
+        [r[2].clone(), r[3].clone()],
+    ]
 }
 
 proptest! {
@@ -131,12 +137,12 @@ proptest! {
     /// window's top-left goes to (x_min^V, y_min^V).
     #[test]
     fn corners_go_to_corners(window in rect(), viewport in rect(), y in y_axis()) {
-        let input = WtvInput { window, viewport, points: corners(window), y_axis: y, letterbox: false };
+        let input = WtvInput { window: window.clone(), viewport: viewport.clone(), points: corners(window), y_axis: y, letterbox: false };
         let w = map(&input);
-        let [vx0, vy0, vx1, vy1] = viewport;
+        let [vx0, vy0, vx1, vy1] = viewport.clone();
         let expect = match y {
-            YAxis::Up => vec![[vx0, vy0], [vx1, vy0], [vx0, vy1], [vx1, vy1]],
-            YAxis::Down => vec![[vx0, vy1], [vx1, vy1], [vx0, vy0], [vx1, vy0]],
+            YAxis::Up => vec![[vx0.clone(), vy0.clone()], [vx1.clone(), vy0], [vx0, vy1.clone()], [vx1, vy1]],
+            YAxis::Down => vec![[vx0.clone(), vy1.clone()], [vx1.clone(), vy1], [vx0, vy0.clone()], [vx1, vy0]],
         };
         prop_assert_eq!(&w.images, &expect);
         prop_assert_eq!(w.image_rect, viewport);
@@ -154,16 +160,16 @@ proptest! {
         prop_assert_eq!(w.images.len(), input.points.len());
         let m = &w.viewport_from_window;
         let z = Rational::ZERO;
-        prop_assert_eq!([m[0][1], m[1][0], m[2][0], m[2][1], m[2][2]], [z, z, z, z, Rational::ONE]);
+        prop_assert_eq!([m[0][1].clone(), m[1][0].clone(), m[2][0].clone(), m[2][1].clone(), m[2][2].clone()], [z.clone(), z.clone(), z.clone(), z, Rational::ONE]);
         let [sx, sy] = w.scale;
-        prop_assert_eq!(m[0][0], sx);
-        prop_assert_eq!(m[1][1], if input.y_axis == YAxis::Down { -sy } else { sy });
+        prop_assert_eq!(&m[0][0], sx);
+        prop_assert_eq!(&m[1][1], if input.y_axis == YAxis::Down { -sy } else { sy });
         for (p, img) in input.points.iter().zip(&w.images) {
-            let h = apply(m, *p);
-            prop_assert_eq!([h[0].0, h[1].0, h[2].0], [img[0], img[1], Rational::ONE]);
+            let h = apply(m, p.clone());
+            prop_assert_eq!([h[0].0.clone(), h[1].0.clone(), h[2].0.clone()], [img[0].clone(), img[1].clone(), Rational::ONE]);
             if !input.letterbox {
-                let f = formula(&input, *p);
-                prop_assert_eq!([f[0].0, f[1].0], *img, "P = {:?}", p);
+                let f = formula(&input, p.clone());
+                prop_assert_eq!(&[f[0].0.clone(), f[1].0.clone()], img, "P = {:?}", p);
             }
         }
         // The trace table lists the same points and images, exactly.
@@ -171,16 +177,16 @@ proptest! {
         prop_assert_eq!(rows.len(), input.points.len());
         for (i, (row, (p, img))) in rows.iter().zip(input.points.iter().zip(&w.images)).enumerate() {
             prop_assert_eq!(&row.cells[0], &Value::from(i + 1));
-            for (cell, r) in row.cells[1..5].iter().zip([p[0], p[1], img[0], img[1]]) {
+            for (cell, r) in row.cells[1..5].iter().zip([p[0].clone(), p[1].clone(), img[0].clone(), img[1].clone()]) {
                 prop_assert_eq!(cell, &Value::exact(r));
             }
             let s = row.step.expect("row → step");
             prop_assert_eq!(w.trace.steps[s].row, Some(i));
             // In the window ⇔ the plain image in the viewport (the mapping is monotone per axis).
-            let [wx0, wy0, wx1, wy1] = input.window;
+            let [ref wx0, ref wy0, ref wx1, ref wy1] = input.window;
             let inside = (wx0..=wx1).contains(&p[0]) && (wy0..=wy1).contains(&p[1]);
             prop_assert_eq!(&row.cells[5], &Value::from(if inside { "✓" } else { "✗" }));
-            let [rx0, ry0, rx1, ry1] = w.image_rect;
+            let [ref rx0, ref ry0, ref rx1, ref ry1] = w.image_rect;
             prop_assert_eq!(inside, (rx0..=rx1).contains(&img[0]) && (ry0..=ry1).contains(&img[1]));
         }
         let back = Trace::from_json(&w.trace.to_json()).map_err(|e| TestCaseError::fail(e.to_string()))?;
@@ -192,28 +198,28 @@ proptest! {
     /// corners go to its corners.
     #[test]
     fn letterbox_is_centred_with_the_window_aspect(window in rect(), viewport in rect(), y in y_axis()) {
-        let input = WtvInput { window, viewport, points: corners(window), y_axis: y, letterbox: true };
+        let input = WtvInput { window: window.clone(), viewport: viewport.clone(), points: corners(window.clone()), y_axis: y, letterbox: true };
         let w = map(&input);
         let [wx0, wy0, wx1, wy1] = qs(window);
-        let [vx0, vy0, vx1, vy1] = qs(viewport);
-        let (sx, sy) = ((vx1 - vx0) / (wx1 - wx0), (vy1 - vy0) / (wy1 - wy0));
-        let s = sx.min(sy);
-        prop_assert_eq!(w.plain_scale, [sx.0, sy.0]);
-        prop_assert_eq!(w.scale, [s.0, s.0]);
-        let [rx0, ry0, rx1, ry1] = qs(w.image_rect);
-        prop_assert_eq!(rx0 - vx0, vx1 - rx1, "centred in x");
-        prop_assert_eq!(ry0 - vy0, vy1 - ry1, "centred in y");
+        let [vx0, vy0, vx1, vy1] = qs(viewport.clone());
+        let (sx, sy) = ((vx1.clone() - vx0.clone()) / (wx1.clone() - wx0.clone()), (vy1.clone() - vy0.clone()) / (wy1.clone() - wy0.clone()));
+        let s = sx.clone().min(sy.clone());
+        prop_assert_eq!(&w.plain_scale, &[sx.0, sy.0]);
+        prop_assert_eq!(&w.scale, &[s.0.clone(), s.0]);
+        let [rx0, ry0, rx1, ry1] = qs(w.image_rect.clone());
+        prop_assert_eq!(rx0.clone() - vx0.clone(), vx1.clone() - rx1.clone(), "centred in x");
+        prop_assert_eq!(ry0.clone() - vy0.clone(), vy1.clone() - ry1.clone(), "centred in y");
         prop_assert!(vx0 <= rx0 && rx1 <= vx1 && vy0 <= ry0 && ry1 <= vy1, "inside the viewport");
         prop_assert!((rx0 == vx0 && rx1 == vx1) || (ry0 == vy0 && ry1 == vy1), "fills one axis");
-        prop_assert_eq!((rx1 - rx0) * (wy1 - wy0), (ry1 - ry0) * (wx1 - wx0), "aspect ratio");
+        prop_assert_eq!((rx1.clone() - rx0.clone()) * (wy1.clone() - wy0.clone()), (ry1.clone() - ry0.clone()) * (wx1.clone() - wx0.clone()), "aspect ratio");
         prop_assert_eq!(w.aspect_equal, (wx1 - wx0) / (wy1 - wy0) == (vx1 - vx0) / (vy1 - vy0));
         if w.aspect_equal {
-            prop_assert_eq!(w.image_rect, viewport);
+            prop_assert_eq!(&w.image_rect, &viewport);
         }
-        let r = w.image_rect;
+        let r = w.image_rect.clone();
         let expect = match y {
-            YAxis::Up => vec![[r[0], r[1]], [r[2], r[1]], [r[0], r[3]], [r[2], r[3]]],
-            YAxis::Down => vec![[r[0], r[3]], [r[2], r[3]], [r[0], r[1]], [r[2], r[1]]],
+            YAxis::Up => vec![[r[0].clone(), r[1].clone()], [r[2].clone(), r[1].clone()], [r[0].clone(), r[3].clone()], [r[2].clone(), r[3].clone()]],
+            YAxis::Down => vec![[r[0].clone(), r[3].clone()], [r[2].clone(), r[3].clone()], [r[0].clone(), r[1].clone()], [r[2].clone(), r[1].clone()]],
         };
         prop_assert_eq!(&w.images, &expect);
     }
@@ -229,19 +235,19 @@ proptest! {
         letterbox in any::<bool>(),
         ts in prop::collection::vec(((-50i64..=150), (-50i64..=150), 1i64..=12), 1..6),
     ) {
-        let [wx0, wy0, wx1, wy1] = qs(window);
+        let [wx0, wy0, wx1, wy1] = qs(window.clone());
         let t: Vec<[Q; 2]> = ts.iter().map(|&(a, b, d)| [qi(a) / qi(d * 25), qi(b) / qi(d * 25)]).collect();
-        let points = t.iter().map(|[tx, ty]| [(wx0 + *tx * (wx1 - wx0)).0, (wy0 + *ty * (wy1 - wy0)).0]).collect();
+        let points = t.iter().map(|[tx, ty]| [(wx0.clone() + tx.clone() * (wx1.clone() - wx0.clone())).0, (wy0.clone() + ty.clone() * (wy1.clone() - wy0.clone())).0]).collect();
         let input = WtvInput { window, viewport, points, y_axis: y, letterbox };
         let w = map(&input);
         let [rx0, ry0, rx1, ry1] = qs(w.image_rect);
         for ([tx, ty], img) in t.iter().zip(&w.images) {
-            let [qx, qy] = qs(*img);
-            prop_assert_eq!((qx - rx0) / (rx1 - rx0), *tx);
-            let rel_y = (qy - ry0) / (ry1 - ry0);
+            let [qx, qy] = qs(img.clone());
+            prop_assert_eq!(&((qx - rx0.clone()) / (rx1.clone() - rx0.clone())), tx);
+            let rel_y = (qy - ry0.clone()) / (ry1.clone() - ry0.clone());
             match y {
-                YAxis::Up => prop_assert_eq!(rel_y, *ty),
-                YAxis::Down => prop_assert_eq!(rel_y, qi(1) - *ty),
+                YAxis::Up => prop_assert_eq!(&rel_y, ty),
+                YAxis::Down => prop_assert_eq!(rel_y, qi(1) - ty.clone()),
             }
         }
     }
@@ -258,8 +264,8 @@ proptest! {
         let (mut window, mut viewport) = (window, viewport);
         let r = if which < 2 { &mut window } else { &mut viewport };
         let axis = which % 2;
-        r[axis + 2] = (Q(r[axis]) - qi(shrink) / qi(100)).0;
-        let input = WtvInput { window, viewport, points: vec![[Rational::ZERO; 2]], ..WtvInput::default() };
+        r[axis + 2] = (Q(r[axis].clone()) - qi(shrink) / qi(100)).0;
+        let input = WtvInput { window: window.clone(), viewport: viewport.clone(), points: vec![[Rational::ZERO; 2]], ..WtvInput::default() };
         let err = wtv(&input).expect_err("degenerate");
         let (what, ax) = (if which < 2 { "window" } else { "viewport" }, if axis == 0 { "x" } else { "y" });
         match &err {
@@ -296,9 +302,9 @@ proptest! {
             .map(|(&n, &d)| Rational::new(n, d).unwrap_or(Rational::ONE))
             .collect();
         let input = WtvInput {
-            window: [r[0], r[1], r[2], r[3]],
-            viewport: [r[4], r[5], r[6], r[7]],
-            points: vec![[r[8], r[9]]],
+            window: [r[0].clone(), r[1].clone(), r[2].clone(), r[3].clone()],
+            viewport: [r[4].clone(), r[5].clone(), r[6].clone(), r[7].clone()],
+            points: vec![[r[8].clone(), r[9].clone()]],
             y_axis: y,
             letterbox,
         };
@@ -306,16 +312,16 @@ proptest! {
             Ok(w) => {
                 // The matrix form agrees with the formula wherever the formula is computable.
                 let [sx, sy] = w.scale;
-                let [ox, oy] = [w.image_rect[0], w.image_rect[1]];
-                let (wx0, wy0, wy1) = (r[0], r[1], r[3]);
+                let [ox, oy] = [w.image_rect[0].clone(), w.image_rect[1].clone()];
+                let (wx0, wy0, wy1) = (r[0].clone(), r[1].clone(), r[3].clone());
                 let qx = r[8].checked_sub(wx0).and_then(|d| sx.checked_mul(d)).and_then(|d| ox.checked_add(d));
-                let dy = if y == YAxis::Up { r[9].checked_sub(wy0) } else { wy1.checked_sub(r[9]) };
+                let dy = if y == YAxis::Up { r[9].checked_sub(wy0) } else { wy1.checked_sub(r[9].clone()) };
                 let qy = dy.and_then(|d| sy.checked_mul(d)).and_then(|d| oy.checked_add(d));
                 if let (Ok(qx), Ok(qy)) = (qx, qy) {
-                    prop_assert_eq!(w.images[0], [qx, qy]);
+                    prop_assert_eq!(&w.images[0], &[qx, qy]);
                 }
             }
-            Err(WtvError::Degenerate { .. } | WtvError::Arithmetic(RationalError::Overflow)) => {}
+            Err(WtvError::Degenerate { .. }) => {}
             Err(other) => prop_assert!(false, "unexpected error {:?}", other),
         }
     }
@@ -355,7 +361,7 @@ fn exam_example_with_thirds() {
     let input = WtvInput {
         window: window.map(|r| r.0),
         viewport: viewport.map(|r| r.0),
-        points: points.iter().map(|p| p.map(|r| r.0)).collect(),
+        points: points.iter().map(|p| p.clone().map(|r| r.0)).collect(),
         y_axis: YAxis::Up,
         letterbox: false,
     };
@@ -526,9 +532,10 @@ fn exam_example_decimal_window() {
 }
 
 /// Found by these tests: a translation of exactly 2^127 used to overflow inside `Rational`'s
-/// negation (a panic in debug builds, the wrong sign `t_x = −2^127` in release builds).
+/// negation (a panic in debug builds, the wrong sign `t_x = −2^127` in release builds), then
+/// was refused; with arbitrary precision it is exact.
 #[test]
-fn translation_at_the_i128_limit_is_an_error() {
+fn translation_at_the_i128_limit_is_exact() {
     let r = |n: i128| Rational::new(n, 1).expect("in range");
     let input = WtvInput {
         window: [r(-(1 << 64)), r(0), r(-(1 << 64) + 1), r(1)],
@@ -536,11 +543,10 @@ fn translation_at_the_i128_limit_is_an_error() {
         points: vec![[r(0), r(0)]],
         ..WtvInput::default()
     };
-    assert_eq!(
-        wtv(&input).expect_err("t_x = 2^127 does not fit"),
-        WtvError::Arithmetic(RationalError::Overflow)
-    );
-    assert_eq!(Rational::new(i128::MIN, 1), Err(RationalError::Overflow));
+    let w = wtv(&input).expect("exact at any size");
+    let two_127 = Rational::parse("170141183460469231731687303715884105728").expect("2^127");
+    assert_eq!(w.viewport_from_window[0][2], two_127);
+    assert_eq!(-Rational::new(i128::MIN, 1).expect("exact"), two_127);
 }
 
 /// Found by these tests: `serde_json` without `float_roundtrip` read 0.09257116408238832 back as

@@ -129,9 +129,15 @@ pub fn exact(text: &str) -> Result<Rational, NumberError> {
             format!("'{t}' divides by zero"),
             format!("'{t}' teilt durch null"),
         ),
-        RationalError::Overflow => NumberError::new(
-            format!("'{t}' is too large for exact arithmetic"),
-            format!("'{t}' ist zu groß für exakte Arithmetik"),
+        RationalError::ExponentOutOfRange(_) => NumberError::new(
+            format!(
+                "the exponent of '{t}' is beyond ±{}",
+                cg_core::rational::MAX_EXPONENT
+            ),
+            format!(
+                "der Exponent von '{t}' liegt jenseits von ±{}",
+                cg_core::rational::MAX_EXPONENT
+            ),
         ),
         RationalError::Parse(_) => NumberError::not_a_number(t),
     })
@@ -184,8 +190,8 @@ pub fn integer(text: &str, lo: i128, hi: i128) -> Result<i128, NumberError> {
     }
     let r = match Rational::parse(t) {
         Ok(r) => r,
-        // Beyond 128 bits with a positive exponent: an integer far outside any flag's range.
-        Err(RationalError::Overflow)
+        // A huge positive exponent: an integer far outside any flag's range.
+        Err(RationalError::ExponentOutOfRange(_))
             if !t.contains('/') && !t.trim_start_matches(['-', '+']).contains('-') =>
         {
             return Err(outside());
@@ -284,19 +290,19 @@ pub fn parse_usize(s: &str) -> Result<usize, NumberError> {
 /// `X,Y` as two exact numbers.
 pub fn parse_num_pair(s: &str) -> Result<[Rational; 2], NumberError> {
     let v = parse_numbers(s, 2)?;
-    Ok([v[0], v[1]])
+    Ok([v[0].clone(), v[1].clone()])
 }
 
 /// `XMIN,YMIN,XMAX,YMAX`.
 pub fn parse_rect(s: &str) -> Result<[Rational; 4], NumberError> {
     let v = parse_numbers(s, 4)?;
-    Ok([v[0], v[1], v[2], v[3]])
+    Ok([v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone()])
 }
 
 /// `X,Y,Z,W`.
 pub fn parse_point4(s: &str) -> Result<[Rational; 4], NumberError> {
     let v = parse_numbers(s, 4)?;
-    Ok([v[0], v[1], v[2], v[3]])
+    Ok([v[0].clone(), v[1].clone(), v[2].clone(), v[3].clone()])
 }
 
 /// Points `X,Y X,Y ...`.
@@ -323,7 +329,7 @@ fn parse_point_list<const N: usize>(s: &str) -> Result<Vec<[Rational; N]>, Numbe
                 e.prefixed(&format!("vertex {}", i + 1), &format!("Eckpunkt {}", i + 1))
             })?;
             let mut out = [Rational::ZERO; N];
-            out.copy_from_slice(&v);
+            out.clone_from_slice(&v);
             Ok(out)
         })
         .collect()

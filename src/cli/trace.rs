@@ -556,7 +556,7 @@ fn value_not_finite(v: &cg_core::Value) -> bool {
         Value::Num(x) => !x.is_finite(),
         Value::Text(t) => t.contains("NaN") || t.contains('∞'),
         Value::List(items) => items.iter().any(value_not_finite),
-        Value::None | Value::Bool(_) | Value::Int(_) | Value::Frac(_) => false,
+        Value::None | Value::Bool(_) | Value::Int(_) | Value::Frac(_) | Value::LongFrac(_) => false,
     }
 }
 
@@ -625,8 +625,8 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         }
         TraceCommand::Wtv(a) => {
             let input = cg_core::wtv::WtvInput {
-                window: a.window,
-                viewport: a.viewport,
+                window: a.window.clone(),
+                viewport: a.viewport.clone(),
                 points: a.points.clone(),
                 y_axis: match a.y_axis {
                     YAxisArg::Up => cg_core::wtv::YAxis::Up,
@@ -682,9 +682,9 @@ fn ndc_rect() -> [Rational; 4] {
 
 fn clip_line_command(a: &ClipLineArgs) -> Result<Trace, Failure> {
     let input = cg_core::clip::LineClipInput {
-        window: a.window.unwrap_or_else(ndc_rect),
-        from: a.from,
-        to: a.to,
+        window: a.window.clone().unwrap_or_else(ndc_rect),
+        from: a.from.clone(),
+        to: a.to.clone(),
         method: match a.method {
             ClipMethodArg::Outcode => cg_core::clip::LineMethod::Outcode,
             ClipMethodArg::LiangBarsky => cg_core::clip::LineMethod::LiangBarsky,
@@ -699,7 +699,7 @@ fn clip_line_command(a: &ClipLineArgs) -> Result<Trace, Failure> {
 fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
     let clip = match &a.clip_polygon {
         Some(p) => cg_core::clip::ClipRegion::Convex(p.0.clone()),
-        None => cg_core::clip::ClipRegion::Window(a.window.unwrap_or_else(ndc_rect)),
+        None => cg_core::clip::ClipRegion::Window(a.window.clone().unwrap_or_else(ndc_rect)),
     };
     let input = cg_core::clip::PolygonClipInput {
         subject: a.polygon.0.clone(),
@@ -728,14 +728,14 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
             ))
         }
     };
-    let primitive = match (&a.triangle, &a.segment, a.point) {
+    let primitive = match (&a.triangle, &a.segment, a.point.clone()) {
         (Some(t), _, _) => {
             exactly("triangle", t, 3)?;
-            Primitive::Triangle([t.0[0], t.0[1], t.0[2]])
+            Primitive::Triangle([t.0[0].clone(), t.0[1].clone(), t.0[2].clone()])
         }
         (None, Some(s), _) => {
             exactly("segment", s, 2)?;
-            Primitive::Segment([s.0[0], s.0[1]])
+            Primitive::Segment([s.0[0].clone(), s.0[1].clone()])
         }
         (None, None, Some(p)) => Primitive::Point(p),
         (None, None, None) => {

@@ -6,13 +6,13 @@ use crate::widgets::number::display;
 use cg_core::Rational;
 
 /// A rational as a float, for drawing only.
-pub fn f(r: Rational) -> f64 {
+pub fn f(r: &Rational) -> f64 {
     r.to_f64()
 }
 
 /// A point of any dimension as `(a, b, ...)`, decimals where they terminate.
 pub fn show_point(p: &[Rational]) -> String {
-    let parts: Vec<String> = p.iter().map(|r| display(*r)).collect();
+    let parts: Vec<String> = p.iter().map(display).collect();
     format!("({})", parts.join(", "))
 }
 
@@ -53,7 +53,7 @@ pub fn snap_step(span: f64) -> Rational {
         (1, 100),
     ] {
         let r = Rational::new(num, den).unwrap_or(Rational::ONE);
-        best = r;
+        best = r.clone();
         if r.to_f64() <= target * 1.5 {
             break;
         }

@@ -63,7 +63,7 @@ impl Default for ClipHomogeneousPanel {
         let mut panel = Self {
             shell: Shell::default(),
             kind: PrimitiveKind::Triangle,
-            vertices: [[Rational::ZERO; 4]; 3],
+            vertices: std::array::from_fn(|_| [Rational::ZERO; 4]),
             bits: BitOrder::Lrbt,
             axis: ViewAxis::Follow,
         };
@@ -105,12 +105,12 @@ algorithm! {
 impl ClipHomogeneousPanel {
     /// The input of the core run.
     pub fn input(&self) -> HomogeneousInput {
-        let v = self.vertices;
+        let v = &self.vertices;
         HomogeneousInput {
             primitive: match self.kind {
-                PrimitiveKind::Point => Primitive::Point(v[0]),
-                PrimitiveKind::Segment => Primitive::Segment([v[0], v[1]]),
-                PrimitiveKind::Triangle => Primitive::Triangle(v),
+                PrimitiveKind::Point => Primitive::Point(v[0].clone()),
+                PrimitiveKind::Segment => Primitive::Segment([v[0].clone(), v[1].clone()]),
+                PrimitiveKind::Triangle => Primitive::Triangle(v.clone()),
             },
             bits: self.bits,
         }
@@ -118,18 +118,18 @@ impl ClipHomogeneousPanel {
 
     /// Takes over a core input (a preset).
     pub fn set_input(&mut self, input: &HomogeneousInput) {
-        match input.primitive {
+        match &input.primitive {
             Primitive::Point(p) => {
                 self.kind = PrimitiveKind::Point;
-                self.vertices[0] = p;
+                self.vertices[0].clone_from(p);
             }
             Primitive::Segment(s) => {
                 self.kind = PrimitiveKind::Segment;
-                self.vertices[..2].copy_from_slice(&s);
+                self.vertices[..2].clone_from_slice(s);
             }
             Primitive::Triangle(t) => {
                 self.kind = PrimitiveKind::Triangle;
-                self.vertices = t;
+                self.vertices.clone_from(t);
             }
         }
         self.bits = input.bits;
@@ -307,7 +307,7 @@ impl ClipHomogeneousPanel {
         let Some(run) = self.run() else {
             return;
         };
-        let frame = run.frames.get(step).copied();
+        let frame = run.frames.get(step).cloned();
         let plane = frame.and_then(|fr| fr.plane);
         // The first steps compute one vertex's WEC each.
         let vertex_step = (step < run.vertices.len()).then_some(step);
@@ -383,7 +383,8 @@ impl ClipHomogeneousPanel {
                             ui.label(mono((*name).to_string()));
                             ui.label(mono(show_point(v)));
                             for (k, val) in w.iter().enumerate() {
-                                let mut t = egui::RichText::new(display_exact(*val)).monospace();
+                                let mut t =
+                                    egui::RichText::new(display_exact(val.clone())).monospace();
                                 if *val < Rational::ZERO {
                                     t = t.color(bad).strong();
                                 }
@@ -393,8 +394,8 @@ impl ClipHomogeneousPanel {
                                 ui.label(t);
                             }
                             ui.label(mono(oc.bits(run.bits, &Edge::CLIP_SPACE)));
-                            let first = run.divided_first.get(i).copied().flatten();
-                            let cube = first.is_some_and(|d| {
+                            let first = run.divided_first.get(i).cloned().flatten();
+                            let cube = first.clone().is_some_and(|d| {
                                 d.iter()
                                     .all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
                             });
@@ -442,7 +443,7 @@ struct Scene<'a> {
 
 /// `(c, w)` of a clip-space point for the view of axis `c`.
 fn cw(p: &Point4, axis: usize) -> [f64; 2] {
-    [f(p[axis]), f(p[3])]
+    [f(&p[axis]), f(&p[3])]
 }
 
 fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
@@ -462,14 +463,14 @@ fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
     [s[0] / n, s[1] / n]
 }
 
-fn lerp4(a: &Point4, b: &Point4, t: Rational) -> Option<Point4> {
-    let mut out = *a;
+fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
+    let mut out = a.clone();
     for i in 0..4 {
         out[i] = a[i]
-            .checked_add(t.checked_mul(b[i].checked_sub(a[i]).ok()?).ok()?)
+            .checked_add(t.checked_mul(b[i].checked_sub(a[i].clone()).ok()?).ok()?)
             .ok()?;
     }
-    Some(out)
+    Some(out.clone())
 }
 
 /// The model region of the clip-space view: every coordinate of every vertex (so switching
@@ -479,11 +480,11 @@ fn clip_space_bounds(vertices: &[Point4]) -> ([f64; 2], [f64; 2]) {
     let mut hi = [1.0_f64, 1.0_f64];
     for v in vertices {
         for c in &v[..3] {
-            lo[0] = lo[0].min(f(*c));
-            hi[0] = hi[0].max(f(*c));
+            lo[0] = lo[0].min(f(c));
+            hi[0] = hi[0].max(f(c));
         }
-        lo[1] = lo[1].min(f(v[3]));
-        hi[1] = hi[1].max(f(v[3]));
+        lo[1] = lo[1].min(f(&v[3]));
+        hi[1] = hi[1].max(f(&v[3]));
     }
     let span = (hi[0] - lo[0]).max(hi[1] - lo[1]);
     let pad = 0.14 * span;
@@ -497,7 +498,7 @@ fn ndc_extent(run: Option<&HomogeneousClip>) -> f64 {
     let mut ext = 1.0_f64;
     if let Some(r) = run {
         for d in r.divided_first.iter().flatten() {
-            ext = ext.max(f(d[0]).abs()).max(f(d[1]).abs());
+            ext = ext.max(f(&d[0]).abs()).max(f(&d[1]).abs());
         }
     }
     (ext * 1.15).clamp(1.2, 8.0)
@@ -572,11 +573,11 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
     let (w, h) = (p.width(), p.height());
     let top = 28.0 * ppp;
     let run = sc.run;
-    let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
-    let plane = frame.and_then(|fr| fr.plane);
+    let frame = run.and_then(|r| r.frames.get(sc.step)).cloned();
+    let plane = frame.clone().and_then(|fr| fr.plane);
     let axis = sc.axis;
     let c_name = ["x", "y", "z"][axis];
-    let done = frame.is_some_and(|fr| fr.done);
+    let done = frame.clone().is_some_and(|fr| fr.done);
     let view = View::fit(lo, hi, [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
     let vlo = view.from_px([0.0, h]);
     let vhi = view.from_px([w, top]);
@@ -734,7 +735,7 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
     let fg = Palette::new(false).bg;
     if let Some(r) = run {
         // Triangle: the stage's input list and the output so far.
-        if let Some(pf) = frame.and_then(|fr| fr.polygon)
+        if let Some(pf) = frame.clone().and_then(|fr| fr.polygon)
             && let Some(st) = pf.stage.and_then(|s| r.stages.get(s))
         {
             let list: Vec<[f32; 2]> = st.input.iter().map(|v| view.to_px(cw(v, axis))).collect();
@@ -758,8 +759,10 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
                 let e = view.to_px(cw(&pair.e, axis));
                 p.arrow(s, e, pal.current, 2.5);
                 let formula = plane.map_or("", |e| e.clip_space_formula());
-                for (name, at, wv, dy) in [("S", s, pair.wec_s, -18.0), ("E", e, pair.wec_e, 18.0)]
-                {
+                for (name, at, wv, dy) in [
+                    ("S", s, pair.wec_s.clone(), -18.0),
+                    ("E", e, pair.wec_e.clone(), 18.0),
+                ] {
                     p.circle(at, 9.0, pal.current, 2.5);
                     labels.reserve_point(at, 10.0 * ppp);
                     labels.put(
@@ -772,7 +775,7 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
                         Align::Left,
                     );
                 }
-                if let (Some(ip), Some(a)) = (pair.intersection, pair.alpha) {
+                if let (Some(ip), Some(a)) = (pair.intersection.clone(), pair.alpha.clone()) {
                     let at = view.to_px(cw(&ip, axis));
                     p.circle(at, 7.0, pal.current, 2.5);
                     p.disc(at, 3.5, pal.current);
@@ -802,7 +805,7 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
         if let (Some([ai, ao]), [p1, p2]) = (frame.and_then(|fr| fr.alpha_range), sc.vertices)
             && !done
             && ai <= ao
-            && let (Some(a), Some(b)) = (lerp4(p1, p2, ai), lerp4(p1, p2, ao))
+            && let (Some(a), Some(b)) = (lerp4(p1, p2, &ai), lerp4(p1, p2, &ao))
         {
             let (a, b) = (view.to_px(cw(&a, axis)), view.to_px(cw(&b, axis)));
             p.line(a, b, pal.current, 4.0, None);
@@ -833,8 +836,8 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
                 p.line(pts[0], pts[1], pal.chosen, 4.0, None);
             }
             for (c, at) in r.clipped.iter().zip(&pts) {
-                if let Some(ndc) = c.ndc {
-                    let on_w1 = view.to_px([f(ndc[axis]), 1.0]);
+                if let Some(ndc) = &c.ndc {
+                    let on_w1 = view.to_px([f(&ndc[axis]), 1.0]);
                     p.line(origin, *at, with_alpha(pal.chosen, 0.7), 1.0, Some(3.0));
                     p.disc(on_w1, 3.0, pal.chosen);
                 }
@@ -853,9 +856,9 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
     // Vertices with w < 0: dividing first sends them through the eye to the other side.
     for (i, v) in sc.vertices.iter().enumerate() {
         let at = in_px[i];
-        let wv = v[3];
+        let wv = &v[3];
         if wv < Rational::ZERO {
-            let c = f(v[axis]) / f(wv);
+            let c = f(&v[axis]) / f(wv);
             let to = view.to_px([c, 1.0]);
             p.line(at, origin, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
             p.line(origin, to, with_alpha(pal.warn, 0.9), 1.2, Some(4.0));
@@ -898,8 +901,8 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
     let (w, h) = (p.width(), p.height());
     let top = 28.0 * ppp;
     let run = sc.run;
-    let frame = run.and_then(|r| r.frames.get(sc.step)).copied();
-    let done = frame.is_some_and(|fr| fr.done);
+    let frame = run.and_then(|r| r.frames.get(sc.step)).cloned();
+    let done = frame.clone().is_some_and(|fr| fr.done);
     let view =
         View::fit([-ext, -ext], [ext, ext], [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
     let vlo = view.from_px([0.0, h]);
@@ -944,7 +947,7 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
     let Some(r) = run else {
         return;
     };
-    let to = |d: &[Rational; 3]| view.to_px([f(d[0]), f(d[1])]);
+    let to = |d: &[Rational; 3]| view.to_px([f(&d[0]), f(&d[1])]);
     let fg = Palette::new(false).bg;
     // The list of this step, divided (while every w > 0).
     if !done
@@ -956,7 +959,7 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
             list.iter()
                 .map(|v| {
                     (v[3] > Rational::ZERO)
-                        .then(|| view.to_px([f(v[0]) / f(v[3]), f(v[1]) / f(v[3])]))
+                        .then(|| view.to_px([f(&v[0]) / f(&v[3]), f(&v[1]) / f(&v[3])]))
                 })
                 .collect()
         };
@@ -1019,7 +1022,7 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
         let pts: Vec<[f32; 2]> = r
             .clipped
             .iter()
-            .filter_map(|c| c.ndc)
+            .filter_map(|c| c.ndc.clone())
             .map(|d| to(&d))
             .collect();
         if pts.len() >= 3 {

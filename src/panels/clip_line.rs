@@ -48,7 +48,7 @@ impl ClipLinePanel {
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
-        let before = self.input;
+        let before = self.input.clone();
         ui.vertical(|ui| {
             // Wrapped: on a laptop screen the second point must not run off the right edge.
             ui.horizontal_wrapped(|ui| {
@@ -118,7 +118,7 @@ impl ClipLinePanel {
                 if let Some(i) = presets_ui(ui, "clip-line", &names, lang) {
                     // A preset sets window and points but keeps the chosen method and bits.
                     let (method, bits) = (self.input.method, self.input.bits);
-                    self.input = presets[i].1;
+                    self.input = presets[i].1.clone();
                     self.input.method = method;
                     self.input.bits = bits;
                 }
@@ -133,8 +133,11 @@ impl ClipLinePanel {
     }
 
     fn fit_bounds(&self) -> ([f64; 2], [f64; 2]) {
-        let w = self.input.window.map(f);
-        let pts = [self.input.from.map(f), self.input.to.map(f)];
+        let w = self.input.window.each_ref().map(f);
+        let pts = [
+            self.input.from.each_ref().map(f),
+            self.input.to.each_ref().map(f),
+        ];
         let mut lo = [w[0].min(w[2]), w[1].min(w[3])];
         let mut hi = [w[0].max(w[2]), w[1].max(w[3])];
         for p in pts {
@@ -167,12 +170,16 @@ impl ClipLinePanel {
             let px = view.to_px(p);
             egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
         };
-        let handles = [self.input.from.map(f), self.input.to.map(f)].map(to_screen);
+        let handles = [
+            self.input.from.each_ref().map(f),
+            self.input.to.each_ref().map(f),
+        ]
+        .map(to_screen);
         if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = to_model(pos);
-            let w = self.input.window.map(f);
+            let w = self.input.window.each_ref().map(f);
             let st = snap_step((w[2] - w[0]).abs().max((w[3] - w[1]).abs()));
-            let snapped = [snap(m[0], st), snap(m[1], st)];
+            let snapped = [snap(m[0], st.clone()), snap(m[1], st)];
             let target = if i == 0 {
                 &mut self.input.from
             } else {
@@ -187,11 +194,11 @@ impl ClipLinePanel {
         }
 
         let dark = ui.visuals().dark_mode;
-        let key = hash_of(&(self.input, step, dark, lang, lo, hi), 7);
+        let key = hash_of(&(self.input.clone(), step, dark, lang, lo, hi), 7);
         let run = self.shell.memo.ok_arc();
-        let input = self.input;
+        let input = &self.input;
         self.shell.canvas.show(ui, rect, key, |p| {
-            draw(p, &view, run.as_deref(), &input, step, dark, lang);
+            draw(p, &view, run.as_deref(), input, step, dark, lang);
         });
     }
 }
@@ -219,8 +226,8 @@ fn draw(
         nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
         &pal,
     );
-    let w = input.window.map(f);
-    let frame = run.and_then(|r| r.frames.get(step)).copied();
+    let w = input.window.each_ref().map(f);
+    let frame = run.and_then(|r| r.frames.get(step));
 
     // The window's edges extended across the canvas divide the plane into nine regions.
     let wa = view.to_px([w[0], w[1]]);
@@ -248,8 +255,8 @@ fn draw(
 
     // Endpoint labels with their outcodes: the higher end above, the lower below. Placed first
     // so the region labels can keep clear of them.
-    let p1 = input.from.map(f);
-    let p2 = input.to.map(f);
+    let p1 = input.from.each_ref().map(f);
+    let p2 = input.to.each_ref().map(f);
     let ocs = run
         .and_then(|r| r.frames.first())
         .map(|fr| [fr.oc_from, fr.oc_to]);
@@ -257,11 +264,11 @@ fn draw(
     let p1_above = p1[1] > p2[1];
     let mut end_labels = Vec::new();
     let mut occupied = Vec::new();
-    for (i, (name, q)) in [("P1", input.from), ("P2", input.to)]
+    for (i, (name, q)) in [("P1", input.from.clone()), ("P2", input.to.clone())]
         .into_iter()
         .enumerate()
     {
-        let at = view.to_px(q.map(f));
+        let at = view.to_px(q.each_ref().map(f));
         let oc = ocs.map(|o| format!("  oc = {}", o[i].bits4(bits)));
         let s = format!("{name} {}{}", show_point(&q), oc.unwrap_or_default());
         let above = (i == 0) == p1_above;
@@ -276,19 +283,19 @@ fn draw(
     if let Some(r) = run {
         let current_oc = frame.map(|fr| [fr.oc_from, fr.oc_to]);
         for region in &r.regions {
-            let x0 = region.x[0].map_or(vlo[0], f);
-            let x1 = region.x[1].map_or(vhi[0], f);
-            let y0 = region.y[0].map_or(vlo[1], f);
-            let y1 = region.y[1].map_or(vhi[1], f);
+            let x0 = region.x[0].as_ref().map_or(vlo[0], f);
+            let x1 = region.x[1].as_ref().map_or(vhi[0], f);
+            let y0 = region.y[0].as_ref().map_or(vlo[1], f);
+            let y1 = region.y[1].as_ref().map_or(vhi[1], f);
             // Outer regions: the label sits close to the window, not out at the canvas border.
-            let cx = match (region.x[0], region.x[1]) {
-                (None, Some(b)) => f(b) - (f(b) - x0).min((w[2] - w[0]) * 0.3),
-                (Some(a), None) => f(a) + (x1 - f(a)).min((w[2] - w[0]) * 0.3),
+            let cx = match (region.x[0].clone(), region.x[1].clone()) {
+                (None, Some(b)) => f(&b) - (f(&b) - x0).min((w[2] - w[0]) * 0.3),
+                (Some(a), None) => f(&a) + (x1 - f(&a)).min((w[2] - w[0]) * 0.3),
                 _ => f64::midpoint(x0, x1),
             };
-            let cy = match (region.y[0], region.y[1]) {
-                (None, Some(b)) => f(b) - (f(b) - y0).min((w[3] - w[1]) * 0.3),
-                (Some(a), None) => f(a) + (y1 - f(a)).min((w[3] - w[1]) * 0.3),
+            let cy = match (region.y[0].clone(), region.y[1].clone()) {
+                (None, Some(b)) => f(&b) - (f(&b) - y0).min((w[3] - w[1]) * 0.3),
+                (Some(a), None) => f(&a) + (y1 - f(&a)).min((w[3] - w[1]) * 0.3),
                 _ => f64::midpoint(y0, y1),
             };
             let holds_end = current_oc.is_some_and(|oc| oc.contains(&region.outcode));
@@ -363,14 +370,14 @@ fn draw(
     corner(
         p,
         wa,
-        &show_point(&[input.window[0], input.window[1]]),
+        &show_point(&[input.window[0].clone(), input.window[1].clone()]),
         Align::Right,
         12.0,
     );
     corner(
         p,
         wb,
-        &show_point(&[input.window[2], input.window[3]]),
+        &show_point(&[input.window[2].clone(), input.window[3].clone()]),
         Align::Left,
         -12.0,
     );
@@ -436,7 +443,7 @@ fn draw(
             );
         }
         (Some(fr), _) => {
-            let (a, b) = (fr.from.map(f), fr.to.map(f));
+            let (a, b) = (fr.from.each_ref().map(f), fr.to.each_ref().map(f));
             p.line(view.to_px(p1), view.to_px(p2), pal.muted, 1.5, Some(6.0));
             let (color, width) = if status == LineStatus::Accepted {
                 (pal.chosen, 4.0)
@@ -447,10 +454,10 @@ fn draw(
         }
     }
     // Liang–Barsky: the parameter interval on the line.
-    if let Some([ai, ao]) = frame.and_then(|fr| fr.alpha_range)
+    if let Some([ai, ao]) = frame.and_then(|fr| fr.alpha_range.clone())
         && status != LineStatus::Accepted
     {
-        let (ai, ao) = (f(ai), f(ao));
+        let (ai, ao) = (f(&ai), f(&ao));
         if ai <= ao {
             p.line(
                 view.to_px(lerp(p1, p2, ai)),
@@ -488,7 +495,7 @@ fn draw(
         let mut marks: Vec<(usize, [Rational; 2], bool)> = Vec::new();
         for (i, q) in fr.new_points.iter().enumerate() {
             if let Some(q) = q {
-                marks.push((i, *q, true));
+                marks.push((i, q.clone(), true));
             }
         }
         if alpha_here.is_some()
@@ -496,18 +503,21 @@ fn draw(
         {
             for (i, q) in nx.new_points.iter().enumerate() {
                 if let Some(q) = q {
-                    marks.push((i, *q, false));
+                    marks.push((i, q.clone(), false));
                 }
             }
         }
         for (i, q, is_new) in marks {
-            let at = view.to_px(q.map(f));
+            let at = view.to_px(q.each_ref().map(f));
             p.circle(at, 7.0, pal.current, 2.5);
             p.disc(at, 3.5, if is_new { pal.chosen } else { pal.current });
             let name = if is_new {
                 format!("P{}′ = {}", i + 1, show_point(&q))
             } else {
-                format!("P(α), α = {}", alpha_here.map(display).unwrap_or_default())
+                format!(
+                    "P(α), α = {}",
+                    alpha_here.as_ref().map(display).unwrap_or_default()
+                )
             };
             let dy = if i == 0 { 16.0 } else { -16.0 };
             label_in(
@@ -539,8 +549,8 @@ fn draw(
     if let Some(fr) = frame
         && fr.status == LineStatus::Accepted
     {
-        for q in [fr.from, fr.to] {
-            p.disc(view.to_px(q.map(f)), 4.5, pal.chosen);
+        for q in [&fr.from, &fr.to] {
+            p.disc(view.to_px(q.each_ref().map(f)), 4.5, pal.chosen);
         }
     }
 
@@ -630,7 +640,7 @@ impl SteppedPanel for ClipLinePanel {
     const SALT: &'static str = "clip-line";
 
     fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
-        Ok(self.input)
+        Ok(self.input.clone())
     }
 }
 

@@ -152,7 +152,7 @@ impl ClipPolygonPanel {
         PolygonClipInput {
             subject: self.subject.clone(),
             clip: match self.kind {
-                ClipKind::Window => ClipRegion::Window(self.window),
+                ClipKind::Window => ClipRegion::Window(self.window.clone()),
                 ClipKind::Convex => ClipRegion::Convex(self.clip_polygon.clone()),
             },
         }
@@ -305,13 +305,17 @@ impl ClipPolygonPanel {
     }
 
     fn fit_bounds(&self) -> ([f64; 2], [f64; 2]) {
-        let mut pts: Vec<[f64; 2]> = self.subject.iter().map(|p| p.map(f)).collect();
+        let mut pts: Vec<[f64; 2]> = self.subject.iter().map(|p| p.each_ref().map(f)).collect();
         let region: Vec<[f64; 2]> = match self.kind {
             ClipKind::Window => {
-                let w = self.window.map(f);
+                let w = self.window.each_ref().map(f);
                 vec![[w[0], w[1]], [w[2], w[3]]]
             }
-            ClipKind::Convex => self.clip_polygon.iter().map(|p| p.map(f)).collect(),
+            ClipKind::Convex => self
+                .clip_polygon
+                .iter()
+                .map(|p| p.each_ref().map(f))
+                .collect(),
         };
         pts.extend(&region);
         let mut lo = [f64::INFINITY; 2];
@@ -338,7 +342,7 @@ impl ClipPolygonPanel {
         let mut out: Vec<(Handle, [f64; 2])> = Vec::new();
         match self.kind {
             ClipKind::Window => {
-                let w = self.window.map(f);
+                let w = self.window.each_ref().map(f);
                 for (i, c) in [[w[0], w[1]], [w[2], w[1]], [w[2], w[3]], [w[0], w[3]]]
                     .into_iter()
                     .enumerate()
@@ -348,13 +352,13 @@ impl ClipPolygonPanel {
             }
             ClipKind::Convex => {
                 for (i, q) in self.clip_polygon.iter().enumerate() {
-                    out.push((Handle::Clip(i), q.map(f)));
+                    out.push((Handle::Clip(i), q.each_ref().map(f)));
                 }
             }
         }
         // The subject last: on a tie it wins.
         for (i, p) in self.subject.iter().enumerate() {
-            out.push((Handle::Subject(i), p.map(f)));
+            out.push((Handle::Subject(i), p.each_ref().map(f)));
         }
         out
     }
@@ -378,8 +382,8 @@ impl ClipPolygonPanel {
                     2 => (2, 3),
                     _ => (0, 3),
                 };
-                self.window[xi] = to[0];
-                self.window[yi] = to[1];
+                self.window[xi] = to[0].clone();
+                self.window[yi] = to[1].clone();
             }
         }
     }
@@ -440,7 +444,7 @@ impl ClipPolygonPanel {
         let st = self.snap_of();
         let snapped = |pos: egui::Pos2| {
             let m = to_model(pos);
-            [snap(m[0], st), snap(m[1], st)]
+            [snap(m[0], st.clone()), snap(m[1], st.clone())]
         };
         if response.drag_started()
             && let Some(pos) = ui.input(|i| i.pointer.press_origin())
@@ -519,7 +523,7 @@ impl ClipPolygonPanel {
             run: run.as_deref(),
             subject: &self.subject,
             kind: self.kind,
-            window: self.window,
+            window: self.window.clone(),
             clip_polygon: &self.clip_polygon,
             edit: self.edit,
             step,
@@ -661,7 +665,7 @@ impl ClipPolygonPanel {
                             &format!(
                                 "{} (A = {})",
                                 lang.pick("clipped polygon", "geclipptes Polygon"),
-                                exact_approx(run.area)
+                                exact_approx(&run.area)
                             ),
                             &run.polygon,
                         );
@@ -706,10 +710,10 @@ impl ClipPolygonPanel {
                                     ui.end_row();
                                     for (i, v) in st.input.iter().enumerate() {
                                         let on = s_idx == Some(i) || e_idx == Some(i);
-                                        let w = st.pairs.get(i).map(|p| p.wec_e);
+                                        let w = st.pairs.get(i).map(|p| p.wec_e.clone());
                                         cell(ui, mono((i + 1).to_string()), on);
                                         cell(ui, mono(show_point(v)), on);
-                                        let ws = w.map(display_exact).unwrap_or_default();
+                                        let ws = w.clone().map(display_exact).unwrap_or_default();
                                         let inside = w.is_some_and(|w| w >= Rational::ZERO);
                                         ui.label(mono(ws).color(if inside { good } else { bad }));
                                         let role = match (s_idx == Some(i), e_idx == Some(i)) {
@@ -729,7 +733,7 @@ impl ClipPolygonPanel {
                         let mut rows = Vec::new();
                         for (pi, p) in st.pairs.iter().enumerate() {
                             for (k, q) in &p.emitted {
-                                rows.push((pi, *k, *q));
+                                rows.push((pi, *k, q.clone()));
                             }
                         }
                         ui.vertical(|ui| {
@@ -797,8 +801,8 @@ fn display_exact(r: Rational) -> String {
 }
 
 /// An exact number, with its decimal where the fraction does not terminate.
-fn exact_approx(r: Rational) -> String {
-    let exact = display_exact(r);
+fn exact_approx(r: &Rational) -> String {
+    let exact = display_exact(r.clone());
     if exact.contains('/') {
         format!("{exact} ≈ {}", cg_core::Value::Num(r.to_f64()).format(4))
     } else {
@@ -888,7 +892,9 @@ struct Scene<'a> {
 }
 
 fn px_of(view: &View, pts: &[Point]) -> Vec<[f32; 2]> {
-    pts.iter().map(|p| view.to_px(p.map(f))).collect()
+    pts.iter()
+        .map(|p| view.to_px(p.each_ref().map(f)))
+        .collect()
 }
 
 fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
@@ -964,7 +970,7 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         ClipKind::Window => &[][..],
         ClipKind::Convex => sc.clip_polygon,
     }) {
-        labels.reserve_point(view.to_px(q.map(f)), 9.0 * p.ppp);
+        labels.reserve_point(view.to_px(q.each_ref().map(f)), 9.0 * p.ppp);
     }
     let run = sc.run;
     let phase = run.map_or(Phase::Setup, |r| phase_of(r, sc.step));
@@ -1047,7 +1053,7 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 r.polygon.len(),
                 lang.pick("vertices", "Eckpunkte"),
                 lang.pick("area", "Fläche"),
-                exact_approx(r.area)
+                exact_approx(&r.area)
             )
         }),
         _ => None,
@@ -1079,8 +1085,8 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
 
     // The inside half-plane of the current edge.
     if let Some(e) = current_edge {
-        let n = e.normal.map(f);
-        let q = e.segment[0].map(f);
+        let n = e.normal.each_ref().map(f);
+        let q = e.segment[0].each_ref().map(f);
         // wec(P) = −n·(P − Q) ≥ 0.
         let a = [-n[0], -n[1]];
         let c = n[0] * q[0] + n[1] * q[1];
@@ -1103,7 +1109,7 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     // The clip region.
     let region_px: Vec<[f32; 2]> = match sc.kind {
         ClipKind::Window => {
-            let w = sc.window.map(f);
+            let w = sc.window.each_ref().map(f);
             [[w[0], w[1]], [w[2], w[1]], [w[2], w[3]], [w[0], w[3]]]
                 .iter()
                 .map(|m| view.to_px(*m))
@@ -1178,10 +1184,10 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     // Edge names and outward normals.
     if let Some(r) = run {
         for (i, e) in r.edges.iter().enumerate() {
-            let a = view.to_px(e.segment[0].map(f));
-            let b = view.to_px(e.segment[1].map(f));
+            let a = view.to_px(e.segment[0].each_ref().map(f));
+            let b = view.to_px(e.segment[1].each_ref().map(f));
             let mid = [f32::midpoint(a[0], b[0]), f32::midpoint(a[1], b[1])];
-            let n = e.normal.map(f);
+            let n = e.normal.each_ref().map(f);
             // Screen y points down.
             let (nx, ny) = (n[0] as f32, -(n[1] as f32));
             let len = nx.hypot(ny).max(1e-6);
@@ -1216,8 +1222,8 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
             }
             if is_current {
                 // At the top (or right) end of the extended edge, clear of the polygons.
-                let n = e.normal.map(f);
-                let q = e.segment[0].map(f);
+                let n = e.normal.each_ref().map(f);
+                let q = e.segment[0].each_ref().map(f);
                 let ends = line_in_rect(vlo, vhi, [-n[0], -n[1]], n[0] * q[0] + n[1] * q[1]);
                 let pos = ends.map_or(tip, |[l0, l1]| {
                     let (a, b) = if (l0[1], l0[0]) >= (l1[1], l1[0]) {
@@ -1266,10 +1272,10 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     if let (Phase::Pair(pi), Some(st)) = (phase, stage)
         && let Some(pair) = st.pairs.get(pi)
     {
-        let s = view.to_px(pair.s.map(f));
-        let e = view.to_px(pair.e.map(f));
+        let s = view.to_px(pair.s.each_ref().map(f));
+        let e = view.to_px(pair.e.each_ref().map(f));
         p.arrow(s, e, with_alpha(pal.current, 0.9), 2.5);
-        for (name, at, w) in [("S", s, pair.wec_s), ("E", e, pair.wec_e)] {
+        for (name, at, w) in [("S", s, pair.wec_s.clone()), ("E", e, pair.wec_e.clone())] {
             let inside = w >= Rational::ZERO;
             p.circle(at, 9.0, pal.current, 2.5);
             labels.reserve_point(at, 10.0 * p.ppp);
@@ -1293,8 +1299,8 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 Align::Left,
             );
         }
-        if let (Some(i_pt), Some(alpha)) = (pair.intersection, pair.alpha) {
-            let at = view.to_px(i_pt.map(f));
+        if let (Some(i_pt), Some(alpha)) = (pair.intersection.clone(), pair.alpha.clone()) {
+            let at = view.to_px(i_pt.each_ref().map(f));
             p.circle(at, 7.0, pal.current, 2.5);
             p.disc(at, 3.5, pal.current);
             labels.reserve_point(at, 9.0 * p.ppp);
@@ -1312,7 +1318,11 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
 
     // A refused clip polygon: the vertex outside the line of an edge, or the repeated vertex.
     if sc.kind == ClipKind::Convex {
-        let q = |i: usize| sc.clip_polygon.get(i.wrapping_sub(1)).map(|p| p.map(f));
+        let q = |i: usize| {
+            sc.clip_polygon
+                .get(i.wrapping_sub(1))
+                .map(|p| p.each_ref().map(f))
+        };
         match sc.error {
             Some(ClipError::NotConvex {
                 vertex,
@@ -1358,10 +1368,15 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     // Handles: the clip region's, then the subject's.
     match sc.kind {
         ClipKind::Window => {
-            let w = sc.window;
-            let corners = [[w[0], w[1]], [w[2], w[1]], [w[2], w[3]], [w[0], w[3]]];
+            let w = &sc.window;
+            let corners = [
+                [w[0].clone(), w[1].clone()],
+                [w[2].clone(), w[1].clone()],
+                [w[2].clone(), w[3].clone()],
+                [w[0].clone(), w[3].clone()],
+            ];
             for (i, c) in corners.iter().enumerate() {
-                let at = view.to_px(c.map(f));
+                let at = view.to_px(c.each_ref().map(f));
                 p.rect(
                     [at[0] - 4.0 * p.ppp, at[1] - 4.0 * p.ppp],
                     [at[0] + 4.0 * p.ppp, at[1] + 4.0 * p.ppp],

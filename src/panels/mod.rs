@@ -591,7 +591,7 @@ pub mod bounds {
         let (lo, hi) = (Rational::int(-limit), Rational::int(limit));
         let mut any = false;
         for r in values {
-            let bounded = (*r).max(lo).min(hi);
+            let bounded = r.clone().max(lo.clone()).min(hi.clone());
             if bounded != *r {
                 *r = bounded;
                 any = true;

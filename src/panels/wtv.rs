@@ -42,7 +42,7 @@ algorithm! {
     run: wtv::wtv
 }
 
-fn f(r: Rational) -> f64 {
+fn f(r: &Rational) -> f64 {
     r.to_f64()
 }
 
@@ -108,14 +108,16 @@ impl WtvPanel {
                         ))
                         .clicked()
                 {
-                    let w = self.input.window;
+                    let w = &self.input.window;
                     let half = Rational::new(1, 2).unwrap_or(Rational::ONE);
                     let c = |a: Rational, b: Rational| {
                         a.checked_add(b)
-                            .and_then(|s| s.checked_mul(half))
+                            .and_then(|s| s.checked_mul(&half))
                             .unwrap_or(a)
                     };
-                    self.input.points.push([c(w[0], w[2]), c(w[1], w[3])]);
+                    self.input
+                        .points
+                        .push([c(w[0].clone(), w[2].clone()), c(w[1].clone(), w[3].clone())]);
                 }
             });
             ui.horizontal_wrapped(|ui| {
@@ -169,8 +171,8 @@ impl WtvPanel {
             rect.height() * ppp
         };
         let size = [half_w, half_h];
-        let w = self.input.window;
-        let (wx0, wy0, wx1, wy1) = (f(w[0]), f(w[1]), f(w[2]), f(w[3]));
+        let w = &self.input.window;
+        let (wx0, wy0, wx1, wy1) = (f(&w[0]), f(&w[1]), f(&w[2]), f(&w[3]));
         let (pad_x, pad_y) = (
             ((wx1 - wx0).abs() * 0.15).max(0.5),
             ((wy1 - wy0).abs() * 0.15).max(0.5),
@@ -179,23 +181,23 @@ impl WtvPanel {
         let mut hi = [wx0.max(wx1) + pad_x, wy0.max(wy1) + pad_y];
         for p in &self.input.points {
             lo = [
-                lo[0].min(f(p[0]) - pad_x * 0.5),
-                lo[1].min(f(p[1]) - pad_y * 0.5),
+                lo[0].min(f(&p[0]) - pad_x * 0.5),
+                lo[1].min(f(&p[1]) - pad_y * 0.5),
             ];
             hi = [
-                hi[0].max(f(p[0]) + pad_x * 0.5),
-                hi[1].max(f(p[1]) + pad_y * 0.5),
+                hi[0].max(f(&p[0]) + pad_x * 0.5),
+                hi[1].max(f(&p[1]) + pad_y * 0.5),
             ];
         }
         let world_view = View::fit(lo, hi, size, 36.0 * ppp, false);
-        let v = self.input.viewport;
-        let (vx0, vy0, vx1, vy1) = (f(v[0]), f(v[1]), f(v[2]), f(v[3]));
+        let v = &self.input.viewport;
+        let (vx0, vy0, vx1, vy1) = (f(&v[0]), f(&v[1]), f(&v[2]), f(&v[3]));
         let mut vlo = [vx0.min(vx1), vy0.min(vy1)];
         let mut vhi = [vx0.max(vx1), vy0.max(vy1)];
         if let Some(run) = self.shell.memo.ok() {
             for q in &run.images {
-                vlo = [vlo[0].min(f(q[0])), vlo[1].min(f(q[1]))];
-                vhi = [vhi[0].max(f(q[0])), vhi[1].max(f(q[1]))];
+                vlo = [vlo[0].min(f(&q[0])), vlo[1].min(f(&q[1]))];
+                vhi = [vhi[0].max(f(&q[0])), vhi[1].max(f(&q[1]))];
             }
         }
         let vpad = [
@@ -226,12 +228,12 @@ impl WtvPanel {
             .input
             .points
             .iter()
-            .map(|p| shown.ui_from_model([f(p[0]), f(p[1])]))
+            .map(|p| shown.ui_from_model([f(&p[0]), f(&p[1])]))
             .collect();
         if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = shown.model_from_ui(pos);
             let st = snap_step((wx1 - wx0).abs().max((wy1 - wy0).abs()));
-            let snapped = [snap(m[0], st), snap(m[1], st)];
+            let snapped = [snap(m[0], st.clone()), snap(m[1], st)];
             if let Some(p) = self.input.points.get_mut(i)
                 && *p != snapped
             {
@@ -348,7 +350,7 @@ fn draw(
     // First half: the world with the window.
     let wlo = world.from_px([0.0, first_h]);
     let whi = world.from_px([first_w, 0.0]);
-    let w = input.window.map(f);
+    let w = input.window.each_ref().map(f);
     axis_ticks(
         p,
         world,
@@ -366,8 +368,8 @@ fn draw(
         wa,
         &format!(
             "({}, {})",
-            display(input.window[0]),
-            display(input.window[1])
+            display(&input.window[0]),
+            display(&input.window[1])
         ),
         &pal,
         Align::Left,
@@ -378,8 +380,8 @@ fn draw(
         wb,
         &format!(
             "({}, {})",
-            display(input.window[2]),
-            display(input.window[3])
+            display(&input.window[2]),
+            display(&input.window[3])
         ),
         &pal,
         Align::Right,
@@ -404,7 +406,7 @@ fn draw(
     } else {
         p.line([second_x, 0.0], [second_x, p.height()], pal.axis, 1.0, None);
     }
-    let v = input.viewport.map(f);
+    let v = input.viewport.each_ref().map(f);
     let va = device.to_px([v[0], v[1]]);
     let vb = device.to_px([v[2], v[3]]);
     p.rect(va, vb, pal.bg);
@@ -414,8 +416,8 @@ fn draw(
         va,
         &format!(
             "({}, {})",
-            display(input.viewport[0]),
-            display(input.viewport[1])
+            display(&input.viewport[0]),
+            display(&input.viewport[1])
         ),
         &pal,
         Align::Left,
@@ -430,8 +432,8 @@ fn draw(
         vb,
         &format!(
             "({}, {})",
-            display(input.viewport[2]),
-            display(input.viewport[3])
+            display(&input.viewport[2]),
+            display(&input.viewport[3])
         ),
         &pal,
         Align::Right,
@@ -477,9 +479,12 @@ fn draw(
         |r| r + 1,
     );
     if let Some(r) = run {
-        let m = r.viewport_from_window.map(|row| row.map(f));
+        let m = r
+            .viewport_from_window
+            .each_ref()
+            .map(|row| row.each_ref().map(f));
         let map = |q: [f64; 2]| [m[0][0] * q[0] + m[0][2], m[1][1] * q[1] + m[1][2]];
-        let ir = r.image_rect.map(f);
+        let ir = r.image_rect.each_ref().map(f);
         if input.letterbox {
             let a = device.to_px([ir[0], ir[1]]);
             let b = device.to_px([ir[2], ir[3]]);
@@ -506,32 +511,40 @@ fn draw(
         }
         // Polygon through the points, and its image.
         if input.points.len() >= 3 {
-            let wp: Vec<[f32; 2]> = input.points.iter().map(|q| world.to_px(q.map(f))).collect();
+            let wp: Vec<[f32; 2]> = input
+                .points
+                .iter()
+                .map(|q| world.to_px(q.each_ref().map(f)))
+                .collect();
             p.polyline(&wp, true, with_alpha(pal.text, 0.35), 1.2, None);
-            let dp: Vec<[f32; 2]> = r.images.iter().map(|q| device.to_px(q.map(f))).collect();
+            let dp: Vec<[f32; 2]> = r
+                .images
+                .iter()
+                .map(|q| device.to_px(q.each_ref().map(f)))
+                .collect();
             p.polyline(&dp, true, with_alpha(pal.text, 0.35), 1.2, None);
         }
         for (i, (pt, q)) in input.points.iter().zip(&r.images).enumerate() {
             let is_current = current_row == Some(i);
             let mapped = i < shown;
             let color = if is_current { pal.current } else { pal.accent };
-            let a = world.to_px(pt.map(f));
+            let a = world.to_px(pt.each_ref().map(f));
             p.disc(a, if is_current { 6.0 } else { 4.5 }, color);
             p.circle(a, 7.5, pal.handle, 1.2);
             p.label(
                 [a[0] + 9.0 * p.ppp, a[1] - 11.0 * p.ppp],
-                &format!("P{} ({}, {})", i + 1, display(pt[0]), display(pt[1])),
+                &format!("P{} ({}, {})", i + 1, display(&pt[0]), display(&pt[1])),
                 11.0,
                 pal.text,
                 with_alpha(pal.bg, 0.85),
                 Align::Left,
             );
             if mapped {
-                let b = device.to_px(q.map(f));
+                let b = device.to_px(q.each_ref().map(f));
                 p.disc(b, if is_current { 6.0 } else { 4.5 }, color);
                 p.label(
                     [b[0] + 9.0 * p.ppp, b[1] - 11.0 * p.ppp],
-                    &format!("Q{} ({}, {})", i + 1, display(q[0]), display(q[1])),
+                    &format!("Q{} ({}, {})", i + 1, display(&q[0]), display(&q[1])),
                     11.0,
                     pal.text,
                     with_alpha(pal.bg, 0.85),

@@ -7,10 +7,10 @@ use cg_core::Rational;
 pub fn rational_edit(ui: &mut egui::Ui, id: egui::Id, value: &mut Rational, label: &str) -> bool {
     let mut buffer: String = ui
         .data_mut(|d| d.get_temp::<String>(id))
-        .unwrap_or_else(|| display(*value));
+        .unwrap_or_else(|| display(value));
     // Keep the buffer in step with changes from elsewhere (drags, presets).
-    if Rational::parse(&buffer).ok() != Some(*value) && !ui.memory(|m| m.has_focus(id)) {
-        buffer = display(*value);
+    if Rational::parse(&buffer).ok() != Some(value.clone()) && !ui.memory(|m| m.has_focus(id)) {
+        buffer = display(value);
     }
     let parsed = Rational::parse(&buffer);
     let bad = parsed.is_err();
@@ -40,7 +40,7 @@ pub fn rational_edit(ui: &mut egui::Ui, id: egui::Id, value: &mut Rational, labe
 }
 
 /// How a rational is shown in an editor: the decimal if it terminates, else the fraction.
-pub fn display(r: Rational) -> String {
+pub fn display(r: &Rational) -> String {
     r.terminating_decimal(6).unwrap_or_else(|| r.to_string())
 }
 

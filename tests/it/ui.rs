@@ -186,10 +186,10 @@ fn wtv_drag_point() {
     }
     h.drop_at(to);
     h.run_steps(3);
-    let p = h.state().panels.wtv.input.points[1];
+    let p = &h.state().panels.wtv.input.points[1];
     assert_eq!(
         p,
-        [
+        &[
             cg_core::Rational::int(1),
             cg_core::Rational::parse("-0.5").unwrap()
         ]

@@ -47,7 +47,7 @@ fn clip_line_steps_with_keys() {
     h.run_steps(2);
     assert_eq!(h.state().panels.clip_line.shell.player.step, 3);
     // Step 3 moves P1 onto L: α = (−1)/(−1 − 3) = 1/4, P1′ = (−1, 0).
-    let frame = h
+    let frame = &h
         .state()
         .panels
         .clip_line

@@ -85,7 +85,10 @@ fn clip_polygon_steps_through_edges_and_pairs() {
         let fr = run.frames[8];
         assert_eq!((fr.stage, fr.pair, fr.emitted), (Some(1), Some(1), 2));
         let pair = &run.stages[1].pairs[1];
-        assert_eq!((pair.s, pair.e), (p("-0.5", "-0.5"), p("2", "0")));
+        assert_eq!(
+            (pair.s.clone(), pair.e.clone()),
+            (p("-0.5", "-0.5"), p("2", "0"))
+        );
         assert_eq!(pair.case, ShCase::InOut);
         assert_eq!(pair.alpha, Some(q("3/5")));
         assert_eq!(pair.intersection, Some(p("1", "-0.2")));
@@ -130,11 +133,11 @@ fn clip_polygon_window_against_convex_polygon() {
         assert!(run.polygon.len() >= 3);
         for v in &run.polygon {
             for e in &run.edges {
-                assert!(e.wec(*v).expect("exact") >= Rational::ZERO);
+                assert!(e.wec(v).expect("exact") >= Rational::ZERO);
             }
         }
     }
-    let area_ccw = h.state().panels.clip_polygon.run().map(|r| r.area);
+    let area_ccw = h.state().panels.clip_polygon.run().map(|r| r.area.clone());
     assert!(has_label(
         &h,
         "Q runs counter-clockwise: n_i = (Δy, −Δx) (either order; found from the signed area)"
@@ -145,7 +148,7 @@ fn clip_polygon_window_against_convex_polygon() {
     let run = h.state().panels.clip_polygon.run().expect("a valid run");
     assert_eq!(run.orientation, Some(Orientation::Clockwise));
     assert_eq!(run.edges[0].label, "Q1Q2");
-    assert_eq!(Some(run.area), area_ccw);
+    assert_eq!(Some(run.area.clone()), area_ccw);
     // Back to the window: L, R, B, T and the worked example's area.
     click_radio(&mut h, "Window (L, R, B, T)");
     let run = h.state().panels.clip_polygon.run().expect("a valid run");
@@ -231,7 +234,7 @@ fn clip_polygon_drag_add_and_delete_vertices() {
     h.run_steps(3);
     assert_eq!(h.state().panels.clip_polygon.subject.len(), 3);
     assert_eq!(
-        h.state().panels.clip_polygon.run().map(|r| r.area),
+        h.state().panels.clip_polygon.run().map(|r| r.area.clone()),
         Some(q("1.05"))
     );
 }
@@ -255,7 +258,7 @@ fn clip_homogeneous_preset_through_the_near_plane() {
         run.wec[1],
         [q("1.5"), q("0.5"), q("1"), q("1"), q("-2"), q("4")]
     );
-    let ndc: Vec<[Rational; 3]> = run.clipped.iter().filter_map(|c| c.ndc).collect();
+    let ndc: Vec<[Rational; 3]> = run.clipped.iter().filter_map(|c| c.ndc.clone()).collect();
     assert_eq!(
         ndc,
         vec![

@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 pub type Point4 = [Rational; 4];
 
 /// What is clipped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Primitive {
     /// One point.
@@ -42,7 +42,7 @@ pub enum Primitive {
 impl Primitive {
     fn vertices(&self) -> Vec<Point4> {
         match self {
-            Primitive::Point(p) => vec![*p],
+            Primitive::Point(p) => vec![p.clone()],
             Primitive::Segment(s) => s.to_vec(),
             Primitive::Triangle(t) => t.to_vec(),
         }
@@ -58,7 +58,7 @@ impl Primitive {
 }
 
 /// The input of one homogeneous clipping run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct HomogeneousInput {
     /// The primitive, in clip coordinates.
     pub primitive: Primitive,
@@ -83,7 +83,7 @@ impl Default for HomogeneousInput {
 }
 
 /// A clipped vertex in clip space and after the divide.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ClippedVertex {
     /// `(x, y, z, w)`.
     pub clip: Point4,
@@ -92,7 +92,7 @@ pub struct ClippedVertex {
 }
 
 /// What a canvas shows at one step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct HomogeneousFrame {
     /// The plane this step works on.
     pub plane: Option<Edge>,
@@ -137,14 +137,14 @@ pub struct HomogeneousClip {
 /// The six clip-space planes as linear forms in `(x, y, z, w)`.
 fn planes() -> [Linear<4>; 6] {
     let (o, z, m) = (Rational::ONE, Rational::ZERO, -Rational::ONE);
-    let lin = |a: [Rational; 4]| Linear { a, c: z };
+    let lin = |a: [Rational; 4]| Linear { a, c: z.clone() };
     [
-        lin([o, z, z, o]),
-        lin([m, z, z, o]),
-        lin([z, o, z, o]),
-        lin([z, m, z, o]),
-        lin([z, z, o, o]),
-        lin([z, z, m, o]),
+        lin([o.clone(), z.clone(), z.clone(), o.clone()]),
+        lin([m.clone(), z.clone(), z.clone(), o.clone()]),
+        lin([z.clone(), o.clone(), z.clone(), o.clone()]),
+        lin([z.clone(), m.clone(), z.clone(), o.clone()]),
+        lin([z.clone(), z.clone(), o.clone(), o.clone()]),
+        lin([z.clone(), z.clone(), m, o]),
     ]
 }
 
@@ -160,7 +160,7 @@ pub fn clip_space_wec(p: &Point4) -> Result<[Rational; 6], ClipError> {
 
 /// `(x/w, y/w, z/w)`, `None` for `w = 0`.
 pub fn divide(p: &Point4) -> Result<Option<[Rational; 3]>, ClipError> {
-    let w = p[3];
+    let w = &p[3];
     if w == Rational::ZERO {
         return Ok(None);
     }
@@ -207,7 +207,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
     let vertices = input.primitive.vertices();
     for (i, v) in vertices.iter().enumerate() {
         for c in v {
-            check_coord(*c)?;
+            check_coord(c)?;
         }
         if v.iter().all(|c| *c == Rational::ZERO) {
             return Err(ClipError::ZeroHomogeneous(i + 1));
@@ -248,13 +248,13 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
     );
     for ((name, v), (w, oc)) in names.iter().zip(&vertices).zip(wec.iter().zip(&outcodes)) {
         let mut cells = vec![Value::from(name.clone()), pt(v)];
-        cells.extend(w.iter().map(|r| ex(*r)));
+        cells.extend(w.iter().map(|r| ex(r.clone())));
         cells.push(Value::from(b6(*oc)));
         wec_table.push(None, cells);
     }
     let input_json = serde_json::json!({
         "primitive": input.primitive.name(),
-        "vertices": vertices.iter().map(|v| v.map(Rational::to_f64)).collect::<Vec<_>>(),
+        "vertices": vertices.iter().map(|v| v.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
         "bits": bits,
     });
     let main = match input.primitive {
@@ -319,7 +319,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
     let mut lb_rows = Vec::new();
     let mut alpha_range = None;
     let mut stages = Vec::new();
-    let clipped_clip: Vec<Point4> = match input.primitive {
+    let clipped_clip: Vec<Point4> = match &input.primitive {
         Primitive::Point(p) => {
             let inside = outcodes[0].is_zero();
             let key = if inside {
@@ -333,13 +333,13 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                 hline::POINT,
                 Message::new(key)
                     .arg("oc", b6(outcodes[0]))
-                    .arg("w", ex(p[3])),
+                    .arg("w", ex(p[3].clone())),
             )
             .row(0);
             step.data.insert("inside".into(), inside.into());
             trace.push(step);
             frames.push(plain(None));
-            if inside { vec![p] } else { Vec::new() }
+            if inside { vec![p.clone()] } else { Vec::new() }
         }
         Primitive::Segment([p1, p2]) => {
             let out = liang_barsky_table(&wec[0], &wec[1], &Edge::CLIP_SPACE)?;
@@ -347,13 +347,13 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
             for (row, r) in out.rows.iter().enumerate() {
                 let msg = match r.kind {
                     LbKind::Entering => Message::new("clip.line.msg.lb_enter")
-                        .arg("ratio", Value::from(r.ratio.map(ex)))
-                        .arg("old", ex(prev[0]))
-                        .arg("new", ex(r.alpha_in)),
+                        .arg("ratio", Value::from(r.ratio.clone().map(ex)))
+                        .arg("old", ex(prev[0].clone()))
+                        .arg("new", ex(r.alpha_in.clone())),
                     LbKind::Leaving => Message::new("clip.line.msg.lb_leave")
-                        .arg("ratio", Value::from(r.ratio.map(ex)))
-                        .arg("old", ex(prev[1]))
-                        .arg("new", ex(r.alpha_out)),
+                        .arg("ratio", Value::from(r.ratio.clone().map(ex)))
+                        .arg("old", ex(prev[1].clone()))
+                        .arg("new", ex(r.alpha_out.clone())),
                     LbKind::ParallelInside => Message::new("clip.line.msg.lb_parallel_in"),
                     LbKind::ParallelOutside => Message::new("clip.line.msg.lb_parallel_out"),
                 }
@@ -361,40 +361,40 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                     "edge",
                     format!("{} ({})", r.edge.symbol(), r.edge.clip_space_formula()),
                 )
-                .arg("w1", ex(r.wec_from))
-                .arg("w2", ex(r.wec_to))
-                .arg("p", ex(r.p))
-                .arg("q", ex(r.q));
+                .arg("w1", ex(r.wec_from.clone()))
+                .arg("w2", ex(r.wec_to.clone()))
+                .arg("p", ex(r.p.clone()))
+                .arg("q", ex(r.q.clone()));
                 let line = if r.kind == LbKind::ParallelOutside {
                     hline::LB_REJECT
                 } else {
                     hline::LB_ROW
                 };
                 let mut step = Step::new(line, msg)
-                    .var("p_k", ex(r.p))
-                    .var("q_k", ex(r.q))
-                    .var("q_k/p_k", Value::from(r.ratio.map(ex)))
-                    .var("α_in", ex(r.alpha_in))
-                    .var("α_out", ex(r.alpha_out))
+                    .var("p_k", ex(r.p.clone()))
+                    .var("q_k", ex(r.q.clone()))
+                    .var("q_k/p_k", Value::from(r.ratio.clone().map(ex)))
+                    .var("α_in", ex(r.alpha_in.clone()))
+                    .var("α_out", ex(r.alpha_out.clone()))
                     .row(row);
                 let d = &mut step.data;
                 d.insert("edge".into(), r.edge.symbol().into());
-                d.insert("p".into(), num_json(r.p));
-                d.insert("q".into(), num_json(r.q));
+                d.insert("p".into(), num_json(&r.p));
+                d.insert("q".into(), num_json(&r.q));
                 d.insert(
                     "ratio".into(),
-                    r.ratio.map_or(serde_json::Value::Null, num_json),
+                    r.ratio.as_ref().map_or(serde_json::Value::Null, num_json),
                 );
                 d.insert(
                     "kind".into(),
                     serde_json::to_value(r.kind).unwrap_or_default(),
                 );
-                d.insert("alpha_in".into(), num_json(r.alpha_in));
-                d.insert("alpha_out".into(), num_json(r.alpha_out));
+                d.insert("alpha_in".into(), num_json(&r.alpha_in));
+                d.insert("alpha_out".into(), num_json(&r.alpha_out));
                 let s = trace.push(step);
                 frames.push(HomogeneousFrame {
                     plane: Some(r.edge),
-                    alpha_range: Some([r.alpha_in, r.alpha_out]),
+                    alpha_range: Some([r.alpha_in.clone(), r.alpha_out.clone()]),
                     polygon: None,
                     done: false,
                 });
@@ -406,35 +406,35 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                             r.edge.symbol(),
                             r.edge.clip_space_formula()
                         )),
-                        ex(r.wec_from),
-                        ex(r.wec_to),
-                        ex(r.p),
-                        ex(r.q),
-                        Value::from(r.ratio.map(ex)),
+                        ex(r.wec_from.clone()),
+                        ex(r.wec_to.clone()),
+                        ex(r.p.clone()),
+                        ex(r.q.clone()),
+                        Value::from(r.ratio.clone().map(ex)),
                         Value::from(match r.kind {
                             LbKind::Entering => "p < 0: in",
                             LbKind::Leaving => "p > 0: out",
                             LbKind::ParallelInside => "p = 0, q ≥ 0",
                             LbKind::ParallelOutside => "p = 0, q < 0 ⇒ ✗",
                         }),
-                        ex(r.alpha_in),
-                        ex(r.alpha_out),
+                        ex(r.alpha_in.clone()),
+                        ex(r.alpha_out.clone()),
                     ],
                 );
-                prev = [r.alpha_in, r.alpha_out];
+                prev = [r.alpha_in.clone(), r.alpha_out.clone()];
             }
-            let (ai, ao) = (out.alpha_in, out.alpha_out);
-            alpha_range = Some([ai, ao]);
+            let (ai, ao) = (out.alpha_in.clone(), out.alpha_out.clone());
+            alpha_range = Some([ai.clone(), ao.clone()]);
             let visible = out.visible();
             let result = if visible {
-                vec![lerp(&p1, &p2, ai)?, lerp(&p1, &p2, ao)?]
+                vec![lerp(p1, p2, &ai)?, lerp(p1, p2, &ao)?]
             } else {
                 Vec::new()
             };
             let msg = match (visible, out.parallel_outside) {
                 (true, _) => Message::new("clip.line.msg.lb_visible")
-                    .arg("ai", ex(ai))
-                    .arg("ao", ex(ao))
+                    .arg("ai", ex(ai.clone()))
+                    .arg("ao", ex(ao.clone()))
                     .arg("p1", pt(&result[0]))
                     .arg("p2", pt(&result[1])),
                 (false, Some(e)) => Message::new("clip.line.msg.lb_reject_parallel").arg(
@@ -442,8 +442,8 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                     format!("{} ({})", e.symbol(), e.clip_space_formula()),
                 ),
                 (false, None) => Message::new("clip.line.msg.lb_reject_empty")
-                    .arg("ai", ex(ai))
-                    .arg("ao", ex(ao)),
+                    .arg("ai", ex(ai.clone()))
+                    .arg("ao", ex(ao.clone())),
             };
             let mut step = Step::new(
                 if visible {
@@ -453,8 +453,8 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                 },
                 msg,
             )
-            .var("α_in", ex(ai))
-            .var("α_out", ex(ao));
+            .var("α_in", ex(ai.clone()))
+            .var("α_out", ex(ao.clone()));
             step.data.insert(
                 "decision".into(),
                 if visible { "visible" } else { "reject" }.into(),
@@ -472,7 +472,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
         Primitive::Triangle(tri) => {
             let pl: Vec<(Linear<4>, Option<(usize, Rational)>)> =
                 planes().into_iter().map(|l| (l, None)).collect();
-            stages = sutherland_hodgman(&tri, &pl)?;
+            stages = sutherland_hodgman(tri.as_slice(), &pl)?;
             let labels: Vec<String> = Edge::CLIP_SPACE
                 .iter()
                 .map(|e| e.symbol().to_string())
@@ -531,7 +531,10 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
             None,
             vec![Value::from(i + 1), pt(c), Value::from(ndc.as_ref().map(pt))],
         );
-        clipped.push(ClippedVertex { clip: *c, ndc });
+        clipped.push(ClippedVertex {
+            clip: c.clone(),
+            ndc,
+        });
     }
     let visible = !clipped.is_empty();
     let ndc_values: Vec<Value> = clipped
@@ -554,7 +557,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
     trace.push(step);
     frames.push(HomogeneousFrame {
         plane: None,
-        alpha_range,
+        alpha_range: alpha_range.clone(),
         polygon: None,
         done: true,
     });
@@ -585,7 +588,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
             None,
             vec![
                 Value::from(name.clone()),
-                ex(v[3]),
+                ex(v[3].clone()),
                 Value::from(d.as_ref().map(pt)),
                 Value::from(if cube { "✓" } else { "✗" }),
                 Value::from(if oc.is_zero() { "✓" } else { "✗" }),
@@ -640,7 +643,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
     {
         obj.insert("inside".into(), visible.into());
     }
-    if let Some([ai, ao]) = alpha_range
+    if let Some([ai, ao]) = &alpha_range
         && let Some(obj) = trace.result.as_object_mut()
     {
         obj.insert("alpha_in".into(), num_json(ai));
@@ -741,7 +744,7 @@ mod tests {
 
     fn run(primitive: &Primitive) -> HomogeneousClip {
         clip_homogeneous(&HomogeneousInput {
-            primitive: *primitive,
+            primitive: primitive.clone(),
             bits: BitOrder::Lrbt,
         })
         .unwrap()
@@ -764,7 +767,7 @@ mod tests {
             h.outcodes[2].bits(BitOrder::Lrbt, &Edge::CLIP_SPACE),
             "000100"
         );
-        let clip: Vec<Point4> = h.clipped.iter().map(|c| c.clip).collect();
+        let clip: Vec<Point4> = h.clipped.iter().map(|c| c.clip.clone()).collect();
         assert_eq!(
             clip,
             vec![
@@ -775,7 +778,7 @@ mod tests {
                 v("1", "2", "1", "2"),
             ]
         );
-        let ndc: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.unwrap()).collect();
+        let ndc: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.clone().unwrap()).collect();
         assert_eq!(
             ndc,
             vec![
@@ -855,7 +858,7 @@ mod tests {
         assert!(h.visible);
         for c in &h.clipped {
             assert!(c.clip[3] > Rational::ZERO);
-            assert!(in_cube(&c.ndc.unwrap()));
+            assert!(in_cube(&c.ndc.clone().unwrap()));
         }
     }
 
@@ -886,7 +889,7 @@ mod tests {
         );
         assert_eq!(n.pairs[0].alpha, Some(q("1/3")));
         assert_eq!(n.pairs[1].alpha, Some(q("1/2")));
-        let clip: Vec<Point4> = h.clipped.iter().map(|c| c.clip).collect();
+        let clip: Vec<Point4> = h.clipped.iter().map(|c| c.clip.clone()).collect();
         assert_eq!(
             clip,
             vec![
@@ -895,7 +898,7 @@ mod tests {
                 v("0.25", "0", "-1.5", "1.5"),
             ]
         );
-        let ndc: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.unwrap()).collect();
+        let ndc: Vec<[Rational; 3]> = h.clipped.iter().map(|c| c.ndc.clone().unwrap()).collect();
         assert_eq!(
             ndc,
             vec![

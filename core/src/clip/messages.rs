@@ -61,9 +61,9 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Division durch null",
     ),
     e(
-        "clip.err.overflow",
-        "the numbers are too large for exact arithmetic",
-        "die Zahlen sind zu groß für exakte Arithmetik",
+        "clip.err.exponent",
+        "the exponent of '{text}' is beyond ±{max}",
+        "der Exponent von '{text}' liegt jenseits von ±{max}",
     ),
     e(
         "clip.err.parse",

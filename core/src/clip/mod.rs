@@ -321,22 +321,23 @@ impl ClipError {
             ClipError::ZeroHomogeneous(i) => Message::new("clip.err.zero_homogeneous").arg("i", *i),
             ClipError::Arithmetic(e) => Message::new(match e {
                 RationalError::DivisionByZero => "clip.err.division_by_zero",
-                RationalError::Overflow => "clip.err.overflow",
+                RationalError::ExponentOutOfRange(_) => "clip.err.exponent",
                 RationalError::Parse(_) => "clip.err.parse",
             })
             .arg(
                 "text",
                 match e {
-                    RationalError::Parse(t) => t.as_str(),
-                    _ => "",
+                    RationalError::Parse(t) | RationalError::ExponentOutOfRange(t) => t.as_str(),
+                    RationalError::DivisionByZero => "",
                 },
-            ),
+            )
+            .arg("max", i64::from(crate::rational::MAX_EXPONENT)),
         }
     }
 }
 
 /// A window `[x_min, x_max] × [y_min, y_max]`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Window {
     /// Left edge.
     pub x_min: Rational,
@@ -365,11 +366,11 @@ impl Window {
 
     /// The window `x_min, y_min, x_max, y_max`, refused when `min ≥ max` on an axis.
     pub fn new(rect: [Rational; 4]) -> Result<Self, ClipError> {
-        let [x_min, y_min, x_max, y_max] = rect;
-        for c in rect {
+        for c in &rect {
             check_coord(c)?;
         }
-        for (axis, lo, hi) in [("x", x_min, x_max), ("y", y_min, y_max)] {
+        let [x_min, y_min, x_max, y_max] = rect;
+        for (axis, lo, hi) in [("x", &x_min, &x_max), ("y", &y_min, &y_max)] {
             if lo >= hi {
                 return Err(ClipError::DegenerateWindow {
                     axis,
@@ -388,7 +389,12 @@ impl Window {
 
     /// `x_min, y_min, x_max, y_max`.
     pub fn rect(&self) -> [Rational; 4] {
-        [self.x_min, self.y_min, self.x_max, self.y_max]
+        [
+            self.x_min.clone(),
+            self.y_min.clone(),
+            self.x_max.clone(),
+            self.y_max.clone(),
+        ]
     }
 
     /// True for `[−1, 1]²`.
@@ -400,27 +406,27 @@ impl Window {
     /// for T; `None` for the clip-space planes N and F.
     pub fn edge_value(&self, edge: Edge) -> Option<Rational> {
         match edge {
-            Edge::L => Some(self.x_min),
-            Edge::R => Some(self.x_max),
-            Edge::B => Some(self.y_min),
-            Edge::T => Some(self.y_max),
+            Edge::L => Some(self.x_min.clone()),
+            Edge::R => Some(self.x_max.clone()),
+            Edge::B => Some(self.y_min.clone()),
+            Edge::T => Some(self.y_max.clone()),
             Edge::N | Edge::F => None,
         }
     }
 
     /// One window edge coordinate of `p`.
-    pub fn wec_of(&self, p: Point, edge: Edge) -> Result<Rational, ClipError> {
+    pub fn wec_of(&self, p: &Point, edge: Edge) -> Result<Rational, ClipError> {
         Ok(match edge {
-            Edge::L => p[0].checked_sub(self.x_min)?,
-            Edge::R => self.x_max.checked_sub(p[0])?,
-            Edge::B => p[1].checked_sub(self.y_min)?,
-            Edge::T => self.y_max.checked_sub(p[1])?,
+            Edge::L => p[0].checked_sub(self.x_min.clone())?,
+            Edge::R => self.x_max.checked_sub(p[0].clone())?,
+            Edge::B => p[1].checked_sub(self.y_min.clone())?,
+            Edge::T => self.y_max.checked_sub(p[1].clone())?,
             Edge::N | Edge::F => Rational::ZERO,
         })
     }
 
     /// The window edge coordinates `(wec_L, wec_R, wec_B, wec_T)` of `p`.
-    pub fn wec(&self, p: Point) -> Result<[Rational; 4], ClipError> {
+    pub fn wec(&self, p: &Point) -> Result<[Rational; 4], ClipError> {
         Ok([
             self.wec_of(p, Edge::L)?,
             self.wec_of(p, Edge::R)?,
@@ -430,12 +436,12 @@ impl Window {
     }
 
     /// The outcode of `p`.
-    pub fn outcode(&self, p: Point) -> Result<Outcode, ClipError> {
+    pub fn outcode(&self, p: &Point) -> Result<Outcode, ClipError> {
         Ok(Outcode::from_wec(&self.wec(p)?, &Edge::WINDOW))
     }
 
     /// True when `p` lies in the closed window.
-    pub fn contains(&self, p: Point) -> bool {
+    pub fn contains(&self, p: &Point) -> bool {
         p[0] >= self.x_min && p[0] <= self.x_max && p[1] >= self.y_min && p[1] <= self.y_max
     }
 
@@ -450,10 +456,10 @@ impl Window {
             }
         };
         match edge {
-            Edge::L => format!("x {}", minus(self.x_min)),
-            Edge::R => format!("{} − x", v(self.x_max)),
-            Edge::B => format!("y {}", minus(self.y_min)),
-            Edge::T => format!("{} − y", v(self.y_max)),
+            Edge::L => format!("x {}", minus(self.x_min.clone())),
+            Edge::R => format!("{} − x", v(self.x_max.clone())),
+            Edge::B => format!("y {}", minus(self.y_min.clone())),
+            Edge::T => format!("{} − y", v(self.y_max.clone())),
             Edge::N | Edge::F => String::new(),
         }
     }
@@ -461,24 +467,24 @@ impl Window {
     /// The nine regions around and inside the window, each with its outcode, for a canvas.
     pub fn regions(&self, order: BitOrder) -> Vec<Region> {
         let xs = [
-            (None, Some(self.x_min), Edge::L.bit()),
-            (Some(self.x_min), Some(self.x_max), 0),
-            (Some(self.x_max), None, Edge::R.bit()),
+            (None, Some(self.x_min.clone()), Edge::L.bit()),
+            (Some(self.x_min.clone()), Some(self.x_max.clone()), 0),
+            (Some(self.x_max.clone()), None, Edge::R.bit()),
         ];
         let ys = [
-            (Some(self.y_max), None, Edge::T.bit()),
-            (Some(self.y_min), Some(self.y_max), 0),
-            (None, Some(self.y_min), Edge::B.bit()),
+            (Some(self.y_max.clone()), None, Edge::T.bit()),
+            (Some(self.y_min.clone()), Some(self.y_max.clone()), 0),
+            (None, Some(self.y_min.clone()), Edge::B.bit()),
         ];
         let mut out = Vec::with_capacity(9);
         for (y0, y1, by) in ys {
-            for (x0, x1, bx) in xs {
+            for (x0, x1, bx) in xs.clone() {
                 let outcode = Outcode(bx | by);
                 out.push(Region {
                     outcode,
                     bits: outcode.bits4(order),
                     x: [x0, x1],
-                    y: [y0, y1],
+                    y: [y0.clone(), y1.clone()],
                 });
             }
         }
@@ -500,7 +506,7 @@ pub struct Region {
 }
 
 /// A linear WEC `wec(P) = a · P + c` of one clip edge or plane, in any dimension.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub(crate) struct Linear<const D: usize> {
     pub a: [Rational; D],
     pub c: Rational,
@@ -508,16 +514,16 @@ pub(crate) struct Linear<const D: usize> {
 
 impl<const D: usize> Linear<D> {
     pub fn eval(&self, p: &[Rational; D]) -> Result<Rational, ClipError> {
-        let mut s = self.c;
+        let mut s = self.c.clone();
         for (a, x) in self.a.iter().zip(p) {
-            s = s.checked_add(a.checked_mul(*x)?)?;
+            s = s.checked_add(a.checked_mul(x)?)?;
         }
         Ok(s)
     }
 }
 
 /// `α = w1 / (w1 − w2)`.
-pub(crate) fn alpha(w1: Rational, w2: Rational) -> Result<Rational, ClipError> {
+pub(crate) fn alpha(w1: &Rational, w2: &Rational) -> Result<Rational, ClipError> {
     Ok(w1.checked_div(w1.checked_sub(w2)?)?)
 }
 
@@ -525,16 +531,16 @@ pub(crate) fn alpha(w1: Rational, w2: Rational) -> Result<Rational, ClipError> {
 pub(crate) fn lerp<const D: usize>(
     p1: &[Rational; D],
     p2: &[Rational; D],
-    a: Rational,
+    a: &Rational,
 ) -> Result<[Rational; D], ClipError> {
-    let mut out = *p1;
+    let mut out = p1.clone();
     for i in 0..D {
-        out[i] = p1[i].checked_add(a.checked_mul(p2[i].checked_sub(p1[i])?)?)?;
+        out[i] = p1[i].checked_add(a.checked_mul(p2[i].checked_sub(&p1[i])?)?)?;
     }
     Ok(out)
 }
 
-pub(crate) fn check_coord(c: Rational) -> Result<(), ClipError> {
+pub(crate) fn check_coord(c: &Rational) -> Result<(), ClipError> {
     let lim = Rational::int(MAX_COORD);
     if c > lim || c < -lim {
         return Err(ClipError::OutOfRange(c.to_string()));
@@ -549,7 +555,7 @@ pub(crate) fn ex(r: Rational) -> Value {
 
 /// A point as a trace value.
 pub(crate) fn pt<const D: usize>(p: &[Rational; D]) -> Value {
-    Value::List(p.iter().map(|r| ex(*r)).collect())
+    Value::List(p.iter().map(|r| ex(r.clone())).collect())
 }
 
 /// A list of points as a trace value.
@@ -568,7 +574,7 @@ pub(crate) fn pt_exact<const D: usize>(p: &[Rational; D]) -> serde_json::Value {
 }
 
 /// A number as JSON.
-pub(crate) fn num_json(r: Rational) -> serde_json::Value {
+pub(crate) fn num_json(r: &Rational) -> serde_json::Value {
     serde_json::json!(r.to_f64())
 }
 
@@ -576,10 +582,10 @@ pub(crate) fn num_json(r: Rational) -> serde_json::Value {
 pub fn twice_signed_area(poly: &[Point]) -> Result<Rational, ClipError> {
     let mut s = Rational::ZERO;
     for (i, p) in poly.iter().enumerate() {
-        let q = poly[(i + 1) % poly.len()];
+        let q = &poly[(i + 1) % poly.len()];
         s = s.checked_add(
-            p[0].checked_mul(q[1])?
-                .checked_sub(q[0].checked_mul(p[1])?)?,
+            p[0].checked_mul(q[1].clone())?
+                .checked_sub(q[0].checked_mul(p[1].clone())?)?,
         )?;
     }
     Ok(s)
@@ -605,23 +611,23 @@ mod tests {
     fn hand_worked_wec_and_outcodes() {
         let w = Window::NDC;
         assert_eq!(
-            w.wec(p("-2", "0.5")).unwrap(),
+            w.wec(&(p("-2", "0.5"))).unwrap(),
             [q("-1"), q("3"), q("1.5"), q("0.5")]
         );
-        let oc = w.outcode(p("-2", "0.5")).unwrap();
+        let oc = w.outcode(&(p("-2", "0.5"))).unwrap();
         assert_eq!(oc.bits4(BitOrder::Lrbt), "1000");
         assert_eq!(oc.bits4(BitOrder::Tbrl), "0001");
         assert_eq!(
-            w.wec(p("1.5", "-3")).unwrap(),
+            w.wec(&(p("1.5", "-3"))).unwrap(),
             [q("2.5"), q("-0.5"), q("-2"), q("4")]
         );
-        let oc2 = w.outcode(p("1.5", "-3")).unwrap();
+        let oc2 = w.outcode(&(p("1.5", "-3"))).unwrap();
         assert_eq!(oc2.bits4(BitOrder::Lrbt), "0110");
         assert_eq!(oc2.bits4(BitOrder::Tbrl), "0110");
         assert!(oc.and(oc2).is_zero());
         assert_eq!(oc.or(oc2).bits4(BitOrder::Lrbt), "1110");
         // On the edge counts as inside.
-        assert!(w.outcode(p("1", "-1")).unwrap().is_zero());
+        assert!(w.outcode(&(p("1", "-1"))).unwrap().is_zero());
     }
 
     /// Hand-worked: window [2, 6] × [1, 4]; P = (0, 5): WEC (−2, 6, 4, −1), left and above.
@@ -629,10 +635,10 @@ mod tests {
     fn general_window_wec() {
         let w = Window::new([q("2"), q("1"), q("6"), q("4")]).unwrap();
         assert_eq!(
-            w.wec(p("0", "5")).unwrap(),
+            w.wec(&(p("0", "5"))).unwrap(),
             [q("-2"), q("6"), q("4"), q("-1")]
         );
-        let oc = w.outcode(p("0", "5")).unwrap();
+        let oc = w.outcode(&(p("0", "5"))).unwrap();
         assert_eq!(oc.bits4(BitOrder::Lrbt), "1001");
         assert_eq!(oc.bits4(BitOrder::Tbrl), "1001");
         assert_eq!(w.wec_formula(Edge::L), "x − 2");
@@ -679,8 +685,11 @@ mod tests {
                     .unwrap(),
                 (None, None) => Rational::ZERO,
             };
-            let sample = [mid(r.x[0], r.x[1]), mid(r.y[0], r.y[1])];
-            assert_eq!(Window::NDC.outcode(sample).unwrap(), r.outcode);
+            let sample = [
+                mid(r.x[0].clone(), r.x[1].clone()),
+                mid(r.y[0].clone(), r.y[1].clone()),
+            ];
+            assert_eq!(Window::NDC.outcode(&sample).unwrap(), r.outcode);
         }
     }
 
@@ -709,7 +718,14 @@ mod tests {
         let mut traces = Vec::new();
         for (_, input) in line_presets() {
             for method in [LineMethod::Outcode, LineMethod::LiangBarsky] {
-                traces.push(clip_line(&LineClipInput { method, ..input }).unwrap().trace);
+                traces.push(
+                    clip_line(&LineClipInput {
+                        method,
+                        ..input.clone()
+                    })
+                    .unwrap()
+                    .trace,
+                );
             }
         }
         for (_, input) in polygon_presets() {
@@ -781,7 +797,7 @@ mod tests {
             },
             ClipError::ZeroHomogeneous(1),
             ClipError::Arithmetic(RationalError::DivisionByZero),
-            ClipError::Arithmetic(RationalError::Overflow),
+            ClipError::Arithmetic(RationalError::ExponentOutOfRange("1e9999".into())),
             ClipError::Arithmetic(RationalError::Parse("x".into())),
         ];
         for e in errors {

@@ -280,8 +280,9 @@ pub fn parse_polygon(text: &str) -> Result<Vec<[i64; 2]>, ScanlineError> {
                     text: part.to_string(),
                 });
             }
-            *slot = i64::try_from(r.num)
-                .ok()
+            *slot = r
+                .to_i64_parts()
+                .map(|(num, _)| num)
                 .filter(|v| v.unsigned_abs() <= MAX_COORD.unsigned_abs())
                 .ok_or_else(|| ScanlineError::OutOfRange {
                     vertex,

@@ -240,10 +240,13 @@ pub(super) fn row_events(
             Message::new(key)
                 .arg("l", p.left)
                 .arg("r", p.right)
-                .arg("sl", sl.map_or_else(|| Value::exact(p.s_left), Value::Text))
+                .arg(
+                    "sl",
+                    sl.map_or_else(|| Value::exact(p.s_left.clone()), Value::Text),
+                )
                 .arg(
                     "sr",
-                    sr.map_or_else(|| Value::exact(p.s_right), Value::Text),
+                    sr.map_or_else(|| Value::exact(p.s_right.clone()), Value::Text),
                 )
                 .arg("xl", p.x_left)
                 .arg("xr", p.x_right)

@@ -32,7 +32,7 @@ pub enum LineMethod {
 }
 
 /// The input of one line clipping run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LineClipInput {
     /// The window `x_min, y_min, x_max, y_max`.
     pub window: [Rational; 4],
@@ -84,7 +84,7 @@ impl LineStatus {
 }
 
 /// What a canvas shows at one step (one frame per trace step).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LineFrame {
     /// The current start point (moved by earlier clips).
     pub from: Point,
@@ -143,7 +143,7 @@ impl OutcodeDecision {
 }
 
 /// One visit of the outcode algorithm: the tests at one edge and the α-clip it leads to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutcodeStep {
     /// The edge, `None` for the final test after T.
     pub edge: Option<Edge>,
@@ -202,7 +202,7 @@ impl LbKind {
 }
 
 /// One row of the Liang–Barsky table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct LbRow {
     /// The edge (or clip-space plane) k.
     pub edge: Edge,
@@ -251,8 +251,8 @@ pub(crate) fn liang_barsky_table(
     let mut parallel_outside = None;
     let mut rows = Vec::with_capacity(edges.len());
     for ((w1, w2), edge) in wec_from.iter().zip(wec_to).zip(edges) {
-        let p = w1.checked_sub(*w2)?;
-        let qk = *w1;
+        let p = w1.checked_sub(w2.clone())?;
+        let qk = w1;
         let (ratio, kind) = if p == Rational::ZERO {
             if qk < Rational::ZERO {
                 parallel_outside.get_or_insert(*edge);
@@ -261,25 +261,25 @@ pub(crate) fn liang_barsky_table(
                 (None, LbKind::ParallelInside)
             }
         } else {
-            let r = qk.checked_div(p)?;
+            let r = qk.checked_div(&p)?;
             if p < Rational::ZERO {
-                alpha_in = alpha_in.max(r);
+                alpha_in = alpha_in.max(r.clone());
                 (Some(r), LbKind::Entering)
             } else {
-                alpha_out = alpha_out.min(r);
+                alpha_out = alpha_out.min(r.clone());
                 (Some(r), LbKind::Leaving)
             }
         };
         rows.push(LbRow {
             edge: *edge,
-            wec_from: *w1,
-            wec_to: *w2,
+            wec_from: w1.clone(),
+            wec_to: w2.clone(),
             p,
-            q: qk,
+            q: qk.clone(),
             ratio,
             kind,
-            alpha_in,
-            alpha_out,
+            alpha_in: alpha_in.clone(),
+            alpha_out: alpha_out.clone(),
         });
     }
     Ok(LbOutcome {
@@ -353,7 +353,7 @@ impl Run {
         if let Some(e) = frame.edge {
             d.insert("edge".into(), serde_json::json!(e.symbol()));
         }
-        self.frames.push(*frame);
+        self.frames.push(frame.clone());
         self.trace.push(step)
     }
 }
@@ -372,14 +372,14 @@ fn edge_name(e: Edge) -> Value {
 /// clip). Liang–Barsky rows carry `p`, `q`, `ratio` (null where p = 0), `kind`, `alpha_in`,
 /// `alpha_out`.
 pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
-    let window = Window::new(input.window)?;
+    let window = Window::new(input.window.clone())?;
     for c in input.from.iter().chain(&input.to) {
-        super::check_coord(*c)?;
+        super::check_coord(c)?;
     }
     let input_json = serde_json::json!({
-        "window": input.window.map(Rational::to_f64),
-        "from": input.from.map(Rational::to_f64),
-        "to": input.to.map(Rational::to_f64),
+        "window": input.window.each_ref().map(Rational::to_f64),
+        "from": input.from.each_ref().map(Rational::to_f64),
+        "to": input.to.each_ref().map(Rational::to_f64),
         "method": input.method,
         "bits": input.bits,
     });
@@ -444,16 +444,16 @@ pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
     );
     let bits = input.bits;
     let mut push_wec = |name: &str, p: Point| -> Result<(), ClipError> {
-        let w = window.wec(p)?;
+        let w = window.wec(&p)?;
         let oc = Outcode::from_wec(&w, &Edge::WINDOW);
         let mut cells = vec![Value::from(name), pt(&p)];
-        cells.extend(w.iter().map(|r| ex(*r)));
+        cells.extend(w.iter().map(|r| ex(r.clone())));
         cells.push(Value::from(oc.bits4(bits)));
         wec_table.push(None, cells);
         Ok(())
     };
-    push_wec("P1", input.from)?;
-    push_wec("P2", input.to)?;
+    push_wec("P1", input.from.clone())?;
+    push_wec("P2", input.to.clone())?;
 
     let mut run = Run {
         trace,
@@ -477,13 +477,13 @@ pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
     trace.tables.push(wec_table);
 
     match visible {
-        Some([a, b]) if a == b => trace
+        Some([ref a, ref b]) if a == b => trace
             .summary
-            .push(Message::new("clip.line.sum.point").arg("p", pt(&a))),
-        Some([a, b]) => trace.summary.push(
+            .push(Message::new("clip.line.sum.point").arg("p", pt(a))),
+        Some([ref a, ref b]) => trace.summary.push(
             Message::new("clip.line.sum.visible")
-                .arg("from", pt(&a))
-                .arg("to", pt(&b)),
+                .arg("from", pt(a))
+                .arg("to", pt(b)),
         ),
         None => trace.summary.push(Message::new("clip.line.sum.rejected")),
     }
@@ -500,14 +500,14 @@ pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
     );
     trace.result = serde_json::json!({
         "visible": visible.is_some(),
-        "from": visible.map(|v| pt_json(&v[0])),
-        "to": visible.map(|v| pt_json(&v[1])),
-        "from_exact": visible.map(|v| pt_exact(&v[0])),
-        "to_exact": visible.map(|v| pt_exact(&v[1])),
+        "from": visible.clone().map(|v| pt_json(&v[0])),
+        "to": visible.clone().map(|v| pt_json(&v[1])),
+        "from_exact": visible.clone().map(|v| pt_exact(&v[0])),
+        "to_exact": visible.clone().map(|v| pt_exact(&v[1])),
         "method": input.method,
         "bits": bits,
     });
-    if let Some([ai, ao]) = alpha_range
+    if let Some([ref ai, ref ao]) = alpha_range
         && let Some(obj) = trace.result.as_object_mut()
     {
         obj.insert("alpha_in".into(), num_json(ai));
@@ -515,7 +515,7 @@ pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
     }
     Ok(LineClip {
         trace,
-        window,
+        window: window.clone(),
         method: input.method,
         bits,
         regions: window.regions(bits),
@@ -527,10 +527,10 @@ pub fn clip_line(input: &LineClipInput) -> Result<LineClip, ClipError> {
     })
 }
 
-fn frame(from: Point, to: Point, window: &Window) -> Result<LineFrame, ClipError> {
+fn frame(from: &Point, to: &Point, window: &Window) -> Result<LineFrame, ClipError> {
     Ok(LineFrame {
-        from,
-        to,
+        from: from.clone(),
+        to: to.clone(),
         oc_from: window.outcode(from)?,
         oc_to: window.outcode(to)?,
         edge: None,
@@ -550,10 +550,10 @@ fn outcode_method(
 ) -> Result<Option<[Point; 2]>, ClipError> {
     let bits = input.bits;
     let b4 = |oc: Outcode| oc.bits4(bits);
-    let (mut p1, mut p2) = (input.from, input.to);
-    let w1 = window.wec(p1)?;
-    let w2 = window.wec(p2)?;
-    let (mut oc1, mut oc2) = (window.outcode(p1)?, window.outcode(p2)?);
+    let (mut p1, mut p2) = (input.from.clone(), input.to.clone());
+    let w1 = window.wec(&p1)?;
+    let w2 = window.wec(&p2)?;
+    let (mut oc1, mut oc2) = (window.outcode(&p1)?, window.outcode(&p2)?);
     let mut step = Step::new(
         oc_line::INIT,
         Message::new("clip.line.msg.init")
@@ -575,13 +575,13 @@ fn outcode_method(
     step.data.insert("wec2".into(), pt_json(&w2));
     step.data.insert("oc1".into(), b4(oc1).into());
     step.data.insert("oc2".into(), b4(oc2).into());
-    run.push(step, &frame(p1, p2, window)?);
+    run.push(step, &frame(&p1, &p2, window)?);
 
     let mut moved = [0usize; 2];
     for (row, edge) in Edge::WINDOW.into_iter().enumerate() {
         let and = oc1.and(oc2);
         let or = oc1.or(oc2);
-        let we = [window.wec_of(p1, edge)?, window.wec_of(p2, edge)?];
+        let we = [window.wec_of(&p1, edge)?, window.wec_of(&p2, edge)?];
         let decision = if !and.is_zero() {
             OutcodeDecision::TrivialReject
         } else if or.is_zero() {
@@ -606,7 +606,7 @@ fn outcode_method(
         } else {
             "P1"
         };
-        let mut f = frame(p1, p2, window)?;
+        let mut f = frame(&p1, &p2, window)?;
         f.edge = Some(edge);
         f.status = match decision {
             OutcodeDecision::TrivialReject => LineStatus::Rejected,
@@ -642,12 +642,12 @@ fn outcode_method(
         let test_step = run.push(step, &f);
         let mut visit = OutcodeStep {
             edge: Some(edge),
-            from: p1,
-            to: p2,
+            from: p1.clone(),
+            to: p2.clone(),
             oc_from: oc1,
             oc_to: oc2,
             decision,
-            wec: Some(we),
+            wec: Some(we.clone()),
             alpha: None,
             new_point: None,
             new_outcode: None,
@@ -676,7 +676,12 @@ fn outcode_method(
                 return Ok(Some([p1, p2]));
             }
             OutcodeDecision::NothingToClip => {
-                cells.extend([ex(we[0]), ex(we[1]), Value::None, Value::None]);
+                cells.extend([
+                    ex(we[0].clone()),
+                    ex(we[1].clone()),
+                    Value::None,
+                    Value::None,
+                ]);
                 run.trace.table.push(Some(test_step), cells);
                 visits.push(visit);
                 continue;
@@ -684,55 +689,55 @@ fn outcode_method(
             OutcodeDecision::ClipFrom | OutcodeDecision::ClipTo => {}
         }
         // α-clip the endpoint outside this edge.
-        let a = alpha(we[0], we[1])?;
-        let mut f = frame(p1, p2, window)?;
+        let a = alpha(&we[0], &we[1])?;
+        let mut f = frame(&p1, &p2, window)?;
         f.edge = Some(edge);
         let mut step = Step::new(
             oc_line::ALPHA,
             Message::new("clip.line.msg.alpha")
                 .arg("edge", edge_name(edge))
-                .arg("w1", ex(we[0]))
-                .arg("w2", ex(we[1]))
-                .arg("alpha", ex(a)),
+                .arg("w1", ex(we[0].clone()))
+                .arg("w2", ex(we[1].clone()))
+                .arg("alpha", ex(a.clone())),
         )
-        .var(&format!("wec_{}(P1)", edge.symbol()), ex(we[0]))
-        .var(&format!("wec_{}(P2)", edge.symbol()), ex(we[1]))
-        .var("α", ex(a))
+        .var(&format!("wec_{}(P1)", edge.symbol()), ex(we[0].clone()))
+        .var(&format!("wec_{}(P2)", edge.symbol()), ex(we[1].clone()))
+        .var("α", ex(a.clone()))
         .row(row);
-        step.data.insert("wec_e1".into(), num_json(we[0]));
-        step.data.insert("wec_e2".into(), num_json(we[1]));
-        step.data.insert("alpha".into(), num_json(a));
+        step.data.insert("wec_e1".into(), num_json(&we[0]));
+        step.data.insert("wec_e2".into(), num_json(&we[1]));
+        step.data.insert("alpha".into(), num_json(&a));
         step.data
             .insert("alpha_exact".into(), serde_json::json!(a.to_string()));
         run.push(step, &f);
 
-        let computed = lerp(&p1, &p2, a)?;
-        let mut snapped = computed;
+        let computed = lerp(&p1, &p2, &a)?;
+        let mut snapped = computed.clone();
         let axis = usize::from(matches!(edge, Edge::B | Edge::T));
         let edge_value = window.edge_value(edge).unwrap_or(Rational::ZERO);
-        snapped[axis] = edge_value;
+        snapped[axis] = edge_value.clone();
         debug_assert_eq!(snapped, computed, "exact α-clipping lands on the edge");
-        let new_oc = window.outcode(snapped)?;
+        let new_oc = window.outcode(&snapped)?;
         let idx = usize::from(decision == OutcodeDecision::ClipTo);
         moved[idx] += 1;
         let label = format!("{which}{}", "′".repeat(moved[idx]));
-        push_wec(&label, snapped)?;
+        push_wec(&label, snapped.clone())?;
         if idx == 0 {
-            p1 = snapped;
+            p1.clone_from(&snapped);
             oc1 = new_oc;
         } else {
-            p2 = snapped;
+            p2.clone_from(&snapped);
             oc2 = new_oc;
         }
-        let mut f = frame(p1, p2, window)?;
+        let mut f = frame(&p1, &p2, window)?;
         f.edge = Some(edge);
-        f.new_points[idx] = Some(snapped);
+        f.new_points[idx] = Some(snapped.clone());
         let coord = if axis == 0 { "x" } else { "y" };
         let mut step = Step::new(
             oc_line::POINT,
             Message::new("clip.line.msg.point")
                 .arg("which", which)
-                .arg("alpha", ex(a))
+                .arg("alpha", ex(a.clone()))
                 .arg("p", pt(&computed))
                 .arg("coord", coord)
                 .arg("value", ex(edge_value))
@@ -749,7 +754,12 @@ fn outcode_method(
         step.data.insert("oc1".into(), b4(oc1).into());
         step.data.insert("oc2".into(), b4(oc2).into());
         run.push(step, &f);
-        cells.extend([ex(we[0]), ex(we[1]), ex(a), pt(&snapped)]);
+        cells.extend([
+            ex(we[0].clone()),
+            ex(we[1].clone()),
+            ex(a.clone()),
+            pt(&snapped),
+        ]);
         run.trace.table.push(Some(test_step), cells);
         visit.alpha = Some(a);
         visit.new_point = Some(snapped);
@@ -760,7 +770,7 @@ fn outcode_method(
     let or = oc1.or(oc2);
     debug_assert!(or.is_zero(), "every edge has been clipped");
     let accepted = or.is_zero();
-    let mut f = frame(p1, p2, window)?;
+    let mut f = frame(&p1, &p2, window)?;
     f.status = if accepted {
         LineStatus::Accepted
     } else {
@@ -804,8 +814,8 @@ fn outcode_method(
     );
     visits.push(OutcodeStep {
         edge: None,
-        from: p1,
-        to: p2,
+        from: p1.clone(),
+        to: p2.clone(),
         oc_from: oc1,
         oc_to: oc2,
         decision: OutcodeDecision::TrivialAccept,
@@ -827,10 +837,10 @@ fn liang_barsky_method(
 ) -> Result<LbResult, ClipError> {
     let bits = input.bits;
     let b4 = |oc: Outcode| oc.bits4(bits);
-    let (p1, p2) = (input.from, input.to);
-    let w1 = window.wec(p1)?;
-    let w2 = window.wec(p2)?;
-    let (oc1, oc2) = (window.outcode(p1)?, window.outcode(p2)?);
+    let (p1, p2) = (input.from.clone(), input.to.clone());
+    let w1 = window.wec(&p1)?;
+    let w2 = window.wec(&p2)?;
+    let (oc1, oc2) = (window.outcode(&p1)?, window.outcode(&p2)?);
     let mut step = Step::new(
         lb_line::WEC,
         Message::new("clip.line.msg.lb_wec")
@@ -847,9 +857,9 @@ fn liang_barsky_method(
     step.data.insert("wec2".into(), pt_json(&w2));
     step.data.insert("oc1".into(), b4(oc1).into());
     step.data.insert("oc2".into(), b4(oc2).into());
-    run.push(step, &frame(p1, p2, window)?);
+    run.push(step, &frame(&p1, &p2, window)?);
 
-    let mut f = frame(p1, p2, window)?;
+    let mut f = frame(&p1, &p2, window)?;
     f.alpha_range = Some([Rational::ZERO, Rational::ONE]);
     run.push(
         Step::new(lb_line::INIT, Message::new("clip.line.msg.lb_init"))
@@ -865,16 +875,16 @@ fn liang_barsky_method(
             LbKind::Entering => (
                 lb_line::ENTER,
                 Message::new("clip.line.msg.lb_enter")
-                    .arg("ratio", Value::from(r.ratio.map(ex)))
-                    .arg("old", ex(prev[0]))
-                    .arg("new", ex(r.alpha_in)),
+                    .arg("ratio", Value::from(r.ratio.clone().map(ex)))
+                    .arg("old", ex(prev[0].clone()))
+                    .arg("new", ex(r.alpha_in.clone())),
             ),
             LbKind::Leaving => (
                 lb_line::LEAVE,
                 Message::new("clip.line.msg.lb_leave")
-                    .arg("ratio", Value::from(r.ratio.map(ex)))
-                    .arg("old", ex(prev[1]))
-                    .arg("new", ex(r.alpha_out)),
+                    .arg("ratio", Value::from(r.ratio.clone().map(ex)))
+                    .arg("old", ex(prev[1].clone()))
+                    .arg("new", ex(r.alpha_out.clone())),
             ),
             LbKind::ParallelInside => (
                 lb_line::PARALLEL,
@@ -887,60 +897,60 @@ fn liang_barsky_method(
         };
         let msg = msg
             .arg("edge", edge_name(r.edge))
-            .arg("w1", ex(r.wec_from))
-            .arg("w2", ex(r.wec_to))
-            .arg("p", ex(r.p))
-            .arg("q", ex(r.q));
-        let mut f = frame(p1, p2, window)?;
+            .arg("w1", ex(r.wec_from.clone()))
+            .arg("w2", ex(r.wec_to.clone()))
+            .arg("p", ex(r.p.clone()))
+            .arg("q", ex(r.q.clone()));
+        let mut f = frame(&p1, &p2, window)?;
         f.edge = Some(r.edge);
-        f.alpha_range = Some([r.alpha_in, r.alpha_out]);
+        f.alpha_range = Some([r.alpha_in.clone(), r.alpha_out.clone()]);
         let mut step = Step::new(line, msg)
-            .var("p_k", ex(r.p))
-            .var("q_k", ex(r.q))
-            .var("q_k/p_k", Value::from(r.ratio.map(ex)))
-            .var("α_in", ex(r.alpha_in))
-            .var("α_out", ex(r.alpha_out))
+            .var("p_k", ex(r.p.clone()))
+            .var("q_k", ex(r.q.clone()))
+            .var("q_k/p_k", Value::from(r.ratio.clone().map(ex)))
+            .var("α_in", ex(r.alpha_in.clone()))
+            .var("α_out", ex(r.alpha_out.clone()))
             .row(row);
-        step.data.insert("p".into(), num_json(r.p));
-        step.data.insert("q".into(), num_json(r.q));
+        step.data.insert("p".into(), num_json(&r.p));
+        step.data.insert("q".into(), num_json(&r.q));
         step.data.insert(
             "ratio".into(),
-            r.ratio.map_or(serde_json::Value::Null, num_json),
+            r.ratio.as_ref().map_or(serde_json::Value::Null, num_json),
         );
         step.data.insert("kind".into(), r.kind.name().into());
-        step.data.insert("alpha_in".into(), num_json(r.alpha_in));
-        step.data.insert("alpha_out".into(), num_json(r.alpha_out));
+        step.data.insert("alpha_in".into(), num_json(&r.alpha_in));
+        step.data.insert("alpha_out".into(), num_json(&r.alpha_out));
         let s = run.push(step, &f);
         run.trace.table.push(
             Some(s),
             vec![
                 edge_name(r.edge),
-                ex(r.wec_from),
-                ex(r.wec_to),
-                ex(r.p),
-                ex(r.q),
-                Value::from(r.ratio.map(ex)),
+                ex(r.wec_from.clone()),
+                ex(r.wec_to.clone()),
+                ex(r.p.clone()),
+                ex(r.q.clone()),
+                Value::from(r.ratio.clone().map(ex)),
                 Value::from(r.kind.cell()),
-                ex(r.alpha_in),
-                ex(r.alpha_out),
+                ex(r.alpha_in.clone()),
+                ex(r.alpha_out.clone()),
             ],
         );
-        prev = [r.alpha_in, r.alpha_out];
+        prev = [r.alpha_in.clone(), r.alpha_out.clone()];
     }
     let (ai, ao) = (out.alpha_in, out.alpha_out);
-    let mut f = frame(p1, p2, window)?;
-    f.alpha_range = Some([ai, ao]);
+    let mut f = frame(&p1, &p2, window)?;
+    f.alpha_range = Some([ai.clone(), ao.clone()]);
     if let Some(edge) = out.parallel_outside {
         f.status = LineStatus::Rejected;
         let mut step = Step::new(
             lb_line::REJECT,
             Message::new("clip.line.msg.lb_reject_parallel").arg("edge", edge_name(edge)),
         )
-        .var("α_in", ex(ai))
-        .var("α_out", ex(ao));
+        .var("α_in", ex(ai.clone()))
+        .var("α_out", ex(ao.clone()));
         step.data.insert("decision".into(), "reject".into());
-        step.data.insert("alpha_in".into(), num_json(ai));
-        step.data.insert("alpha_out".into(), num_json(ao));
+        step.data.insert("alpha_in".into(), num_json(&ai));
+        step.data.insert("alpha_out".into(), num_json(&ao));
         run.push(step, &f);
         return Ok((None, out.rows, [ai, ao]));
     }
@@ -949,21 +959,21 @@ fn liang_barsky_method(
         let mut step = Step::new(
             lb_line::REJECT,
             Message::new("clip.line.msg.lb_reject_empty")
-                .arg("ai", ex(ai))
-                .arg("ao", ex(ao)),
+                .arg("ai", ex(ai.clone()))
+                .arg("ao", ex(ao.clone())),
         )
-        .var("α_in", ex(ai))
-        .var("α_out", ex(ao));
+        .var("α_in", ex(ai.clone()))
+        .var("α_out", ex(ao.clone()));
         step.data.insert("decision".into(), "reject".into());
-        step.data.insert("alpha_in".into(), num_json(ai));
-        step.data.insert("alpha_out".into(), num_json(ao));
+        step.data.insert("alpha_in".into(), num_json(&ai));
+        step.data.insert("alpha_out".into(), num_json(&ao));
         run.push(step, &f);
         return Ok((None, out.rows, [ai, ao]));
     }
     // The new endpoints; each is set exactly onto the edge that gave its α.
     let snap = |mut p: Point, a: Rational, entering: bool| -> Point {
         let edge = out.rows.iter().find(|r| {
-            r.ratio == Some(a)
+            r.ratio == Some(a.clone())
                 && (if entering {
                     r.kind == LbKind::Entering
                 } else {
@@ -979,32 +989,32 @@ fn liang_barsky_method(
         }
         p
     };
-    let n1 = snap(lerp(&p1, &p2, ai)?, ai, true);
-    let n2 = snap(lerp(&p1, &p2, ao)?, ao, false);
+    let n1 = snap(lerp(&p1, &p2, &ai)?, ai.clone(), true);
+    let n2 = snap(lerp(&p1, &p2, &ao)?, ao.clone(), false);
     f.status = LineStatus::Accepted;
-    f.from = n1;
-    f.to = n2;
-    f.oc_from = window.outcode(n1)?;
-    f.oc_to = window.outcode(n2)?;
+    f.from.clone_from(&n1);
+    f.to.clone_from(&n2);
+    f.oc_from = window.outcode(&n1)?;
+    f.oc_to = window.outcode(&n2)?;
     f.new_points = [
-        (ai != Rational::ZERO).then_some(n1),
-        (ao != Rational::ONE).then_some(n2),
+        (ai != Rational::ZERO).then_some(n1.clone()),
+        (ao != Rational::ONE).then_some(n2.clone()),
     ];
     let mut step = Step::new(
         lb_line::VISIBLE,
         Message::new("clip.line.msg.lb_visible")
-            .arg("ai", ex(ai))
-            .arg("ao", ex(ao))
+            .arg("ai", ex(ai.clone()))
+            .arg("ao", ex(ao.clone()))
             .arg("p1", pt(&n1))
             .arg("p2", pt(&n2)),
     )
-    .var("α_in", ex(ai))
-    .var("α_out", ex(ao))
+    .var("α_in", ex(ai.clone()))
+    .var("α_out", ex(ao.clone()))
     .var("P(α_in)", pt(&n1))
     .var("P(α_out)", pt(&n2));
     step.data.insert("decision".into(), "visible".into());
-    step.data.insert("alpha_in".into(), num_json(ai));
-    step.data.insert("alpha_out".into(), num_json(ao));
+    step.data.insert("alpha_in".into(), num_json(&ai));
+    step.data.insert("alpha_out".into(), num_json(&ao));
     step.data.insert("oc1".into(), b4(f.oc_from).into());
     step.data.insert("oc2".into(), b4(f.oc_to).into());
     run.push(step, &f);
@@ -1072,35 +1082,35 @@ pub fn line_presets() -> Vec<(&'static str, LineClipInput)> {
         ("clip.preset.line.worked", LineClipInput::default()),
         (
             "clip.preset.line.inside",
-            mk(ndc, p("-0.5", "-0.5"), p("0.5", "0.75")),
+            mk(ndc.clone(), p("-0.5", "-0.5"), p("0.5", "0.75")),
         ),
         (
             "clip.preset.line.trivial_reject",
-            mk(ndc, p("-3", "2"), p("3", "1.5")),
+            mk(ndc.clone(), p("-3", "2"), p("3", "1.5")),
         ),
         (
             "clip.preset.line.late_reject",
-            mk(ndc, p("-3", "0"), p("0", "-3")),
+            mk(ndc.clone(), p("-3", "0"), p("0", "-3")),
         ),
         (
             "clip.preset.line.corner",
-            mk(ndc, p("-2", "0"), p("0", "-2")),
+            mk(ndc.clone(), p("-2", "0"), p("0", "-2")),
         ),
         (
             "clip.preset.line.on_edge",
-            mk(ndc, p("-1", "-2"), p("-1", "0.5")),
+            mk(ndc.clone(), p("-1", "-2"), p("-1", "0.5")),
         ),
         (
             "clip.preset.line.parallel_outside",
-            mk(ndc, p("-2", "1.5"), p("2", "1.5")),
+            mk(ndc.clone(), p("-2", "1.5"), p("2", "1.5")),
         ),
         (
             "clip.preset.line.vertical",
-            mk(ndc, p("0.5", "-3"), p("0.5", "3")),
+            mk(ndc.clone(), p("0.5", "-3"), p("0.5", "3")),
         ),
         (
             "clip.preset.line.point_inside",
-            mk(ndc, p("0.25", "0.5"), p("0.25", "0.5")),
+            mk(ndc.clone(), p("0.25", "0.5"), p("0.25", "0.5")),
         ),
         (
             "clip.preset.line.point_outside",

@@ -74,8 +74,10 @@ fn hand_worked_liang_barsky_table() {
     let d = LineClipInput::default();
     let c = run(d.window, d.from, d.to, LineMethod::LiangBarsky);
     let r = &c.lb_rows;
-    let cols: Vec<(Rational, Rational, Option<Rational>, LbKind)> =
-        r.iter().map(|r| (r.p, r.q, r.ratio, r.kind)).collect();
+    let cols: Vec<(Rational, Rational, Option<Rational>, LbKind)> = r
+        .iter()
+        .map(|r| (r.p.clone(), r.q.clone(), r.ratio.clone(), r.kind))
+        .collect();
     assert_eq!(
         cols,
         vec![
@@ -95,27 +97,32 @@ fn degenerate_segments() {
     let ndc = Window::NDC.rect();
     for method in [LineMethod::Outcode, LineMethod::LiangBarsky] {
         // A point inside and outside.
-        let c = run(ndc, p("0.5", "0.5"), p("0.5", "0.5"), method);
-        assert_eq!(c.visible, Some([p("0.5", "0.5"); 2]));
-        let c = run(ndc, p("2", "0"), p("2", "0"), method);
+        let c = run(ndc.clone(), p("0.5", "0.5"), p("0.5", "0.5"), method);
+        assert_eq!(c.visible, Some([p("0.5", "0.5"), p("0.5", "0.5")]));
+        let c = run(ndc.clone(), p("2", "0"), p("2", "0"), method);
         assert_eq!(c.visible, None);
         // On an edge: visible (the window is closed).
-        let c = run(ndc, p("-1", "-2"), p("-1", "0.5"), method);
+        let c = run(ndc.clone(), p("-1", "-2"), p("-1", "0.5"), method);
         assert_eq!(c.visible, Some([p("-1", "-1"), p("-1", "0.5")]));
         // Through a corner from outside to outside: one point.
-        let c = run(ndc, p("-2", "0"), p("0", "-2"), method);
-        assert_eq!(c.visible, Some([p("-1", "-1"); 2]));
+        let c = run(ndc.clone(), p("-2", "0"), p("0", "-2"), method);
+        assert_eq!(c.visible, Some([p("-1", "-1"), p("-1", "-1")]));
         // Parallel to an edge, outside: p = 0, q < 0.
-        let c = run(ndc, p("-2", "1.5"), p("2", "1.5"), method);
+        let c = run(ndc.clone(), p("-2", "1.5"), p("2", "1.5"), method);
         assert_eq!(c.visible, None);
         // Passing a corner outside: not trivially rejected, rejected after a clip.
-        let c = run(ndc, p("-3", "0"), p("0", "-3"), method);
+        let c = run(ndc.clone(), p("-3", "0"), p("0", "-3"), method);
         assert_eq!(c.visible, None);
         // Reversed direction gives the same part, reversed.
-        let c = run(ndc, p("2", "1.5"), p("-2", "-0.5"), method);
+        let c = run(ndc.clone(), p("2", "1.5"), p("-2", "-0.5"), method);
         assert_eq!(c.visible, Some([p("1", "1"), p("-1", "0")]));
     }
-    let c = run(ndc, p("-2", "1.5"), p("2", "1.5"), LineMethod::LiangBarsky);
+    let c = run(
+        ndc.clone(),
+        p("-2", "1.5"),
+        p("2", "1.5"),
+        LineMethod::LiangBarsky,
+    );
     assert_eq!(c.lb_rows[3].kind, LbKind::ParallelOutside);
     assert_eq!(c.lb_rows[3].ratio, None);
     let c = run(ndc, p("-3", "0"), p("0", "-3"), LineMethod::Outcode);
@@ -134,7 +141,7 @@ fn degenerate_segments() {
 fn thirds_stay_exact() {
     let w = [q("0"), q("0"), q("1"), q("1")];
     for method in [LineMethod::Outcode, LineMethod::LiangBarsky] {
-        let c = run(w, p("-1", "0.5"), p("2", "0"), method);
+        let c = run(w.clone(), p("-1", "0.5"), p("2", "0"), method);
         assert_eq!(c.visible, Some([p("0", "1/3"), p("1", "1/6")]));
     }
 }
@@ -156,7 +163,11 @@ fn bad_input_is_refused() {
 fn presets_run() {
     for (key, input) in line_presets() {
         for method in [LineMethod::Outcode, LineMethod::LiangBarsky] {
-            let c = clip_line(&LineClipInput { method, ..input }).unwrap();
+            let c = clip_line(&LineClipInput {
+                method,
+                ..input.clone()
+            })
+            .unwrap();
             assert!(!c.trace.steps.is_empty(), "{key}");
             assert!(
                 crate::i18n::template(key, crate::Lang::De).is_some(),

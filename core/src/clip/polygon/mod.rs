@@ -80,17 +80,17 @@ pub struct ClipEdge {
 
 impl ClipEdge {
     fn linear(&self) -> Result<Linear<2>, ClipError> {
-        let [nx, ny] = self.normal;
-        let [qx, qy] = self.segment[0];
+        let [nx, ny] = &self.normal;
+        let [qx, qy] = &self.segment[0];
         Ok(Linear {
-            a: [-nx, -ny],
+            a: [-nx.clone(), -ny.clone()],
             c: nx.checked_mul(qx)?.checked_add(ny.checked_mul(qy)?)?,
         })
     }
 
     /// The WEC of `p` against this edge.
-    pub fn wec(&self, p: Point) -> Result<Rational, ClipError> {
-        self.linear()?.eval(&p)
+    pub fn wec(&self, p: &Point) -> Result<Rational, ClipError> {
+        self.linear()?.eval(p)
     }
 }
 
@@ -215,15 +215,15 @@ pub(crate) fn sh_stage<const D: usize>(
     input: &[[Rational; D]],
     edge: usize,
     wec: &Linear<D>,
-    snap: Option<(usize, Rational)>,
+    snap: Option<&(usize, Rational)>,
 ) -> Result<ShStage<D>, ClipError> {
     let n = input.len();
     let mut pairs = Vec::with_capacity(n);
     let mut output = Vec::new();
     for i in 0..n {
-        let s = input[(i + n - 1) % n];
-        let e = input[i];
-        let (ws, we) = (wec.eval(&s)?, wec.eval(&e)?);
+        let s = &input[(i + n - 1) % n];
+        let e = &input[i];
+        let (ws, we) = (wec.eval(s)?, wec.eval(e)?);
         let zero = Rational::ZERO;
         let (s_in, e_in) = (ws >= zero, we >= zero);
         let case = match (s_in, e_in) {
@@ -233,10 +233,10 @@ pub(crate) fn sh_stage<const D: usize>(
             (false, false) => ShCase::OutOut,
         };
         let mut pair = ShPair {
-            s,
-            e,
-            wec_s: ws,
-            wec_e: we,
+            s: s.clone(),
+            e: e.clone(),
+            wec_s: ws.clone(),
+            wec_e: we.clone(),
             case,
             alpha: None,
             intersection: None,
@@ -244,24 +244,24 @@ pub(crate) fn sh_stage<const D: usize>(
             emitted: Vec::new(),
         };
         match case {
-            ShCase::InIn => pair.emitted.push((ShEmit::E, e)),
+            ShCase::InIn => pair.emitted.push((ShEmit::E, e.clone())),
             ShCase::OutOut => {}
             ShCase::OutIn | ShCase::InOut => {
-                let a = alpha(ws, we)?;
-                let mut i_pt = lerp(&s, &e, a)?;
+                let a = alpha(&ws, &we)?;
+                let mut i_pt = lerp(s, e, &a)?;
                 if let Some((axis, value)) = snap {
-                    debug_assert_eq!(i_pt[axis], value, "exact intersection lies on the edge");
-                    i_pt[axis] = value;
+                    debug_assert_eq!(&i_pt[*axis], value, "exact intersection lies on the edge");
+                    i_pt[*axis] = value.clone();
                 }
                 pair.alpha = Some(a);
-                pair.intersection = Some(i_pt);
+                pair.intersection = Some(i_pt.clone());
                 if case == ShCase::OutIn {
                     if we == zero {
                         pair.vertex_on_edge = true;
                     } else {
                         pair.emitted.push((ShEmit::I, i_pt));
                     }
-                    pair.emitted.push((ShEmit::E, e));
+                    pair.emitted.push((ShEmit::E, e.clone()));
                 } else if ws == zero {
                     // I = S, which is already in the output list.
                     pair.vertex_on_edge = true;
@@ -270,7 +270,7 @@ pub(crate) fn sh_stage<const D: usize>(
                 }
             }
         }
-        output.extend(pair.emitted.iter().map(|(_, p)| *p));
+        output.extend(pair.emitted.iter().map(|(_, p)| p.clone()));
         pairs.push(pair);
     }
     Ok(ShStage {
@@ -289,7 +289,7 @@ pub(crate) fn sutherland_hodgman<const D: usize>(
     let mut list = subject.to_vec();
     let mut stages = Vec::with_capacity(planes.len());
     for (i, (lin, snap)) in planes.iter().enumerate() {
-        let stage = sh_stage(&list, i, lin, *snap)?;
+        let stage = sh_stage(&list, i, lin, snap.as_ref())?;
         list.clone_from(&stage.output);
         stages.push(stage);
         if list.is_empty() {
@@ -304,7 +304,7 @@ pub(crate) fn dedup_ring<const D: usize>(ring: &[[Rational; D]]) -> Vec<[Rationa
     let mut out: Vec<[Rational; D]> = Vec::with_capacity(ring.len());
     for p in ring {
         if out.last() != Some(p) {
-            out.push(*p);
+            out.push(p.clone());
         }
     }
     while out.len() > 1 && out.first() == out.last() {
@@ -435,18 +435,18 @@ pub(crate) fn trace_stages<const D: usize>(
                 .arg("edge", label.clone())
                 .arg("s", pt(&pair.s))
                 .arg("e", pt(&pair.e))
-                .arg("ws", ex(pair.wec_s))
-                .arg("we", ex(pair.wec_e));
-            if let (Some(a), Some(ip)) = (pair.alpha, pair.intersection) {
+                .arg("ws", ex(pair.wec_s.clone()))
+                .arg("we", ex(pair.wec_e.clone()));
+            if let (Some(a), Some(ip)) = (pair.alpha.clone(), pair.intersection.clone()) {
                 msg = msg.arg("alpha", ex(a)).arg("i", pt(&ip));
             }
             let row = trace.table.rows.len();
             let mut step = Step::new(line, msg)
                 .var("S", pt(&pair.s))
                 .var("E", pt(&pair.e))
-                .var("wec(S)", ex(pair.wec_s))
-                .var("wec(E)", ex(pair.wec_e))
-                .var("α", Value::from(pair.alpha.map(ex)))
+                .var("wec(S)", ex(pair.wec_s.clone()))
+                .var("wec(E)", ex(pair.wec_e.clone()))
+                .var("α", Value::from(pair.alpha.clone().map(ex)))
                 .var("I", Value::from(pair.intersection.as_ref().map(pt)))
                 .var("out[]", pts(&st.output[..emitted.min(st.output.len())]))
                 .row(row);
@@ -466,10 +466,10 @@ pub(crate) fn trace_stages<const D: usize>(
                     label.clone(),
                     pt(&pair.s),
                     pt(&pair.e),
-                    ex(pair.wec_s),
-                    ex(pair.wec_e),
+                    ex(pair.wec_s.clone()),
+                    ex(pair.wec_e.clone()),
                     Value::from(pair.case.cell()),
-                    Value::from(pair.alpha.map(ex)),
+                    Value::from(pair.alpha.clone().map(ex)),
                     Value::from(pair.intersection.as_ref().map(pt)),
                     out_value,
                 ],
@@ -559,10 +559,10 @@ pub(crate) fn linear_formula(coef: &[Rational], names: &[&str], c: Rational) -> 
         if *a == Rational::ZERO {
             continue;
         }
-        let mag = if a.num.abs() == 1 && a.den == 1 {
+        let mag = if a.abs() == Rational::ONE {
             String::new()
         } else {
-            ex(a.abs_value()).to_string()
+            ex(a.abs()).to_string()
         };
         if s.is_empty() {
             if *a < Rational::ZERO {
@@ -579,24 +579,19 @@ pub(crate) fn linear_formula(coef: &[Rational], names: &[&str], c: Rational) -> 
             s = ex(c).to_string();
         } else {
             s.push_str(if c < Rational::ZERO { " − " } else { " + " });
-            s.push_str(&ex(c.abs_value()).to_string());
+            s.push_str(&ex(c.abs()).to_string());
         }
     }
     s
 }
 
-trait AbsValue {
-    fn abs_value(self) -> Self;
-}
-
-impl AbsValue for Rational {
-    fn abs_value(self) -> Self {
-        if self < Rational::ZERO { -self } else { self }
-    }
-}
-
 fn window_edges(w: &Window) -> Vec<ClipEdge> {
-    let (x0, y0, x1, y1) = (w.x_min, w.y_min, w.x_max, w.y_max);
+    let (x0, y0, x1, y1) = (
+        w.x_min.clone(),
+        w.y_min.clone(),
+        w.x_max.clone(),
+        w.y_max.clone(),
+    );
     let z = Rational::ZERO;
     let one = Rational::ONE;
     let mk = |edge: Edge, segment: [Point; 2], normal: Point| ClipEdge {
@@ -607,10 +602,22 @@ fn window_edges(w: &Window) -> Vec<ClipEdge> {
         formula: w.wec_formula(edge),
     };
     vec![
-        mk(Edge::L, [[x0, y1], [x0, y0]], [-one, z]),
-        mk(Edge::R, [[x1, y0], [x1, y1]], [one, z]),
-        mk(Edge::B, [[x0, y0], [x1, y0]], [z, -one]),
-        mk(Edge::T, [[x1, y1], [x0, y1]], [z, one]),
+        mk(
+            Edge::L,
+            [[x0.clone(), y1.clone()], [x0.clone(), y0.clone()]],
+            [-one.clone(), z.clone()],
+        ),
+        mk(
+            Edge::R,
+            [[x1.clone(), y0.clone()], [x1.clone(), y1.clone()]],
+            [one.clone(), z.clone()],
+        ),
+        mk(
+            Edge::B,
+            [[x0.clone(), y0.clone()], [x1.clone(), y0]],
+            [z.clone(), -one.clone()],
+        ),
+        mk(Edge::T, [[x1, y1.clone()], [x0, y1]], [z, one]),
     ]
 }
 
@@ -630,8 +637,8 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
         });
     }
     for p in poly {
-        check_coord(p[0])?;
-        check_coord(p[1])?;
+        check_coord(&p[0])?;
+        check_coord(&p[1])?;
     }
     for i in 0..n {
         for j in i + 1..n {
@@ -655,9 +662,9 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
     };
     let mut edges = Vec::with_capacity(n);
     for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let dx = b[0].checked_sub(a[0])?;
-        let dy = b[1].checked_sub(a[1])?;
+        let (a, b) = (poly[i].clone(), poly[(i + 1) % n].clone());
+        let dx = b[0].checked_sub(a[0].clone())?;
+        let dy = b[1].checked_sub(a[1].clone())?;
         let normal = match orientation {
             Orientation::CounterClockwise => [dy, -dx],
             Orientation::Clockwise => [-dy, dx],
@@ -670,7 +677,7 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
             formula: String::new(),
         };
         let lin = edge.linear()?;
-        edge.formula = linear_formula(&lin.a, &["x", "y"], lin.c);
+        edge.formula = linear_formula(&lin.a, &["x", "y"], lin.c.clone());
         for (j, p) in poly.iter().enumerate() {
             if lin.eval(p)? < Rational::ZERO {
                 return Err(ClipError::NotConvex {
@@ -713,12 +720,12 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         });
     }
     for p in &input.subject {
-        check_coord(p[0])?;
-        check_coord(p[1])?;
+        check_coord(&p[0])?;
+        check_coord(&p[1])?;
     }
     let (edges, window, orientation, clip_area2) = match &input.clip {
         ClipRegion::Window(rect) => {
-            let w = Window::new(*rect)?;
+            let w = Window::new(rect.clone())?;
             (window_edges(&w), Some(w), None, None)
         }
         ClipRegion::Convex(poly) => {
@@ -727,11 +734,11 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         }
     };
     let input_json = serde_json::json!({
-        "subject": input.subject.iter().map(|p| p.map(Rational::to_f64)).collect::<Vec<_>>(),
+        "subject": input.subject.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
         "clip": match &input.clip {
-            ClipRegion::Window(r) => serde_json::json!({"window": r.map(Rational::to_f64)}),
+            ClipRegion::Window(r) => serde_json::json!({"window": r.each_ref().map(Rational::to_f64)}),
             ClipRegion::Convex(p) => serde_json::json!({
-                "convex": p.iter().map(|p| p.map(Rational::to_f64)).collect::<Vec<_>>()
+                "convex": p.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>()
             }),
         },
     });
@@ -770,10 +777,10 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
     }
     let setup_msg = match (&window, orientation) {
         (Some(w), _) => Message::new("clip.poly.msg.window")
-            .arg("x_min", ex(w.x_min))
-            .arg("x_max", ex(w.x_max))
-            .arg("y_min", ex(w.y_min))
-            .arg("y_max", ex(w.y_max)),
+            .arg("x_min", ex(w.x_min.clone()))
+            .arg("x_max", ex(w.x_max.clone()))
+            .arg("y_min", ex(w.y_min.clone()))
+            .arg("y_max", ex(w.y_max.clone())),
         (None, Some(Orientation::CounterClockwise)) => Message::new("clip.poly.msg.ccw")
             .arg("n", edges.len())
             .arg("area2", ex(clip_area2.unwrap_or(Rational::ZERO))),
@@ -856,10 +863,10 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             .arg("n", polygon.len())
             .arg("removed", last.len() - cleaned.len())
             .arg("list", pts(&polygon))
-            .arg("area", ex(area)),
+            .arg("area", ex(area.clone())),
     )
     .var("out[]", pts(&polygon))
-    .var("A", ex(area));
+    .var("A", ex(area.clone()));
     step.data.insert(
         "polygon".into(),
         serde_json::Value::Array(polygon.iter().map(pt_json).collect()),
@@ -878,7 +885,7 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         Message::new("clip.poly.sum.polygon")
             .arg("n", polygon.len())
             .arg("list", pts(&polygon))
-            .arg("area", ex(area))
+            .arg("area", ex(area.clone()))
     });
     if let Some(o) = orientation {
         trace.summary.push(Message::new(match o {

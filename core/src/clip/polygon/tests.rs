@@ -191,10 +191,10 @@ fn inward_normals_lose_everything() {
     assert_eq!(right.area, q("9.75"));
     let wrong: Vec<(Linear<2>, Option<(usize, Rational)>)> = (0..3)
         .map(|i| {
-            let (a, b) = (cw[i], cw[(i + 1) % 3]);
+            let (a, b) = (cw[i].clone(), cw[(i + 1) % 3].clone());
             let normal = [
-                b[1].checked_sub(a[1]).unwrap(),
-                a[0].checked_sub(b[0]).unwrap(),
+                b[1].checked_sub(a[1].clone()).unwrap(),
+                a[0].checked_sub(b[0].clone()).unwrap(),
             ];
             let e = ClipEdge {
                 label: String::new(),
@@ -341,7 +341,7 @@ fn snapping_pitfall_in_doubles() {
     // At T the corner has wec 0: inside, nothing new.
     let t = &exact.stages[3].pairs[1];
     assert_eq!(
-        (t.e, t.wec_e, t.case),
+        (t.e.clone(), t.wec_e.clone(), t.case),
         (p("1", "1"), Rational::ZERO, ShCase::InIn)
     );
     let doubles = sh_f64(&[[-1.0, -0.7], [3.0, 2.7], [-0.5, -0.8]]);

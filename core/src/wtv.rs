@@ -334,8 +334,8 @@ pub fn wtv(input: &WtvInput) -> Result<Wtv, WtvError> {
     let mut outside = Vec::new();
     for (i, p) in input.points.iter().enumerate() {
         let [px, py] = p;
-        let qx = m[0][0].checked_mul(px)?.checked_add(m[0][2].clone())?;
-        let qy = m[1][1].checked_mul(py)?.checked_add(m[1][2].clone())?;
+        let qx = m[0][0].checked_mul(px)?.checked_add(&m[0][2])?;
+        let qy = m[1][1].checked_mul(py)?.checked_add(&m[1][2])?;
         let inside = px >= wx0 && px <= wx1 && py >= wy0 && py <= wy1;
         if !inside {
             outside.push(i + 1);

@@ -315,7 +315,7 @@ proptest! {
                 let [ox, oy] = [w.image_rect[0].clone(), w.image_rect[1].clone()];
                 let (wx0, wy0, wy1) = (r[0].clone(), r[1].clone(), r[3].clone());
                 let qx = r[8].checked_sub(wx0).and_then(|d| sx.checked_mul(d)).and_then(|d| ox.checked_add(d));
-                let dy = if y == YAxis::Up { r[9].checked_sub(wy0) } else { wy1.checked_sub(r[9].clone()) };
+                let dy = if y == YAxis::Up { r[9].checked_sub(wy0) } else { wy1.checked_sub(&r[9]) };
                 let qy = dy.and_then(|d| sy.checked_mul(d)).and_then(|d| oy.checked_add(d));
                 if let (Ok(qx), Ok(qy)) = (qx, qy) {
                     prop_assert_eq!(&w.images[0], &[qx, qy]);

@@ -467,7 +467,7 @@ fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
     let mut out = a.clone();
     for i in 0..4 {
         out[i] = a[i]
-            .checked_add(t.checked_mul(b[i].checked_sub(a[i].clone()).ok()?).ok()?)
+            .checked_add(t.checked_mul(b[i].checked_sub(&a[i]).ok()?).ok()?)
             .ok()?;
     }
     Some(out.clone())

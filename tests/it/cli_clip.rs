@@ -351,3 +351,39 @@ fn clip_homogeneous_bad_input() {
     );
     fails(&["clip-homogeneous"], "--triangle");
 }
+
+/// Typed with full double precision (17 significant digits), a 9-vertex polygon clips against
+/// such a window: exact, never refused, long fractions shown rounded with ≈ and exact in the
+/// JSON.
+#[test]
+fn clip_polygon_seventeen_digits() {
+    let polygon = "-0.73412095361208791,0.12873451920034817 \
+                   0.51098234765012394,-0.92817364501928374 \
+                   1.2839471029384756,0.33910283746501928 \
+                   0.61029384756102938,0.87162534987162534 \
+                   1.1928374650192837,1.4019283746501928 \
+                   -0.19283746501928374,1.2309182736450192 \
+                   -1.3019283746501928,0.76192837465019283 \
+                   -0.58192837465019283,0.40192837465019283 \
+                   -1.1029384756102938,-0.61928374650192837";
+    let window = "-0.81726354019283746,-0.51928374650192837,0.91827364501928374,1.0192837465019283";
+    let args = ["clip-polygon", "--polygon", polygon, "--window", window];
+    let j = json_of(&args);
+    assert!(!j["result"]["polygon"].as_array().unwrap().is_empty());
+    let exact = j["result"]["area_exact"].as_str().unwrap();
+    assert!(
+        exact.len() > 40,
+        "the exact area is a long fraction: {exact}"
+    );
+    let text = j.to_string();
+    assert!(
+        text.contains("\"den\":\""),
+        "long fractions are exact in the JSON"
+    );
+    let mut all = vec!["trace"];
+    all.extend_from_slice(&args);
+    let (code, out, err) = run(&all);
+    assert_eq!(code, 0, "stderr: {err}");
+    assert!(out.contains('≈'), "long fractions are shown rounded: {out}");
+    assert!(!out.contains("too large"), "{out}");
+}

@@ -417,10 +417,10 @@ impl Window {
     /// One window edge coordinate of `p`.
     pub fn wec_of(&self, p: &Point, edge: Edge) -> Result<Rational, ClipError> {
         Ok(match edge {
-            Edge::L => p[0].checked_sub(self.x_min.clone())?,
-            Edge::R => self.x_max.checked_sub(p[0].clone())?,
-            Edge::B => p[1].checked_sub(self.y_min.clone())?,
-            Edge::T => self.y_max.checked_sub(p[1].clone())?,
+            Edge::L => p[0].checked_sub(&self.x_min)?,
+            Edge::R => self.x_max.checked_sub(&p[0])?,
+            Edge::B => p[1].checked_sub(&self.y_min)?,
+            Edge::T => self.y_max.checked_sub(&p[1])?,
             Edge::N | Edge::F => Rational::ZERO,
         })
     }
@@ -584,8 +584,8 @@ pub fn twice_signed_area(poly: &[Point]) -> Result<Rational, ClipError> {
     for (i, p) in poly.iter().enumerate() {
         let q = &poly[(i + 1) % poly.len()];
         s = s.checked_add(
-            p[0].checked_mul(q[1].clone())?
-                .checked_sub(q[0].checked_mul(p[1].clone())?)?,
+            p[0].checked_mul(&q[1])?
+                .checked_sub(q[0].checked_mul(&p[1])?)?,
         )?;
     }
     Ok(s)
@@ -611,23 +611,23 @@ mod tests {
     fn hand_worked_wec_and_outcodes() {
         let w = Window::NDC;
         assert_eq!(
-            w.wec(&(p("-2", "0.5"))).unwrap(),
+            w.wec(&p("-2", "0.5")).unwrap(),
             [q("-1"), q("3"), q("1.5"), q("0.5")]
         );
-        let oc = w.outcode(&(p("-2", "0.5"))).unwrap();
+        let oc = w.outcode(&p("-2", "0.5")).unwrap();
         assert_eq!(oc.bits4(BitOrder::Lrbt), "1000");
         assert_eq!(oc.bits4(BitOrder::Tbrl), "0001");
         assert_eq!(
-            w.wec(&(p("1.5", "-3"))).unwrap(),
+            w.wec(&p("1.5", "-3")).unwrap(),
             [q("2.5"), q("-0.5"), q("-2"), q("4")]
         );
-        let oc2 = w.outcode(&(p("1.5", "-3"))).unwrap();
+        let oc2 = w.outcode(&p("1.5", "-3")).unwrap();
         assert_eq!(oc2.bits4(BitOrder::Lrbt), "0110");
         assert_eq!(oc2.bits4(BitOrder::Tbrl), "0110");
         assert!(oc.and(oc2).is_zero());
         assert_eq!(oc.or(oc2).bits4(BitOrder::Lrbt), "1110");
         // On the edge counts as inside.
-        assert!(w.outcode(&(p("1", "-1"))).unwrap().is_zero());
+        assert!(w.outcode(&p("1", "-1")).unwrap().is_zero());
     }
 
     /// Hand-worked: window [2, 6] × [1, 4]; P = (0, 5): WEC (−2, 6, 4, −1), left and above.
@@ -635,10 +635,10 @@ mod tests {
     fn general_window_wec() {
         let w = Window::new([q("2"), q("1"), q("6"), q("4")]).unwrap();
         assert_eq!(
-            w.wec(&(p("0", "5"))).unwrap(),
+            w.wec(&p("0", "5")).unwrap(),
             [q("-2"), q("6"), q("4"), q("-1")]
         );
-        let oc = w.outcode(&(p("0", "5"))).unwrap();
+        let oc = w.outcode(&p("0", "5")).unwrap();
         assert_eq!(oc.bits4(BitOrder::Lrbt), "1001");
         assert_eq!(oc.bits4(BitOrder::Tbrl), "1001");
         assert_eq!(w.wec_formula(Edge::L), "x − 2");

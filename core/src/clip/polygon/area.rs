@@ -6,11 +6,11 @@ use crate::rational::Rational;
 /// `(b − a) × (c − a)`: positive when `a, b, c` turn left.
 pub(super) fn cross(a: &Point, b: &Point, c: &Point) -> Result<Rational, ClipError> {
     Ok(b[0]
-        .checked_sub(a[0].clone())?
-        .checked_mul(c[1].checked_sub(a[1].clone())?)?
+        .checked_sub(&a[0])?
+        .checked_mul(c[1].checked_sub(&a[1])?)?
         .checked_sub(
-            b[1].checked_sub(a[1].clone())?
-                .checked_mul(c[0].checked_sub(a[0].clone())?)?,
+            b[1].checked_sub(&a[1])?
+                .checked_mul(c[0].checked_sub(&a[0])?)?,
         )?)
 }
 
@@ -108,7 +108,7 @@ pub(super) fn even_odd_area_exact(ring: &[Point]) -> Result<Rational, ClipError>
             let t = cross(a, c, d)?.checked_div(denom)?;
             xs.push(
                 a[0].clone()
-                    .checked_add(t.checked_mul(b[0].checked_sub(a[0].clone())?)?)?,
+                    .checked_add(t.checked_mul(b[0].checked_sub(&a[0])?)?)?,
             );
         }
     }
@@ -125,19 +125,19 @@ pub(super) fn even_odd_area_exact(ring: &[Point]) -> Result<Rational, ClipError>
             let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
             if lo[0] <= x0 && x1 <= hi[0] && lo[0] < hi[0] {
                 let slope = hi[1]
-                    .checked_sub(lo[1].clone())?
-                    .checked_div(hi[0].checked_sub(lo[0].clone())?)?;
+                    .checked_sub(&lo[1])?
+                    .checked_div(hi[0].checked_sub(&lo[0])?)?;
                 ys.push(
                     lo[1]
                         .clone()
-                        .checked_add(slope.checked_mul(xm.checked_sub(lo[0].clone())?)?)?,
+                        .checked_add(slope.checked_mul(xm.checked_sub(&lo[0])?)?)?,
                 );
             }
         }
         ys.sort();
         let mut covered = Rational::ZERO;
         for pair in ys.chunks_exact(2) {
-            covered = covered.checked_add(pair[1].checked_sub(pair[0].clone())?)?;
+            covered = covered.checked_add(pair[1].checked_sub(&pair[0])?)?;
         }
         area = area.checked_add(covered.checked_mul(x1.checked_sub(x0)?)?)?;
     }
@@ -155,11 +155,11 @@ pub(super) fn subject_is_concave(poly: &[Point]) -> Result<bool, ClipError> {
             poly[(i + 2) % n].clone(),
         );
         let cross = b[0]
-            .checked_sub(a[0].clone())?
-            .checked_mul(c[1].checked_sub(b[1].clone())?)?
+            .checked_sub(&a[0])?
+            .checked_mul(c[1].checked_sub(&b[1])?)?
             .checked_sub(
-                b[1].checked_sub(a[1].clone())?
-                    .checked_mul(c[0].checked_sub(b[0].clone())?)?,
+                b[1].checked_sub(&a[1])?
+                    .checked_mul(c[0].checked_sub(&b[0])?)?,
             )?;
         pos |= cross > Rational::ZERO;
         neg |= cross < Rational::ZERO;

@@ -663,8 +663,8 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
     let mut edges = Vec::with_capacity(n);
     for i in 0..n {
         let (a, b) = (poly[i].clone(), poly[(i + 1) % n].clone());
-        let dx = b[0].checked_sub(a[0].clone())?;
-        let dy = b[1].checked_sub(a[1].clone())?;
+        let dx = b[0].checked_sub(&a[0])?;
+        let dy = b[1].checked_sub(&a[1])?;
         let normal = match orientation {
             Orientation::CounterClockwise => [dy, -dx],
             Orientation::Clockwise => [-dy, dx],

@@ -193,8 +193,8 @@ fn inward_normals_lose_everything() {
         .map(|i| {
             let (a, b) = (cw[i].clone(), cw[(i + 1) % 3].clone());
             let normal = [
-                b[1].checked_sub(a[1].clone()).unwrap(),
-                a[0].checked_sub(b[0].clone()).unwrap(),
+                b[1].checked_sub(&a[1]).unwrap(),
+                a[0].checked_sub(&b[0]).unwrap(),
             ];
             let e = ClipEdge {
                 label: String::new(),

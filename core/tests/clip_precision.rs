@@ -36,7 +36,8 @@ fn window() -> impl Strategy<Value = ([Rational; 4], [f64; 4])> {
     proptest::array::uniform4(typed()).prop_filter_map("an empty window", |[a, b, c, d]| {
         let (x0, x1) = if a.0 < c.0 { (a, c) } else { (c, a) };
         let (y0, y1) = if b.0 < d.0 { (b, d) } else { (d, b) };
-        (x0.0 != x1.0 && y0.0 != y1.0).then(|| ([x0.0, y0.0, x1.0, y1.0], [x0.1, y0.1, x1.1, y1.1]))
+        (x0.0 != x1.0 && y0.0 != y1.0)
+            .then_some(([x0.0, y0.0, x1.0, y1.0], [x0.1, y0.1, x1.1, y1.1]))
     })
 }
 

@@ -251,7 +251,7 @@ pub(crate) fn liang_barsky_table(
     let mut parallel_outside = None;
     let mut rows = Vec::with_capacity(edges.len());
     for ((w1, w2), edge) in wec_from.iter().zip(wec_to).zip(edges) {
-        let p = w1.checked_sub(&w2)?;
+        let p = w1.checked_sub(w2)?;
         let qk = w1;
         let (ratio, kind) = if p == Rational::ZERO {
             if qk < Rational::ZERO {

@@ -287,7 +287,7 @@ fn same(expected: &Value, got: &str, places: u32, kind: Kind) -> bool {
         Value::None => is_dash(&got),
         Value::Bool(b) => truth(&got) == Some(*b),
         Value::Int(i) => number(&got).is_some_and(|x| exact_eq(x, *i as f64)),
-        Value::Frac(_) | Value::Num(_) => {
+        Value::Frac(_) | Value::LongFrac(_) | Value::Num(_) => {
             let Some(want) = expected.as_f64() else {
                 return false;
             };

@@ -7,13 +7,20 @@
 //! `I = S + α (E − S)`, `α = wec(S) / (wec(S) − wec(E))`. When `S` or `E` lies exactly on the
 //! edge, `I` is that vertex; it is written once, never twice.
 
-use super::{
+mod area;
+#[cfg(test)]
+mod tests;
+
+pub use area::{even_odd_area, self_intersection};
+
+use crate::clip::{
     ClipError, Edge, Linear, MAX_VERTICES, Point, Window, alpha, check_coord, ex, lerp, pt,
     pt_exact, pt_json, pts, q, twice_signed_area,
 };
 use crate::i18n::Message;
 use crate::rational::Rational;
 use crate::trace::{Step, Table, Trace, Value};
+use area::{covered_area, subject_is_concave};
 use serde::{Deserialize, Serialize};
 
 /// What the polygon is clipped against.
@@ -73,17 +80,17 @@ pub struct ClipEdge {
 
 impl ClipEdge {
     fn linear(&self) -> Result<Linear<2>, ClipError> {
-        let [nx, ny] = self.normal;
-        let [qx, qy] = self.segment[0];
+        let [nx, ny] = &self.normal;
+        let [qx, qy] = &self.segment[0];
         Ok(Linear {
-            a: [-nx, -ny],
+            a: [-nx.clone(), -ny.clone()],
             c: nx.checked_mul(qx)?.checked_add(ny.checked_mul(qy)?)?,
         })
     }
 
     /// The WEC of `p` against this edge.
-    pub fn wec(&self, p: Point) -> Result<Rational, ClipError> {
-        self.linear()?.eval(&p)
+    pub fn wec(&self, p: &Point) -> Result<Rational, ClipError> {
+        self.linear()?.eval(p)
     }
 }
 
@@ -208,15 +215,15 @@ pub(crate) fn sh_stage<const D: usize>(
     input: &[[Rational; D]],
     edge: usize,
     wec: &Linear<D>,
-    snap: Option<(usize, Rational)>,
+    snap: Option<&(usize, Rational)>,
 ) -> Result<ShStage<D>, ClipError> {
     let n = input.len();
     let mut pairs = Vec::with_capacity(n);
     let mut output = Vec::new();
     for i in 0..n {
-        let s = input[(i + n - 1) % n];
-        let e = input[i];
-        let (ws, we) = (wec.eval(&s)?, wec.eval(&e)?);
+        let s = &input[(i + n - 1) % n];
+        let e = &input[i];
+        let (ws, we) = (wec.eval(s)?, wec.eval(e)?);
         let zero = Rational::ZERO;
         let (s_in, e_in) = (ws >= zero, we >= zero);
         let case = match (s_in, e_in) {
@@ -226,10 +233,10 @@ pub(crate) fn sh_stage<const D: usize>(
             (false, false) => ShCase::OutOut,
         };
         let mut pair = ShPair {
-            s,
-            e,
-            wec_s: ws,
-            wec_e: we,
+            s: s.clone(),
+            e: e.clone(),
+            wec_s: ws.clone(),
+            wec_e: we.clone(),
             case,
             alpha: None,
             intersection: None,
@@ -237,24 +244,24 @@ pub(crate) fn sh_stage<const D: usize>(
             emitted: Vec::new(),
         };
         match case {
-            ShCase::InIn => pair.emitted.push((ShEmit::E, e)),
+            ShCase::InIn => pair.emitted.push((ShEmit::E, e.clone())),
             ShCase::OutOut => {}
             ShCase::OutIn | ShCase::InOut => {
-                let a = alpha(ws, we)?;
-                let mut i_pt = lerp(&s, &e, a)?;
+                let a = alpha(&ws, &we)?;
+                let mut i_pt = lerp(s, e, &a)?;
                 if let Some((axis, value)) = snap {
-                    debug_assert_eq!(i_pt[axis], value, "exact intersection lies on the edge");
-                    i_pt[axis] = value;
+                    debug_assert_eq!(&i_pt[*axis], value, "exact intersection lies on the edge");
+                    i_pt[*axis] = value.clone();
                 }
                 pair.alpha = Some(a);
-                pair.intersection = Some(i_pt);
+                pair.intersection = Some(i_pt.clone());
                 if case == ShCase::OutIn {
                     if we == zero {
                         pair.vertex_on_edge = true;
                     } else {
                         pair.emitted.push((ShEmit::I, i_pt));
                     }
-                    pair.emitted.push((ShEmit::E, e));
+                    pair.emitted.push((ShEmit::E, e.clone()));
                 } else if ws == zero {
                     // I = S, which is already in the output list.
                     pair.vertex_on_edge = true;
@@ -263,7 +270,7 @@ pub(crate) fn sh_stage<const D: usize>(
                 }
             }
         }
-        output.extend(pair.emitted.iter().map(|(_, p)| *p));
+        output.extend(pair.emitted.iter().map(|(_, p)| p.clone()));
         pairs.push(pair);
     }
     Ok(ShStage {
@@ -282,7 +289,7 @@ pub(crate) fn sutherland_hodgman<const D: usize>(
     let mut list = subject.to_vec();
     let mut stages = Vec::with_capacity(planes.len());
     for (i, (lin, snap)) in planes.iter().enumerate() {
-        let stage = sh_stage(&list, i, lin, *snap)?;
+        let stage = sh_stage(&list, i, lin, snap.as_ref())?;
         list.clone_from(&stage.output);
         stages.push(stage);
         if list.is_empty() {
@@ -297,7 +304,7 @@ pub(crate) fn dedup_ring<const D: usize>(ring: &[[Rational; D]]) -> Vec<[Rationa
     let mut out: Vec<[Rational; D]> = Vec::with_capacity(ring.len());
     for p in ring {
         if out.last() != Some(p) {
-            out.push(*p);
+            out.push(p.clone());
         }
     }
     while out.len() > 1 && out.first() == out.last() {
@@ -428,18 +435,18 @@ pub(crate) fn trace_stages<const D: usize>(
                 .arg("edge", label.clone())
                 .arg("s", pt(&pair.s))
                 .arg("e", pt(&pair.e))
-                .arg("ws", ex(pair.wec_s))
-                .arg("we", ex(pair.wec_e));
-            if let (Some(a), Some(ip)) = (pair.alpha, pair.intersection) {
+                .arg("ws", ex(pair.wec_s.clone()))
+                .arg("we", ex(pair.wec_e.clone()));
+            if let (Some(a), Some(ip)) = (pair.alpha.clone(), pair.intersection.clone()) {
                 msg = msg.arg("alpha", ex(a)).arg("i", pt(&ip));
             }
             let row = trace.table.rows.len();
             let mut step = Step::new(line, msg)
                 .var("S", pt(&pair.s))
                 .var("E", pt(&pair.e))
-                .var("wec(S)", ex(pair.wec_s))
-                .var("wec(E)", ex(pair.wec_e))
-                .var("α", Value::from(pair.alpha.map(ex)))
+                .var("wec(S)", ex(pair.wec_s.clone()))
+                .var("wec(E)", ex(pair.wec_e.clone()))
+                .var("α", Value::from(pair.alpha.clone().map(ex)))
                 .var("I", Value::from(pair.intersection.as_ref().map(pt)))
                 .var("out[]", pts(&st.output[..emitted.min(st.output.len())]))
                 .row(row);
@@ -459,10 +466,10 @@ pub(crate) fn trace_stages<const D: usize>(
                     label.clone(),
                     pt(&pair.s),
                     pt(&pair.e),
-                    ex(pair.wec_s),
-                    ex(pair.wec_e),
+                    ex(pair.wec_s.clone()),
+                    ex(pair.wec_e.clone()),
                     Value::from(pair.case.cell()),
-                    Value::from(pair.alpha.map(ex)),
+                    Value::from(pair.alpha.clone().map(ex)),
                     Value::from(pair.intersection.as_ref().map(pt)),
                     out_value,
                 ],
@@ -552,10 +559,10 @@ pub(crate) fn linear_formula(coef: &[Rational], names: &[&str], c: Rational) -> 
         if *a == Rational::ZERO {
             continue;
         }
-        let mag = if a.num.abs() == 1 && a.den == 1 {
+        let mag = if a.abs() == Rational::ONE {
             String::new()
         } else {
-            ex(a.abs_value()).to_string()
+            ex(a.abs()).to_string()
         };
         if s.is_empty() {
             if *a < Rational::ZERO {
@@ -572,24 +579,19 @@ pub(crate) fn linear_formula(coef: &[Rational], names: &[&str], c: Rational) -> 
             s = ex(c).to_string();
         } else {
             s.push_str(if c < Rational::ZERO { " − " } else { " + " });
-            s.push_str(&ex(c.abs_value()).to_string());
+            s.push_str(&ex(c.abs()).to_string());
         }
     }
     s
 }
 
-trait AbsValue {
-    fn abs_value(self) -> Self;
-}
-
-impl AbsValue for Rational {
-    fn abs_value(self) -> Self {
-        if self < Rational::ZERO { -self } else { self }
-    }
-}
-
 fn window_edges(w: &Window) -> Vec<ClipEdge> {
-    let (x0, y0, x1, y1) = (w.x_min, w.y_min, w.x_max, w.y_max);
+    let (x0, y0, x1, y1) = (
+        w.x_min.clone(),
+        w.y_min.clone(),
+        w.x_max.clone(),
+        w.y_max.clone(),
+    );
     let z = Rational::ZERO;
     let one = Rational::ONE;
     let mk = |edge: Edge, segment: [Point; 2], normal: Point| ClipEdge {
@@ -600,10 +602,22 @@ fn window_edges(w: &Window) -> Vec<ClipEdge> {
         formula: w.wec_formula(edge),
     };
     vec![
-        mk(Edge::L, [[x0, y1], [x0, y0]], [-one, z]),
-        mk(Edge::R, [[x1, y0], [x1, y1]], [one, z]),
-        mk(Edge::B, [[x0, y0], [x1, y0]], [z, -one]),
-        mk(Edge::T, [[x1, y1], [x0, y1]], [z, one]),
+        mk(
+            Edge::L,
+            [[x0.clone(), y1.clone()], [x0.clone(), y0.clone()]],
+            [-one.clone(), z.clone()],
+        ),
+        mk(
+            Edge::R,
+            [[x1.clone(), y0.clone()], [x1.clone(), y1.clone()]],
+            [one.clone(), z.clone()],
+        ),
+        mk(
+            Edge::B,
+            [[x0.clone(), y0.clone()], [x1.clone(), y0]],
+            [z.clone(), -one.clone()],
+        ),
+        mk(Edge::T, [[x1, y1.clone()], [x0, y1]], [z, one]),
     ]
 }
 
@@ -623,8 +637,8 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
         });
     }
     for p in poly {
-        check_coord(p[0])?;
-        check_coord(p[1])?;
+        check_coord(&p[0])?;
+        check_coord(&p[1])?;
     }
     for i in 0..n {
         for j in i + 1..n {
@@ -648,9 +662,9 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
     };
     let mut edges = Vec::with_capacity(n);
     for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let dx = b[0].checked_sub(a[0])?;
-        let dy = b[1].checked_sub(a[1])?;
+        let (a, b) = (poly[i].clone(), poly[(i + 1) % n].clone());
+        let dx = b[0].checked_sub(&a[0])?;
+        let dy = b[1].checked_sub(&a[1])?;
         let normal = match orientation {
             Orientation::CounterClockwise => [dy, -dx],
             Orientation::Clockwise => [-dy, dx],
@@ -663,7 +677,7 @@ fn convex_edges(poly: &[Point]) -> Result<(Vec<ClipEdge>, Orientation, Rational)
             formula: String::new(),
         };
         let lin = edge.linear()?;
-        edge.formula = linear_formula(&lin.a, &["x", "y"], lin.c);
+        edge.formula = linear_formula(&lin.a, &["x", "y"], lin.c.clone());
         for (j, p) in poly.iter().enumerate() {
             if lin.eval(p)? < Rational::ZERO {
                 return Err(ClipError::NotConvex {
@@ -706,12 +720,12 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         });
     }
     for p in &input.subject {
-        check_coord(p[0])?;
-        check_coord(p[1])?;
+        check_coord(&p[0])?;
+        check_coord(&p[1])?;
     }
     let (edges, window, orientation, clip_area2) = match &input.clip {
         ClipRegion::Window(rect) => {
-            let w = Window::new(*rect)?;
+            let w = Window::new(rect.clone())?;
             (window_edges(&w), Some(w), None, None)
         }
         ClipRegion::Convex(poly) => {
@@ -720,11 +734,11 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         }
     };
     let input_json = serde_json::json!({
-        "subject": input.subject.iter().map(|p| p.map(Rational::to_f64)).collect::<Vec<_>>(),
+        "subject": input.subject.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
         "clip": match &input.clip {
-            ClipRegion::Window(r) => serde_json::json!({"window": r.map(Rational::to_f64)}),
+            ClipRegion::Window(r) => serde_json::json!({"window": r.each_ref().map(Rational::to_f64)}),
             ClipRegion::Convex(p) => serde_json::json!({
-                "convex": p.iter().map(|p| p.map(Rational::to_f64)).collect::<Vec<_>>()
+                "convex": p.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>()
             }),
         },
     });
@@ -763,10 +777,10 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
     }
     let setup_msg = match (&window, orientation) {
         (Some(w), _) => Message::new("clip.poly.msg.window")
-            .arg("x_min", ex(w.x_min))
-            .arg("x_max", ex(w.x_max))
-            .arg("y_min", ex(w.y_min))
-            .arg("y_max", ex(w.y_max)),
+            .arg("x_min", ex(w.x_min.clone()))
+            .arg("x_max", ex(w.x_max.clone()))
+            .arg("y_min", ex(w.y_min.clone()))
+            .arg("y_max", ex(w.y_max.clone())),
         (None, Some(Orientation::CounterClockwise)) => Message::new("clip.poly.msg.ccw")
             .arg("n", edges.len())
             .arg("area2", ex(clip_area2.unwrap_or(Rational::ZERO))),
@@ -849,10 +863,10 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             .arg("n", polygon.len())
             .arg("removed", last.len() - cleaned.len())
             .arg("list", pts(&polygon))
-            .arg("area", ex(area)),
+            .arg("area", ex(area.clone())),
     )
     .var("out[]", pts(&polygon))
-    .var("A", ex(area));
+    .var("A", ex(area.clone()));
     step.data.insert(
         "polygon".into(),
         serde_json::Value::Array(polygon.iter().map(pt_json).collect()),
@@ -871,7 +885,7 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         Message::new("clip.poly.sum.polygon")
             .arg("n", polygon.len())
             .arg("list", pts(&polygon))
-            .arg("area", ex(area))
+            .arg("area", ex(area.clone()))
     });
     if let Some(o) = orientation {
         trace.summary.push(Message::new(match o {
@@ -919,210 +933,6 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
         polygon,
         area,
     })
-}
-
-/// `(b − a) × (c − a)`: positive when `a, b, c` turn left.
-fn cross(a: Point, b: Point, c: Point) -> Result<Rational, ClipError> {
-    Ok(b[0]
-        .checked_sub(a[0])?
-        .checked_mul(c[1].checked_sub(a[1])?)?
-        .checked_sub(
-            b[1].checked_sub(a[1])?
-                .checked_mul(c[0].checked_sub(a[0])?)?,
-        )?)
-}
-
-/// Whether `p`, known to be on the line through `a` and `b`, lies on the segment `ab`.
-fn within(a: Point, b: Point, p: Point) -> bool {
-    (0..2).all(|k| a[k].min(b[k]) <= p[k] && p[k] <= a[k].max(b[k]))
-}
-
-/// Whether the closed segments `ab` and `cd` have a point in common (exactly).
-fn segments_meet(a: Point, b: Point, c: Point, d: Point) -> Result<bool, ClipError> {
-    let (d1, d2) = (cross(c, d, a)?, cross(c, d, b)?);
-    let (d3, d4) = (cross(a, b, c)?, cross(a, b, d)?);
-    let zero = Rational::ZERO;
-    let opposite = |u: Rational, v: Rational| (u > zero && v < zero) || (u < zero && v > zero);
-    if opposite(d1, d2) && opposite(d3, d4) {
-        return Ok(true);
-    }
-    Ok((d1 == zero && within(c, d, a))
-        || (d2 == zero && within(c, d, b))
-        || (d3 == zero && within(a, b, c))
-        || (d4 == zero && within(a, b, d)))
-}
-
-/// The first two edges of the subject that are not neighbours but share a point, as the
-/// 1-based numbers of their first vertices, or `None` when the polygon does not intersect
-/// itself. Repeated consecutive vertices are skipped (they make no edge).
-pub fn self_intersection(poly: &[Point]) -> Result<Option<(usize, usize)>, ClipError> {
-    let mut kept: Vec<usize> = Vec::with_capacity(poly.len());
-    for (i, p) in poly.iter().enumerate() {
-        if kept.last().is_none_or(|&k| poly[k] != *p) {
-            kept.push(i);
-        }
-    }
-    while kept.len() > 1 && poly[kept[0]] == poly[kept[kept.len() - 1]] {
-        kept.pop();
-    }
-    let n = kept.len();
-    if n < 4 {
-        return Ok(None);
-    }
-    let edge = |i: usize| (poly[kept[i]], poly[kept[(i + 1) % n]]);
-    for i in 0..n {
-        let (a, b) = edge(i);
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
-                continue;
-            }
-            let (c, d) = edge(j);
-            if segments_meet(a, b, c, d)? {
-                return Ok(Some((kept[i] + 1, kept[j] + 1)));
-            }
-        }
-    }
-    Ok(None)
-}
-
-/// The area a ring covers by the even-odd rule: the points that a ray leaves through an odd
-/// number of edges. For a simple ring it is the absolute signed area; for a self-intersecting
-/// one it is the area of the valid polygon GEOS's `make_valid` builds (shapely's
-/// `make_valid(Polygon(ring)).area`), not the signed area (a bow tie has signed area 0).
-///
-/// Exact: between consecutive x of the vertices and edge crossings no two edges cross, so the
-/// covered length of a vertical line is linear in x there and its value at the slab's middle
-/// times the slab's width is the slab's area.
-pub fn even_odd_area(ring: &[Point]) -> Result<Rational, ClipError> {
-    even_odd_area_exact(ring)
-}
-
-/// [`even_odd_area`], and whether it had to be rounded: the slabs' areas have many different
-/// denominators, and where their exact sum does not fit the exact arithmetic the same sweep
-/// is done in floating point and rounded to 12 decimal places.
-fn covered_area(ring: &[Point]) -> Result<(Rational, bool), ClipError> {
-    match even_odd_area_exact(ring) {
-        Ok(a) => Ok((a, false)),
-        Err(ClipError::Arithmetic(crate::rational::RationalError::Overflow)) => {
-            let f: Vec<[f64; 2]> = ring
-                .iter()
-                .map(|p| [p[0].to_f64(), p[1].to_f64()])
-                .collect();
-            let a = even_odd_area_f64(&f);
-            Ok((Rational::parse(&crate::trace::format_decimal(a, 12))?, true))
-        }
-        Err(e) => Err(e),
-    }
-}
-
-/// The sweep of [`even_odd_area`] in floating point.
-fn even_odd_area_f64(ring: &[[f64; 2]]) -> f64 {
-    let n = ring.len();
-    let edges: Vec<([f64; 2], [f64; 2])> = (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect();
-    let mut xs: Vec<f64> = ring.iter().map(|p| p[0]).collect();
-    for (i, &(a, b)) in edges.iter().enumerate() {
-        for &(c, d) in &edges[i + 1..] {
-            let (r, s) = ([b[0] - a[0], b[1] - a[1]], [d[0] - c[0], d[1] - c[1]]);
-            let denom = r[0] * s[1] - r[1] * s[0];
-            if denom == 0.0 {
-                continue;
-            }
-            let ca = [c[0] - a[0], c[1] - a[1]];
-            let t = (ca[0] * s[1] - ca[1] * s[0]) / denom;
-            let u = (ca[0] * r[1] - ca[1] * r[0]) / denom;
-            if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u) {
-                xs.push(a[0] + t * r[0]);
-            }
-        }
-    }
-    xs.sort_by(f64::total_cmp);
-    xs.dedup();
-    let mut area = 0.0;
-    let mut ys: Vec<f64> = Vec::new();
-    for w in xs.windows(2) {
-        let (x0, x1) = (w[0], w[1]);
-        let xm = f64::midpoint(x0, x1);
-        ys.clear();
-        for &(a, b) in &edges {
-            let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
-            if lo[0] <= x0 && x1 <= hi[0] && lo[0] < hi[0] {
-                ys.push(lo[1] + (hi[1] - lo[1]) * (xm - lo[0]) / (hi[0] - lo[0]));
-            }
-        }
-        ys.sort_by(f64::total_cmp);
-        let covered: f64 = ys.chunks_exact(2).map(|p| p[1] - p[0]).sum();
-        area += covered * (x1 - x0);
-    }
-    area
-}
-
-fn even_odd_area_exact(ring: &[Point]) -> Result<Rational, ClipError> {
-    let n = ring.len();
-    if n < 3 {
-        return Ok(Rational::ZERO);
-    }
-    let edges: Vec<(Point, Point)> = (0..n).map(|i| (ring[i], ring[(i + 1) % n])).collect();
-    let mut xs: Vec<Rational> = ring.iter().map(|p| p[0]).collect();
-    for (i, &(a, b)) in edges.iter().enumerate() {
-        for &(c, d) in &edges[i + 1..] {
-            // The crossing of the two lines, where it lies on both segments.
-            let denom = cross(
-                [Rational::ZERO; 2],
-                [b[0].checked_sub(a[0])?, b[1].checked_sub(a[1])?],
-                [d[0].checked_sub(c[0])?, d[1].checked_sub(c[1])?],
-            )?;
-            if denom == Rational::ZERO || !segments_meet(a, b, c, d)? {
-                continue;
-            }
-            let t = cross(a, c, d)?.checked_div(denom)?;
-            xs.push(a[0].checked_add(t.checked_mul(b[0].checked_sub(a[0])?)?)?);
-        }
-    }
-    xs.sort();
-    xs.dedup();
-    let two = Rational::int(2);
-    let mut area = Rational::ZERO;
-    let mut ys: Vec<Rational> = Vec::new();
-    for w in xs.windows(2) {
-        let (x0, x1) = (w[0], w[1]);
-        let xm = x0.checked_add(x1)?.checked_div(two)?;
-        ys.clear();
-        for &(a, b) in &edges {
-            let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
-            if lo[0] <= x0 && x1 <= hi[0] && lo[0] < hi[0] {
-                let slope = hi[1]
-                    .checked_sub(lo[1])?
-                    .checked_div(hi[0].checked_sub(lo[0])?)?;
-                ys.push(lo[1].checked_add(slope.checked_mul(xm.checked_sub(lo[0])?)?)?);
-            }
-        }
-        ys.sort();
-        let mut covered = Rational::ZERO;
-        for pair in ys.chunks_exact(2) {
-            covered = covered.checked_add(pair[1].checked_sub(pair[0])?)?;
-        }
-        area = area.checked_add(covered.checked_mul(x1.checked_sub(x0)?)?)?;
-    }
-    Ok(area)
-}
-
-/// True when some turn of the subject goes the other way than the others.
-fn subject_is_concave(poly: &[Point]) -> Result<bool, ClipError> {
-    let n = poly.len();
-    let (mut pos, mut neg) = (false, false);
-    for i in 0..n {
-        let (a, b, c) = (poly[i], poly[(i + 1) % n], poly[(i + 2) % n]);
-        let cross = b[0]
-            .checked_sub(a[0])?
-            .checked_mul(c[1].checked_sub(b[1])?)?
-            .checked_sub(
-                b[1].checked_sub(a[1])?
-                    .checked_mul(c[0].checked_sub(b[0])?)?,
-            )?;
-        pos |= cross > Rational::ZERO;
-        neg |= cross < Rational::ZERO;
-    }
-    Ok(pos && neg)
 }
 
 /// Named example inputs, including the edge cases; each key is a catalogue key.
@@ -1229,393 +1039,4 @@ pub fn polygon_presets() -> Vec<(&'static str, PolygonClipInput)> {
             ),
         ),
     ]
-}
-
-#[cfg(test)]
-#[allow(clippy::unwrap_used)]
-mod tests {
-    use super::*;
-
-    fn p(x: &str, y: &str) -> Point {
-        [q(x), q(y)]
-    }
-
-    fn run(subject: Vec<Point>, clip: ClipRegion) -> PolygonClip {
-        clip_polygon(&PolygonClipInput { subject, clip }).unwrap()
-    }
-
-    fn ndc() -> ClipRegion {
-        ClipRegion::Window(Window::NDC.rect())
-    }
-
-    /// Worked by hand: triangle A = (−0.5, −0.5), B = (2, 0), C = (0, 2) against NDC.
-    /// L: all inside, [A, B, C]. R (wec = 1 − x): A 1.5, B −1, C 1.
-    ///   (C, A) in→in: A. (A, B) in→out: α = 1.5/2.5 = 3/5, I = (1, −0.2). (B, C) out→in:
-    ///   α = −1/(−1 − 1) = 1/2, I = (1, 1), then C. Output [A, (1, −0.2), (1, 1), C].
-    /// B (wec = y + 1): all inside. T (wec = 1 − y): A 1.5, (1, −0.2) 1.2, (1, 1) 0, C −1.
-    ///   (C, A) out→in: α = −1/(−1 − 1.5) = 2/5, I = (−0.2, 1), A. ((1, −0.2) in→in). ((1, 1))
-    ///   in→in. ((1, 1), C) in→out with S on the edge: nothing new.
-    /// Result [(−0.2, 1), A, (1, −0.2), (1, 1)], area (0.6 + 0.6 + 1.2 + 1.2)/2 = 1.8.
-    #[test]
-    fn hand_worked_window() {
-        let c = clip_polygon(&PolygonClipInput::default()).unwrap();
-        assert_eq!(c.stages.len(), 4);
-        let r = &c.stages[1];
-        assert_eq!(
-            r.pairs.iter().map(|p| p.case).collect::<Vec<_>>(),
-            vec![ShCase::InIn, ShCase::InOut, ShCase::OutIn]
-        );
-        assert_eq!(r.pairs[1].alpha, Some(q("3/5")));
-        assert_eq!(
-            r.output,
-            vec![p("-0.5", "-0.5"), p("1", "-0.2"), p("1", "1"), p("0", "2")]
-        );
-        let t = &c.stages[3];
-        assert_eq!(t.pairs[0].case, ShCase::OutIn);
-        assert_eq!(t.pairs[0].alpha, Some(q("2/5")));
-        assert_eq!(t.pairs[3].case, ShCase::InOut);
-        assert!(t.pairs[3].vertex_on_edge);
-        assert!(t.pairs[3].emitted.is_empty());
-        assert_eq!(
-            c.polygon,
-            vec![
-                p("-0.2", "1"),
-                p("-0.5", "-0.5"),
-                p("1", "-0.2"),
-                p("1", "1")
-            ]
-        );
-        assert_eq!(c.area, q("1.8"));
-        assert_eq!(c.frames.len(), c.trace.steps.len());
-        assert_eq!(c.trace.result["area"], 1.8);
-        // One row per pair: 3 vertices at L, R, then 4 at B and T.
-        assert_eq!(c.trace.table.rows.len(), 3 + 3 + 4 + 4);
-    }
-
-    #[test]
-    fn inside_outside_and_covering() {
-        let tri = vec![p("-0.5", "-0.5"), p("0.5", "-0.5"), p("0", "0.5")];
-        assert_eq!(run(tri.clone(), ndc()).polygon, tri);
-        let out = run(vec![p("2", "2"), p("3", "2"), p("3", "3")], ndc());
-        assert!(out.polygon.is_empty());
-        // Emptied at R: the remaining edges are skipped.
-        assert_eq!(out.stages.len(), 2);
-        assert_eq!(out.trace.result["polygon"], serde_json::json!([]));
-        let big = run(
-            vec![p("-2", "-2"), p("2", "-2"), p("2", "2"), p("-2", "2")],
-            ndc(),
-        );
-        assert_eq!(big.area, q("4"));
-        assert_eq!(big.polygon.len(), 4);
-    }
-
-    #[test]
-    fn vertices_on_edges_are_not_doubled() {
-        let c = run(
-            vec![p("-1", "-1"), p("1", "0"), p("0", "1"), p("-1", "0.5")],
-            ndc(),
-        );
-        assert_eq!(
-            c.polygon,
-            vec![p("-1", "-1"), p("1", "0"), p("0", "1"), p("-1", "0.5")]
-        );
-        for st in &c.stages {
-            assert_eq!(st.output.len(), 4);
-        }
-    }
-
-    #[test]
-    fn repeated_vertices_are_removed_at_the_end() {
-        let c = run(
-            vec![
-                p("0", "0"),
-                p("2", "0"),
-                p("2", "0"),
-                p("0", "2"),
-                p("0", "0"),
-            ],
-            ndc(),
-        );
-        assert_eq!(
-            c.polygon,
-            vec![p("0", "0"), p("1", "0"), p("1", "1"), p("0", "1")]
-        );
-        assert_eq!(c.area, q("1"));
-    }
-
-    #[test]
-    fn touching_along_an_edge_leaves_nothing() {
-        let c = run(vec![p("1", "-0.5"), p("2", "-0.5"), p("1", "0.5")], ndc());
-        assert!(c.polygon.is_empty());
-        assert_eq!(c.area, Rational::ZERO);
-        assert!(!c.stages.last().unwrap().output.is_empty());
-    }
-
-    /// The U-shape: SH gives one polygon whose two arms are joined along the top edge by a
-    /// doubled piece of edge; the area is that of the two arms and the base.
-    #[test]
-    fn concave_subject_keeps_the_area() {
-        let (_, input) = polygon_presets()
-            .into_iter()
-            .find(|(k, _)| *k == "clip.preset.poly.concave")
-            .unwrap();
-        let c = clip_polygon(&input).unwrap();
-        // Base [−1, 1] × [−0.5, 0] = 1, two arms 0.5 × 1 each.
-        assert_eq!(c.area, q("2"));
-        assert!(c.polygon.contains(&p("-0.5", "1")) && c.polygon.contains(&p("0.5", "1")));
-    }
-
-    /// Clipping against the window and against the same window as a convex polygon, in both
-    /// vertex orders, gives the same polygon.
-    #[test]
-    fn convex_window_equals_window() {
-        let subject = PolygonClipInput::default().subject;
-        let sq = vec![p("-1", "-1"), p("1", "-1"), p("1", "1"), p("-1", "1")];
-        let mut sq_cw = sq.clone();
-        sq_cw.reverse();
-        let w = run(subject.clone(), ndc());
-        let a = run(subject.clone(), ClipRegion::Convex(sq));
-        let b = run(subject, ClipRegion::Convex(sq_cw));
-        assert_eq!(a.orientation, Some(Orientation::CounterClockwise));
-        assert_eq!(b.orientation, Some(Orientation::Clockwise));
-        assert_eq!(a.area, w.area);
-        assert_eq!(b.area, w.area);
-        assert_eq!(a.edges[0].normal, [q("0"), q("-2")]);
-        assert_eq!(b.edges[0].normal, [q("0"), q("2")]);
-        assert_eq!(a.edges[0].formula, "2y + 2");
-    }
-
-    /// Worked by hand: square [0, 4]² against the triangle (1, −1), (5, 3), (−1, 3)
-    /// (counter-clockwise, 2A = 24). Q1Q2: wec = −4x + 4y + 8 gives [(0,0), (2,0), (4,2),
-    /// (4,4), (0,4)]; Q2Q3: wec = −6y + 18 gives [(0,3), (0,0), (2,0), (4,2), (4,3)]; Q3Q1:
-    /// wec = 4x + 2y − 2 gives [(0,3), (0,1), (0.5,0), (2,0), (4,2), (4,3)]. Area
-    /// 12 − 2 − 0.25 = 9.75.
-    #[test]
-    fn hand_worked_convex() {
-        let c = run(
-            vec![p("0", "0"), p("4", "0"), p("4", "4"), p("0", "4")],
-            ClipRegion::Convex(vec![p("1", "-1"), p("5", "3"), p("-1", "3")]),
-        );
-        assert_eq!(c.orientation, Some(Orientation::CounterClockwise));
-        // Edge Q1Q2: d = (4, 4), n = (4, −4), wec = −4x + 4y + 8.
-        assert_eq!(c.edges[0].formula, "−4x + 4y + 8");
-        assert_eq!(
-            c.polygon,
-            vec![
-                p("0", "3"),
-                p("0", "1"),
-                p("0.5", "0"),
-                p("2", "0"),
-                p("4", "2"),
-                p("4", "3")
-            ]
-        );
-        assert_eq!(c.area, q("9.75"));
-        assert_eq!(c.edges[1].formula, "−6y + 18");
-        assert_eq!(c.edges[2].formula, "4x + 2y − 2");
-    }
-
-    /// The vertex-order pitfall: the counter-clockwise normal (Δy, −Δx) used on a clockwise
-    /// clip polygon points inward at every edge, and the square vanishes.
-    #[test]
-    fn inward_normals_lose_everything() {
-        let square = vec![p("0", "0"), p("4", "0"), p("4", "4"), p("0", "4")];
-        let cw = vec![p("-1", "3"), p("5", "3"), p("1", "-1")];
-        let right = run(square.clone(), ClipRegion::Convex(cw.clone()));
-        assert_eq!(right.orientation, Some(Orientation::Clockwise));
-        assert_eq!(right.area, q("9.75"));
-        let wrong: Vec<(Linear<2>, Option<(usize, Rational)>)> = (0..3)
-            .map(|i| {
-                let (a, b) = (cw[i], cw[(i + 1) % 3]);
-                let normal = [
-                    b[1].checked_sub(a[1]).unwrap(),
-                    a[0].checked_sub(b[0]).unwrap(),
-                ];
-                let e = ClipEdge {
-                    label: String::new(),
-                    edge: None,
-                    segment: [a, b],
-                    normal,
-                    formula: String::new(),
-                };
-                (e.linear().unwrap(), None)
-            })
-            .collect();
-        let stages = sutherland_hodgman(&square, &wrong).unwrap();
-        let last = dedup_ring(&stages.last().unwrap().output);
-        let area = if last.len() < 3 {
-            Rational::ZERO
-        } else {
-            twice_signed_area(&last).unwrap()
-        };
-        assert_eq!(area, Rational::ZERO);
-    }
-
-    #[test]
-    fn bad_clip_polygons_are_refused() {
-        let subject = PolygonClipInput::default().subject;
-        let err = |clip: Vec<Point>| {
-            clip_polygon(&PolygonClipInput {
-                subject: subject.clone(),
-                clip: ClipRegion::Convex(clip),
-            })
-            .unwrap_err()
-            .to_string()
-        };
-        assert_eq!(
-            err(vec![
-                p("0", "0"),
-                p("2", "0"),
-                p("1", "0.5"),
-                p("2", "2"),
-                p("0", "2")
-            ]),
-            "the clip polygon is not convex: Q4 lies outside the line through its edge Q2Q3; Sutherland–Hodgman needs a convex clip polygon"
-        );
-        assert_eq!(
-            err(vec![p("0", "0"), p("1", "1"), p("2", "2")]),
-            "the clip polygon is degenerate: its vertices lie on one line (area 0)"
-        );
-        assert_eq!(
-            err(vec![p("0", "0"), p("1", "0"), p("1", "0"), p("0", "1")]),
-            "the clip polygon is degenerate: Q2 and Q3 are the same point (1, 0); give each vertex once"
-        );
-        assert_eq!(
-            err(vec![p("0", "0"), p("1", "0")]),
-            "the clip polygon needs at least three vertices, got 2"
-        );
-        // A pentagram: every turn goes the same way, but it is not convex.
-        let star = vec![
-            p("0", "10"),
-            p("6", "-8"),
-            p("-9", "3"),
-            p("9", "3"),
-            p("-6", "-8"),
-        ];
-        assert!(err(star).contains("not convex"));
-        let e = clip_polygon(&PolygonClipInput {
-            subject: vec![p("0", "0"), p("1", "0")],
-            clip: ndc(),
-        })
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "the polygon needs at least three vertices, got 2"
-        );
-    }
-
-    /// Sutherland–Hodgman against NDC in doubles, with the edge's coordinate set exactly after
-    /// each intersection (the lesson's snapping pitfall).
-    fn sh_f64(poly: &[[f64; 2]]) -> Vec<[f64; 2]> {
-        #[allow(clippy::type_complexity)] // four edge functions, written inline
-        let edges: [(fn([f64; 2]) -> f64, usize, f64); 4] = [
-            (|p| p[0] + 1.0, 0, -1.0),
-            (|p| 1.0 - p[0], 0, 1.0),
-            (|p| p[1] + 1.0, 1, -1.0),
-            (|p| 1.0 - p[1], 1, 1.0),
-        ];
-        let mut list = poly.to_vec();
-        for (wec, axis, value) in edges {
-            let n = list.len();
-            let mut out = Vec::new();
-            for i in 0..n {
-                let (s, e) = (list[(i + n - 1) % n], list[i]);
-                let (ws, we) = (wec(s), wec(e));
-                let cut = || {
-                    let a = ws / (ws - we);
-                    let mut p = [s[0] + a * (e[0] - s[0]), s[1] + a * (e[1] - s[1])];
-                    p[axis] = value;
-                    p
-                };
-                match (ws >= 0.0, we >= 0.0) {
-                    (true, true) => out.push(e),
-                    (false, true) => {
-                        if we != 0.0 {
-                            out.push(cut());
-                        }
-                        out.push(e);
-                    }
-                    (true, false) => {
-                        if ws != 0.0 {
-                            out.push(cut());
-                        }
-                    }
-                    (false, false) => {}
-                }
-            }
-            list = out;
-        }
-        list
-    }
-
-    /// The numbers of the lesson's pitfall "snapping after α-clipping".
-    #[test]
-    #[allow(clippy::float_cmp)]
-    fn snapping_pitfall_in_doubles() {
-        // (−0.9, −0.5) → (1.2, −0.5) against R: I lands outside R without the assignment.
-        let (ws, we) = (1.0 - -0.9_f64, 1.0 - 1.2_f64);
-        let a = ws / (ws - we);
-        assert_eq!(a, 0.904_761_904_761_904_9);
-        assert_eq!(-0.9 + a * (1.2 - -0.9), 1.000_000_000_000_000_4);
-        // The triangle through the corner (1, 1): 4 vertices exactly, 5 in doubles.
-        let exact = run(
-            vec![p("-1", "-0.7"), p("3", "2.7"), p("-0.5", "-0.8")],
-            ndc(),
-        );
-        assert_eq!(
-            exact.polygon,
-            vec![
-                p("-1", "-0.7"),
-                p("1", "1"),
-                p("1", "0.7"),
-                p("-0.5", "-0.8")
-            ]
-        );
-        assert_eq!(exact.stages[1].output[1], p("1", "1"));
-        // At T the corner has wec 0: inside, nothing new.
-        let t = &exact.stages[3].pairs[1];
-        assert_eq!(
-            (t.e, t.wec_e, t.case),
-            (p("1", "1"), Rational::ZERO, ShCase::InIn)
-        );
-        let doubles = sh_f64(&[[-1.0, -0.7], [3.0, 2.7], [-0.5, -0.8]]);
-        assert_eq!(doubles.len(), 5);
-        assert_eq!(doubles[1], [0.999_999_999_999_999_8, 1.0]);
-        assert_eq!(doubles[2], [1.0, 1.0]);
-    }
-
-    #[test]
-    fn formulas() {
-        assert_eq!(
-            linear_formula(&[q("-1"), q("0")], &["x", "y"], q("1")),
-            "−x + 1"
-        );
-        assert_eq!(
-            linear_formula(&[q("0.5"), q("-2")], &["x", "y"], q("-3")),
-            "0.5x − 2y − 3"
-        );
-        assert_eq!(linear_formula(&[q("0"), q("0")], &["x", "y"], q("0")), "0");
-    }
-
-    #[test]
-    fn presets_run() {
-        let mut areas = std::collections::HashMap::new();
-        for (key, input) in polygon_presets() {
-            let c = clip_polygon(&input).unwrap();
-            assert_eq!(c.frames.len(), c.trace.steps.len(), "{key}");
-            assert!(
-                crate::i18n::template(key, crate::Lang::De).is_some(),
-                "{key}"
-            );
-            areas.insert(key, c.area);
-        }
-        // The hexagon in both orders gives the same result.
-        assert_eq!(
-            areas["clip.preset.poly.convex_ccw"],
-            areas["clip.preset.poly.convex_cw"]
-        );
-        assert!(areas["clip.preset.poly.convex_ccw"] > Rational::ZERO);
-        assert_eq!(areas["clip.preset.poly.covers"], q("4"));
-        assert_eq!(areas["clip.preset.poly.outside"], Rational::ZERO);
-    }
 }

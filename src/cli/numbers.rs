@@ -429,11 +429,15 @@ mod tests {
                 .de
                 .contains("teilt durch null")
         );
+        assert_eq!(
+            exact("1e40").ok(),
+            Rational::parse("10000000000000000000000000000000000000000").ok()
+        );
         assert!(
-            exact("1e40")
-                .expect_err("big")
-                .en
-                .contains("exact arithmetic")
+            exact("1e1001")
+                .expect_err("exponent")
+                .de
+                .contains("der Exponent von '1e1001'")
         );
         assert_eq!(
             integer("2.5", 0, 9).expect_err("half").de,

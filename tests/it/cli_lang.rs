@@ -89,9 +89,9 @@ fn wtv_in_german() {
             "--viewport",
             "0,0,10,10",
             "--point",
-            "99999999999999999999999999999999999999,1",
+            "1e1001,1",
         ],
-        &["exakte Arithmetik"],
+        &["der Exponent von '1e1001'"],
     );
 }
 

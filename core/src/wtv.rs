@@ -523,13 +523,13 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "wtv.title",
         "Window-to-viewport mapping",
-        "Fenster-Sichtbereich-Transformation",
+        "Window-to-Viewport-Mapping",
     ),
     e("wtv.table", "Mapped points", "Abgebildete Punkte"),
     e(
         "wtv.matrix",
         "Matrix viewport_from_window",
-        "Matrix (Fenster → Sichtbereich)",
+        "Matrix (Fenster → Viewport)",
     ),
     e("wtv.col.inside", "in window", "im Fenster"),
     e(
@@ -595,7 +595,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "wtv.msg.deltas",
         "Window size Δx_W = {wdx}, Δy_W = {wdy}; viewport size Δx_V = {vdx}, Δy_V = {vdy}.",
-        "Fenstergröße Δx_W = {wdx}, Δy_W = {wdy}; Sichtbereich Δx_V = {vdx}, Δy_V = {vdy}.",
+        "Fenstergröße Δx_W = {wdx}, Δy_W = {wdy}; Viewport Δx_V = {vdx}, Δy_V = {vdy}.",
     ),
     e(
         "wtv.msg.scale",
@@ -605,12 +605,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "wtv.msg.aspect_equal",
         "Aspect ratios {aw} (window) and {av} (viewport) are equal: no distortion.",
-        "Seitenverhältnisse {aw} (Fenster) und {av} (Sichtbereich) sind gleich: keine Verzerrung.",
+        "Seitenverhältnisse {aw} (Fenster) und {av} (Viewport) sind gleich: keine Verzerrung.",
     ),
     e(
         "wtv.msg.aspect_differs",
         "Aspect ratios {aw} (window) and {av} (viewport) differ: the picture is stretched, s_x/s_y = {ratio}.",
-        "Seitenverhältnisse {aw} (Fenster) und {av} (Sichtbereich) sind verschieden: das Bild wird verzerrt, s_x/s_y = {ratio}.",
+        "Seitenverhältnisse {aw} (Fenster) und {av} (Viewport) sind verschieden: das Bild wird verzerrt, s_x/s_y = {ratio}.",
     ),
     e(
         "wtv.msg.letterbox",
@@ -650,7 +650,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "wtv.sum.outside",
         "Outside the window (their images lie outside the viewport): P{list}.",
-        "Außerhalb des Fensters (ihre Bilder liegen außerhalb des Sichtbereichs): P{list}.",
+        "Außerhalb des Fensters (ihre Bilder liegen außerhalb des Viewports): P{list}.",
     ),
 ];
 

@@ -428,7 +428,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.vertex.m.raster",
         "raster_from_ndc (window to viewport)",
-        "NDC → Raster (Fenster-Sichtbereich-Transformation)",
+        "NDC → Raster (Window-to-Viewport-Mapping)",
     ),
     e(
         "render.vertex.code.0",
@@ -454,7 +454,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.vertex.code.5",
         "p_RC ← window-to-viewport(p_NDC), depth (z+1)/2",
-        "p_RC ← Fenster-Sichtbereich(p_NDC), Tiefe (z+1)/2",
+        "p_RC ← Window-to-Viewport(p_NDC), Tiefe (z+1)/2",
     ),
     e(
         "render.vertex.msg.model",
@@ -509,7 +509,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.vertex.msg.raster",
         "Window to viewport for {w}×{h} pixels (y down, depth (z+1)/2): p_RC = {p}.",
-        "Fenster-Sichtbereich-Transformation auf {w}×{h} Pixel (y nach unten, Tiefe (z+1)/2): Rasterkoordinaten p_RC = {p}.",
+        "Window-to-Viewport-Mapping auf {w}×{h} Pixel (y nach unten, Tiefe (z+1)/2): Rasterkoordinaten p_RC = {p}.",
     ),
     // Pixel trace.
     e(

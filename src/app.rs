@@ -706,7 +706,7 @@ fn unreadable_notice(lang: Lang, fields: Option<&[String]>) -> String {
         None => lang
             .pick(
                 "The saved state could not be read; the defaults are restored",
-                "Der gespeicherte Zustand war nicht lesbar; die Voreinstellungen wurden wiederhergestellt",
+                "Der gespeicherte Zustand war nicht lesbar; die Standardwerte wurden wiederhergestellt",
             )
             .to_string(),
         Some(fields) => {

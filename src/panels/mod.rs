@@ -135,7 +135,7 @@ registry! {
         ("Polygon clipping", "Polygon-Clipping"), "clipping-polygons";
     ClipHomogeneous => clip_homogeneous: clip_homogeneous::ClipHomogeneousPanel, 7, "7.1",
         ("Homogeneous clipping", "Homogenes Clipping"), "clipping-polygons";
-    Wtv => wtv: wtv::WtvPanel, 7, "7.2", ("Window to viewport", "Window-to-Viewport-Mapping"),
+    Wtv => wtv: wtv::WtvPanel, 7, "7.2", ("Window to viewport", "Fenster → Viewport"),
         "window-viewport";
     #[default]
     Bresenham => bresenham: bresenham::BresenhamPanel, 7, "7.3",

@@ -377,7 +377,7 @@ impl PhongPanel {
                             ui,
                             egui::Id::unique("phong-shininess"),
                             &mut m.shininess,
-                            lang.pick("n (shininess)", "n (Glanzexponent)"),
+                            lang.pick("n (shininess)", "n (Reflexionsexponent)"),
                             lang,
                         );
                     });

@@ -276,6 +276,15 @@ pub struct PipelinePanel {
     last_view: Option<(egui::Rect, f32)>,
     #[serde(skip)]
     dragging: bool,
+    /// Practising: a vertex task (T_V, T_P and the viewport by hand) and the student's cells.
+    pub practice: super::practice::Practice,
+    /// The task's trace as far as the student may see it (all of it once the solution is
+    /// shown), refreshed every frame while a task is set.
+    #[serde(skip)]
+    task_trace: Option<Arc<Trace>>,
+    /// The task's point in world coordinates.
+    #[serde(skip)]
+    task_point: Option<DVec3>,
 }
 
 fn fmt(x: f64, decimals: usize) -> String {
@@ -428,6 +437,9 @@ impl PipelinePanel {
     }
 
     fn shown_trace(&self) -> Option<&Trace> {
+        if let Some(t) = &self.task_trace {
+            return Some(t);
+        }
         match self.input.trace_kind {
             TraceKind::Vertex => self.vertex_trace().map(|t| &t.trace),
             TraceKind::Pixel => self.pixel_trace().map(|t| &t.trace),
@@ -721,7 +733,7 @@ impl PipelinePanel {
         ui.radio_value(
             &mut self.input.projection,
             ProjectionKind::Orthographic,
-            lang.pick("Orthographic", "Orthogonal"),
+            lang.pick("Orthographic", "Orthographisch"),
         );
         match self.input.projection {
             ProjectionKind::Perspective => {
@@ -847,6 +859,7 @@ impl PipelinePanel {
                 self.pick.map(|p| p.pixel),
                 self.input.trace_kind,
                 self.error.is_some(),
+                self.task_point.map(|p| p.to_array().map(f64::to_bits)),
                 lang,
                 dark,
             ),
@@ -909,6 +922,61 @@ impl PipelinePanel {
                 p.circle(at, 7.0, halo, 4.5);
                 p.circle(at, 7.0, pal.chosen, 2.0);
                 p.disc(at, 2.0, pal.chosen);
+            }
+        }
+        // The task's point: a diamond and its name, where the panel's camera sees it (the
+        // task's table maps it to the task's own viewport).
+        if let Some(point) = self.task_point {
+            let seen = trace_vertex(&VertexInput {
+                point,
+                world_from_model: DMat4::IDENTITY,
+                camera: cam,
+                viewport: [w, h],
+            })
+            .ok()
+            .and_then(|t| t.raster);
+            let halo = tiny_skia::Color::from_rgba8(20, 20, 24, 200);
+            let name = format!("P = {}", vec_text(point, 2));
+            match seen {
+                Some(r) if r.x >= 0.0 && r.y >= 0.0 && r.x <= f64::from(w) && r.y <= f64::from(h) => {
+                    let at = [r.x as f32, r.y as f32];
+                    let d = 7.0 * ppp;
+                    let diamond = [
+                        [at[0], at[1] - d],
+                        [at[0] + d, at[1]],
+                        [at[0], at[1] + d],
+                        [at[0] - d, at[1]],
+                        [at[0], at[1] - d],
+                    ];
+                    for (color, width) in [(halo, 4.5), (pal.current, 2.0)] {
+                        for seg in diamond.windows(2) {
+                            p.line(seg[0], seg[1], color, width, None);
+                        }
+                    }
+                    p.disc(at, 2.0, pal.current);
+                    p.label(
+                        [at[0] + 11.0 * ppp, at[1] - 11.0 * ppp],
+                        &name,
+                        12.0,
+                        pal.text,
+                        with_alpha(pal.bg, 0.85),
+                        Align::Left,
+                    );
+                }
+                _ => p.label(
+                    [8.0 * ppp, 34.0 * ppp],
+                    &format!(
+                        "{name}: {}",
+                        lang.pick(
+                            "outside this view (clipped, or beside the window's shape)",
+                            "außerhalb dieser Ansicht (geclippt oder neben dem Bildausschnitt)",
+                        )
+                    ),
+                    12.0,
+                    pal.text,
+                    with_alpha(pal.bg, 0.85),
+                    Align::Left,
+                ),
             }
         }
         // Legends.
@@ -1016,7 +1084,18 @@ impl PipelinePanel {
                     draw_second_view(p, scene.as_deref(), &cam, aspect, view, dark, lang);
                 });
                 ui.add_space(8.0);
-                self.matrices_ui(ui, env);
+                if self.task_trace.is_some() && !self.practice.reveals() {
+                    // The matrices are the task's working: they show with the solution.
+                    ui.label(egui::RichText::new(lang.pick(
+                        "The matrices T_V and T_P of the task's camera are part of the working: \
+                         they show here once the solution is shown, or when you explore.",
+                        "Die Matrizen T_V und T_P der Kamera der Aufgabe gehören zum Rechenweg: \
+                         sie erscheinen hier mit der Lösung oder beim Erkunden.",
+                    ))
+                    .weak());
+                } else {
+                    self.matrices_ui(ui, env);
+                }
             });
     }
 
@@ -1105,7 +1184,7 @@ impl PipelinePanel {
                         "T_O  ({})",
                         lang.pick(
                             "viewer → clip, orthographic",
-                            "Beobachter → Clip, orthogonal"
+                            "Beobachter → Clip, orthographisch"
                         )
                     ),
                     &m.clip_from_view,
@@ -1175,6 +1254,15 @@ impl PipelinePanel {
         let mut player = std::mem::take(&mut self.player);
         ui.horizontal_wrapped(|ui| {
             ui.label(egui::RichText::new(lang.pick("Trace", "Verfolgen")).strong());
+            if self.task_trace.is_some() {
+                ui.label(lang.pick("the task's point P", "der Punkt P der Aufgabe"));
+                let len = self.shown_trace().map_or(0, |t| t.steps.len());
+                player.clamp(len);
+                player.tick(ui.ctx(), len);
+                ui.separator();
+                player.ui(ui, len, lang);
+                return;
+            }
             let before = self.input.trace_kind;
             ui.radio_value(
                 &mut self.input.trace_kind,
@@ -1205,6 +1293,7 @@ impl PipelinePanel {
         let lang = env.lang;
         let step = player.step;
         let err = match self.input.trace_kind {
+            _ if self.task_trace.is_some() => None,
             TraceKind::Vertex => self.vertex_trace.as_ref().and_then(|r| r.as_ref().err()),
             TraceKind::Pixel => self.pixel_trace.as_ref().and_then(|r| r.as_ref().err()),
         };
@@ -1231,7 +1320,8 @@ impl PipelinePanel {
         let height = ui.available_height();
         // A new pick gets fresh column widths (a table measures its columns as it goes).
         let pick = self.pick.map(|p| (p.pixel, p.vertex));
-        ui.push_id(("pipeline-trace", pick, self.input.trace_kind), |ui| {
+        let task = self.task_trace.is_some();
+        ui.push_id(("pipeline-trace", pick, self.input.trace_kind, task), |ui| {
             ui.horizontal_top(|ui| {
                 ui.vertical(|ui| {
                     ui.set_width(left_width);
@@ -1638,7 +1728,7 @@ fn draw_second_view(
             let e = v.to_px(eye);
             [e[0] + 9.0 * p.ppp, e[1] + 10.0 * p.ppp]
         },
-        lang.pick("eye V", "Auge V"),
+        lang.pick("eye V", "Beobachterpunkt V"),
         11.0,
         pal.text,
         with_alpha(pal.bg, 0.8),
@@ -1669,8 +1759,19 @@ impl Panel for PipelinePanel {
         &mut self.player
     }
 
+    fn practising(&self) -> bool {
+        self.practice.on
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
         let lang = env.lang;
+        let topic = cg_core::trainer::Topic::Vertex;
+        if let Some(input) =
+            super::practice::frame_ui(ui, "pipeline", topic, lang, &mut self.practice)
+        {
+            self.load_task(&input, lang);
+        }
+        self.refresh_task(lang);
         egui::Panel::top("pipeline-controls").show(ui, |ui| {
             ui.add_space(4.0);
             self.controls_ui(ui, lang);
@@ -1707,6 +1808,80 @@ impl Panel for PipelinePanel {
 }
 
 impl PipelinePanel {
+    /// Sets the camera to a vertex task's (the `input` of its trace: the point in world
+    /// coordinates, the camera, the viewport) and shows the task's trace.
+    fn load_task(&mut self, input: &serde_json::Value, lang: Lang) {
+        let camera = serde_json::from_value::<Camera>(input["camera"].clone());
+        let point = serde_json::from_value::<[f64; 3]>(input["point"].clone());
+        let (Ok(camera), Ok(point)) = (camera, point) else {
+            self.practice.refuse(lang.pick(
+                "this panel cannot show the task",
+                "dieses Panel kann die Aufgabe nicht zeigen",
+            ));
+            return;
+        };
+        let i = &mut self.input;
+        let offset = camera.eye - camera.target;
+        let distance = offset.length();
+        if distance > 0.0 {
+            i.orbit = Orbit {
+                yaw: offset.x.atan2(offset.z),
+                pitch: (offset.y / distance).clamp(-1.0, 1.0).asin(),
+                distance,
+                target: camera.target.to_array(),
+            };
+        }
+        match camera.projection {
+            Projection::Perspective { fovy } => {
+                i.projection = ProjectionKind::Perspective;
+                i.fovy_deg = fovy.to_degrees();
+            }
+            Projection::Orthographic { height } => {
+                i.projection = ProjectionKind::Orthographic;
+                i.ortho_height = height;
+            }
+        }
+        i.near = camera.near;
+        i.far = camera.far;
+        i.trace_kind = TraceKind::Vertex;
+        self.player.step = 0;
+        self.player.playing = false;
+        self.task_point = Some(DVec3::from_array(point));
+    }
+
+    /// The task's trace for the views (cut to the rows solved unless the solution is shown)
+    /// and its point, or none when no task is set.
+    fn refresh_task(&mut self, lang: Lang) {
+        let set = self.practice.on && !self.practice.argv.is_empty();
+        let trace = if !set {
+            None
+        } else if self.practice.reveals() {
+            self.practice.trace(lang)
+        } else {
+            self.practice.visible_trace(lang)
+        };
+        if trace.is_some() && self.task_point.is_none() {
+            // After a restart: the point comes back from the task's own trace.
+            self.task_point = self
+                .practice
+                .trace(lang)
+                .and_then(|t| serde_json::from_value::<[f64; 3]>(t.input["point"].clone()).ok())
+                .map(DVec3::from_array);
+        }
+        if trace.is_none() {
+            self.task_point = None;
+        }
+        let changed = match (&trace, &self.task_trace) {
+            (Some(a), Some(b)) => !Arc::ptr_eq(a, b),
+            (None, None) => false,
+            _ => true,
+        };
+        if changed {
+            self.image_key = None;
+        }
+        self.task_trace = trace;
+    }
+
     /// Bounds a saved state to what the controls produce; returns the fields changed.
     pub fn sanitize(&mut self) -> Vec<&'static str> {
         use super::bounds;

@@ -96,6 +96,34 @@ impl Practice {
         self.trace.clone()
     }
 
+    /// Gives the student's cells the shape of the task's tables (a saved state may hold any
+    /// shape: missing cells become empty, extra ones are dropped).
+    fn conform(&mut self, topic: Topic, lang: Lang) {
+        let Some(trace) = self.trace(lang) else {
+            return;
+        };
+        // The colour trace is "colour"; the topic keeps the command line's spelling.
+        let name = match topic {
+            Topic::Color => "colour",
+            t => t.name(),
+        };
+        if trace.algorithm != name {
+            self.refuse(lang.pick(
+                "the saved task belongs to another panel",
+                "die gespeicherte Aufgabe gehört zu einem anderen Panel",
+            ));
+            return;
+        }
+        let tables = trainer::task_tables(topic, &trace);
+        self.answers.resize_with(tables.len(), Vec::new);
+        for (grid, table) in self.answers.iter_mut().zip(&tables) {
+            grid.resize_with(table.rows.len(), Vec::new);
+            for (row, cells) in grid.iter_mut().zip(&table.rows) {
+                row.resize_with(cells.cells.len(), String::new);
+            }
+        }
+    }
+
     /// Drops the task with a reason shown in the bar.
     pub fn refuse(&mut self, why: &str) {
         self.error = Some(why.to_string());
@@ -541,6 +569,7 @@ pub fn frame_ui(
     lang: Lang,
     practice: &mut Practice,
 ) -> Option<serde_json::Value> {
+    practice.conform(topic, lang);
     let request = egui::Panel::top(format!("{salt}-practice"))
         .show(ui, |ui| {
             ui.add_space(3.0);
@@ -578,7 +607,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Wtv => Topic::Wtv,
         PanelId::Phong => Topic::Phong,
         PanelId::Colour => Topic::Color,
-        PanelId::Pipeline => return None,
+        PanelId::Pipeline => Topic::Vertex,
     })
 }
 

@@ -1117,7 +1117,7 @@ fn aet_table_ui(
         .collect();
     ui.label(format!(
         "{} {}  ({} {})",
-        lang.pick("spans:", "Spannen:"),
+        lang.pick("spans:", "Spans:"),
         if spans.is_empty() {
             "—".to_string()
         } else {

@@ -158,7 +158,8 @@ fn every_practice_panel_takes_its_tasks() {
                     Topic::ClipHomogeneous => panels.clip_homogeneous.load_task(&trace.input),
                     Topic::Wtv => panels.wtv.load_task(&trace.input),
                     Topic::Phong => panels.phong.load_task(&trace.input),
-                    // Colour and vertex tasks are practised on the sheet (no stepped panel).
+                    // The colour and pipeline panels take their tasks in their own `ui`
+                    // (tested below).
                     Topic::Color | Topic::Vertex => true,
                 };
                 assert!(taken, "{:?}", t.argv);
@@ -200,4 +201,95 @@ fn colour_practice_and_progress_survive_a_restart() {
     assert_eq!(p.progress.tried, 1);
     assert_eq!(p.progress.last_seed, Some(0));
     assert_eq!(p.seed, 1, "the next task is the next seed");
+}
+
+#[test]
+fn pipeline_practice_sets_the_vertex_task_and_hides_the_working() {
+    let mut h = harness(app(Lang::En, PanelId::Pipeline));
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
+    h.run_steps(4);
+    let argv = h.state().panels.pipeline.practice.argv.clone();
+    assert_eq!(argv[..2], ["trace".to_string(), "vertex".to_string()]);
+    let trace = cg_workbench::cli::trace::replay(&argv).unwrap();
+    // The panel's camera is the task's.
+    let camera: cg_core::render::Camera =
+        serde_json::from_value(trace.input["camera"].clone()).unwrap();
+    let input = &h.state().panels.pipeline.input;
+    let eye = input.orbit.eye();
+    assert!(
+        (eye - camera.eye).length() < 1e-9,
+        "{eye:?} vs {:?}",
+        camera.eye
+    );
+    assert_eq!(input.near, camera.near);
+    assert_eq!(input.far, camera.far);
+    // The matrices are the working: hidden until the solution is shown.
+    let hidden = "part of the working";
+    assert!(h.query_by_label_contains(hidden).is_some());
+    // Type a wrong x in the view-coordinates row (row 2) and check.
+    let x = trace
+        .table
+        .columns
+        .iter()
+        .position(|c| c.key == "x")
+        .unwrap();
+    let right = trace.table.rows[2].cells[x].format(3);
+    let wrong = format!("{right}1");
+    h.state_mut().panels.pipeline.practice.answers[0][2][x].clone_from(&wrong);
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "✔ Check")
+        .click();
+    h.run_steps(3);
+    assert!(
+        h.query_by_label_contains(&format!("you wrote {wrong}"))
+            .is_some(),
+        "the wrong cell is explained"
+    );
+    h.snapshot("practice_pipeline_en");
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Solution")
+        .click();
+    h.run_steps(3);
+    assert!(h.query_by_label_contains(hidden).is_none());
+    assert!(h.query_all_by_label_contains("T_V").next().is_some());
+}
+
+#[test]
+fn a_saved_task_of_the_wrong_shape_or_panel_is_refused_or_mended() {
+    let mut h = harness(app(Lang::En, PanelId::Bresenham));
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
+    h.run_steps(3);
+    // A saved state with the cells cut short: the grid is mended, a hint fills a cell.
+    h.state_mut().panels.bresenham.shell.practice.answers = vec![vec![vec![]]];
+    let text = h.state().state_text();
+    let mut h = harness(WorkbenchApp::from_state_text(Some(&text)));
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "💡 Hint")
+        .click();
+    h.run_steps(2);
+    let p = &h.state().panels.bresenham.shell.practice;
+    assert_eq!(p.hints, 1);
+    let rows = cg_workbench::cli::trace::replay(&p.argv).unwrap().table.rows.len();
+    assert_eq!(p.answers[0].len(), rows);
+    // A task of another panel in the saved state is refused with a reason, not shown.
+    let mut state: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let argv = cg_core::trainer::task(
+        cg_core::trainer::Topic::Wtv,
+        1,
+        cg_core::trainer::Difficulty::Exam,
+    )
+    .argv;
+    state["panels"]["bresenham"]["practice"]["argv"] = serde_json::json!(argv);
+    let h = harness(WorkbenchApp::from_state_text(Some(&state.to_string())));
+    assert!(h.state().panels.bresenham.shell.practice.argv.is_empty());
+    assert!(
+        h.query_by_label_contains("belongs to another panel")
+            .is_some()
+    );
 }

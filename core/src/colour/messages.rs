@@ -966,7 +966,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "colour.preset.pitfall",
         "Pitfall: the misprinted matrix (−0.875) and white E",
-        "Stolperfalle: die falsch gedruckte Matrix (−0,875) und Weißpunkt E",
+        "Falle: die falsch gedruckte Matrix (−0,875) und Weißpunkt E",
     ),
     e(
         "colour.preset.srgb_orange",

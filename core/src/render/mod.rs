@@ -479,7 +479,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.vertex.msg.clip_ortho",
         "Orthographic T_O: clip coordinates p_clip = {p} (w = 1).",
-        "Orthogonalprojektion T_O: Clipkoordinaten p_clip = {p} (w = 1).",
+        "Orthographische Projektion T_O: Clipkoordinaten p_clip = {p} (w = 1).",
     ),
     e(
         "render.vertex.msg.inside",

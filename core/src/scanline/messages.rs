@@ -90,7 +90,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("scanline.col.removed", "removed", "entfernt"),
     e("scanline.col.aet", "AET order", "AET-Reihenfolge"),
     e("scanline.col.intersections", "s_x → p_x", "s_x → p_x"),
-    e("scanline.col.spans", "spans", "Spannen"),
+    e("scanline.col.spans", "spans", "Spans"),
     e("scanline.col.pixels", "pixels", "Pixel"),
     e(
         "scanline.col.difference",
@@ -171,17 +171,17 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "scanline.msg.row",
         "Scanline y = {y}: take in {taken}, remove {removed}; sorted AET {aet}; spans {spans}; pixels set: {pixels}.",
-        "Scanline y = {y}: aufnehmen {taken}, entfernen {removed}; sortierte AET {aet}; Spannen {spans}; gesetzte Pixel: {pixels}.",
+        "Scanline y = {y}: aufnehmen {taken}, entfernen {removed}; sortierte AET {aet}; Spans {spans}; gesetzte Pixel: {pixels}.",
     ),
     e(
         "scanline.msg.row_after",
         "Scanline y = {y}: take in {taken}; sorted AET {aet}; spans {spans}; pixels set: {pixels}; only then remove {removed}.",
-        "Scanline y = {y}: aufnehmen {taken}; sortierte AET {aet}; Spannen {spans}; gesetzte Pixel: {pixels}; erst dann entfernen {removed}.",
+        "Scanline y = {y}: aufnehmen {taken}; sortierte AET {aet}; Spans {spans}; gesetzte Pixel: {pixels}; erst dann entfernen {removed}.",
     ),
     e(
         "scanline.msg.row_after_wrong",
         "Scanline y = {y}: take in {taken}; sorted AET {aet}; spans {spans}; pixels set: {pixels}; only then remove {removed}. Wrong: missing {missing}, extra {extra}.",
-        "Scanline y = {y}: aufnehmen {taken}; sortierte AET {aet}; Spannen {spans}; gesetzte Pixel: {pixels}; erst dann entfernen {removed}. Falsch: es fehlen {missing}, zu viel {extra}.",
+        "Scanline y = {y}: aufnehmen {taken}; sortierte AET {aet}; Spans {spans}; gesetzte Pixel: {pixels}; erst dann entfernen {removed}. Falsch: es fehlen {missing}, zu viel {extra}.",
     ),
     e(
         "scanline.ev.take_in",
@@ -306,7 +306,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "scanline.sum.omitted",
         "{n} pixels: too many to list one by one; the spans of each scanline describe them.",
-        "{n} Pixel: zu viele für eine Einzelliste; die Spannen jeder Scanline beschreiben sie.",
+        "{n} Pixel: zu viele für eine Einzelliste; die Spans jeder Scanline beschreiben sie.",
     ),
     e("scanline.preset.exam", "Exam polygon", "Klausurpolygon"),
     e("scanline.preset.triangle", "Triangle", "Dreieck"),

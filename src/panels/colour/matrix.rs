@@ -70,7 +70,7 @@ pub(super) fn matrix_ui(panel: &mut ColourPanel, ui: &mut egui::Ui, env: Env) {
                 if ui
                     .button(lang.pick(
                         "misprinted matrix (pitfall)",
-                        "falsch gedruckte Matrix (Stolperfalle)",
+                        "falsch gedruckte Matrix (Falle)",
                     ))
                     .on_hover_text(lang.pick(
                         "−0.875 at row 1, column 2 and a scaled second row",

@@ -137,7 +137,7 @@ fn phong_typing_an_input_changes_the_result() {
             || sheet_has(&h, 12, "= 0.1 + 0.64 + 0.0922 = 0.8322")
     );
     // The exponent: n = 1 gives I_s = 0.48 · 0.4 = 0.192.
-    type_into(&mut h, "n (Glanzexponent)", "1");
+    type_into(&mut h, "n (Reflexionsexponent)", "1");
     assert!(close(total(&h).x, 0.1 + 0.64 + 0.192, 1e-12));
     // RGB terms: k_d becomes a triple; its red channel alone changes.
     h.get_by_label("k_d RGB").click();

@@ -1,0 +1,961 @@
+#!/usr/bin/env python3
+"""Checks the lesson texts in lessons/*/{en,de}.md.
+
+1. Numbers: every worked example of the lessons is recomputed here, with exact fractions
+   (fractions.Fraction) wherever the lesson's numbers are rational, and compared with the
+   values the lessons print. The functions follow the conventions of /work/shared/SYLLABUS.md
+   (clip edges L, R, B, T; the scanline's half-open rule; ties go NE; ...), not the Rust code,
+   so a disagreement between the two shows up as a failing test on the Rust side.
+2. Form: code lines short enough for the lesson pane (about 380 px, some 50 characters of
+   monospace), tables narrow enough to need no scrolling, one German word per concept (the
+   glossary of the syllabus), no decimal comma inside a tuple or matrix of a German lesson,
+   no Unicode subscript digits outside the canvas labels P₀, P₁ and d₀, and no lesson text
+   that would duplicate a label the UI tests look up exactly.
+
+Run from the repository root:  python3 scripts/check_lessons.py   (standard library only)
+Exit status 1 when anything fails; every failure is printed with file and line.
+"""
+
+import math
+import re
+import sys
+from fractions import Fraction as F
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+LESSONS = ROOT / "lessons"
+FAILURES = []
+
+
+def check(what, got, want):
+    """Records a failure when `got` differs from `want` (numbers within 5e-5 when floats)."""
+    if isinstance(got, float) or isinstance(want, float):
+        ok = abs(float(got) - float(want)) <= 5e-5
+    elif isinstance(got, (tuple, list)) and isinstance(want, (tuple, list)):
+        ok = len(got) == len(want) and all(
+            (abs(float(a) - float(b)) <= 5e-5) if isinstance(a, float) or isinstance(b, float)
+            else a == b
+            for a, b in zip(got, want)
+        )
+    else:
+        ok = got == want
+    if not ok:
+        FAILURES.append(f"numbers: {what}: got {got!r}, lesson says {want!r}")
+
+
+def q(s):
+    """An exact number from its decimal text."""
+    return F(s)
+
+
+# ---------------------------------------------------------------------------------------------
+# Bresenham (lessons/bresenham)
+# ---------------------------------------------------------------------------------------------
+
+def bresenham(p0, p1, ties_ne=True):
+    """The midpoint algorithm with the reduction of the syllabus; rows (u, v, d, choice, pixel)."""
+    (x0, y0), (x1, y1) = p0, p1
+    dx, dy = x1 - x0, y1 - y0
+    swap = abs(dy) > abs(dx)
+    a0, b0, a1, b1 = (y0, x0, y1, x1) if swap else (x0, y0, x1, y1)
+    rev = a1 < a0
+    if rev:
+        a0, a1, b0, b1 = a1, a0, b1, b0
+    mirror = b1 < b0
+    u0, v0, u1, v1 = (a0, -b0, a1, -b1) if mirror else (a0, b0, a1, b1)
+    big_dx, big_dy = u1 - u0, v1 - v0
+
+    def back(u, v):
+        b = -v if mirror else v
+        return (b, u) if swap else (u, b)
+
+    d, u, v, rows = 2 * big_dy - big_dx, u0, v0, []
+    while u < u1:
+        ne = d >= 0 if ties_ne else d > 0
+        rows.append((u, v, d, "NE" if ne else "E", back(u, v)))
+        if ne:
+            d, v = d + 2 * (big_dy - big_dx), v + 1
+        else:
+            d += 2 * big_dy
+        u += 1
+    rows.append((u, v, None, None, back(u, v)))
+    return {"swap": swap, "reversed": rev, "mirror": mirror, "reduced": ((u0, v0), (u1, v1)),
+            "Dx": big_dx, "Dy": big_dy, "rows": rows}
+
+
+def check_bresenham():
+    r = bresenham((0, 0), (8, 3))
+    check("bresenham (0,0)→(8,3) d column", [row[2] for row in r["rows"][:-1]],
+          [-2, 4, -6, 0, -10, -4, 2, -8])
+    check("bresenham (0,0)→(8,3) choices", [row[3] for row in r["rows"][:-1]],
+          ["E", "NE", "E", "NE", "E", "E", "NE", "E"])
+    check("bresenham (0,0)→(8,3) pixels", [row[4] for row in r["rows"]],
+          [(0, 0), (1, 0), (2, 1), (3, 1), (4, 2), (5, 2), (6, 2), (7, 3), (8, 3)])
+    # Ties to E: row 3 picks (4, 1) instead of (4, 2).
+    check("bresenham ties to E, pixel 4", bresenham((0, 0), (8, 3), False)["rows"][4][4], (4, 1))
+    # Start value: d = 2 F(x0 + 1, y0 + ½) with F(x, y) = Dy·x − Dx·y (b = 0 through the origin).
+    f = lambda x, y: 3 * x - 8 * y  # noqa: E731
+    check("bresenham d0 = 2F(1, 1/2)", 2 * f(1, F(1, 2)), -2)
+    check("bresenham wrong midpoint 2F(1/2, 1/2)", 2 * f(F(1, 2), F(1, 2)), -5)
+    # The wrong δ = m_y − y_line with the rule δ < 0 → E: the line runs up the diagonal.
+    x, y, deltas, pix = 0, 0, [], [(0, 0)]
+    while x < 8:
+        delta = (y + F(1, 2)) - F(3, 8) * (x + 1)
+        deltas.append(delta)
+        if delta >= 0:
+            y += 1
+        x += 1
+        pix.append((x, y))
+    check("bresenham wrong δ at the first midpoint", deltas[0], F(1, 8))
+    check("bresenham d = −2·Dx·δ", -2 * 8 * deltas[0], -2)
+    check("bresenham wrong δ end pixel", pix[-1], (8, 8))
+    # Ties on (0,0)→(6,3) differ in columns 1, 3, 5.
+    ne = [row[4] for row in bresenham((0, 0), (6, 3), True)["rows"]]
+    e = [row[4] for row in bresenham((0, 0), (6, 3), False)["rows"]]
+    check("bresenham ties differ in columns", [i for i in range(7) if ne[i] != e[i]], [1, 3, 5])
+    # The reduced octant: (1, 9) → (3, 0).
+    r = bresenham((1, 9), (3, 0))
+    check("bresenham (1,9)→(3,0) reduction", (r["swap"], r["reversed"], r["mirror"]),
+          (True, True, True))
+    check("bresenham (1,9)→(3,0) reduced line", r["reduced"], ((0, -3), (9, -1)))
+    check("bresenham (1,9)→(3,0) Dx, Dy, d", (r["Dx"], r["Dy"], 2 * r["Dy"] - r["Dx"]), (9, 2, -5))
+    check("bresenham (1,9)→(3,0) rows", [row[:4] for row in r["rows"]],
+          [(0, -3, -5, "E"), (1, -3, -1, "E"), (2, -3, 3, "NE"), (3, -2, -11, "E"),
+           (4, -2, -7, "E"), (5, -2, -3, "E"), (6, -2, 1, "NE"), (7, -1, -13, "E"),
+           (8, -1, -9, "E"), (9, -1, None, None)])
+    check("bresenham (1,9)→(3,0) pixels", [row[4] for row in r["rows"]],
+          [(3, 0), (3, 1), (3, 2), (2, 3), (2, 4), (2, 5), (2, 6), (1, 7), (1, 8), (1, 9)])
+    # Drawn the other way round: the same pixels.
+    check("bresenham reversed gives the same pixels",
+          sorted(row[4] for row in bresenham((3, 0), (1, 9))["rows"]),
+          sorted(row[4] for row in r["rows"]))
+
+
+# ---------------------------------------------------------------------------------------------
+# Window to viewport (lessons/window-viewport)
+# ---------------------------------------------------------------------------------------------
+
+def wtv(window, viewport, p, y_down=False):
+    (wx0, wy0, wx1, wy1), (vx0, vy0, vx1, vy1) = window, viewport
+    sx, sy = F(vx1 - vx0, 1) / (wx1 - wx0), F(vy1 - vy0, 1) / (wy1 - wy0)
+    qx = vx0 + sx * (p[0] - wx0)
+    qy = vy0 + sy * ((wy1 - p[1]) if y_down else (p[1] - wy0))
+    return qx, qy
+
+
+def check_wtv():
+    w, v = (-1, -1, 3, 2), (0, 0, 400, 300)
+    check("wtv P1", wtv(w, v, (0, 0)), (100, 100))
+    check("wtv P2", wtv(w, v, (2, q("1.5"))), (300, 250))
+    check("wtv P3", wtv(w, v, (-1, 2)), (0, 300))
+    check("wtv thirds", wtv((0, 0, 3, 3), (0, 0, 100, 100), (1, 1)), (F(100, 3), F(100, 3)))
+    check("wtv y down", wtv((0, 0, 4, 3), (0, 0, 800, 600), (0, 3), True), (0, 0))
+    check("wtv y up formula on a screen", wtv((0, 0, 4, 3), (0, 0, 800, 600), (0, 3)), (0, 600))
+
+
+# ---------------------------------------------------------------------------------------------
+# Line clipping (lessons/clipping-lines)
+# ---------------------------------------------------------------------------------------------
+
+def wec4(p, win):
+    x0, y0, x1, y1 = win
+    return {"L": p[0] - x0, "R": x1 - p[0], "B": p[1] - y0, "T": y1 - p[1]}
+
+
+def outcode(p, win):
+    w = wec4(p, win)
+    return "".join("1" if w[e] < 0 else "0" for e in "LRBT")
+
+
+def outcode_loop(p1, p2, win, snap=True):
+    """Cohen–Sutherland with WEC, edges L, R, B, T; returns (steps, visible or None)."""
+    steps = []
+    for e in "LRBT":
+        c1, c2 = outcode(p1, win), outcode(p2, win)
+        a = int(c1, 2) & int(c2, 2)
+        o = int(c1, 2) | int(c2, 2)
+        if a:
+            steps.append((e, "reject"))
+            return steps, None
+        if o == 0:
+            steps.append((e, "accept"))
+            return steps, (p1, p2)
+        w1, w2 = wec4(p1, win)[e], wec4(p2, win)[e]
+        if w1 < 0 or w2 < 0:
+            alpha = w1 / (w1 - w2)
+            pt = (p1[0] + alpha * (p2[0] - p1[0]), p1[1] + alpha * (p2[1] - p1[1]))
+            if snap:
+                x0, y0, x1, y1 = win
+                pt = {"L": (x0, pt[1]), "R": (x1, pt[1]), "B": (pt[0], y0), "T": (pt[0], y1)}[e]
+            if w1 < 0:
+                p1 = pt
+                steps.append((e, "P1", alpha, pt))
+            else:
+                p2 = pt
+                steps.append((e, "P2", alpha, pt))
+        else:
+            steps.append((e, "nothing"))
+    c1, c2 = outcode(p1, win), outcode(p2, win)
+    if int(c1, 2) | int(c2, 2):
+        return steps, None
+    return steps, (p1, p2)
+
+
+def liang_barsky(p1, p2, win):
+    rows, a_in, a_out, reject = [], F(0), F(1), False
+    w1, w2 = wec4(p1, win), wec4(p2, win)
+    for k in "LRBT":
+        p, qk = w1[k] - w2[k], w1[k]
+        if p == 0:
+            reject |= qk < 0
+            rows.append((k, p, qk, None, a_in, a_out))
+            continue
+        r = qk / p
+        if p < 0:
+            a_in = max(a_in, r)
+        else:
+            a_out = min(a_out, r)
+        rows.append((k, p, qk, r, a_in, a_out))
+    return rows, (None if reject or a_in > a_out else (a_in, a_out))
+
+
+def check_clip_lines():
+    ndc = (F(-1), F(-1), F(1), F(1))
+    p1, p2 = (F(-2), q("-0.5")), (F(2), q("1.5"))
+    check("clip-lines wec P1", tuple(wec4(p1, ndc).values()), (-1, 3, F(1, 2), F(3, 2)))
+    check("clip-lines wec P2", tuple(wec4(p2, ndc).values()), (3, -1, F(5, 2), F(-1, 2)))
+    check("clip-lines outcodes", (outcode(p1, ndc), outcode(p2, ndc)), ("1000", "0101"))
+    steps, vis = outcode_loop(p1, p2, ndc)
+    check("clip-lines outcode loop", steps,
+          [("L", "P1", F(1, 4), (-1, 0)), ("R", "P2", F(2, 3), (1, 1)), ("B", "accept")])
+    rows, iv = liang_barsky(p1, p2, ndc)
+    check("clip-lines LB p_k", [r[1] for r in rows], [-4, 4, -2, 2])
+    check("clip-lines LB q_k/p_k", [r[3] for r in rows], [F(1, 4), F(3, 4), F(-1, 4), F(3, 4)])
+    check("clip-lines LB interval", iv, (F(1, 4), F(3, 4)))
+    pt = lambda a: (p1[0] + a * (p2[0] - p1[0]), p1[1] + a * (p2[1] - p1[1]))  # noqa: E731
+    check("clip-lines LB ends", (pt(F(1, 4)), pt(F(3, 4))), ((-1, 0), (1, 1)))
+    check("clip-lines α = 2/3 on the original segment", pt(F(2, 3)), (F(2, 3), F(5, 6)))
+    # Degenerate segments.
+    steps, vis = outcode_loop((F(-2), F(0)), (F(0), F(-2)), ndc)
+    check("clip-lines through a corner", vis, ((-1, -1), (-1, -1)))
+    check("clip-lines through a corner, α at B", steps[2][2], 0)
+    check("clip-lines through a corner LB", liang_barsky((F(-2), F(0)), (F(0), F(-2)), ndc)[1],
+          (F(1, 2), F(1, 2)))
+    steps, vis = outcode_loop((F(-3), F(0)), (F(0), F(-3)), ndc)
+    check("clip-lines past a corner", (vis, steps[0][3], steps[1]), (None, (-1, -2), ("R", "reject")))
+    vis = outcode_loop((F(-1), q("0.5")), (F(2), F(0)), (F(0), F(0), F(1), F(1)))[1]
+    check("clip-lines exact thirds", vis, ((0, F(1, 3)), (1, F(1, 6))))
+    # Snapping: exact result, and the float loop without the assignment rejects.
+    a, b = (q("0.21"), q("1.55")), (q("0.51"), q("-1.94"))
+    vis = outcode_loop(a, b, ndc)[1]
+    check("clip-lines snapping exact", vis, ((F(8979, 34900), 1), (F(14979, 34900), -1)))
+    check("clip-lines snapping α at B", F(255, 349), (a[1] + 1) / ((a[1] + 1) - (b[1] + 1)))
+    fl = outcode_loop((0.21, 1.55), (0.51, -1.94), (-1.0, -1.0, 1.0, 1.0), snap=False)
+    check("clip-lines snapping: y after B in doubles", fl[0][2][3][1], -1.0000000000000002)
+    check("clip-lines snapping: doubles reject", fl[1], None)
+
+
+# ---------------------------------------------------------------------------------------------
+# Polygon clipping (lessons/clipping-polygons)
+# ---------------------------------------------------------------------------------------------
+
+def sutherland_hodgman(poly, wec_of, edges, course=False, snap=None):
+    """Clips `poly` edge by edge; wec_of(P, edge). The workbench writes a vertex on the edge once;
+    `course=True` writes I whenever the case is in → out or out → in (so such a vertex twice).
+    Returns the list of (edge, output list) stages."""
+    stages, lst = [], list(poly)
+    for e in edges:
+        if not lst:
+            break
+        out = []
+        for i in range(len(lst)):
+            s, t = lst[i - 1], lst[i]
+            ws, wt = wec_of(s, e), wec_of(t, e)
+
+            def cut():
+                a = ws / (ws - wt)
+                p = tuple(sc + a * (tc - sc) for sc, tc in zip(s, t))
+                return snap(p, e) if snap else p
+
+            if ws >= 0 and wt >= 0:
+                out.append(t)
+            elif ws < 0 <= wt:
+                if course or wt != 0:
+                    out.append(cut())
+                out.append(t)
+            elif ws >= 0 > wt:
+                if course or ws != 0:
+                    out.append(cut())
+        stages.append((e, out))
+        lst = out
+    return stages
+
+
+def area(poly):
+    s = 0
+    for i in range(len(poly)):
+        (x1, y1), (x2, y2) = poly[i - 1], poly[i]
+        s += x1 * y2 - x2 * y1
+    return s / 2
+
+
+def check_clip_polygons():
+    ndc = (F(-1), F(-1), F(1), F(1))
+    w = lambda p, e: wec4(p, ndc)[e]  # noqa: E731
+    tri = [(q("-0.5"), q("-0.5")), (F(2), F(0)), (F(0), F(2))]
+    st = sutherland_hodgman(tri, w, "LRBT")
+    check("clip-polygons triangle after R", st[1][1],
+          [tri[0], (1, q("-0.2")), (1, 1), tri[2]])
+    check("clip-polygons triangle after T", st[3][1],
+          [(q("-0.2"), 1), tri[0], (1, q("-0.2")), (1, 1)])
+    check("clip-polygons triangle area", area(st[3][1]), q("1.8"))
+    course = sutherland_hodgman(tri, w, "LRBT", course=True)
+    check("clip-polygons course: T output", course[3][1],
+          [(q("-0.2"), 1), tri[0], (1, q("-0.2")), (1, 1), (1, 1)])
+    check("clip-polygons course: area unchanged", area(course[3][1]), q("1.8"))
+    # The U with its base outside the window (above T): two arms joined along T.
+    u = [(q("-1.5"), F(2)), (q("-1.5"), F(0)), (q("-0.5"), F(0)), (q("-0.5"), q("1.5")),
+         (q("0.5"), q("1.5")), (q("0.5"), F(0)), (q("1.5"), F(0)), (q("1.5"), F(2))]
+    st = sutherland_hodgman(u, w, "LRBT")
+    h = F(1, 2)
+    check("clip-polygons U after L", st[0][1],
+          [(-1, 2), (-1, 0), (-h, 0), (-h, F(3, 2)), (h, F(3, 2)), (h, 0), (F(3, 2), 0),
+           (F(3, 2), 2)])
+    check("clip-polygons U after R", st[1][1],
+          [(1, 2), (-1, 2), (-1, 0), (-h, 0), (-h, F(3, 2)), (h, F(3, 2)), (h, 0), (1, 0)])
+    check("clip-polygons U after B", st[2][1], st[1][1])
+    check("clip-polygons U after T", st[3][1],
+          [(1, 1), (-1, 1), (-1, 0), (-h, 0), (-h, 1), (h, 1), (h, 0), (1, 0)])
+    check("clip-polygons U area", area(st[3][1]), 1)
+    check("clip-polygons U course rule: same list",
+          sutherland_hodgman(u, w, "LRBT", course=True)[3][1], st[3][1])
+    # The old preset (base inside): one connected polygon of 8 vertices, area 2.
+    old = [(q("-1.5"), q("-0.5")), (q("1.5"), q("-0.5")), (q("1.5"), q("1.5")),
+           (q("0.5"), q("1.5")), (q("0.5"), F(0)), (q("-0.5"), F(0)), (q("-0.5"), q("1.5")),
+           (q("-1.5"), q("1.5"))]
+    res = sutherland_hodgman(old, w, "LRBT")[3][1]
+    check("clip-polygons old U: 8 vertices, area 2", (len(res), area(res)), (8, 2))
+    # Vertices on the edges: 4 vertices with either rule.
+    oe = [(F(-1), F(-1)), (F(1), F(0)), (F(0), F(1)), (F(-1), q("0.5"))]
+    check("clip-polygons on the edges", len(sutherland_hodgman(oe, w, "LRBT")[3][1]), 4)
+    # Against a convex polygon (counter-clockwise triangle).
+    qs = [(F(1), F(-1)), (F(5), F(3)), (F(-1), F(3))]
+
+    def wec_convex(p, i):
+        (ax, ay), (bx, by) = qs[i], qs[(i + 1) % 3]
+        nx, ny = by - ay, -(bx - ax)
+        return -(nx * (p[0] - ax) + ny * (p[1] - ay))
+
+    sq = [(F(0), F(0)), (F(4), F(0)), (F(4), F(4)), (F(0), F(4))]
+    st = sutherland_hodgman(sq, wec_convex, [0, 1, 2])
+    check("clip-polygons convex Q1Q2", st[0][1], [(0, 0), (2, 0), (4, 2), (4, 4), (0, 4)])
+    check("clip-polygons convex Q2Q3", st[1][1], [(0, 3), (0, 0), (2, 0), (4, 2), (4, 3)])
+    check("clip-polygons convex Q3Q1", st[2][1],
+          [(0, 3), (0, 1), (F(1, 2), 0), (2, 0), (4, 2), (4, 3)])
+    check("clip-polygons convex area", area(st[2][1]), q("9.75"))
+    check("clip-polygons convex wec at (0,0)", [wec_convex((0, 0), i) for i in range(3)], [8, 18, -2])
+    # Homogeneous clip space: A, B, C with six WEC each.
+    def wec6(p, e):
+        x, y, z, ww = p
+        return {"L": ww + x, "R": ww - x, "B": ww + y, "T": ww - y, "N": ww + z, "F": ww - z}[e]
+
+    tri = [(F(0), F(0), F(0), F(1)), (F(3), F(0), F(1), F(2)), (F(0), F(3), F(1), F(2))]
+    check("clip-polygons hom WEC B", [wec6(tri[1], e) for e in "LRBTNF"], [5, -1, 2, 2, 3, 1])
+    st = sutherland_hodgman(tri, wec6, "LRBTNF")
+    ndc_pts = [tuple(c / p[3] for c in p[:3]) for p in st[-1][1]]
+    check("clip-polygons hom pentagon", ndc_pts,
+          [(0, 1, F(1, 3)), (0, 0, 0), (1, 0, F(1, 3)), (1, h, h), (h, 1, h)])
+    tri = [(F(0), F(0), F(0), F(2)), (h, F(0), F(-3), F(1)), (F(0), h, F(-2), F(1))]
+    st = sutherland_hodgman(tri, wec6, "LRBTNF")
+    check("clip-polygons hom near plane", st[-1][1],
+          [(0, F(1, 3), F(-4, 3), F(4, 3)), (0, 0, 0, 2), (F(1, 4), 0, F(-3, 2), F(3, 2))])
+    check("clip-polygons hom near plane NDC", [tuple(c / p[3] for c in p[:3]) for p in st[-1][1]],
+          [(0, F(1, 4), -1), (0, 0, 0), (F(1, 6), 0, -1)])
+    # Snapping in doubles.
+    s, e = (-0.9, -0.5), (1.2, -0.5)
+    a = (1 - s[0]) / ((1 - s[0]) - (1 - e[0]))
+    check("clip-polygons snapping α in doubles", a, 0.9047619047619049)
+    check("clip-polygons snapping x in doubles", s[0] + a * (e[0] - s[0]), 1.0000000000000004)
+    corner = [(q("-1"), q("-0.7")), (q("3"), q("2.7")), (q("-0.5"), q("-0.8"))]
+    check("clip-polygons corner triangle exact", len(sutherland_hodgman(corner, w, "LRBT")[3][1]), 4)
+    wf = lambda p, e: wec4(p, (-1.0, -1.0, 1.0, 1.0))[e]  # noqa: E731
+
+    def snap(p, e):
+        return {"L": (-1.0, p[1]), "R": (1.0, p[1]), "B": (p[0], -1.0), "T": (p[0], 1.0)}[e]
+
+    fl = [(-1.0, -0.7), (3.0, 2.7), (-0.5, -0.8)]
+    check("clip-polygons corner triangle in doubles",
+          len(sutherland_hodgman(fl, wf, "LRBT", snap=snap)[3][1]), 5)
+    # Dividing before clipping.
+    check("clip-polygons divide first", tuple(c / -1 for c in (h, -h, h)), (-h, h, -h))
+    seg = [(h, F(0), F(0), F(1)), (h, F(0), F(0), F(-1))]
+    alpha = wec6(seg[0], "R") / (wec6(seg[0], "R") - wec6(seg[1], "R"))
+    check("clip-polygons segment α at R", alpha, F(1, 4))
+
+
+# ---------------------------------------------------------------------------------------------
+# Scanline fill (lessons/scanline)
+# ---------------------------------------------------------------------------------------------
+
+EXAM_POLYGON = [(2, 1), (8, 1), (11, 5), (6, 3), (3, 7)]
+
+
+def edge_table(vs, truncate=False):
+    et = []
+    for i in range(len(vs)):
+        a, b = vs[i], vs[(i + 1) % len(vs)]
+        if a[1] == b[1]:
+            continue
+        lo, hi = (a, b) if a[1] < b[1] else (b, a)
+        ddx, ddy = hi[0] - lo[0], hi[1] - lo[1]
+        dx = int(ddx / ddy) if truncate else ddx // ddy
+        et.append({"id": i + 1, "x": lo[0], "k": 0, "ymin": lo[1], "ymax": hi[1], "dx": dx,
+                   "rx": ddx - dx * ddy, "dy": ddy})
+    et.sort(key=lambda e: (e["ymin"], e["x"], F(e["dx"] * e["dy"] + e["rx"], e["dy"])))
+    return et
+
+
+def scanline(vs, remove_after=False, closed_right=False, truncate=False):
+    """The loop of the lesson. The pixel of a crossing uses the shortcut ⌈s_x⌉ = x + (k > 0),
+    as the AET table does; `closed_right` ends a pair at ⌊s_x⌋ (the course's loop)."""
+    et, aet, rows = edge_table(vs, truncate), [], {}
+    y = et[0]["ymin"]
+    while et or aet:
+        while et and et[0]["ymin"] == y:
+            aet.append(dict(et.pop(0)))
+        if not remove_after:
+            aet = [e for e in aet if e["ymax"] != y]
+        aet.sort(key=lambda e: (e["x"] + F(e["k"], e["dy"]), F(e["dx"] * e["dy"] + e["rx"], e["dy"])))
+        spans = []
+        for i in range(0, len(aet) - 1, 2):
+            left, right = aet[i], aet[i + 1]
+            lo = left["x"] + (left["k"] > 0)
+            hi = right["x"] if closed_right else right["x"] + (right["k"] > 0) - 1
+            spans.append((lo, hi))
+        rows[y] = {"aet": [(e["id"], e["x"], e["k"]) for e in aet], "spans": spans}
+        if remove_after:
+            aet = [e for e in aet if e["ymax"] != y]
+        y += 1
+        for e in aet:
+            if e["k"] + e["rx"] < e["dy"]:
+                e["x"], e["k"] = e["x"] + e["dx"], e["k"] + e["rx"]
+            else:
+                e["x"], e["k"] = e["x"] + e["dx"] + 1, e["k"] + e["rx"] - e["dy"]
+    return rows
+
+
+def pixels(rows):
+    return {(x, y) for y, r in rows.items() for a, b in r["spans"] for x in range(a, b + 1)}
+
+
+def check_scanline():
+    et = edge_table(EXAM_POLYGON)
+    check("scanline ET", [(e["id"], e["x"], e["k"], e["ymin"], e["ymax"], e["dx"], e["rx"], e["dy"])
+                          for e in et],
+          [(5, 2, 0, 1, 7, 0, 1, 6), (2, 8, 0, 1, 5, 0, 3, 4), (4, 6, 0, 3, 7, -1, 1, 4),
+           (3, 6, 0, 3, 5, 2, 1, 2)])
+    d = scanline(EXAM_POLYGON)
+    check("scanline AET y=4", d[4]["aet"], [(5, 2, 3), (4, 5, 1), (3, 8, 1), (2, 10, 1)])
+    check("scanline AET y=6", d[6]["aet"], [(5, 2, 5), (4, 3, 3)])
+    check("scanline spans", {y: r["spans"] for y, r in d.items()},
+          {1: [(2, 7)], 2: [(3, 8)], 3: [(3, 5), (6, 9)], 4: [(3, 5), (9, 10)], 5: [(3, 4)],
+           6: [(3, 3)], 7: []})
+    check("scanline pixel count", len(pixels(d)), 27)
+    c = scanline(EXAM_POLYGON, remove_after=True, closed_right=True)
+    check("scanline course loop spans", {y: r["spans"] for y, r in c.items()},
+          {1: [(2, 8)], 2: [(3, 8)], 3: [(3, 6), (6, 9)], 4: [(3, 5), (9, 10)],
+           5: [(3, 4), (11, 11)], 6: [(3, 3)], 7: [(3, 3)]})
+    check("scanline course loop pixel count", len(pixels(c)), 30)
+    check("scanline course loop extra pixels", sorted(pixels(c) - pixels(d)),
+          [(3, 7), (8, 1), (11, 5)])
+    # Truncating division: edge 4 gets dx = 0, rx = −3; s_x as written stays right, k leaves
+    # [0, Δy), and the shortcut for ⌈s_x⌉ ends rows 5 and 6 at x = 5.
+    e4 = [e for e in edge_table(EXAM_POLYGON, truncate=True) if e["id"] == 4][0]
+    check("scanline truncation dx, rx", (e4["dx"], e4["rx"]), (0, -3))
+    t = scanline(EXAM_POLYGON, truncate=True)
+    check("scanline truncation edge 4 at y=4..6",
+          [[a for a in t[y]["aet"] if a[0] == 4][0][1:] for y in (4, 5, 6)],
+          [(6, -3), (6, -6), (6, -9)])
+    check("scanline truncation s_x of edge 4 (as written)",
+          [6 + F(k, 4) for k in (-3, -6, -9)], [F(21, 4), F(9, 2), F(15, 4)])
+    check("scanline floor division edge 4 at y=5", [a for a in d[5]["aet"] if a[0] == 4][0][1:],
+          (4, 2))
+    check("scanline truncation rows 5, 6", (t[5]["spans"], t[6]["spans"]), ([(3, 5)], [(3, 5)]))
+    # The pitfall quad, row 6.
+    quad = [(6, 1), (16, 6), (11, 11), (1, 6)]
+    check("scanline quad row 6", scanline(quad)[6]["spans"], [(1, 15)])
+    check("scanline quad row 6 removed after drawing",
+          scanline(quad, remove_after=True)[6]["spans"], [(1, 0), (16, 15)])
+    check("scanline quad row 6 removed after, closed spans",
+          scanline(quad, remove_after=True, closed_right=True)[6]["spans"], [(1, 1), (16, 16)])
+    hz = [(2, 1), (12, 1), (12, 4), (7, 4), (5, 8), (2, 8)]
+    check("scanline horizontal edges row 4", scanline(hz)[4]["spans"], [(2, 6)])
+
+
+# ---------------------------------------------------------------------------------------------
+# Phong (lessons/phong)
+# ---------------------------------------------------------------------------------------------
+
+def vec_sub(a, b):
+    return tuple(x - y for x, y in zip(a, b))
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def norm(a):
+    n = math.sqrt(dot(a, a))
+    return tuple(x / n for x in a)
+
+
+def phong(p, n, light, viewer, ka=0.1, kd=0.5, ks=0.4, shin=2, drop_unlit=True, spot=None,
+          spot_on_ambient=False, directional=False):
+    nh = norm(n)
+    lh = norm(light if directional else vec_sub(light, p))
+    vh = norm(vec_sub(viewer, p))
+    nv = dot(nh, vh)
+    rv = tuple(2 * nv * a - b for a, b in zip(nh, vh))
+    cos_t, cos_a = dot(nh, lh), dot(lh, rv)
+    f = 1.0
+    if spot:
+        d0, e, cutoff = spot
+        d0h, dh = norm(d0), tuple(-c for c in lh)
+        cosang = dot(d0h, dh)
+        f = cosang ** e if math.degrees(math.acos(cosang)) < cutoff else 0.0
+    spec = max(cos_a, 0) ** shin
+    if drop_unlit and cos_t <= 0:
+        spec = 0.0
+    amb = ka * (f if spot_on_ambient else 1.0)
+    return amb + f * max(cos_t, 0) * kd + f * spec * ks
+
+
+def check_phong():
+    p, n, light, viewer = (0, 0, 0), (0, 0, 3), (3, 0, 4), (0, 4, 3)
+    check("phong grey", phong(p, n, light, viewer), 0.59216)
+    check("phong grey r̂_v", tuple(2 * 0.6 * a - b for a, b in zip((0, 0, 1), (0, 0.8, 0.6))),
+          (0, -0.8, 0.6))
+    # RGB task: exact thirds and ninths.
+    nh, lh, vh = (F(1, 3), F(2, 3), F(2, 3)), (F(2, 3), F(1, 3), F(2, 3)), (F(0), F(0), F(1))
+    rv = tuple(2 * dot(nh, vh) * a - b for a, b in zip(nh, vh))
+    check("phong rgb n̂·l̂", dot(nh, lh), F(8, 9))
+    check("phong rgb r̂_v", rv, (F(4, 9), F(8, 9), F(-1, 9)))
+    check("phong rgb cos α", dot(lh, rv), F(14, 27))
+    kdl = (q("0.9") * 1, q("0.45") * 1, q("0.27") * q("0.5"))
+    check("phong rgb k_d*L_d", kdl, (q("0.9"), q("0.45"), q("0.135")))
+    check("phong rgb I_d", tuple(F(8, 9) * c for c in kdl), (q("0.8"), q("0.4"), q("0.12")))
+    i_s = float(F(14, 27) ** 3 / 2)
+    check("phong rgb I_s", i_s, 0.0697)
+    check("phong rgb I", tuple(0.1 + float(F(8, 9) * c) + i_s for c in kdl), (0.9697, 0.5697, 0.2897))
+    # Spot light inside and outside the cone; the course scales the ambient term too.
+    sp = dict(p=(3, 0, 0), n=(0, 0, 1), light=(0, 0, 4), viewer=(3, 0, 5))
+    check("phong spot inside", phong(**sp, spot=((0, 0, -2), 2, 45)), 0.51984)
+    check("phong spot inside, course", phong(**sp, spot=((0, 0, -2), 2, 45), spot_on_ambient=True),
+          0.48384)
+    check("phong spot outside", phong(**sp, spot=((0, 0, -2), 2, 30)), 0.1)
+    check("phong spot outside, course", phong(**sp, spot=((0, 0, -2), 2, 30), spot_on_ambient=True),
+          0.0)
+    check("phong spot angle", math.degrees(math.acos(0.8)), 36.8699)
+    check("phong spot with l̂ instead of d̂", math.degrees(math.acos(-0.8)), 143.1301)
+    # Light behind the surface: the default drops I_s, the course's formula keeps it.
+    lb = dict(p=(0, 0, 0), n=(0, 0, 1), light=(-24, 0, -7), viewer=(4, 0, 3))
+    check("phong light behind, default", phong(**lb), 0.1)
+    check("phong light behind, course", phong(**lb, drop_unlit=False), 0.244)
+    check("phong light behind n̂·l̂", dot((0, 0, 1), norm((-24, 0, -7))), -0.28)
+    # Pitfalls.
+    check("phong viewer behind", phong(p, n, light, (0, 4, -3)), 0.5)
+    check("phong two lights", phong(p, n, light, viewer) + phong(p, n, (0, 0, 1), viewer,
+                                                                  directional=True), 1.33616)
+    check("phong Blinn n̂·ĥ", 1.4 / math.sqrt(2.96), 0.8137)
+    check("phong Blinn (n̂·ĥ)²", 1.4 ** 2 / 2.96, 0.6622)
+    check("phong sharp (cos 18°)^50", math.cos(math.radians(18)) ** 50, 0.0813)
+
+
+# ---------------------------------------------------------------------------------------------
+# Colour (lessons/colour)
+# ---------------------------------------------------------------------------------------------
+
+def inv3(m):
+    a, b, c = m
+    det = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+           + a[2] * (b[0] * c[1] - b[1] * c[0]))
+    cof = [[b[1] * c[2] - b[2] * c[1], a[2] * c[1] - a[1] * c[2], a[1] * b[2] - a[2] * b[1]],
+           [b[2] * c[0] - b[0] * c[2], a[0] * c[2] - a[2] * c[0], a[2] * b[0] - a[0] * b[2]],
+           [b[0] * c[1] - b[1] * c[0], a[1] * c[0] - a[0] * c[1], a[0] * b[1] - a[1] * b[0]]]
+    return [[x / det for x in row] for row in cof]
+
+
+def mul3(m, v):
+    return tuple(sum(a * b for a, b in zip(row, v)) for row in m)
+
+
+def hsv_to_rgb(h, s, v):
+    hh = F(h) / 60
+    i = math.floor(hh)
+    f = hh - i
+    p, qq, t = v * (1 - s), v * (1 - s * f), v * (1 - s * (1 - f))
+    return [(v, t, p), (qq, v, p), (p, v, t), (p, qq, v), (t, p, v), (v, p, qq)][i], (hh, i, f, p, qq, t)
+
+
+def hsi_to_rgb(h, s, i):
+    if h < 120:
+        sector, off, order = "RG", 0, (2, 0, 1)
+    elif h < 240:
+        sector, off, order = "GB", 120, (0, 1, 2)
+    else:
+        sector, off, order = "BR", 240, (1, 2, 0)
+    hp = h - off
+    rgb = [0.0] * 3
+    rgb[order[0]] = i * (1 - s)
+    rgb[order[1]] = i * (1 + s * math.cos(math.radians(hp)) / math.cos(math.radians(60 - hp)))
+    rgb[order[2]] = 3 * i - (rgb[order[0]] + rgb[order[1]])
+    return tuple(rgb), sector, hp
+
+
+def check_colour():
+    m = [[q("0.49"), q("0.31"), q("0.20")], [q("0.17697"), q("0.81240"), q("0.01063")],
+         [F(0), q("0.01"), q("0.99")]]
+    check("colour xyz_from_rgb row sums", [sum(r) for r in m], [1, 1, 1])
+    inv = inv3(m)
+    check("colour rgb_from_xyz", [round(float(x), 4) for r in inv for x in r],
+          [2.3646, -0.8965, -0.4681, -0.5152, 1.4264, 0.0888, 0.0052, -0.0144, 1.0092])
+    check("colour red chromaticity", (float(q("0.49") / q("0.66697")), float(q("0.17697") / q("0.66697"))),
+          (0.7347, 0.2653))
+    bad = [[2.3646, -0.875, -0.4681], [-0.5028, 1.3922, 0.0867], [0.0052, -0.0144, 1.0092]]
+    check("colour misprinted row sums", [sum(r) for r in bad], [1.0215, 0.9761, 1.0])
+    x, y, yy = 0.0082, 0.5384, 0.323
+    xx, zz = x * yy / y, (1 - x - y) * yy / y
+    check("colour 500 nm X, Z", (xx, zz), (0.004919, 0.27201))
+    check("colour 500 nm RGB", mul3([[float(c) for c in r] for r in inv], (xx, yy, zz)),
+          (-0.4053, 0.4823, 0.2699))
+    check("colour sRGB decode 0.5", ((0.5 + 0.055) / 1.055) ** 2.4, 0.2140)
+    # CMYK.
+    cmy = tuple(1 - c for c in (q("0.8"), q("0.4"), q("0.2")))
+    k = min(cmy)
+    check("colour CMYK subtract", tuple(c - k for c in cmy) + (k,), (0, q("0.4"), q("0.6"), q("0.2")))
+    check("colour CMYK normalised", tuple((c - k) / (1 - k) for c in cmy) + (k,),
+          (0, q("0.5"), q("0.75"), q("0.2")))
+    # HLS forward and back.
+    r, g, b = q("0.8"), q("0.2"), q("0.4")
+    mx, mn = max(r, g, b), min(r, g, b)
+    lum = (mx + mn) / 2
+    check("colour HLS (0.8, 0.2, 0.4)", (60 * (g - b) / (mx - mn) + 360, lum, (mx - mn) / (mx + mn)),
+          (340, q("0.5"), q("0.6")))
+
+    def hls_to_rgb(h, l, s):
+        m2 = l * (1 + s) if l <= q("0.5") else l + s - l * s
+        m1 = 2 * l - m2
+
+        def chan(hh):
+            hh %= 360
+            if hh < 60:
+                return m1 + (m2 - m1) * hh / 60
+            if hh < 180:
+                return m2
+            if hh < 240:
+                return m1 + (m2 - m1) * (240 - hh) / 60
+            return m1
+        return chan(h + 120), chan(h), chan(h - 120)
+
+    check("colour HLS (210, 0.25, 0.8)", hls_to_rgb(210, q("0.25"), q("0.8")),
+          (q("0.05"), q("0.25"), q("0.45")))
+    check("colour HLS (0, 0.75, 1)", hls_to_rgb(0, q("0.75"), 1), (1, q("0.5"), q("0.5")))
+    # HSV forward (0.2, 0.6, 0.4).
+    r, g, b = q("0.2"), q("0.6"), q("0.4")
+    check("colour HSV (0.2, 0.6, 0.4)", (60 * (2 + (b - r) / (g - r)), (g - r) / g, g),
+          (150, F(2, 3), q("0.6")))
+    # HSV → RGB: (200°, 0.5, 0.8).
+    rgb, (hh, i, f, p, qq, t) = hsv_to_rgb(200, q("0.5"), q("0.8"))
+    check("colour HSV→RGB h, i, f", (hh, i, f), (F(10, 3), 3, F(1, 3)))
+    check("colour HSV→RGB p, q, t", (p, qq, t), (q("0.4"), F(2, 3), F(8, 15)))
+    check("colour HSV→RGB result", rgb, (q("0.4"), F(2, 3), q("0.8")))
+    # And back: RGB (0.4, 2/3, 0.8) → HSV (200°, 0.5, 0.8).
+    r, g, b = rgb
+    check("colour HSV round trip", (60 * (4 + (r - g) / (b - r)), (b - r) / b, b), (200, q("0.5"), q("0.8")))
+    # HSI forward (0.8, 0.4, 0.2) and (0.2, 0.6, 0.4).
+    def rgb_to_hsi(r, g, b):
+        i = (r + g + b) / 3
+        s = 1 - min(r, g, b) / i
+        num = 0.5 * ((r - g) + (r - b))
+        den = math.sqrt((r - g) ** 2 + (r - b) * (g - b))
+        th = math.degrees(math.acos(num / den))
+        return (th if b <= g else 360 - th), s, i, num, den
+
+    h, s, i, num, den = rgb_to_hsi(0.8, 0.4, 0.2)
+    check("colour HSI (0.8, 0.4, 0.2)", (h, s, i, num, den), (19.1066, 0.5714, 0.4667, 0.5, 0.5292))
+    h, s, i, num, den = rgb_to_hsi(0.2, 0.6, 0.4)
+    check("colour HSI (0.2, 0.6, 0.4)", (h, s, i, num, den ** 2), (150.0, 0.5, 0.4, -0.3, 0.12))
+    # HSI → RGB: (150°, 0.5, 0.4) is the sector GB with H′ = 30°.
+    rgb, sector, hp = hsi_to_rgb(150, 0.5, 0.4)
+    check("colour HSI→RGB sector", (sector, hp), ("GB", 30))
+    check("colour HSI→RGB cos 30°/cos 30°",
+          math.cos(math.radians(30)) / math.cos(math.radians(30)), 1.0)
+    check("colour HSI→RGB result", rgb, (0.2, 0.6, 0.4))
+    rgb, sector, hp = hsi_to_rgb(10, 1.0, 0.9)
+    check("colour HSI (10°, 1, 0.9)", rgb, (2.2789, 0.4211, 0.0))
+
+
+# ---------------------------------------------------------------------------------------------
+# 3D: pipeline, transformations, viewing, shading
+# ---------------------------------------------------------------------------------------------
+
+def matmul(a, b):
+    return [[sum(a[i][k] * b[k][j] for k in range(len(b))) for j in range(len(b[0]))]
+            for i in range(len(a))]
+
+
+def apply(m, p):
+    v = list(p) + [1]
+    return tuple(sum(m[i][k] * v[k] for k in range(4)) for i in range(3))
+
+
+def T(t):
+    return [[1, 0, 0, t[0]], [0, 1, 0, t[1]], [0, 0, 1, t[2]], [0, 0, 0, 1]]
+
+
+def S(s):
+    return [[s[0], 0, 0, 0], [0, s[1], 0, 0], [0, 0, s[2], 0], [0, 0, 0, 1]]
+
+
+RZ90 = [[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+RZM90 = [[0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+
+
+def check_pipeline():
+    # Perspective-correct interpolation, end points at depths 1 and 3.
+    z1, z2 = F(1), F(3)
+    beta = lambda a: a * z2 / ((1 - a) * z1 + a * z2)  # noqa: E731
+    alpha = lambda b: b * z1 / ((1 - b) * z2 + b * z1)  # noqa: E731
+    check("pipeline α of the image midpoint", alpha(F(1, 2)), F(1, 4))
+    check("pipeline β of the segment midpoint", beta(F(1, 2)), F(3, 4))
+    check("pipeline β and α are inverse", alpha(beta(F(1, 3))), F(1, 3))
+    # The hand example: S1 = 0.2, S2 = 0.8.
+    s1, s2 = q("0.2"), q("0.8")
+    check("pipeline S at the image midpoint", (1 - F(1, 4)) * s1 + F(1, 4) * s2, q("0.35"))
+    check("pipeline affine S at the image midpoint", (s1 + s2) / 2, q("0.5"))
+    check("pipeline S/w and 1/w at β = 1/2", ((s1 / z1 + s2 / z2) / 2, (1 / z1 + 1 / z2) / 2),
+          (F(7, 30), F(2, 3)))
+    check("pipeline S = (S/w)/(1/w)", F(7, 30) / F(2, 3), q("0.35"))
+    # P1 = (1, 0, −1), P2 = (1, 0, −3), n = 1: images x' = n x / (−z).
+    P1, P2, n = (F(1), F(0), F(-1)), (F(1), F(0), F(-3)), 1
+    img = lambda P: n * P[0] / (-P[2])  # noqa: E731
+    check("pipeline images of P1, P2", (img(P1), img(P2)), (1, F(1, 3)))
+    mid = tuple((a + b) / 2 for a, b in zip(P1, P2))
+    check("pipeline image of P(1/2)", img(mid), F(1, 2))
+    b = beta(F(1, 2))
+    check("pipeline image by β", (1 - b) * img(P1) + b * img(P2), F(1, 2))
+    check("pipeline extra division by α z2", img(mid) / (F(1, 2) * z2), F(1, 3))
+    quarter = tuple((1 - F(1, 4)) * a + F(1, 4) * c for a, c in zip(P1, P2))
+    check("pipeline image of P(1/4) is the image midpoint", img(quarter), F(2, 3))
+    check("pipeline image midpoint", (img(P1) + img(P2)) / 2, F(2, 3))
+    # The worked vertex (floats).
+    nn, ff = 0.1, 10.0
+    h = 2 * nn * math.tan(math.radians(22.5))
+    xc = (2 / h) * 0.5
+    zc = (nn + ff) / (nn * (nn - ff)) * (-3.6) + 2 * ff / (nn - ff)
+    w = 3.6 / nn
+    check("pipeline h", h, 0.08284)
+    check("pipeline clip", (xc, zc, w), (12.0711, 34.7071, 36.0))
+    check("pipeline NDC", (xc / w, zc / w), (0.3353, 0.9641))
+    check("pipeline RC", ((xc / w + 1) / 2 * 100, (1 - xc / w) / 2 * 100, (zc / w + 1) / 2),
+          (66.7654, 33.2346, 0.9820))
+    # T_O z rows with n = 1, f = 3.
+    check("pipeline correct z row", [(-1) * z - 2 for z in (-1, -3)], [-1, 1])
+    check("pipeline printed z row", [1 * z + 4 for z in (-3, -1)], [1, 3])
+
+
+def check_transformations():
+    m = matmul(matmul(T((5, 0, 0)), RZ90), S((2, 1, 1)))
+    check("transformations T·R·S·P", apply(m, (1, 0, 0)), (5, 2, 0))
+    check("transformations S·R·T·P", apply(matmul(matmul(S((2, 1, 1)), RZ90), T((5, 0, 0))), (1, 0, 0)),
+          (0, 6, 0))
+    check("transformations M = TRS", m, [[0, -1, 0, 5], [2, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    minv = matmul(matmul(S((F(1, 2), 1, 1)), RZM90), T((-5, 0, 0)))
+    check("transformations (TRS)^-1 = S^-1 R^-1 T^-1", minv,
+          [[0, F(1, 2), 0, 0], [-1, 0, 0, 5], [0, 0, 1, 0], [0, 0, 0, 1]])
+    check("transformations M^-1 M = I", matmul(minv, m), [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    check("transformations M^-1 (5, 2, 0)", apply(minv, (5, 2, 0)), (1, 0, 0))
+    wrong = matmul(matmul(T((-5, 0, 0)), RZM90), S((F(1, 2), 1, 1)))
+    check("transformations T^-1 R^-1 S^-1 (5, 2, 0)", apply(wrong, (5, 2, 0)), (-3, F(-5, 2), 0))
+    rc = matmul(matmul(T((2, 1, 0)), RZ90), T((-2, -1, 0)))
+    check("transformations T(C)·R·T(−C)", rc, [[0, -1, 0, 3], [1, 0, 0, -1], [0, 0, 1, 0], [0, 0, 0, 1]])
+    check("transformations rotation about C", apply(rc, (3, 1, 0)), (2, 2, 0))
+    check("transformations C stays", apply(rc, (2, 1, 0)), (2, 1, 0))
+    check("transformations normal (M^-1)^T", (F(1, 2) * 1, -1, 0), (F(1, 2), -1, 0))
+
+
+def check_viewing():
+    V = (4, 0, 0)
+    vx, vy, vz = (0, 0, -1), (0, 1, 0), (1, 0, 0)
+    at = [vx, vy, vz]                     # rows of Aᵀ are the axes
+    a = [list(c) for c in zip(*at)]        # A has the axes as columns
+    t = [-dot(r, V) for r in at]
+    check("viewing −AᵀV", t, [0, 0, -4])
+    tv = [list(at[i]) + [t[i]] for i in range(3)] + [[0, 0, 0, 1]]
+    check("viewing T_V origin", apply(tv, (0, 0, 0)), (0, 0, -4))
+    check("viewing T_V eye", apply(tv, V), (0, 0, 0))
+    check("viewing T_V (0, 0, 1)", apply(tv, (0, 0, 1)), (-1, 0, -4))
+    wrong_a = [a[i] + [-dot(a[i], V)] for i in range(3)] + [[0, 0, 0, 1]]
+    check("viewing A instead of Aᵀ: origin", apply(wrong_a, (0, 0, 0)), (0, 0, 4))
+    check("viewing A instead of Aᵀ: (0, 0, 1)", apply(wrong_a, (0, 0, 1)), (1, 0, 4))
+    wrong_v = [list(at[i]) + [-V[i]] for i in range(3)] + [[0, 0, 0, 1]]
+    check("viewing −V instead of −AᵀV: origin", apply(wrong_v, (0, 0, 0)), (-4, 0, 0))
+    check("viewing −V instead of −AᵀV: eye", apply(wrong_v, V), (-4, 0, 4))
+    # T_O z row, n = 2, f = 10; T_P example n = 1, f = 3; depth compression n = 1, f = 100.
+    check("viewing T_O z row", [F(-1, 4) * z - F(3, 2) for z in (-2, -10)], [-1, 1])
+    check("viewing printed z row", [F(1, 4) * z + F(7, 2) for z in (-10, -2)], [1, 3])
+    nn, ff = F(1), F(3)
+    al, be = (nn + ff) / (nn * (nn - ff)), 2 * ff / (nn - ff)
+    check("viewing T_P α, β", (al, be), (-2, -3))
+    check("viewing (1, 1, −2) NDC", (F(1, 2), F(1, 2), (al * -2 + be) / 2), (F(1, 2), F(1, 2), F(1, 2)))
+    nn, ff = F(1), F(100)
+    al, be = (nn + ff) / (nn * (nn - ff)), 2 * ff / (nn - ff)
+    check("viewing depth compression", [float(-nn * (al + be / z)) for z in (-1, -2, -10, -100)],
+          [-1.0, 0.0101, 0.8182, 1.0])
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def check_shading():
+    A, B, C = (0, 0, 0), (2, 0, 0), (0, 2, 1)
+    n = cross(vec_sub(B, A), vec_sub(C, A))
+    check("shading face normal", n, (0, -2, 4))
+    check("shading face normal length²", dot(n, n), 20)
+    check("shading face normal normalised", norm(n), (0.0, -0.4472, 0.8944))
+    s = (1, 1, 1)  # the three faces of a cube corner
+    check("shading vertex normal", norm(s), (0.5774, 0.5774, 0.5774))
+    u, v = 1, F(1, 2)                      # F(u, v) = (u, v, u² + v²)
+    fu, fv = (1, 0, 2 * u), (0, 1, 2 * v)
+    check("shading ∂F/∂u, ∂F/∂v", (fu, fv), ((1, 0, 2), (0, 1, 1)))
+    check("shading ∂F/∂u × ∂F/∂v", cross(fu, fv), (-2, -1, 1))
+    check("shading parametric normal normalised", norm(cross(fu, fv)), (-0.8165, -0.4082, 0.4082))
+    check("shading lost highlight 0.8^32", 0.8 ** 32, 0.0008)
+    check("shading unnormalised mean length", math.sqrt(0.5), 0.7071)
+
+
+# ---------------------------------------------------------------------------------------------
+# Form of the texts
+# ---------------------------------------------------------------------------------------------
+
+CODE_MAX = 54          # characters per code line
+INLINE_CODE_MAX = 50   # characters of one inline code span
+TABLE_MAX_PX = 380     # estimated width of a table
+CHAR_PX, CELL_PX = 6.5, 12
+
+GERMAN_FORBIDDEN = {
+    # word: the glossary's word
+    "Werkbank": "Workbench", "Fallstrick": "Falle", "Stolperfalle": "Falle",
+    "Voreinstellung": "Beispiele", "Vorlage": "Beispiele", "Vorgabe": "Beispiele",
+    "rthogonal": "orthographisch", "Spanne": "Span", "Gleichstand": "Grenzfall",
+    "Augpunkt": "Beobachterpunkt", "Betrachter": "Beobachter", "Sichtvolumen": "Sichtbereich",
+    "Glanzexponent": "Reflexionsexponent", "Schattierungsverfahren": "Schattierungsmodell",
+    "trivial annehmen": "trivial akzeptieren (TA)", "trivial angenommen": "trivial akzeptiert",
+    "doubles": "doppelte Genauigkeit", "Aufzeichnung": "Trace", "Verfolgung": "Trace",
+}
+# Accepted-input examples of the practice lesson: decimal commas on purpose.
+DECIMAL_COMMA_ALLOWED = ["`0,4.25`", "`(0; 4,25)`", "`0,5`"]
+SUBSCRIPT_ALLOWED = ["P₀", "P₁", "d₀"]
+
+
+def test_labels():
+    """Labels the UI tests look up exactly (a second node with the same text panics there)."""
+    labels = set()
+    for f in (ROOT / "tests" / "it").glob("*.rs"):
+        text = f.read_text(encoding="utf-8")
+        # Lookups by role (radio buttons, combo boxes, text fields) cannot meet lesson text.
+        for m in re.finditer(r'(?:\bget_by_label|\bquery_by_label)\(\s*"([^"]+)"', text):
+            labels.add(m.group(1))
+        if f.name == "ui_phong.rs":  # its type_into looks fields up by label alone
+            for m in re.finditer(r'type_into\(&mut h,\s*"([^"]+)"', text):
+                labels.add(m.group(1))
+    return labels
+
+
+def table_width(rows):
+    n = max(len(r) for r in rows)
+    widths = [max((len(r[c]) if c < len(r) else 0) for r in rows) for c in range(n)]
+    return n, sum(w * CHAR_PX + CELL_PX for w in widths)
+
+
+def cells(line):
+    parts = re.split(r"(?<!\\)\|", line.strip())[1:-1]
+    return [p.strip().replace("`", "").replace("**", "").replace("\\|", "|") for p in parts]
+
+
+def check_form():
+    labels = test_labels()
+    for f in sorted(LESSONS.glob("*/*.md")):
+        rel = f.relative_to(ROOT)
+        german = f.name == "de.md"
+        lines = f.read_text(encoding="utf-8").split("\n")
+        fenced, table = False, []
+        for n, line in enumerate(lines + [""], 1):
+            where = f"{rel}:{n}"
+            if line.startswith("```"):
+                fenced = not fenced
+                continue
+            is_code = fenced or (line.startswith("    ") and not line.lstrip().startswith(("-", "|"))
+                                 and (n < 2 or lines[n - 2].strip() == "" or lines[n - 2].startswith("    ")))
+            if is_code and len(line) > CODE_MAX:
+                FAILURES.append(f"form: {where}: code line of {len(line)} characters (max {CODE_MAX})")
+            if not fenced:
+                for m in re.finditer(r"`([^`]+)`", line):
+                    if len(m.group(1)) > INLINE_CODE_MAX:
+                        FAILURES.append(f"form: {where}: inline code of {len(m.group(1))} characters")
+            # Tables.
+            if line.startswith("|"):
+                if not re.match(r"^\|[-: |]+\|$", line):
+                    table.append(cells(line))
+            elif table:
+                cols, px = table_width(table)
+                if px > TABLE_MAX_PX:
+                    FAILURES.append(f"form: {rel}:{n - 1}: table of {cols} columns, about {px:.0f} px")
+                table = []
+            # Labels the UI tests look up: not as a whole inline element of a lesson.
+            for lab in labels:
+                for pat in (f"*{lab}*", f"`{lab}`", f"| {lab} |", f"# {lab}", f"**{lab}**"):
+                    if pat in line:
+                        FAILURES.append(f"form: {where}: '{lab}' is a label the UI tests look up")
+                if line.strip() == lab:
+                    FAILURES.append(f"form: {where}: '{lab}' is a label the UI tests look up")
+            # Unicode subscript digits.
+            stripped = line
+            for ok in SUBSCRIPT_ALLOWED:
+                stripped = stripped.replace(ok, "")
+            stripped = stripped.replace("d̂₀", "")
+            if re.search(r"[₀-₉ᵢₖ]", stripped):
+                FAILURES.append(f"form: {where}: Unicode subscript (write x_i, or P1 as the trace does)")
+            if not german:
+                continue
+            for word, good in GERMAN_FORBIDDEN.items():
+                if word in line and not line.lstrip().startswith("cg-workbench"):
+                    FAILURES.append(f"form: {where}: '{word}' (glossary: {good})")
+            # No decimal comma inside a tuple or a matrix (or anywhere in a table).
+            probe = line
+            for ok in DECIMAL_COMMA_ALLOWED:
+                probe = probe.replace(ok, "")
+            if is_code and "cg-workbench" in probe:
+                continue
+            for m in re.finditer(r"[(\[][^()\[\]]*\d,\d[^()\[\]]*[)\]]", probe):
+                FAILURES.append(f"form: {where}: decimal comma in a tuple: {m.group(0)}")
+            if line.startswith("|") and re.search(r"\d,\d", probe):
+                FAILURES.append(f"form: {where}: decimal comma in a table")
+
+
+def main():
+    for fn in (check_bresenham, check_wtv, check_clip_lines, check_clip_polygons, check_scanline,
+               check_phong, check_colour, check_pipeline, check_transformations, check_viewing,
+               check_shading):
+        fn()
+    numbers_failed = len(FAILURES)
+    check_form()
+    for f in FAILURES:
+        print(f)
+    print(f"{numbers_failed} number check(s) and {len(FAILURES) - numbers_failed} form check(s) failed")
+    return 1 if FAILURES else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

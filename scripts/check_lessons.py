@@ -929,8 +929,9 @@ def check_form():
                 FAILURES.append(f"form: {where}: Unicode subscript (write x_i, or P1 as the trace does)")
             if not german:
                 continue
+            prose = re.sub(r"`[^`]*`", "", line)  # test names and options may say anything
             for word, good in GERMAN_FORBIDDEN.items():
-                if word in line and not line.lstrip().startswith("cg-workbench"):
+                if word in prose and not is_code:
                     FAILURES.append(f"form: {where}: '{word}' (glossary: {good})")
             # No decimal comma inside a tuple or a matrix (or anywhere in a table).
             probe = line

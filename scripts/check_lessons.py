@@ -940,7 +940,13 @@ def check_form():
             if is_code and "cg-workbench" in probe:
                 continue
             for m in re.finditer(r"[(\[][^()\[\]]*\d,\d[^()\[\]]*[)\]]", probe):
-                FAILURES.append(f"form: {where}: decimal comma in a tuple: {m.group(0)}")
+                inner = m.group(0)[1:-1]
+                listed = ", " in inner or ";" in inner
+                # (2,1) reads as a decimal in German: integer tuples are written (2, 1).
+                packed = re.fullmatch(r"\s*[−-]?\d+(,[−-]?\d+)+\s*", inner) and (
+                    inner.count(",") >= 2 or not re.match(r"\s*[−-]?0,", inner))
+                if listed or packed:
+                    FAILURES.append(f"form: {where}: decimal comma in a tuple: {m.group(0)}")
             if line.startswith("|") and re.search(r"\d,\d", probe):
                 FAILURES.append(f"form: {where}: decimal comma in a table")
 

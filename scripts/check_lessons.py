@@ -125,6 +125,11 @@ def check_bresenham():
            (8, -1, -9, "E"), (9, -1, None, None)])
     check("bresenham (1,9)→(3,0) pixels", [row[4] for row in r["rows"]],
           [(3, 0), (3, 1), (3, 2), (2, 3), (2, 4), (2, 5), (2, 6), (1, 7), (1, 8), (1, 9)])
+    pix = [row[4] for row in r["rows"]]
+    compass = {(0, 1): "N", (-1, 1): "NW"}
+    check("bresenham (1,9)→(3,0) step column",
+          [compass[(b[0] - a[0], b[1] - a[1])] for a, b in zip(pix, pix[1:])],
+          ["N", "N", "NW", "N", "N", "N", "NW", "N", "N"])
     # Drawn the other way round: the same pixels.
     check("bresenham reversed gives the same pixels",
           sorted(row[4] for row in bresenham((3, 0), (1, 9))["rows"]),

@@ -806,6 +806,15 @@ def check_viewing():
     wrong_v = [list(at[i]) + [-V[i]] for i in range(3)] + [[0, 0, 0, 1]]
     check("viewing −V instead of −AᵀV: origin", apply(wrong_v, (0, 0, 0)), (-4, 0, 0))
     check("viewing −V instead of −AᵀV: eye", apply(wrong_v, V), (-4, 0, 4))
+    # v_z towards the target instead of back towards the viewer.
+    vz2 = (-1, 0, 0)
+    vx2 = cross((0, 1, 0), vz2)
+    check("viewing v_z towards the target: v_x", vx2, (0, 0, 1))
+    at2 = [vx2, cross(vz2, vx2), vz2]
+    tv2 = [list(at2[i]) + [-dot(at2[i], V)] for i in range(3)] + [[0, 0, 0, 1]]
+    check("viewing v_z towards the target: origin", apply(tv2, (0, 0, 0)), (0, 0, 4))
+    check("viewing A (axes as columns)", a, [[0, 0, 1], [0, 1, 0], [-1, 0, 0]])
+    check("viewing AᵀV", [dot(r, V) for r in at], [0, 0, 4])
     # T_O z row, n = 2, f = 10; T_P example n = 1, f = 3; depth compression n = 1, f = 100.
     check("viewing T_O z row", [F(-1, 4) * z - F(3, 2) for z in (-2, -10)], [-1, 1])
     check("viewing printed z row", [F(1, 4) * z + F(7, 2) for z in (-10, -2)], [1, 3])

@@ -782,6 +782,8 @@ def check_transformations():
     check("transformations M^-1 (5, 2, 0)", apply(minv, (5, 2, 0)), (1, 0, 0))
     wrong = matmul(matmul(T((-5, 0, 0)), RZM90), S((F(1, 2), 1, 1)))
     check("transformations T^-1 R^-1 S^-1 (5, 2, 0)", apply(wrong, (5, 2, 0)), (-3, F(-5, 2), 0))
+    check("transformations R_z(90°)·T(−C)", matmul(RZ90, T((-2, -1, 0))),
+          [[0, -1, 0, 1], [1, 0, 0, -2], [0, 0, 1, 0], [0, 0, 0, 1]])
     rc = matmul(matmul(T((2, 1, 0)), RZ90), T((-2, -1, 0)))
     check("transformations T(C)·R·T(−C)", rc, [[0, -1, 0, 3], [1, 0, 0, -1], [0, 0, 1, 0], [0, 0, 0, 1]])
     check("transformations rotation about C", apply(rc, (3, 1, 0)), (2, 2, 0))
@@ -841,6 +843,7 @@ def check_shading():
     s = (1, 1, 1)  # the three faces of a cube corner
     check("shading vertex normal", norm(s), (0.5774, 0.5774, 0.5774))
     u, v = 1, F(1, 2)                      # F(u, v) = (u, v, u² + v²)
+    check("shading F(1, 1/2)", (u, v, u ** 2 + v ** 2), (1, F(1, 2), F(5, 4)))
     fu, fv = (1, 0, 2 * u), (0, 1, 2 * v)
     check("shading ∂F/∂u, ∂F/∂v", (fu, fv), ((1, 0, 2), (0, 1, 1)))
     check("shading ∂F/∂u × ∂F/∂v", cross(fu, fv), (-2, -1, 1))

@@ -614,7 +614,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "bresenham.preset.ties",
         "Slope ½ with ties (0,0) → (6,3)",
-        "Steigung ½ mit Gleichstand (0,0) → (6,3)",
+        "Steigung ½ mit Grenzfall (0, 0) → (6, 3)",
     ),
     e("bresenham.preset.horizontal", "Horizontal", "Waagerecht"),
     e("bresenham.preset.vertical", "Vertical", "Senkrecht"),
@@ -731,12 +731,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "bresenham.msg.test_tie_ne",
         "Test the midpoint M = {m}: d = 0, M lies exactly on the line; the tie rule chooses NE.",
-        "Mittelpunkt M = {m} testen: d = 0, M liegt genau auf der Linie; die Regel für Gleichstand wählt NE.",
+        "Mittelpunkt M = {m} testen: d = 0, M liegt genau auf der Linie; die Regel für den Grenzfall wählt NE.",
     ),
     e(
         "bresenham.msg.test_tie_e",
         "Test the midpoint M = {m}: d = 0, M lies exactly on the line; the tie rule chooses E.",
-        "Mittelpunkt M = {m} testen: d = 0, M liegt genau auf der Linie; die Regel für Gleichstand wählt E.",
+        "Mittelpunkt M = {m} testen: d = 0, M liegt genau auf der Linie; die Regel für den Grenzfall wählt E.",
     ),
     e(
         "bresenham.msg.step_e",
@@ -762,12 +762,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "bresenham.sum.ties_ne",
         "Ties (d = 0): {n}, each went NE.",
-        "{n}-mal Gleichstand (d = 0), jeweils NE gewählt.",
+        "{n}-mal Grenzfall (d = 0), jeweils NE gewählt.",
     ),
     e(
         "bresenham.sum.ties_e",
         "Ties (d = 0): {n}, each went E.",
-        "{n}-mal Gleichstand (d = 0), jeweils E gewählt.",
+        "{n}-mal Grenzfall (d = 0), jeweils E gewählt.",
     ),
 ];
 

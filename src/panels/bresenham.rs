@@ -71,7 +71,7 @@ impl BresenhamPanel {
         int_edit(ui, &mut self.input.to[0], r.clone(), "x₁");
         int_edit(ui, &mut self.input.to[1], r, "y₁");
         ui.add_space(8.0);
-        ui.label(lang.pick("Tie d = 0:", "Gleichstand d = 0:"));
+        ui.label(lang.pick("Tie d = 0:", "Grenzfall d = 0:"));
         ui.radio_value(&mut self.input.ties, Ties::Ne, "NE")
             .on_hover_text(lang.pick(
                 "d ≥ 0 steps NE (course rule)",
@@ -82,7 +82,8 @@ impl BresenhamPanel {
         ui.add_space(8.0);
         let presets = bresenham::presets();
         let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-        if let Some(i) = presets_ui(ui, "bresenham", &names, lang) {
+        let current = presets.iter().position(|(_, p)| *p == self.input);
+        if let Some(i) = presets_ui(ui, "bresenham", &names, current, lang) {
             self.input = presets[i].1;
             self.bounds = None;
         }

@@ -135,6 +135,17 @@ impl ClipHomogeneousPanel {
         self.bits = input.bits;
     }
 
+    /// Whether the panel shows `input`'s primitive (whatever the bit order).
+    fn shows(&self, input: &HomogeneousInput) -> bool {
+        match &input.primitive {
+            Primitive::Point(p) => self.kind == PrimitiveKind::Point && self.vertices[0] == *p,
+            Primitive::Segment(s) => {
+                self.kind == PrimitiveKind::Segment && self.vertices.get(..2) == Some(&s[..])
+            }
+            Primitive::Triangle(t) => self.kind == PrimitiveKind::Triangle && self.vertices == *t,
+        }
+    }
+
     /// The current run, if the input is valid.
     pub fn run(&self) -> Option<&HomogeneousClip> {
         self.shell.memo.ok()
@@ -229,7 +240,8 @@ impl ClipHomogeneousPanel {
                 ui.horizontal(|ui| {
                     let presets = clip::homogeneous_presets();
                     let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                    if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, lang) {
+                    let current = presets.iter().position(|(_, p)| self.shows(p));
+                    if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, current, lang) {
                         let bits = self.bits;
                         self.set_input(&presets[i].1);
                         self.bits = bits;
@@ -1051,7 +1063,7 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
                 )
             )
         } else {
-            lang.pick("nothing inside the view volume", "nichts im Sichtvolumen")
+            lang.pick("nothing inside the view volume", "nichts im Sichtbereich")
                 .to_string()
         };
         p.label(

@@ -115,7 +115,13 @@ impl ClipLinePanel {
                 ui.add_space(12.0);
                 let presets = clip::line_presets();
                 let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                if let Some(i) = presets_ui(ui, "clip-line", &names, lang) {
+                // A preset sets window and points: it is current whatever the method and bits.
+                let current = presets.iter().position(|(_, p)| {
+                    p.window == self.input.window
+                        && p.from == self.input.from
+                        && p.to == self.input.to
+                });
+                if let Some(i) = presets_ui(ui, "clip-line", &names, current, lang) {
                     // A preset sets window and points but keeps the chosen method and bits.
                     let (method, bits) = (self.input.method, self.input.bits);
                     self.input = presets[i].1.clone();

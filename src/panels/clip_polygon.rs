@@ -199,7 +199,18 @@ impl ClipPolygonPanel {
                 ui.add_space(12.0);
                 let presets = clip::polygon_presets();
                 let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                if let Some(i) = presets_ui(ui, "clip-polygon", &names, lang) {
+                let current = presets.iter().position(|(_, p)| {
+                    p.subject == self.subject
+                        && match &p.clip {
+                            ClipRegion::Window(w) => {
+                                self.kind == ClipKind::Window && *w == self.window
+                            }
+                            ClipRegion::Convex(q) => {
+                                self.kind == ClipKind::Convex && *q == self.clip_polygon
+                            }
+                        }
+                });
+                if let Some(i) = presets_ui(ui, "clip-polygon", &names, current, lang) {
                     let input = presets[i].1.clone();
                     self.subject = input.subject;
                     match input.clip {

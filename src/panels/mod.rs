@@ -481,16 +481,26 @@ fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: En
         });
 }
 
-/// A preset picker: returns the index chosen this frame.
-pub fn presets_ui(ui: &mut egui::Ui, salt: &str, names: &[String], lang: Lang) -> Option<usize> {
+/// A preset picker showing the preset the input equals (`current`), or "own input" once the
+/// student has changed it; returns the index chosen this frame.
+pub fn presets_ui(
+    ui: &mut egui::Ui,
+    salt: &str,
+    names: &[String],
+    current: Option<usize>,
+    lang: Lang,
+) -> Option<usize> {
     let mut chosen = None;
+    let shown = current
+        .and_then(|i| names.get(i))
+        .map_or(lang.pick("own input", "eigene Eingabe"), String::as_str);
     egui::ComboBox::new(format!("{salt}-presets"), lang.pick("Presets", "Beispiele"))
-        .selected_text(lang.pick("choose…", "wählen…"))
+        .selected_text(shown)
         // Room for a dozen presets without scrolling.
         .height(420.0)
         .show_ui(ui, |ui| {
             for (i, n) in names.iter().enumerate() {
-                if ui.selectable_label(false, n).clicked() {
+                if ui.selectable_label(current == Some(i), n).clicked() {
                     chosen = Some(i);
                 }
             }

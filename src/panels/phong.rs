@@ -341,7 +341,7 @@ impl PhongPanel {
                                 .color(ui.visuals().weak_text_color()),
                         );
                     };
-                    head(ui, lang.pick("Surface, viewer", "Fläche, Betrachter"));
+                    head(ui, lang.pick("Surface, viewer", "Fläche, Beobachter"));
                     ui.horizontal(|ui| {
                         vec_edit(ui, "p", &mut self.input.point, "P", lang);
                         ui.add_space(10.0);
@@ -402,7 +402,8 @@ impl PhongPanel {
                         let presets = phong::presets();
                         let names: Vec<String> =
                             presets.iter().map(|(k, _)| text(k, lang)).collect();
-                        preset = presets_ui(ui, "phong", &names, lang)
+                        let current = presets.iter().position(|(_, p)| *p == self.input);
+                        preset = presets_ui(ui, "phong", &names, current, lang)
                             .and_then(|i| presets.into_iter().nth(i))
                             .map(|(_, input)| input);
                     });

@@ -276,7 +276,7 @@ pub struct PipelinePanel {
     last_view: Option<(egui::Rect, f32)>,
     #[serde(skip)]
     dragging: bool,
-    /// Practising: a vertex task (T_V, T_P and the viewport by hand) and the student's cells.
+    /// Practising: a vertex task (`T_V`, `T_P` and the viewport by hand) and the student's cells.
     pub practice: super::practice::Practice,
     /// The task's trace as far as the student may see it (all of it once the solution is
     /// shown), refreshed every frame while a task is set.
@@ -938,7 +938,9 @@ impl PipelinePanel {
             let halo = tiny_skia::Color::from_rgba8(20, 20, 24, 200);
             let name = format!("P = {}", vec_text(point, 2));
             match seen {
-                Some(r) if r.x >= 0.0 && r.y >= 0.0 && r.x <= f64::from(w) && r.y <= f64::from(h) => {
+                Some(r)
+                    if r.x >= 0.0 && r.y >= 0.0 && r.x <= f64::from(w) && r.y <= f64::from(h) =>
+                {
                     let at = [r.x as f32, r.y as f32];
                     let d = 7.0 * ppp;
                     let diamond = [
@@ -1253,7 +1255,7 @@ impl PipelinePanel {
         ui.add_space(4.0);
         let mut player = std::mem::take(&mut self.player);
         ui.horizontal_wrapped(|ui| {
-            ui.label(egui::RichText::new(lang.pick("Trace", "Verfolgen")).strong());
+            ui.label(egui::RichText::new(lang.pick("Trace", "Trace")).strong());
             if self.task_trace.is_some() {
                 ui.label(lang.pick("the task's point P", "der Punkt P der Aufgabe"));
                 let len = self.shown_trace().map_or(0, |t| t.steps.len());
@@ -1308,7 +1310,7 @@ impl PipelinePanel {
                 ),
                 (Some(_), TraceKind::Vertex) => lang.pick(
                     "No triangle is seen at the clicked pixel, so there is no vertex to follow; the pixel trace shows the background.",
-                    "Am angeklickten Pixel ist kein Dreieck zu sehen, also gibt es keinen Eckpunkt; die Pixel-Verfolgung zeigt den Hintergrund.",
+                    "Am angeklickten Pixel ist kein Dreieck zu sehen, also gibt es keinen Eckpunkt; der Pixel-Trace zeigt den Hintergrund.",
                 ),
                 (Some(_), TraceKind::Pixel) => "",
             };
@@ -1321,57 +1323,71 @@ impl PipelinePanel {
         // A new pick gets fresh column widths (a table measures its columns as it goes).
         let pick = self.pick.map(|p| (p.pixel, p.vertex));
         let task = self.task_trace.is_some();
-        ui.push_id(("pipeline-trace", pick, self.input.trace_kind, task), |ui| {
-            ui.horizontal_top(|ui| {
-                ui.vertical(|ui| {
-                    ui.set_width(left_width);
-                    egui::ScrollArea::vertical()
-                        .id_salt("pipeline-trace-left")
+        ui.push_id(
+            ("pipeline-trace", pick, self.input.trace_kind, task),
+            |ui| {
+                ui.horizontal_top(|ui| {
+                    ui.vertical(|ui| {
+                        ui.set_width(left_width);
+                        egui::ScrollArea::vertical()
+                            .id_salt("pipeline-trace-left")
+                            .max_height(height)
+                            .show(ui, |ui| {
+                                ui.label(egui::RichText::new(trace.title_text(lang)).strong());
+                                trace_view::explanation_ui(ui, trace, step, lang, env.decimals);
+                                ui.add_space(4.0);
+                                trace_view::pseudocode_ui(ui, trace, step, lang);
+                                ui.add_space(4.0);
+                                trace_view::variables_ui(ui, trace, step, env.decimals);
+                            });
+                    });
+                    ui.separator();
+                    egui::ScrollArea::both()
+                        .id_salt("pipeline-trace-right")
                         .max_height(height)
                         .show(ui, |ui| {
-                            ui.label(egui::RichText::new(trace.title_text(lang)).strong());
-                            trace_view::explanation_ui(ui, trace, step, lang, env.decimals);
-                            ui.add_space(4.0);
-                            trace_view::pseudocode_ui(ui, trace, step, lang);
-                            ui.add_space(4.0);
-                            trace_view::variables_ui(ui, trace, step, env.decimals);
+                            ui.vertical(|ui| {
+                                // Cells such as λ = (0.2, 0.3, 0.5) must not wrap: the table sizes
+                                // its columns by what the cells use.
+                                ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
+                                let current_row = trace.steps.get(step).and_then(|s| s.row);
+                                ui.label(
+                                    egui::RichText::new(text(&trace.table.title, lang)).strong(),
+                                );
+                                if let Some(s) = trace_view::table_ui(
+                                    ui,
+                                    &trace.table,
+                                    current_row,
+                                    env.decimals,
+                                    lang,
+                                    player.playing,
+                                ) {
+                                    jump = Some(s);
+                                }
+                                let tables = trace
+                                    .steps
+                                    .get(step)
+                                    .map(|s| s.tables.as_slice())
+                                    .unwrap_or_default();
+                                for table in tables {
+                                    ui.add_space(4.0);
+                                    ui.label(
+                                        egui::RichText::new(text(&table.title, lang)).strong(),
+                                    );
+                                    trace_view::table_ui(
+                                        ui,
+                                        table,
+                                        None,
+                                        env.decimals,
+                                        lang,
+                                        false,
+                                    );
+                                }
+                            });
                         });
                 });
-                ui.separator();
-                egui::ScrollArea::both()
-                    .id_salt("pipeline-trace-right")
-                    .max_height(height)
-                    .show(ui, |ui| {
-                        ui.vertical(|ui| {
-                            // Cells such as λ = (0.2, 0.3, 0.5) must not wrap: the table sizes
-                            // its columns by what the cells use.
-                            ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
-                            let current_row = trace.steps.get(step).and_then(|s| s.row);
-                            ui.label(egui::RichText::new(text(&trace.table.title, lang)).strong());
-                            if let Some(s) = trace_view::table_ui(
-                                ui,
-                                &trace.table,
-                                current_row,
-                                env.decimals,
-                                lang,
-                                player.playing,
-                            ) {
-                                jump = Some(s);
-                            }
-                            let tables = trace
-                                .steps
-                                .get(step)
-                                .map(|s| s.tables.as_slice())
-                                .unwrap_or_default();
-                            for table in tables {
-                                ui.add_space(4.0);
-                                ui.label(egui::RichText::new(text(&table.title, lang)).strong());
-                                trace_view::table_ui(ui, table, None, env.decimals, lang, false);
-                            }
-                        });
-                    });
-            });
-        });
+            },
+        );
         if let Some(s) = jump {
             player.step = s;
             player.playing = false;

@@ -423,11 +423,16 @@ impl ScanlinePanel {
                     "Farben entlang der Kanten, dann entlang jeder Scanline interpolieren",
                 ));
                 ui.add_space(10.0);
-                let names: Vec<String> = scanline::presets()
-                    .iter()
-                    .map(|(k, _)| text(k, lang))
-                    .collect();
-                if let Some(i) = presets_ui(ui, "scanline", &names, lang) {
+                let presets = scanline::presets();
+                let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
+                // A preset is current while the polygon is its polygon (and, with Gouraud,
+                // its colours when it has them).
+                let current = presets.iter().position(|(_, p)| {
+                    p.vertices == self.vertices
+                        && self.closed
+                        && p.colours.as_ref().is_none_or(|c| !self.gouraud || *c == self.colours)
+                });
+                if let Some(i) = presets_ui(ui, "scanline", &names, current, lang) {
                     self.load_preset(i);
                     edit = Some(Edit::Restart);
                 }

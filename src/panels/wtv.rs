@@ -144,7 +144,8 @@ impl WtvPanel {
                 ui.add_space(12.0);
                 let presets = wtv::presets();
                 let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                if let Some(i) = presets_ui(ui, "wtv", &names, lang) {
+                let current = presets.iter().position(|(_, p)| *p == self.input);
+                if let Some(i) = presets_ui(ui, "wtv", &names, current, lang) {
                     self.input = presets[i].1.clone();
                 }
             });
@@ -444,10 +445,7 @@ fn draw(
         },
     );
     let title = match input.y_axis {
-        YAxis::Up => lang.pick(
-            "Viewport (device, y up)",
-            "Viewport (Gerät, y nach oben)",
-        ),
+        YAxis::Up => lang.pick("Viewport (device, y up)", "Viewport (Gerät, y nach oben)"),
         YAxis::Down => lang.pick(
             "Viewport (device, y down)",
             "Viewport (Gerät, y nach unten)",

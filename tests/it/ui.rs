@@ -203,3 +203,29 @@ fn navigation_switches_panel() {
     h.run_steps(3);
     assert_eq!(h.state().settings.panel, PanelId::Wtv);
 }
+
+#[test]
+fn the_presets_combo_names_the_loaded_preset_until_the_input_changes() {
+    use egui::accesskit::Role;
+    let presets = cg_core::bresenham::presets();
+    let (key, input) = presets[2];
+    for lang in [Lang::En, Lang::De] {
+        let mut a = app(lang, PanelId::Bresenham);
+        a.panels.bresenham.input = input;
+        let mut h = harness(a);
+        let name = cg_core::i18n::text(key, lang);
+        assert!(
+            h.query_all_by_role(Role::ComboBox)
+                .any(|n| n.value().as_deref() == Some(name.as_str())),
+            "the combo shows {name}"
+        );
+        h.state_mut().panels.bresenham.input.to[0] += 1;
+        h.run_steps(2);
+        let own = lang.pick("own input", "eigene Eingabe");
+        assert!(
+            h.query_all_by_role(Role::ComboBox)
+                .any(|n| n.value().as_deref() == Some(own)),
+            "the combo shows {own}"
+        );
+    }
+}

@@ -225,8 +225,12 @@ fn pipeline_practice_sets_the_vertex_task_and_hides_the_working() {
         "{eye:?} vs {:?}",
         camera.eye
     );
-    assert_eq!(input.near, camera.near);
-    assert_eq!(input.far, camera.far);
+    assert_eq!(
+        input.near.to_bits(),
+        camera.near.to_bits(),
+        "copied, not computed"
+    );
+    assert_eq!(input.far.to_bits(), camera.far.to_bits());
     // The matrices are the working: hidden until the solution is shown.
     let hidden = "part of the working";
     assert!(h.query_by_label_contains(hidden).is_some());
@@ -275,7 +279,11 @@ fn a_saved_task_of_the_wrong_shape_or_panel_is_refused_or_mended() {
     h.run_steps(2);
     let p = &h.state().panels.bresenham.shell.practice;
     assert_eq!(p.hints, 1);
-    let rows = cg_workbench::cli::trace::replay(&p.argv).unwrap().table.rows.len();
+    let rows = cg_workbench::cli::trace::replay(&p.argv)
+        .unwrap()
+        .table
+        .rows
+        .len();
     assert_eq!(p.answers[0].len(), rows);
     // A task of another panel in the saved state is refused with a reason, not shown.
     let mut state: serde_json::Value = serde_json::from_str(&text).unwrap();

@@ -175,12 +175,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.line.oc.code.2",
         "    if oc1 AND oc2 ≠ 0: trivially reject; stop",
-        "    falls oc1 AND oc2 ≠ 0: trivial verwerfen; Ende",
+        "    falls oc1 AND oc2 ≠ 0: trivial verwerfen (TR); Ende",
     ),
     e(
         "clip.line.oc.code.3",
         "    if oc1 OR oc2 = 0: trivially accept; stop",
-        "    falls oc1 OR oc2 = 0: trivial annehmen; Ende",
+        "    falls oc1 OR oc2 = 0: trivial akzeptieren (TA); Ende",
     ),
     e(
         "clip.line.oc.code.4",
@@ -205,7 +205,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.line.oc.code.8",
         "after T: oc1 OR oc2 = 0, accept P1 P2",
-        "nach T: oc1 OR oc2 = 0, P1 P2 annehmen",
+        "nach T: oc1 OR oc2 = 0, P1 P2 akzeptieren",
     ),
     // Liang–Barsky pseudocode.
     e(
@@ -257,12 +257,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.line.msg.reject",
         "Edge {edge}: oc1 AND oc2 = {oc1} AND {oc2} = {and} ≠ 0: both ends lie outside the same edge; the segment is trivially rejected.",
-        "Kante {edge}: oc1 AND oc2 = {oc1} AND {oc2} = {and} ≠ 0: beide Enden liegen außerhalb derselben Kante; die Strecke wird trivial verworfen.",
+        "Kante {edge}: oc1 AND oc2 = {oc1} AND {oc2} = {and} ≠ 0: beide Enden liegen außerhalb derselben Kante; die Strecke wird trivial verworfen (TR).",
     ),
     e(
         "clip.line.msg.accept",
         "Edge {edge}: oc1 OR oc2 = {oc1} OR {oc2} = {or} = 0: both ends are inside; the segment is trivially accepted.",
-        "Kante {edge}: oc1 OR oc2 = {oc1} OR {oc2} = {or} = 0: beide Enden liegen innen; die Strecke wird trivial angenommen.",
+        "Kante {edge}: oc1 OR oc2 = {oc1} OR {oc2} = {or} = 0: beide Enden liegen innen; die Strecke wird trivial akzeptiert (TA).",
     ),
     e(
         "clip.line.msg.outside",
@@ -287,7 +287,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.line.msg.final",
         "After T: oc1 = {oc1}, oc2 = {oc2}, OR = {or} = 0: the remaining segment lies in the window and is accepted.",
-        "Nach T: oc1 = {oc1}, oc2 = {oc2}, OR = {or} = 0: die restliche Strecke liegt im Fenster und wird angenommen.",
+        "Nach T: oc1 = {oc1}, oc2 = {oc2}, OR = {or} = 0: die restliche Strecke liegt im Fenster und wird akzeptiert.",
     ),
     // Liang–Barsky steps.
     e(
@@ -374,7 +374,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.preset.line.inside",
         "Inside: trivially accepted",
-        "Innen: trivial angenommen",
+        "Innen: trivial akzeptiert",
     ),
     e(
         "clip.preset.line.trivial_reject",
@@ -734,12 +734,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.hom.msg.point_inside",
         "Outcode {oc} = 0: every WEC ≥ 0, the point is inside the view volume.",
-        "Outcode {oc} = 0: alle WEC ≥ 0, der Punkt liegt im Sichtvolumen.",
+        "Outcode {oc} = 0: alle WEC ≥ 0, der Punkt liegt im Sichtbereich.",
     ),
     e(
         "clip.hom.msg.point_outside",
         "Outcode {oc} ≠ 0: the point is outside the view volume.",
-        "Outcode {oc} ≠ 0: der Punkt liegt außerhalb des Sichtvolumens.",
+        "Outcode {oc} ≠ 0: der Punkt liegt außerhalb des Sichtbereichs.",
     ),
     e(
         "clip.hom.msg.point_behind",
@@ -754,22 +754,22 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "clip.hom.msg.nothing",
         "Nothing is inside the view volume; nothing is divided.",
-        "Nichts liegt im Sichtvolumen; es wird nichts dividiert.",
+        "Nichts liegt im Sichtbereich; es wird nichts dividiert.",
     ),
     e(
         "clip.hom.sum.visible",
         "{n} vertices remain inside the view volume (clip space and NDC in the table).",
-        "{n} Eckpunkte bleiben im Sichtvolumen (Clip-Raum und NDC in der Tabelle).",
+        "{n} Eckpunkte bleiben im Sichtbereich (Clip-Raum und NDC in der Tabelle).",
     ),
     e(
         "clip.hom.sum.nothing",
         "Nothing is inside the view volume.",
-        "Nichts liegt im Sichtvolumen.",
+        "Nichts liegt im Sichtbereich.",
     ),
     e(
         "clip.hom.sum.divide_first",
         "Dividing before clipping would put {list} inside the NDC cube although it lies outside the view volume.",
-        "Eine Division vor dem Clipping brächte {list} in den NDC-Würfel, obwohl es außerhalb des Sichtvolumens liegt.",
+        "Eine Division vor dem Clipping brächte {list} in den NDC-Würfel, obwohl es außerhalb des Sichtbereichs liegt.",
     ),
     e(
         "clip.hom.sum.w_nonpositive",

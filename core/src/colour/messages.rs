@@ -696,7 +696,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "colour.msg.matrix.cie",
         "The matrix of CIE 1931 RGB (primaries 700, 546.1, 435.8 nm, white E).",
-        "Die Matrix von CIE-1931-RGB (Primärvalenzen 700, 546,1, 435,8 nm, Weißpunkt E).",
+        "Die Matrix von CIE-1931-RGB (Primärvalenzen 700 nm, 546,1 nm und 435,8 nm, Weißpunkt E).",
     ),
     e(
         "colour.msg.matrix.srgb",
@@ -914,12 +914,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "colour.preset.exam_hls",
         "Exam: RGB (0.8, 0.2, 0.4) → HLS",
-        "Klausur: RGB (0,8, 0,2, 0,4) → HLS",
+        "Klausur: RGB (0.8, 0.2, 0.4) → HLS",
     ),
     e(
         "colour.preset.hls_back",
         "HLS (210°, 0.25, 0.8) → RGB",
-        "HLS (210°, 0,25, 0,8) → RGB",
+        "HLS (210°, 0.25, 0.8) → RGB",
     ),
     e(
         "colour.preset.grey",
@@ -931,22 +931,22 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "colour.preset.pure_green",
         "Pure hue: HLS (120°, 0.5, 1) → RGB",
-        "Reiner Farbton: HLS (120°, 0,5, 1) → RGB",
+        "Reiner Farbton: HLS (120°, 0.5, 1) → RGB",
     ),
     e(
         "colour.preset.hsv",
         "RGB (0.2, 0.6, 0.4) → HSV",
-        "RGB (0,2, 0,6, 0,4) → HSV",
+        "RGB (0.2, 0.6, 0.4) → HSV",
     ),
     e(
         "colour.preset.hsi",
         "RGB (0.8, 0.4, 0.2) → HSI (arccos)",
-        "RGB (0,8, 0,4, 0,2) → HSI (arccos)",
+        "RGB (0.8, 0.4, 0.2) → HSI (arccos)",
     ),
     e(
         "colour.preset.cmyk",
         "RGB (0.8, 0.4, 0.2) → CMYK",
-        "RGB (0,8, 0,4, 0,2) → CMYK",
+        "RGB (0.8, 0.4, 0.2) → CMYK",
     ),
     e(
         "colour.preset.white_e",
@@ -971,6 +971,6 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "colour.preset.srgb_orange",
         "sRGB orange (1, 0.5, 0) → XYZ",
-        "sRGB-Orange (1, 0,5, 0) → XYZ",
+        "sRGB-Orange (1, 0.5, 0) → XYZ",
     ),
 ];

@@ -214,7 +214,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "phong.msg.viewer",
         "Viewer: v = V − P = {pos} − {p} = {v}; |v| = √{sq} = {len}; v̂ = {v_hat}.",
-        "Betrachter: v = V − P = {pos} − {p} = {v}; |v| = √{sq} = {len}; v̂ = {v_hat}.",
+        "Beobachter: v = V − P = {pos} − {p} = {v}; |v| = √{sq} = {len}; v̂ = {v_hat}.",
     ),
     e(
         "phong.msg.reflect",
@@ -324,7 +324,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "phong.sum.viewer_behind",
         "n̂·v̂ = {ndotv} < 0: the viewer looks at the back of the surface; P is not visible from V.",
-        "n̂·v̂ = {ndotv} < 0: der Betrachter sieht auf die Rückseite der Fläche; P ist von V aus nicht sichtbar.",
+        "n̂·v̂ = {ndotv} < 0: der Beobachter sieht auf die Rückseite der Fläche; P ist von V aus nicht sichtbar.",
     ),
     e(
         "phong.sum.dropped",
@@ -369,7 +369,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "phong.preset.mirror",
         "Viewer in the mirror direction: cos α = 1",
-        "Betrachter in Spiegelrichtung: cos α = 1",
+        "Beobachter in Spiegelrichtung: cos α = 1",
     ),
     e(
         "phong.preset.sharp",
@@ -409,6 +409,6 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "phong.preset.viewer_behind",
         "Viewer behind the surface (n̂·v̂ < 0)",
-        "Betrachter hinter der Fläche (n̂·v̂ < 0)",
+        "Beobachter hinter der Fläche (n̂·v̂ < 0)",
     ),
 ];

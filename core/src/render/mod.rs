@@ -484,12 +484,12 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.vertex.msg.inside",
         "All six tests w±x, w±y, w±z ≥ 0: the vertex lies in the view volume.",
-        "Alle sechs Tests w±x, w±y, w±z ≥ 0: der Eckpunkt liegt im Sichtvolumen.",
+        "Alle sechs Tests w±x, w±y, w±z ≥ 0: der Eckpunkt liegt im Sichtbereich.",
     ),
     e(
         "render.vertex.msg.outside",
         "Outside the view volume: negative for {planes}; a triangle with this vertex is clipped.",
-        "Außerhalb des Sichtvolumens: negativ für {planes}; ein Dreieck mit diesem Eckpunkt wird geclippt.",
+        "Außerhalb des Sichtbereichs: negativ für {planes}; ein Dreieck mit diesem Eckpunkt wird geclippt.",
     ),
     e(
         "render.vertex.msg.ndc",

@@ -425,7 +425,8 @@ impl ColourPanel {
         let presets = colour::presets();
         let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
         ui.horizontal(|ui| {
-            if let Some(i) = presets_ui(ui, "colour", &names, lang) {
+            let current = presets.iter().position(|(_, p)| *p == self.input);
+            if let Some(i) = presets_ui(ui, "colour", &names, current, lang) {
                 self.input = presets[i].1.clone();
                 if let MatrixChoice::Custom { matrix, direction } = self.input.matrix {
                     self.custom = matrix;

@@ -125,9 +125,28 @@ fn concave_subject_keeps_the_area() {
         .find(|(k, _)| *k == "clip.preset.poly.concave")
         .unwrap();
     let c = clip_polygon(&input).unwrap();
-    // Base [−1, 1] × [−0.5, 0] = 1, two arms 0.5 × 1 each.
-    assert_eq!(c.area, q("2"));
-    assert!(c.polygon.contains(&p("-0.5", "1")) && c.polygon.contains(&p("0.5", "1")));
+    // The base lies above T: what is left are the two arms [−1, −0.5] × [0, 1] and
+    // [0.5, 1] × [0, 1], 0.5 each, joined by the stretch (−0.5, 1)–(0.5, 1) of T, which the
+    // one list runs over twice.
+    assert_eq!(c.area, q("1"));
+    let expected = [
+        ("1", "1"),
+        ("-1", "1"),
+        ("-1", "0"),
+        ("-0.5", "0"),
+        ("-0.5", "1"),
+        ("0.5", "1"),
+        ("0.5", "0"),
+        ("1", "0"),
+    ];
+    assert_eq!(c.polygon.len(), 8);
+    for (x, y) in expected {
+        assert!(
+            c.polygon.contains(&p(x, y)),
+            "({x}, {y}) in {:?}",
+            c.polygon
+        );
+    }
 }
 
 /// Clipping against the window and against the same window as a convex polygon, in both

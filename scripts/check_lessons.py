@@ -856,7 +856,7 @@ def check_shading():
 # Form of the texts
 # ---------------------------------------------------------------------------------------------
 
-CODE_MAX = 54          # characters per code line
+CODE_MAX = 42          # characters per code line (43 wrap in the 380 px pane: tests/it/lessons.rs)
 INLINE_CODE_MAX = 50   # characters of one inline code span
 TABLE_MAX_PX = 380     # estimated width of a table
 CHAR_PX, CELL_PX = 6.5, 12

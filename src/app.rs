@@ -442,7 +442,7 @@ impl WorkbenchApp {
         // it scrolls sideways instead of looking cut off.
         ui.spacing_mut().scroll = egui::style::ScrollStyle::thin();
         egui::ScrollArea::vertical()
-            .id_salt("lesson-scroll")
+            .id_salt(("lesson-scroll", name))
             .show(ui, |ui| {
                 ui.add_space(6.0);
                 match crate::lessons::lesson(name, lang) {
@@ -456,7 +456,7 @@ impl WorkbenchApp {
                     None => {
                         ui.label(lang.pick(
                             "No lesson for this panel.",
-                            "Zu diesem Bereich gibt es keine Lektion.",
+                            "Zu diesem Panel gibt es keine Lektion.",
                         ));
                     }
                 }

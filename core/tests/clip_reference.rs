@@ -127,7 +127,12 @@ fn polygon_clipping_matches_shapely() {
         } else {
             ClipRegion::Convex(c["convex"].as_array().unwrap().iter().map(point).collect())
         };
-        let out = clip_polygon(&PolygonClipInput { subject, clip }).unwrap();
+        let out = clip_polygon(&PolygonClipInput {
+            subject,
+            clip,
+            on_edge: Default::default(),
+        })
+        .unwrap();
         let area = c["area"].as_f64().unwrap();
         assert!(
             (out.area.to_f64() - area).abs() < 1e-9 * area.max(1.0),

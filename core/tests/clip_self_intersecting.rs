@@ -41,7 +41,12 @@ fn areas_match_shapely_make_valid() {
             "case {i}: {c}"
         );
         crossing += usize::from(expected_crossing);
-        let out = clip_polygon(&PolygonClipInput { subject, clip }).unwrap();
+        let out = clip_polygon(&PolygonClipInput {
+            subject,
+            clip,
+            on_edge: Default::default(),
+        })
+        .unwrap();
         let area = c["area"].as_f64().unwrap();
         assert!(
             (out.area.to_f64() - area).abs() < 1e-9,
@@ -71,6 +76,7 @@ fn bow_tie_inside_the_window_comes_back_whole() {
     let out = clip_polygon(&PolygonClipInput {
         subject: subject.clone(),
         clip: ClipRegion::Window(cg_core::clip::Window::NDC.rect()),
+        on_edge: Default::default(),
     })
     .unwrap();
     assert_eq!(out.polygon, subject);

@@ -95,6 +95,7 @@ fn input(vectors: impl Strategy<Value = DVec3> + Clone) -> impl Strategy<Value =
                 lights,
                 model,
                 drop_specular_when_unlit: drop,
+                spot_scales_ambient: false,
             },
         )
 }

@@ -268,6 +268,21 @@ pub struct ClipPolygonArgs {
     /// The polygon to clip (convex or concave).
     #[arg(long, value_name = "\"X,Y X,Y ...\"", value_parser = parse_points2, allow_hyphen_values = true)]
     pub polygon: PointList2,
+    /// How a vertex lying on a clip edge is written when the intersection I coincides with it.
+    #[arg(long, value_enum, default_value = "once")]
+    pub on_edge: OnEdgeArg,
+}
+
+/// `--on-edge`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum OnEdgeArg {
+    /// Once (default): out → in with E on the edge outputs E only, in → out with S on the edge
+    /// outputs nothing (S is already in the list).
+    Once,
+    /// As the course writes the loop (what its exam expects): I in every out → in and in → out
+    /// case, so such a vertex appears twice in the output list; the polygon and its area are the
+    /// same.
+    Twice,
 }
 
 /// `trace clip-homogeneous`.
@@ -398,6 +413,10 @@ pub struct PhongArgs {
     /// Keep the specular term where n̂·l̂ ≤ 0 (by default it is dropped).
     #[arg(long)]
     pub keep_unlit_specular: bool,
+    /// A spot light's factor scales the whole light, the ambient term included, as the
+    /// course's formula does (by default only the diffuse and specular terms).
+    #[arg(long)]
+    pub spot_scales_ambient: bool,
 }
 
 /// `--light-type`.
@@ -495,6 +514,7 @@ impl PhongArgs {
                 ModelArg::BlinnPhong => Model::BlinnPhong,
             },
             drop_specular_when_unlit: !self.keep_unlit_specular,
+            spot_scales_ambient: self.spot_scales_ambient,
         })
     }
 }
@@ -710,6 +730,10 @@ fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
     let input = cg_core::clip::PolygonClipInput {
         subject: a.polygon.0.clone(),
         clip,
+        on_edge: match a.on_edge {
+            OnEdgeArg::Once => cg_core::clip::EdgeVertex::Once,
+            OnEdgeArg::Twice => cg_core::clip::EdgeVertex::Twice,
+        },
     };
     cg_core::clip::clip_polygon(&input)
         .map(|c| c.trace)

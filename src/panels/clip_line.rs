@@ -101,7 +101,19 @@ impl ClipLinePanel {
                     &mut self.input.method,
                     LineMethod::LiangBarsky,
                     "Liang–Barsky",
-                );
+                )
+                .on_hover_text(lang.pick(
+                    "The p/q table of Liang and Barsky. The course uses the name for the \
+                     outcode loop with α-clipping: an exam that asks for “Liang–Barsky” wants \
+                     the outcode method here.",
+                    "Die p/q-Tabelle von Liang und Barsky. Der Kurs nennt die Outcode-Schleife \
+                     mit α-Clipping so: eine Klausur, die „Liang–Barsky“ verlangt, meint hier \
+                     das Outcode-Verfahren.",
+                ));
+                ui.weak(lang.pick(
+                    "(the course's “Liang–Barsky” is the outcode loop)",
+                    "(„Liang–Barsky“ des Kurses = Outcode-Schleife)",
+                ));
                 ui.add_space(12.0);
                 ui.label(lang.pick("Bit order:", "Bitreihenfolge:"));
                 ui.radio_value(&mut self.input.bits, BitOrder::Lrbt, "LRBT")

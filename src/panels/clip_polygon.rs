@@ -11,8 +11,8 @@ use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::number::rational_edit;
 use cg_core::clip::{
-    self, ClipError, ClipRegion, Orientation, Point, PolygonClip, PolygonClipInput, ShCase, ShEmit,
-    Window,
+    self, ClipError, ClipRegion, EdgeVertex, Orientation, Point, PolygonClip, PolygonClipInput,
+    ShCase, ShEmit, ShPair, Window,
 };
 use cg_core::i18n::text;
 use cg_core::{Lang, Rational};
@@ -64,6 +64,8 @@ pub struct ClipPolygonPanel {
     pub clip_polygon: Vec<Point>,
     /// Which polygon a click extends.
     pub edit: EditTarget,
+    /// How a vertex on a clip edge is written (the course writes it twice).
+    pub on_edge: EdgeVertex,
     /// The model region shown, kept still while editing on the canvas.
     #[serde(skip)]
     bounds: Option<([f64; 2], [f64; 2])>,
@@ -95,6 +97,7 @@ impl Default for ClipPolygonPanel {
             window: Window::NDC.rect(),
             clip_polygon: hexagon,
             edit: EditTarget::Subject,
+            on_edge: EdgeVertex::Once,
             bounds: None,
             dragging: None,
             drag_view: None,
@@ -155,6 +158,7 @@ impl ClipPolygonPanel {
                 ClipKind::Window => ClipRegion::Window(self.window.clone()),
                 ClipKind::Convex => ClipRegion::Convex(self.clip_polygon.clone()),
             },
+            on_edge: self.on_edge,
         }
     }
 
@@ -196,6 +200,28 @@ impl ClipPolygonPanel {
                     ClipKind::Convex,
                     lang.pick("Convex clip polygon Q", "Konvexes Clip-Polygon Q"),
                 );
+                ui.add_space(12.0);
+                let mut twice = self.on_edge == EdgeVertex::Twice;
+                ui.checkbox(
+                    &mut twice,
+                    lang.pick("vertex on an edge twice", "Eckpunkt auf der Kante zweimal"),
+                )
+                .on_hover_text(lang.pick(
+                    "The course's rule (what its exam expects): I is written in every \
+                     out → in and in → out case, also when it is the vertex S or E lying on \
+                     the edge, so that vertex appears twice in the output list. The clipped \
+                     polygon and its area are the same. Off: such a vertex is written once.",
+                    "Die Regel des Kurses (so erwartet es die Klausur): I wird in jedem Fall \
+                     außen → innen und innen → außen ausgegeben, auch wenn es der Eckpunkt S \
+                     oder E auf der Kante ist; dieser steht dann zweimal in der Ausgabeliste. \
+                     Das geclippte Polygon und seine Fläche bleiben gleich. Aus: ein solcher \
+                     Eckpunkt wird einmal ausgegeben.",
+                ));
+                self.on_edge = if twice {
+                    EdgeVertex::Twice
+                } else {
+                    EdgeVertex::Once
+                };
                 ui.add_space(12.0);
                 let presets = clip::polygon_presets();
                 let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
@@ -926,8 +952,28 @@ fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
     [at[0] + dx / len * d, at[1] + dy / len * d]
 }
 
-fn case_text(case: ShCase, on_edge: bool, lang: Lang) -> String {
-    let (name, out) = match case {
+fn case_text(pair: &ShPair<2>, lang: Lang) -> String {
+    let on_edge = pair.vertex_on_edge;
+    // By the course's rule the vertex on the edge is written once more, as I.
+    let twice = match pair.case {
+        ShCase::OutIn => pair.emitted.len() == 2,
+        _ => !pair.emitted.is_empty(),
+    };
+    let (name, out) = match pair.case {
+        ShCase::OutIn if on_edge && twice => (
+            lang.pick("out → in", "außen → innen"),
+            lang.pick(
+                "E on the edge: output I = E, then E (course)",
+                "E auf der Kante: I = E, dann E ausgeben (Kurs)",
+            ),
+        ),
+        ShCase::InOut if on_edge && twice => (
+            lang.pick("in → out", "innen → außen"),
+            lang.pick(
+                "S on the edge: output I = S again (course)",
+                "S auf der Kante: I = S noch einmal ausgeben (Kurs)",
+            ),
+        ),
         ShCase::InIn => (
             lang.pick("in → in", "innen → innen"),
             lang.pick("output E", "E ausgeben"),
@@ -1034,7 +1080,7 @@ fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                     lang.pick("pair", "Paar"),
                     pi + 1,
                     st.pairs.len(),
-                    case_text(pair.case, pair.vertex_on_edge, lang)
+                    case_text(pair, lang)
                 )
             })
         }),
@@ -1485,6 +1531,17 @@ impl SteppedPanel for ClipPolygonPanel {
     const ID: PanelId = PanelId::ClipPolygon;
     const SALT: &'static str = "clip-polygon";
 
+    fn task_rules(&self) -> Vec<super::practice::Rule> {
+        if self.on_edge != EdgeVertex::Twice {
+            return Vec::new();
+        }
+        vec![super::practice::Rule {
+            args: vec!["--on-edge".into(), "twice".into()],
+            en: "a vertex on a clip edge is written twice, as the course's loop writes it",
+            de: "ein Eckpunkt auf einer Clip-Kante wird zweimal ausgegeben, wie in der Schleife des Kurses",
+        }]
+    }
+
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         let Ok(i) =
             serde_json::from_value::<PolygonClipInput>(super::practice::numbers_as_text(input))
@@ -1492,6 +1549,7 @@ impl SteppedPanel for ClipPolygonPanel {
             return false;
         };
         self.subject = i.subject;
+        self.on_edge = i.on_edge;
         match i.clip {
             ClipRegion::Window(w) => {
                 self.kind = ClipKind::Window;

@@ -384,7 +384,7 @@ impl PhongPanel {
                     ui.end_row();
 
                     head(ui, lang.pick("Model", "Modell"));
-                    ui.horizontal(|ui| {
+                    ui.horizontal_wrapped(|ui| {
                         ui.radio_value(&mut self.input.model, Model::Phong, "Phong")
                             .on_hover_text("cos α = l̂·r̂_v");
                         ui.radio_value(&mut self.input.model, Model::BlinnPhong, "Blinn–Phong")
@@ -395,14 +395,36 @@ impl PhongPanel {
                             lang.pick("no highlight where n̂·l̂ ≤ 0", "kein Glanzlicht, wo n̂·l̂ ≤ 0"),
                         )
                         .on_hover_text(lang.pick(
-                            "I_s = 0 where the light is behind the surface (default)",
-                            "I_s = 0, wo das Licht hinter der Fläche liegt (Standard)",
+                            "I_s = 0 where the light is behind the surface (default). The \
+                             course's formula keeps the term: switch this off for the exam's \
+                             answer.",
+                            "I_s = 0, wo das Licht hinter der Fläche liegt (Standard). Die \
+                             Formel des Kurses behält den Term: für die Antwort der Klausur \
+                             ausschalten.",
+                        ));
+                        ui.checkbox(
+                            &mut self.input.spot_scales_ambient,
+                            lang.pick("spot scales I_a too", "Spot skaliert auch I_a"),
+                        )
+                        .on_hover_text(lang.pick(
+                            "The course's convention: a spot light's factor f scales the whole \
+                             light, the ambient term included. Off (default): f scales only the \
+                             diffuse and specular terms, as OpenGL does.",
+                            "Konvention des Kurses: der Faktor f eines Spots skaliert das ganze \
+                             Licht, auch den ambienten Term. Aus (Standard): f skaliert nur den \
+                             diffusen und den spiegelnden Term, wie OpenGL.",
                         ));
                         ui.add_space(10.0);
                         let presets = phong::presets();
                         let names: Vec<String> =
                             presets.iter().map(|(k, _)| text(k, lang)).collect();
-                        let current = presets.iter().position(|(_, p)| *p == self.input);
+                        // The spot convention is a setting, not part of a preset.
+                        let current = presets.iter().position(|(_, p)| {
+                            PhongInput {
+                                spot_scales_ambient: self.input.spot_scales_ambient,
+                                ..p.clone()
+                            } == self.input
+                        });
                         preset = presets_ui(ui, "phong", &names, current, lang)
                             .and_then(|i| presets.into_iter().nth(i))
                             .map(|(_, input)| input);
@@ -411,7 +433,11 @@ impl PhongPanel {
                 });
         });
         if let Some(p) = preset {
-            self.input = p;
+            let spot_scales_ambient = self.input.spot_scales_ambient;
+            self.input = PhongInput {
+                spot_scales_ambient,
+                ..p
+            };
             self.light_tab = 0;
             self.shell.pending_step = Some(0);
         } else if self.input != before {
@@ -1773,6 +1799,17 @@ impl SteppedPanel for PhongPanel {
             }
             Err(_) => false,
         }
+    }
+
+    fn task_rules(&self) -> Vec<super::practice::Rule> {
+        if self.input.drop_specular_when_unlit {
+            return Vec::new();
+        }
+        vec![super::practice::Rule {
+            args: vec!["--keep-unlit-specular".into()],
+            en: "the specular term is kept where n̂·l̂ ≤ 0, as the course's formula does",
+            de: "der spiegelnde Term bleibt auch bei n̂·l̂ ≤ 0, wie in der Formel des Kurses",
+        }]
     }
 
     fn input(&self, _lang: Lang) -> Result<<PhongAlgo as Algorithm>::Input, String> {

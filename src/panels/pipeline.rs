@@ -1783,7 +1783,7 @@ impl Panel for PipelinePanel {
         let lang = env.lang;
         let topic = cg_core::trainer::Topic::Vertex;
         if let Some(input) =
-            super::practice::frame_ui(ui, "pipeline", topic, lang, &mut self.practice)
+            super::practice::frame_ui(ui, "pipeline", topic, lang, &mut self.practice, &[])
         {
             self.load_task(&input, lang);
         }

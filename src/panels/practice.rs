@@ -64,9 +64,24 @@ pub struct Practice {
     /// The rows of the main table checked right from the top: the player may show the steps
     /// up to them.
     pub solved_rows: usize,
+    /// The panel's rules the task was set with (English, German).
+    pub rules: Vec<[String; 2]>,
     /// The trace cut to the solved rows, for the player and the pseudocode.
     #[serde(skip)]
     partial: Option<(usize, Arc<Trace>)>,
+}
+
+/// A setting of the panel that a new task is computed and checked with (the course's own
+/// procedure where it differs from the default): the `trace` arguments it adds and what it
+/// means, in both languages.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Rule {
+    /// The arguments appended to the task's `trace` command.
+    pub args: Vec<String>,
+    /// What the rule means, in English.
+    pub en: &'static str,
+    /// What the rule means, in German.
+    pub de: &'static str,
 }
 
 /// What the practice bar asks of its panel this frame.
@@ -165,9 +180,17 @@ impl Practice {
         !self.on || self.argv.is_empty() || self.solution_shown
     }
 
-    /// Draws a new task of `topic` from the typed seed.
-    pub fn new_task(&mut self, topic: Topic, lang: Lang) -> Request {
-        let task = trainer::task(topic, self.seed, self.difficulty);
+    /// Draws a new task of `topic` from the typed seed, computed with the panel's `rules`.
+    pub fn new_task(&mut self, topic: Topic, lang: Lang, rules: &[Rule]) -> Request {
+        let mut task = trainer::task(topic, self.seed, self.difficulty);
+        let mut notes = Vec::new();
+        for rule in rules {
+            // A rule the task already asks for (a flag of its own) is not added twice.
+            if !task.argv.windows(rule.args.len()).any(|w| w == rule.args) {
+                task.argv.extend(rule.args.iter().cloned());
+            }
+            notes.push([rule.en.to_string(), rule.de.to_string()]);
+        }
         self.error = None;
         match replay(&task.argv, lang) {
             Ok(trace) => {
@@ -197,6 +220,7 @@ impl Practice {
                     .collect();
                 let input = trace.input.clone();
                 self.argv = task.argv;
+                self.rules = notes;
                 self.task_seed = self.seed;
                 self.task_difficulty = self.difficulty;
                 self.trace = Some(Arc::new(trace));
@@ -222,11 +246,18 @@ impl Practice {
     /// The question of the current task.
     fn question(&self, topic: Topic, lang: Lang) -> String {
         let task = trainer::task(topic, self.task_seed, self.task_difficulty);
-        if task.argv == self.argv {
-            trainer::question_text(&task, lang)
-        } else {
-            self.argv.join(" ")
+        if !self.argv.starts_with(&task.argv) {
+            return self.argv.join(" ");
         }
+        let mut q = trainer::question_text(&task, lang);
+        for [en, de] in &self.rules {
+            q.push_str(&format!(
+                " {} {}.",
+                lang.pick("Rule:", "Regel:"),
+                lang.pick(en, de)
+            ));
+        }
+        q
     }
 
     /// Checks every filled cell, and finds the first one that is not right.
@@ -339,7 +370,13 @@ impl Practice {
     }
 
     /// The practice bar: the switch, and when practising the task's controls and question.
-    pub fn bar_ui(&mut self, ui: &mut egui::Ui, topic: Topic, lang: Lang) -> Request {
+    pub fn bar_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        topic: Topic,
+        lang: Lang,
+        rules: &[Rule],
+    ) -> Request {
         let mut request = Request::None;
         ui.horizontal_wrapped(|ui| {
             let explore = lang.pick("Explore", "Erkunden");
@@ -373,7 +410,7 @@ impl Practice {
                 .button(lang.pick("🎲 New task", "🎲 Neue Aufgabe"))
                 .clicked()
             {
-                request = self.new_task(topic, lang);
+                request = self.new_task(topic, lang, rules);
             }
             if !self.argv.is_empty() {
                 ui.separator();
@@ -568,12 +605,13 @@ pub fn frame_ui(
     topic: Topic,
     lang: Lang,
     practice: &mut Practice,
+    rules: &[Rule],
 ) -> Option<serde_json::Value> {
     practice.conform(topic, lang);
     let request = egui::Panel::top(format!("{salt}-practice"))
         .show(ui, |ui| {
             ui.add_space(3.0);
-            let r = practice.bar_ui(ui, topic, lang);
+            let r = practice.bar_ui(ui, topic, lang, rules);
             ui.add_space(2.0);
             r
         })

@@ -1666,6 +1666,17 @@ impl SteppedPanel for ScanlinePanel {
         true
     }
 
+    fn task_rules(&self) -> Vec<super::practice::Rule> {
+        if self.removal != Removal::AfterDrawing {
+            return Vec::new();
+        }
+        vec![super::practice::Rule {
+            args: vec!["--remove-after-drawing".into()],
+            en: "the edges with y_max = y are removed after drawing scanline y, as in the course's loop",
+            de: "die Kanten mit y_max = y werden nach dem Zeichnen der Scanline y entfernt, wie in der Schleife des Kurses",
+        }]
+    }
+
     fn input(&self, lang: Lang) -> Result<ScanlineInput, String> {
         if !self.closed {
             return Err(format!(

@@ -191,6 +191,10 @@ pub trait SteppedPanel {
         let _ = input;
         false
     }
+    /// The panel's settings in force that a new practice task is computed and checked with.
+    fn task_rules(&self) -> Vec<super::practice::Rule> {
+        Vec::new()
+    }
 
     /// Refreshes the run for the current input; the reason when there is nothing to run.
     fn refresh(&mut self, lang: Lang) -> Result<(), String> {
@@ -239,12 +243,14 @@ impl<P: SteppedPanel> Panel for P {
 /// asked for (a new input starts at step 0, a drag shows its own step).
 fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
     if let Some(topic) = super::practice::topic_of(P::ID) {
+        let rules = panel.task_rules();
         let load = super::practice::frame_ui(
             ui,
             P::SALT,
             topic,
             env.lang,
             &mut panel.shell_mut().practice,
+            &rules,
         );
         if let Some(input) = load
             && !panel.load_task(&input)

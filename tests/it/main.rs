@@ -14,6 +14,7 @@ mod cli_render;
 mod cli_robust;
 mod cli_scanline;
 mod common;
+mod lessons;
 mod samples;
 mod trainer;
 mod ui;

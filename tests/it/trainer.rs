@@ -602,3 +602,35 @@ fn sheets_in_markdown_and_latex() {
         );
     }
 }
+
+/// The panels' course rules (the settings a practice task is computed and checked with): a
+/// task with the rule's arguments replays, its solution scores 1, and over forty seeds the
+/// rule changes some task's table (it is not a no-op on the generated tasks).
+#[test]
+fn tasks_under_the_course_rules_replay_and_score_one() {
+    let rules: [(Topic, &[&str]); 3] = [
+        (Topic::ClipPolygon, &["--on-edge", "twice"]),
+        (Topic::Scanline, &["--remove-after-drawing"]),
+        (Topic::Phong, &["--keep-unlit-specular"]),
+    ];
+    for (topic, args) in rules {
+        let mut changed = 0;
+        for level in Difficulty::ALL {
+            for seed in 0..40u64 {
+                let plain = trainer::task(topic, seed, level);
+                let mut t = plain.clone();
+                if !t.argv.iter().any(|a| a == args[0]) {
+                    t.argv.extend(args.iter().map(|s| (*s).to_string()));
+                }
+                let trace = traced(&t);
+                let grids = solution_grids(&t, &trace);
+                let report = trainer::check_task(&t.id, topic, &trace, &grids, Lang::En);
+                assert!(report.correct, "{:?}: {report:?}", t.argv);
+                if trace.tables != traced(&plain).tables || trace.table != traced(&plain).table {
+                    changed += 1;
+                }
+            }
+        }
+        assert!(changed > 0, "{topic:?}: {args:?} never changes a task");
+    }
+}

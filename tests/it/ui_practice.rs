@@ -301,3 +301,31 @@ fn a_saved_task_of_the_wrong_shape_or_panel_is_refused_or_mended() {
             .is_some()
     );
 }
+
+#[test]
+fn a_task_is_set_and_checked_with_the_panels_course_rule() {
+    let mut a = app(Lang::En, PanelId::ClipPolygon);
+    a.panels.clip_polygon.on_edge = cg_core::clip::EdgeVertex::Twice;
+    let mut h = harness(a);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
+    h.run_steps(3);
+    let p = &h.state().panels.clip_polygon.shell.practice;
+    let n = p.argv.len();
+    assert_eq!(
+        p.argv[n - 2..],
+        ["--on-edge".to_string(), "twice".to_string()]
+    );
+    // The panel keeps the rule for the task, and the question names it.
+    assert_eq!(
+        h.state().panels.clip_polygon.on_edge,
+        cg_core::clip::EdgeVertex::Twice
+    );
+    assert!(
+        h.query_by_label_contains("Rule: a vertex on a clip edge is written twice")
+            .is_some()
+    );
+}

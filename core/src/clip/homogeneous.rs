@@ -472,7 +472,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
         Primitive::Triangle(tri) => {
             let pl: Vec<(Linear<4>, Option<(usize, Rational)>)> =
                 planes().into_iter().map(|l| (l, None)).collect();
-            stages = sutherland_hodgman(tri.as_slice(), &pl)?;
+            stages = sutherland_hodgman(tri.as_slice(), &pl, super::polygon::EdgeVertex::Once)?;
             let labels: Vec<String> = Edge::CLIP_SPACE
                 .iter()
                 .map(|e| e.symbol().to_string())

@@ -523,6 +523,16 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "{edge}: S = {s} (wec {ws}) innen, E = {e} (wec {we}) außen: α = {ws}/({ws} − ({we})) = {alpha}, I = {i}; I ausgeben.",
     ),
     e(
+        "clip.sh.msg.out_in_on_edge_twice",
+        "{edge}: S = {s} (wec {ws}) out, E = {e} (wec 0) lies on the edge, so I = E: by the course's rule output I and then E, the same point twice.",
+        "{edge}: S = {s} (wec {ws}) außen, E = {e} (wec 0) liegt auf der Kante, also I = E: nach der Regel des Kurses I und dann E ausgeben, denselben Punkt zweimal.",
+    ),
+    e(
+        "clip.sh.msg.in_out_on_edge_twice",
+        "{edge}: S = {s} (wec 0) lies on the edge, E = {e} (wec {we}) out: I = S; by the course's rule output I, although S is already in the output list.",
+        "{edge}: S = {s} (wec 0) liegt auf der Kante, E = {e} (wec {we}) außen: I = S; nach der Regel des Kurses I ausgeben, obwohl S schon in der Ausgabeliste steht.",
+    ),
+    e(
         "clip.sh.msg.in_out_on_edge",
         "{edge}: S = {s} (wec 0) lies on the edge, E = {e} (wec {we}) out: I = S is already in the output list; output nothing.",
         "{edge}: S = {s} (wec 0) liegt auf der Kante, E = {e} (wec {we}) außen: I = S steht schon in der Ausgabeliste; nichts ausgeben.",

@@ -40,8 +40,9 @@ pub use line::{
 };
 pub(crate) use messages::MESSAGES;
 pub use polygon::{
-    ClipEdge, ClipRegion, Orientation, PolygonClip, PolygonClipInput, PolygonFrame, ShCase, ShEmit,
-    ShPair, ShStage, clip_polygon, even_odd_area, polygon_presets, self_intersection,
+    ClipEdge, ClipRegion, EdgeVertex, Orientation, PolygonClip, PolygonClipInput, PolygonFrame,
+    ShCase, ShEmit, ShPair, ShStage, clip_polygon, even_odd_area, polygon_presets,
+    self_intersection,
 };
 
 use crate::i18n::Message;

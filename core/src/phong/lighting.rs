@@ -121,7 +121,11 @@ pub fn lighting(
     settings: Settings,
 ) -> Components {
     let cos_t = cos_theta(n_hat, l_hat);
-    let ambient = material.ambient.rgb() * light.ambient.rgb();
+    let ambient = if settings.spot_scales_ambient {
+        spot_factor * (material.ambient.rgb() * light.ambient.rgb())
+    } else {
+        material.ambient.rgb() * light.ambient.rgb()
+    };
     let diffuse = spot_factor * cos_t.max(0.0) * (material.diffuse.rgb() * light.diffuse.rgb());
     let specular = if settings.drop_specular_when_unlit && cos_t <= 0.0 {
         DVec3::ZERO

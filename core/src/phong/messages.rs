@@ -277,6 +277,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Lichtquelle {j}: I_d = max(cos Θ, 0) · k_d * L_d = {max} · {kd} * {ld} = {max} · {kdld} = {id}.",
     ),
     e(
+        "phong.msg.ambient_spot",
+        "Light {j}: the spot scales the whole light (the course's convention): I_a = f · k_a * L_a = {f} · {ka} * {la} = {f} · {kala} = {ia}.",
+        "Lichtquelle {j}: der Spot skaliert das ganze Licht (Konvention des Kurses): I_a = f · k_a * L_a = {f} · {ka} * {la} = {f} · {kala} = {ia}.",
+    ),
+    e(
         "phong.msg.diffuse_spot",
         "Light {j}: I_d = f · max(cos Θ, 0) · k_d * L_d = {f} · {max} · {kd} * {ld} = {f} · {max} · {kdld} = {id}.",
         "Lichtquelle {j}: I_d = f · max(cos Θ, 0) · k_d * L_d = {f} · {max} · {kd} * {ld} = {f} · {max} · {kdld} = {id}.",

@@ -167,6 +167,9 @@ pub struct Settings {
     pub model: Model,
     /// Drop the specular term where `n̂·l̂ ≤ 0` (default on).
     pub drop_specular_when_unlit: bool,
+    /// A spot factor scales the whole light, the ambient term included (the course's
+    /// convention); default off: only the diffuse and specular terms.
+    pub spot_scales_ambient: bool,
 }
 
 impl Default for Settings {
@@ -174,6 +177,7 @@ impl Default for Settings {
         Self {
             model: Model::Phong,
             drop_specular_when_unlit: true,
+            spot_scales_ambient: false,
         }
     }
 }
@@ -201,6 +205,9 @@ pub struct PhongInput {
     /// Drop the specular term where `n̂·l̂ ≤ 0`.
     #[serde(default = "yes")]
     pub drop_specular_when_unlit: bool,
+    /// A spot factor scales the ambient term too (the course's convention).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub spot_scales_ambient: bool,
 }
 
 impl PhongInput {
@@ -209,6 +216,7 @@ impl PhongInput {
         Settings {
             model: self.model,
             drop_specular_when_unlit: self.drop_specular_when_unlit,
+            spot_scales_ambient: self.spot_scales_ambient,
         }
     }
 }
@@ -224,6 +232,7 @@ impl Default for PhongInput {
             lights: vec![Light::white_point(DVec3::new(3.0, 0.0, 4.0))],
             model: Model::Phong,
             drop_specular_when_unlit: true,
+            spot_scales_ambient: false,
         }
     }
 }

@@ -581,3 +581,46 @@ fn every_key_is_in_the_catalogue() {
         }
     }
 }
+
+/// The course's spot convention scales the whole light: the lesson's spot preset worked by
+/// hand (f = 0.8² = 0.64, k_a L_a = 0.1, k_d L_d cos Θ = 0.5 · 0.8, k_s L_s cos² α = 0.4 · 0.64)
+/// gives 0.64 · (0.1 + 0.4 + 0.256) = 0.48384 instead of 0.1 + 0.64 · 0.656 = 0.51984, and
+/// outside the cone 0 instead of the ambient 0.1. Lights that are no spots are not touched.
+#[test]
+fn the_course_spot_scales_the_ambient_term_too() {
+    let course = |mut i: PhongInput| {
+        i.spot_scales_ambient = true;
+        i
+    };
+    close3(run(&preset("phong.preset.spot")).total, [0.51984; 3]);
+    let r = run(&course(preset("phong.preset.spot")));
+    close3(r.total, [0.48384; 3]);
+    assert!(
+        r.trace
+            .steps
+            .iter()
+            .any(|s| s.message.key == "phong.msg.ambient_spot")
+    );
+    close3(run(&preset("phong.preset.spot_outside")).total, [0.1; 3]);
+    close3(
+        run(&course(preset("phong.preset.spot_outside"))).total,
+        [0.0; 3],
+    );
+    let grey = preset("phong.preset.exam_grey");
+    close3(run(&course(grey.clone())).total, [0.59216; 3]);
+    // The renderer's lighting agrees with the trace.
+    let i = course(preset("phong.preset.spot"));
+    let shaded = shade(
+        i.point,
+        i.normal,
+        i.viewer,
+        &i.material,
+        &i.lights,
+        i.settings(),
+    )
+    .unwrap();
+    close3(
+        shaded.ambient + shaded.diffuse + shaded.specular,
+        [0.48384; 3],
+    );
+}

@@ -570,17 +570,40 @@ pub fn phong(input: &PhongInput) -> Result<Phong, PhongError> {
         // The three products.
         let ka = mat.ambient.rgb();
         let la = light.ambient.rgb();
-        let ia = ka * la;
-        sheet.step(
-            line::AMBIENT,
-            Some(j),
-            Message::new("phong.msg.ambient")
-                .arg("j", j)
-                .arg("ka", sheet.cv(ka))
-                .arg("la", sheet.cv(la))
-                .arg("ia", sheet.cv(ia)),
-            vec![("I_a", "k_a * L_a", sheet.cv(ia))],
-        );
+        if settings.spot_scales_ambient && geo.spot.is_some() {
+            // The course's convention: the spot factor scales the whole light.
+            let kala = ka * la;
+            let ia = factor * kala;
+            sheet.step(
+                line::AMBIENT,
+                Some(j),
+                Message::new("phong.msg.ambient_spot")
+                    .arg("j", j)
+                    .arg("f", factor)
+                    .arg("ka", sheet.cv(ka))
+                    .arg("la", sheet.cv(la))
+                    .arg("kala", sheet.cv(kala))
+                    .arg("ia", sheet.cv(ia)),
+                vec![("I_a", "f · k_a * L_a", sheet.cv(ia))],
+            );
+        } else {
+            let ia = ka * la;
+            sheet.step(
+                line::AMBIENT,
+                Some(j),
+                Message::new("phong.msg.ambient")
+                    .arg("j", j)
+                    .arg("ka", sheet.cv(ka))
+                    .arg("la", sheet.cv(la))
+                    .arg("ia", sheet.cv(ia)),
+                vec![("I_a", "k_a * L_a", sheet.cv(ia))],
+            );
+        }
+        let ia = if settings.spot_scales_ambient {
+            factor * (ka * la)
+        } else {
+            ka * la
+        };
         let kd = mat.diffuse.rgb();
         let ld = light.diffuse.rgb();
         let kdld = kd * ld;

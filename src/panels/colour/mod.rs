@@ -1145,7 +1145,7 @@ impl Panel for ColourPanel {
     fn ui(&mut self, ui: &mut egui::Ui, env: Env) {
         let topic = cg_core::trainer::Topic::Color;
         if let Some(input) =
-            super::practice::frame_ui(ui, "colour", topic, env.lang, &mut self.practice)
+            super::practice::frame_ui(ui, "colour", topic, env.lang, &mut self.practice, &[])
         {
             self.load_task(&input, env.lang);
         }

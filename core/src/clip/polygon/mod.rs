@@ -33,6 +33,28 @@ pub enum ClipRegion {
     Convex(Vec<Point>),
 }
 
+/// How Sutherland–Hodgman writes an intersection that coincides with a vertex on the clip
+/// edge (`wec = 0`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EdgeVertex {
+    /// Once: for out → in with `wec(E) = 0` only E, for in → out with `wec(S) = 0` nothing
+    /// (S is already in the list). The default.
+    #[default]
+    Once,
+    /// As the course writes the loop: I in every out → in and in → out case, also when it
+    /// is S or E, so that such a vertex appears twice in the output list. The clipped
+    /// polygon (repeats removed) and its area are the same.
+    Twice,
+}
+
+impl EdgeVertex {
+    /// Whether this is the default (left out of the trace's input).
+    pub fn is_once(&self) -> bool {
+        *self == EdgeVertex::Once
+    }
+}
+
 /// The input of one polygon clipping run.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 pub struct PolygonClipInput {
@@ -40,6 +62,9 @@ pub struct PolygonClipInput {
     pub subject: Vec<Point>,
     /// The window or convex clip polygon.
     pub clip: ClipRegion,
+    /// How a vertex on a clip edge is written.
+    #[serde(default, skip_serializing_if = "EdgeVertex::is_once")]
+    pub on_edge: EdgeVertex,
 }
 
 impl Default for PolygonClipInput {
@@ -49,6 +74,7 @@ impl Default for PolygonClipInput {
         Self {
             subject: vec![[q("-0.5"), q("-0.5")], [q("2"), q("0")], [q("0"), q("2")]],
             clip: ClipRegion::Window(Window::NDC.rect()),
+            on_edge: EdgeVertex::Once,
         }
     }
 }
@@ -216,6 +242,7 @@ pub(crate) fn sh_stage<const D: usize>(
     edge: usize,
     wec: &Linear<D>,
     snap: Option<&(usize, Rational)>,
+    on_edge: EdgeVertex,
 ) -> Result<ShStage<D>, ClipError> {
     let n = input.len();
     let mut pairs = Vec::with_capacity(n);
@@ -255,18 +282,19 @@ pub(crate) fn sh_stage<const D: usize>(
                 }
                 pair.alpha = Some(a);
                 pair.intersection = Some(i_pt.clone());
+                let twice = on_edge == EdgeVertex::Twice;
                 if case == ShCase::OutIn {
-                    if we == zero {
-                        pair.vertex_on_edge = true;
-                    } else {
+                    pair.vertex_on_edge = we == zero;
+                    if !pair.vertex_on_edge || twice {
                         pair.emitted.push((ShEmit::I, i_pt));
                     }
                     pair.emitted.push((ShEmit::E, e.clone()));
-                } else if ws == zero {
-                    // I = S, which is already in the output list.
-                    pair.vertex_on_edge = true;
                 } else {
-                    pair.emitted.push((ShEmit::I, i_pt));
+                    // With wec(S) = 0, I = S is already in the output list.
+                    pair.vertex_on_edge = ws == zero;
+                    if !pair.vertex_on_edge || twice {
+                        pair.emitted.push((ShEmit::I, i_pt));
+                    }
                 }
             }
         }
@@ -285,11 +313,12 @@ pub(crate) fn sh_stage<const D: usize>(
 pub(crate) fn sutherland_hodgman<const D: usize>(
     subject: &[[Rational; D]],
     planes: &[(Linear<D>, Option<(usize, Rational)>)],
+    on_edge: EdgeVertex,
 ) -> Result<Vec<ShStage<D>>, ClipError> {
     let mut list = subject.to_vec();
     let mut stages = Vec::with_capacity(planes.len());
     for (i, (lin, snap)) in planes.iter().enumerate() {
-        let stage = sh_stage(&list, i, lin, snap.as_ref())?;
+        let stage = sh_stage(&list, i, lin, snap.as_ref(), on_edge)?;
         list.clone_from(&stage.output);
         stages.push(stage);
         if list.is_empty() {
@@ -406,8 +435,14 @@ pub(crate) fn trace_stages<const D: usize>(
             let (line, key) = match (pair.case, pair.vertex_on_edge) {
                 (ShCase::InIn, _) => (l.in_in, "clip.sh.msg.in_in"),
                 (ShCase::OutIn, false) => (l.out_in, "clip.sh.msg.out_in"),
+                (ShCase::OutIn, true) if pair.emitted.len() == 2 => {
+                    (l.out_in, "clip.sh.msg.out_in_on_edge_twice")
+                }
                 (ShCase::OutIn, true) => (l.out_in, "clip.sh.msg.out_in_on_edge"),
                 (ShCase::InOut, false) => (l.in_out, "clip.sh.msg.in_out"),
+                (ShCase::InOut, true) if !pair.emitted.is_empty() => {
+                    (l.in_out, "clip.sh.msg.in_out_on_edge_twice")
+                }
                 (ShCase::InOut, true) => (l.in_out, "clip.sh.msg.in_out_on_edge"),
                 (ShCase::OutOut, _) => (l.out_out, "clip.sh.msg.out_out"),
             };
@@ -733,7 +768,7 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             (edges, None, Some(o), Some(a2))
         }
     };
-    let input_json = serde_json::json!({
+    let mut input_json = serde_json::json!({
         "subject": input.subject.iter().map(|p| p.each_ref().map(Rational::to_f64)).collect::<Vec<_>>(),
         "clip": match &input.clip {
             ClipRegion::Window(r) => serde_json::json!({"window": r.each_ref().map(Rational::to_f64)}),
@@ -742,6 +777,9 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             }),
         },
     });
+    if !input.on_edge.is_once() {
+        input_json["on_edge"] = serde_json::json!(input.on_edge);
+    }
     let mut trace = Trace::new(
         "clip-polygon",
         "clip.poly.title",
@@ -817,7 +855,7 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             e.linear().map(|l| (l, snap))
         })
         .collect::<Result<_, _>>()?;
-    let stages = sutherland_hodgman(&input.subject, &planes)?;
+    let stages = sutherland_hodgman(&input.subject, &planes, input.on_edge)?;
     let labels: Vec<String> = edges.iter().map(|e| e.label.clone()).collect();
     let formulas: Vec<String> = edges.iter().map(|e| e.formula.clone()).collect();
     trace_stages(
@@ -939,7 +977,11 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
 pub fn polygon_presets() -> Vec<(&'static str, PolygonClipInput)> {
     let p = |x: &str, y: &str| [q(x), q(y)];
     let ndc = || ClipRegion::Window(Window::NDC.rect());
-    let mk = |subject: Vec<Point>, clip: ClipRegion| PolygonClipInput { subject, clip };
+    let mk = |subject: Vec<Point>, clip: ClipRegion| PolygonClipInput {
+        subject,
+        clip,
+        on_edge: EdgeVertex::Once,
+    };
     let hexagon = vec![
         p("1", "0"),
         p("0.5", "1"),

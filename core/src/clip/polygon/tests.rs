@@ -6,7 +6,12 @@ fn p(x: &str, y: &str) -> Point {
 }
 
 fn run(subject: Vec<Point>, clip: ClipRegion) -> PolygonClip {
-    clip_polygon(&PolygonClipInput { subject, clip }).unwrap()
+    clip_polygon(&PolygonClipInput {
+        subject,
+        clip,
+        on_edge: Default::default(),
+    })
+    .unwrap()
 }
 
 fn ndc() -> ClipRegion {
@@ -225,7 +230,7 @@ fn inward_normals_lose_everything() {
             (e.linear().unwrap(), None)
         })
         .collect();
-    let stages = sutherland_hodgman(&square, &wrong).unwrap();
+    let stages = sutherland_hodgman(&square, &wrong, EdgeVertex::Once).unwrap();
     let last = dedup_ring(&stages.last().unwrap().output);
     let area = if last.len() < 3 {
         Rational::ZERO
@@ -242,6 +247,7 @@ fn bad_clip_polygons_are_refused() {
         clip_polygon(&PolygonClipInput {
             subject: subject.clone(),
             clip: ClipRegion::Convex(clip),
+            on_edge: EdgeVertex::Once,
         })
         .unwrap_err()
         .to_string()
@@ -280,6 +286,7 @@ fn bad_clip_polygons_are_refused() {
     let e = clip_polygon(&PolygonClipInput {
         subject: vec![p("0", "0"), p("1", "0")],
         clip: ndc(),
+        on_edge: EdgeVertex::Once,
     })
     .unwrap_err();
     assert_eq!(
@@ -402,4 +409,47 @@ fn presets_run() {
     assert!(areas["clip.preset.poly.convex_ccw"] > Rational::ZERO);
     assert_eq!(areas["clip.preset.poly.covers"], q("4"));
     assert_eq!(areas["clip.preset.poly.outside"], Rational::ZERO);
+}
+
+/// The lesson's worked example by the course's rule: at T the pair I2 → C is in → out with
+/// I2 on the edge, and the course writes I = I2 once more (five entries instead of four);
+/// the polygon and its area 1.8 stay. The points are worked by hand: I1 = (1, −0.2) on AB,
+/// I2 = (1, 1) on BC, I3 = (−0.2, 1) on CA.
+#[test]
+fn the_course_rule_writes_a_vertex_on_the_edge_twice() {
+    let once = clip_polygon(&PolygonClipInput::default()).unwrap();
+    let twice = clip_polygon(&PolygonClipInput {
+        on_edge: EdgeVertex::Twice,
+        ..PolygonClipInput::default()
+    })
+    .unwrap();
+    let (a, i1, i2, i3) = (
+        p("-0.5", "-0.5"),
+        p("1", "-0.2"),
+        p("1", "1"),
+        p("-0.2", "1"),
+    );
+    assert_eq!(
+        once.stages[3].output,
+        vec![i3.clone(), a.clone(), i1.clone(), i2.clone()]
+    );
+    assert_eq!(twice.stages[3].output, vec![i3, a, i1, i2.clone(), i2]);
+    // The stages before T have no vertex on an edge: the same lists.
+    for s in 0..3 {
+        assert_eq!(once.stages[s].output, twice.stages[s].output);
+    }
+    assert_eq!(once.polygon, twice.polygon);
+    assert_eq!(twice.area, q("1.8"));
+    assert_eq!(once.area, twice.area);
+    // The step says why, in the course's words.
+    assert!(
+        twice
+            .trace
+            .steps
+            .iter()
+            .any(|s| s.message.key == "clip.sh.msg.in_out_on_edge_twice")
+    );
+    // The default leaves the setting out of the trace's input.
+    assert!(once.trace.input.get("on_edge").is_none());
+    assert_eq!(twice.trace.input["on_edge"], "twice");
 }

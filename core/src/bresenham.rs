@@ -603,17 +603,17 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("bresenham.table", "Trace table", "Tabelle"),
     e(
         "bresenham.preset.exam",
-        "Exam line (1,1) → (11,5)",
-        "Klausurlinie (1,1) → (11,5)",
+        "Exam line (1, 1) → (11, 5)",
+        "Klausurlinie (1, 1) → (11, 5)",
     ),
     e(
         "bresenham.preset.gentle",
-        "Gentle slope (0,0) → (8,3)",
-        "Flache Steigung (0,0) → (8,3)",
+        "Gentle slope (0, 0) → (8, 3)",
+        "Flache Steigung (0, 0) → (8, 3)",
     ),
     e(
         "bresenham.preset.ties",
-        "Slope ½ with ties (0,0) → (6,3)",
+        "Slope ½ with ties (0, 0) → (6, 3)",
         "Steigung ½ mit Grenzfall (0, 0) → (6, 3)",
     ),
     e("bresenham.preset.horizontal", "Horizontal", "Waagerecht"),
@@ -636,8 +636,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "bresenham.preset.reversed",
-        "Reversed direction (11,5) → (1,1)",
-        "Umgekehrte Richtung (11,5) → (1,1)",
+        "Reversed direction (11, 5) → (1, 1)",
+        "Umgekehrte Richtung (11, 5) → (1, 1)",
     ),
     e(
         "bresenham.preset.steep_negative",

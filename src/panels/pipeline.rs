@@ -709,7 +709,8 @@ impl PipelinePanel {
             .response
             .labelled_by(l.id);
         if self.input.scene == "teapot" {
-            let l = ui.label("n");
+            // Not "n": that is the near plane's distance in the projection's row.
+            let l = ui.label(lang.pick("grid", "Raster"));
             ui.add(
                 egui::DragValue::new(&mut self.input.teapot_subdivisions)
                     .range(1..=32)

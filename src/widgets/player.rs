@@ -125,27 +125,31 @@ impl Player {
                 self.apply(c, len);
             }
             ui.add_space(8.0);
-            ui.label(format!(
+            // Each slider has its label on its left: the step it shows, then the speed.
+            let step_label = ui.label(format!(
                 "{} {} / {}",
                 lang.pick("Step", "Schritt"),
                 self.step + 1,
                 len.max(1)
             ));
             let mut s = self.step;
-            let slider = egui::Slider::new(&mut s, 0..=last)
-                .show_value(false)
-                .text(lang.pick("scrub", "Position"));
-            if ui.add_enabled(len > 1, slider).changed() {
+            let slider = egui::Slider::new(&mut s, 0..=last).show_value(false);
+            let scrub = ui
+                .add_enabled(len > 1, slider)
+                .labelled_by(step_label.id)
+                .on_hover_text(lang.pick("drag to any step", "zu einem beliebigen Schritt ziehen"));
+            if scrub.changed() {
                 self.step = s;
                 self.playing = false;
             }
-            ui.add_space(8.0);
+            ui.separator();
+            let speed_label = ui.label(lang.pick("Speed", "Tempo"));
             ui.add(
                 egui::Slider::new(&mut self.speed, 0.5..=20.0)
                     .logarithmic(true)
-                    .suffix(lang.pick(" steps/s", " Schritte/s"))
-                    .text(lang.pick("speed", "Tempo")),
-            );
+                    .suffix(lang.pick(" steps/s", " Schritte/s")),
+            )
+            .labelled_by(speed_label.id);
         });
     }
 }

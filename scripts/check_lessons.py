@@ -913,7 +913,12 @@ def check_form():
             if line.startswith("```"):
                 fenced = not fenced
                 continue
-            is_code = fenced or (line.startswith("    ") and not line.lstrip().startswith(("-", "|"))
+            # An indented line is code unless it is a list item ("- ", "* ", "1. ") or a table
+            # row; "--flag" continuations and "|n| = ..." formulas are code.
+            stripped = line.strip()
+            list_or_table = re.match(r"(- |\* |\d+\. )", stripped) or (
+                stripped.startswith("|") and stripped.endswith("|"))
+            is_code = fenced or (line.startswith("    ") and not list_or_table
                                  and (n < 2 or lines[n - 2].strip() == "" or lines[n - 2].startswith("    ")))
             if is_code and len(line) > CODE_MAX:
                 FAILURES.append(f"form: {where}: code line of {len(line)} characters (max {CODE_MAX})")

@@ -251,11 +251,8 @@ impl Practice {
         }
         let mut q = trainer::question_text(&task, lang);
         for [en, de] in &self.rules {
-            q.push_str(&format!(
-                " {} {}.",
-                lang.pick("Rule:", "Regel:"),
-                lang.pick(en, de)
-            ));
+            let rule = lang.pick("Rule:", "Regel:");
+            q = format!("{q} {rule} {}.", lang.pick(en, de));
         }
         q
     }
@@ -535,7 +532,7 @@ impl Practice {
                                     let id =
                                         egui::Id::unique(("practice-cell", topic.name(), t, r, c));
                                     let label = format!(
-                                        "{} {}, {}",
+                                        "{}, {} {}",
                                         cg_core::i18n::text(&table.columns[c].label, lang),
                                         lang.pick("row", "Zeile"),
                                         r + 1
@@ -547,9 +544,13 @@ impl Practice {
                                             .count();
                                     let width =
                                         (chars.max(4) as f32 * 8.0 + 12.0).clamp(48.0, 240.0);
+                                    // `min_size`, not only `desired_width`: a grid cell
+                                    // offers the column's width of the last frame, so a
+                                    // desired width alone never widens the column.
                                     let mut edit = egui::TextEdit::singleline(cell)
                                         .id(id)
                                         .desired_width(width)
+                                        .min_size(egui::vec2(width, 0.0))
                                         .hint_text(if *role == CellRole::Working {
                                             "…"
                                         } else {

@@ -75,21 +75,31 @@ fn code_blocks(md: &'static str) -> Vec<(usize, f64, String)> {
         .collect()
 }
 
-/// The code blocks of `md` that the pane wraps: taller than their lines.
+/// The code lines of `md` that the pane wraps. A block taller than its lines is a suspect
+/// (a line of symbols from a fallback font is a little taller too); its lines are then laid
+/// out one by one, and a line that takes two rows on its own wraps.
 fn wrapped_code(md: &'static str) -> Vec<String> {
     let one = code_blocks("```\nx\n```\n");
     let two = code_blocks("```\nx\ny\n```\n");
     let (h1, h2) = (one[0].1, two[0].1);
     let row = h2 - h1;
     assert!(row > 5.0, "a code row is {row} px high");
-    code_blocks(md)
-        .into_iter()
-        .filter(|(lines, height, _)| *height > h1 + (*lines as f64 - 1.0) * row + row * 0.5)
-        .map(|(lines, height, text)| {
-            let longest = text.lines().max_by_key(|l| l.chars().count()).unwrap_or("");
-            format!("{lines} lines in {height:.0} px, the longest: {longest}")
-        })
-        .collect()
+    let mut wrapping = Vec::new();
+    for (lines, height, text) in code_blocks(md) {
+        if height <= h1 + (lines as f64 - 1.0) * row + row * 0.5 {
+            continue;
+        }
+        for l in text.lines() {
+            let alone: &'static str = Box::leak(format!("```\n{l}\n```\n").into_boxed_str());
+            if code_blocks(alone)
+                .first()
+                .is_some_and(|b| b.1 > h1 + row * 0.5)
+            {
+                wrapping.push(format!("{l:?} ({} characters)", l.chars().count()));
+            }
+        }
+    }
+    wrapping
 }
 
 #[test]
@@ -135,10 +145,13 @@ fn a_wide_table_or_code_line_is_caught() {
 }
 
 #[test]
-fn two_lessons_as_they_open() {
-    for (name, lang) in [("clipping-polygons", Lang::En), ("pipeline", Lang::De)] {
-        let md = lesson(name, lang).expect("the lesson exists");
-        let mut h = pane(md, 900.0, true);
-        h.snapshot(&format!("lesson_{name}_{}", lang.code()));
-    }
+fn the_polygon_clipping_lesson_as_it_opens() {
+    let md = lesson("clipping-polygons", Lang::En).expect("the lesson exists");
+    pane(md, 900.0, true).snapshot("lesson_clipping-polygons_en");
+}
+
+#[test]
+fn the_pipeline_lesson_as_it_opens_in_german() {
+    let md = lesson("pipeline", Lang::De).expect("the lesson exists");
+    pane(md, 900.0, true).snapshot("lesson_pipeline_de");
 }

@@ -329,3 +329,31 @@ fn a_task_is_set_and_checked_with_the_panels_course_rule() {
             .is_some()
     );
 }
+
+#[test]
+fn tab_and_enter_move_to_the_next_cell() {
+    let mut h = harness(app(Lang::En, PanelId::Pipeline));
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
+        .click();
+    h.run_steps(3);
+    // The first asked cells: row 2 (WC), columns x, y, z (row 1, MC, is given). Text goes to
+    // the focused widget, wherever Tab and Enter moved the focus.
+    h.get_by_label("x, row 2").click();
+    h.run_steps(2);
+    let typed = |h: &mut egui_kittest::Harness<'_, WorkbenchApp>, s: &str| {
+        h.event(egui::Event::Text(s.into()));
+        h.run_steps(1);
+    };
+    typed(&mut h, "-4");
+    h.key_press(egui::Key::Tab);
+    h.run_steps(2);
+    typed(&mut h, "-2");
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+    typed(&mut h, "1");
+    let p = &h.state().panels.pipeline.practice;
+    assert_eq!(p.answers[0][1][1..4], ["-4", "-2", "1"]);
+}

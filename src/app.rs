@@ -483,10 +483,14 @@ impl WorkbenchApp {
         }
         let mut open = self.export.open;
         let mut result: Option<(String, bool)> = None;
+        // Below the Export button at the top right, not over the navigation.
+        let screen = ctx.content_rect();
         egui::Window::new(lang.pick("Export", "Exportieren"))
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(egui::pos2(screen.right() - 120.0, screen.top() + 34.0))
             .show(ctx, |ui| {
                 ui.label(lang.pick("Trace format", "Format der Tabelle"));
                 ui.horizontal(|ui| {
@@ -496,7 +500,10 @@ impl WorkbenchApp {
                 });
                 ui.horizontal(|ui| {
                     let l = ui.label(lang.pick("File", "Datei"));
-                    ui.add(egui::TextEdit::singleline(&mut self.export.path).desired_width(360.0))
+                    // Wide enough for the whole path.
+                    let chars = self.export.path.chars().count() as f32;
+                    let width = (chars * 7.5 + 16.0).clamp(360.0, 760.0);
+                    ui.add(egui::TextEdit::singleline(&mut self.export.path).desired_width(width))
                         .labelled_by(l.id);
                 });
                 ui.horizontal(|ui| {
@@ -558,13 +565,17 @@ impl WorkbenchApp {
     fn shortcuts_ui(&mut self, ctx: &egui::Context) {
         let lang = self.settings.lang;
         let mut open = self.show_shortcuts;
+        // Beside the navigation, under the Help menu, not over it.
+        let screen = ctx.content_rect();
         egui::Window::new(lang.pick("Keyboard shortcuts", "Tastenkürzel"))
             .open(&mut open)
+            .default_pos(egui::pos2(screen.left() + 220.0, screen.top() + 34.0))
             .show(ctx, |ui| {
                 egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
                     for c in Command::ALL {
                         if let Some(sc) = c.shortcut() {
-                            ui.label(egui::RichText::new(ctx.format_shortcut(&sc)).monospace());
+                            let keys = crate::commands::shortcut_text(ctx, &sc, lang);
+                            ui.label(egui::RichText::new(keys).monospace());
                             ui.label(c.label(lang));
                             ui.end_row();
                         }

@@ -107,11 +107,62 @@ pub fn pressed(ctx: &egui::Context) -> Vec<Command> {
     out
 }
 
+/// A shortcut as the keyboard of the language labels it (German keyboards: Strg, Umschalt,
+/// Pos1, Ende, Leertaste, Links, Rechts).
+pub fn shortcut_text(ctx: &egui::Context, shortcut: &KeyboardShortcut, lang: Lang) -> String {
+    let text = ctx.format_shortcut(shortcut);
+    if lang == Lang::En {
+        return text;
+    }
+    text.split('+')
+        .map(|part| match part {
+            "Ctrl" => "Strg",
+            "Shift" => "Umschalt",
+            "Home" => "Pos1",
+            "End" => "Ende",
+            "Space" => "Leertaste",
+            "Left" => "Links",
+            "Right" => "Rechts",
+            "Up" => "Hoch",
+            "Down" => "Runter",
+            "Escape" => "Esc",
+            other => other,
+        })
+        .collect::<Vec<_>>()
+        .join("+")
+}
+
 /// A menu button for `command` with its shortcut shown beside it.
 pub fn menu_button(ui: &mut egui::Ui, command: Command, lang: Lang) -> bool {
     let mut button = egui::Button::new(command.label(lang));
     if let Some(sc) = command.shortcut() {
-        button = button.shortcut_text(ui.ctx().format_shortcut(&sc));
+        button = button.shortcut_text(shortcut_text(ui.ctx(), &sc, lang));
     }
     ui.add(button).clicked()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn german_shortcuts_name_the_german_keys() {
+        let ctx = egui::Context::default();
+        let text = |c: Command, lang| c.shortcut().map(|s| shortcut_text(&ctx, &s, lang));
+        assert_eq!(text(Command::First, Lang::En).as_deref(), Some("Home"));
+        assert_eq!(text(Command::First, Lang::De).as_deref(), Some("Pos1"));
+        assert_eq!(text(Command::Last, Lang::De).as_deref(), Some("Ende"));
+        assert_eq!(
+            text(Command::PlayPause, Lang::De).as_deref(),
+            Some("Leertaste")
+        );
+        // Every shortcut reads in German without an English key name left.
+        for c in Command::ALL {
+            if let Some(t) = text(c, Lang::De) {
+                for english in ["Ctrl", "Shift", "Home", "End", "Space"] {
+                    assert!(!t.split('+').any(|p| p == english), "{c:?}: {t}");
+                }
+            }
+        }
+    }
 }

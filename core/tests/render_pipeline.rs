@@ -833,3 +833,35 @@ fn golden_images() {
     assert_eq!(fb.pixel(3, 3), Some([0, 255, 0, 255]));
     let _ = Material::default();
 }
+
+/// The pixel trace names the interpolation of the projection in force: perspective-correct
+/// for `T_P`, plain affine for `T_O` (every w is 1).
+#[test]
+fn the_pixel_trace_names_the_interpolation_of_its_projection() {
+    let scene = cg_core::render::scene::preset_scene("sphere").unwrap();
+    let settings = RenderSettings {
+        shading: Shading::Phong,
+        ..RenderSettings::default()
+    };
+    let perspective = Camera {
+        eye: DVec3::new(0.0, 0.0, 4.0),
+        ..Camera::default()
+    };
+    let orthographic = Camera {
+        projection: Projection::Orthographic { height: 3.0 },
+        ..perspective
+    };
+    for (camera, key) in [
+        (perspective, "render.pixel.msg.interp"),
+        (orthographic, "render.pixel.msg.interp_ortho"),
+    ] {
+        let t = trace_pixel(&scene, &camera, &settings, 32, 32, 16, 16).unwrap();
+        let keys: Vec<&str> = t
+            .trace
+            .steps
+            .iter()
+            .map(|s| s.message.key.as_str())
+            .collect();
+        assert!(keys.contains(&key), "{key} in {keys:?}");
+    }
+}

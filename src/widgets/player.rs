@@ -92,7 +92,7 @@ impl Player {
             let btn = |ui: &mut egui::Ui, icon: &str, cmd: Command, enabled: bool| -> bool {
                 let sc = cmd
                     .shortcut()
-                    .map(|s| ui.ctx().format_shortcut(&s))
+                    .map(|s| crate::commands::shortcut_text(ui.ctx(), &s, lang))
                     .unwrap_or_default();
                 let tip = format!("{} ({sc})", cmd.label(lang));
                 ui.add_enabled(

@@ -24,8 +24,16 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
         for (i, key) in trace.pseudocode.iter().enumerate() {
             let line = text(key, lang);
             let is_current = current == Some(i);
-            let rich = egui::RichText::new(format!("{:>2}  {line}", i + 1)).monospace();
-            let rich = if is_current { rich.strong() } else { rich };
+            // A hanging indent: the number and the line's own indentation in one column, the
+            // code beside it, so a wrapped line continues under its code, not at column 0.
+            let code = line.trim_start();
+            let indent = line.len() - code.len();
+            let style = |t: String| {
+                let rich = egui::RichText::new(t).monospace();
+                if is_current { rich.strong() } else { rich }
+            };
+            let head = style(format!("{:>2}  {}", i + 1, " ".repeat(indent)));
+            let rich = style(code.to_string());
             let frame = egui::Frame::new()
                 .fill(if is_current {
                     hl
@@ -36,7 +44,11 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
                 .corner_radius(3.0);
             let shown = frame.show(ui, |ui| {
                 ui.set_min_width(ui.available_width());
-                ui.label(rich);
+                ui.horizontal_top(|ui| {
+                    ui.spacing_mut().item_spacing.x = 0.0;
+                    ui.label(head);
+                    ui.add(egui::Label::new(rich).wrap());
+                });
             });
             // The current line comes into view whenever it changes (not only while playing).
             if is_current && changed(ui, ("pseudocode-line", &trace.algorithm), Some(i)) {
@@ -154,6 +166,9 @@ pub fn table_ui_fill(
     let row_height = ui.text_style_height(&egui::TextStyle::Monospace) + 6.0;
     ui.push_id(&table.id, |ui| {
         let moved = changed(ui, ("table-row", &table.id, &table.title), current_row);
+        // Right-aligned columns need a wider gap than egui's 8 px, or a list of edges and the
+        // next column's numbers run together.
+        ui.spacing_mut().item_spacing.x = 14.0;
         let mut builder = TableBuilder::new(ui)
             .striped(true)
             .resizable(false)
@@ -190,7 +205,7 @@ pub fn table_ui_fill(
                         row.col(|ui| {
                             if is_current {
                                 ui.painter().rect_filled(
-                                    ui.max_rect().expand2(egui::vec2(4.0, 2.0)),
+                                    ui.max_rect().expand2(egui::vec2(7.0, 2.0)),
                                     0.0,
                                     hl,
                                 );

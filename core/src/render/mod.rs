@@ -580,6 +580,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Perspektivisch korrekte Interpolation (S/w und 1/w sind auf dem Bildschirm affin) ergibt die Position P und die Normale n.",
     ),
     e(
+        "render.pixel.msg.interp_ortho",
+        "Orthographic projection: every vertex has w = 1, so the screen barycentrics interpolate affinely, and the position P and the normal n come out of them directly.",
+        "Orthographische Projektion: jeder Eckpunkt hat w = 1, die Bildschirm-Baryzentrischen interpolieren also affin und ergeben direkt die Position P und die Normale n.",
+    ),
+    e(
         "render.pixel.msg.light",
         "Light {i}: n̂·l̂ = {ndl}, specular dot = {sd}; I = I_a + I_d + I_s.",
         "Licht {i}: n̂·l̂ = {ndl}, spekulares Skalarprodukt = {sd}; I = I_a + I_d + I_s.",

@@ -17,7 +17,7 @@ use super::pipeline::{
 use super::setup::{self, ChunkOut, SetupFate};
 use super::transform::{self, rows};
 use super::vertex::{self, Projected};
-use super::{light, raster, shade};
+use super::{Projection, light, raster, shade};
 use crate::i18n::Message;
 use crate::trace::{Step, Table, Trace, Value};
 use glam::{DMat4, DVec3, DVec4, Vec3};
@@ -486,6 +486,7 @@ pub fn trace_pixel(
         world_normal,
         &lights,
         culled,
+        matches!(camera.projection, Projection::Orthographic { .. }),
     );
     Ok(PixelTrace {
         trace,
@@ -514,6 +515,7 @@ fn pixel_trace_record(
     world_normal: Option<(Vec3, Vec3)>,
     lights: &[LightTerms],
     culled: usize,
+    orthographic: bool,
 ) -> Trace {
     let table = Table::new(
         "trace",
@@ -574,9 +576,17 @@ fn pixel_trace_record(
     }
     if let Some((w, n)) = world_normal {
         trace.push(
-            Step::new(3, Message::new("render.pixel.msg.interp"))
-                .var("P", vec3(w))
-                .var("n", vec3(n)),
+            Step::new(
+                3,
+                Message::new(if orthographic {
+                    // w = 1 for every vertex: the perspective-correct weights are the affine ones.
+                    "render.pixel.msg.interp_ortho"
+                } else {
+                    "render.pixel.msg.interp"
+                }),
+            )
+            .var("P", vec3(w))
+            .var("n", vec3(n)),
         );
     }
     for (i, t) in lights.iter().enumerate() {

@@ -39,7 +39,7 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        let home = std::env::var("HOME").unwrap_or_else(|_| ".".into());
+        let home = crate::platform::home_dir();
         Self {
             lang: Lang::De,
             dark: false,
@@ -798,26 +798,21 @@ where
 }
 
 fn write_file(path: &str, bytes: &[u8], lang: Lang) -> (String, bool) {
-    let p = std::path::Path::new(path);
-    if let Some(dir) = p.parent()
-        && !dir.as_os_str().is_empty()
-        && let Err(e) = std::fs::create_dir_all(dir)
-    {
-        return (
+    use crate::platform::SaveError;
+    match crate::platform::save_file(path, bytes) {
+        Ok(()) => (
+            format!("{} {path}", lang.pick("Saved", "Gespeichert:")),
+            false,
+        ),
+        Err(SaveError::Folder(dir, e)) => (
             format!(
                 "{} {}: {e}",
                 lang.pick("Cannot create", "Kann nicht anlegen:"),
                 dir.display()
             ),
             true,
-        );
-    }
-    match std::fs::write(p, bytes) {
-        Ok(()) => (
-            format!("{} {path}", lang.pick("Saved", "Gespeichert:")),
-            false,
         ),
-        Err(e) => (
+        Err(SaveError::Write(e)) => (
             format!(
                 "{} {path}: {e}",
                 lang.pick("Cannot write", "Kann nicht schreiben:")

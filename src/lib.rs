@@ -8,6 +8,7 @@ pub mod commands;
 pub mod fonts;
 pub mod lessons;
 pub mod panels;
+pub mod platform;
 pub mod widgets;
 
 pub use app::WorkbenchApp;

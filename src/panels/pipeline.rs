@@ -312,7 +312,7 @@ struct Timing {
     render: Option<(std::time::Duration, [u32; 2])>,
     compose: Option<std::time::Duration>,
     /// When the renders of the current run of consecutive frames ended (at most one second).
-    run: std::collections::VecDeque<std::time::Instant>,
+    run: std::collections::VecDeque<crate::platform::Instant>,
     /// Frames per second of the last run of at least [`Timing::MIN_RUN`] frames.
     rate: Option<f64>,
 }
@@ -324,7 +324,7 @@ impl Timing {
     const MIN_RUN: usize = 10;
 
     /// Notes a render that ended at `now`.
-    fn note_render(&mut self, now: std::time::Instant) {
+    fn note_render(&mut self, now: crate::platform::Instant) {
         if self
             .run
             .back()
@@ -538,10 +538,10 @@ impl PipelinePanel {
         let Some(fb) = self.fb.as_mut() else {
             return;
         };
-        let start = std::time::Instant::now();
+        let start = crate::platform::Instant::now();
         let result = self.renderer.render(&scene, &cam, &settings, fb);
         self.timing.render = Some((start.elapsed(), size));
-        self.timing.note_render(std::time::Instant::now());
+        self.timing.note_render(crate::platform::Instant::now());
         match result {
             Ok(frame) => {
                 self.frame = Some(frame);
@@ -825,7 +825,7 @@ impl PipelinePanel {
             self.pick_at(x, y);
         }
         self.update_traces(dark);
-        let start = std::time::Instant::now();
+        let start = crate::platform::Instant::now();
         if self.compose(ui, ppp, dark, lang) {
             self.timing.compose = Some(start.elapsed());
         }

@@ -1,278 +1,15 @@
-//! Panel 7.1 (clip space): clipping a point, a segment or a triangle in homogeneous clip
-//! coordinates before the divide. Left the x–w plane (or y–w, z–w) with the wedge
-//! `−w ≤ x ≤ w`, right the same after the divide in the NDC square, below the WEC of every
-//! vertex; every plane and every pair is a step.
+//! The homogeneous-clipping panel's canvas: the wedge −w ≤ x ≤ w in the x–w plane (or y–w,
+//! z–w) with the primitive and its clipping, and the NDC square after the divide.
 
-use super::clip_draw::{Labels, badge, f, grid, nice_step, show_point, subscript};
-use super::shell::{Algorithm, Shell, SteppedPanel, algorithm, shell_regions};
-use super::{PanelId, presets_ui};
+use super::controls::display_exact;
+use super::{ClipHomogeneousPanel, planes_of};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
-use crate::widgets::number::rational_edit;
-use cg_core::clip::{
-    self, BitOrder, ClipError, Edge, HomogeneousClip, HomogeneousInput, Point4, Primitive,
-};
-use cg_core::i18n::text;
+use crate::panels::clip_draw::{Labels, badge, f, grid, nice_step};
+use cg_core::clip::{HomogeneousClip, Point4};
 use cg_core::{Lang, Rational};
-use serde::{Deserialize, Serialize};
-
-/// What is clipped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum PrimitiveKind {
-    /// One point.
-    Point,
-    /// A segment P1 P2.
-    Segment,
-    /// A triangle A B C.
-    #[default]
-    Triangle,
-}
-
-/// Which plane of clip space the left view shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum ViewAxis {
-    /// The plane of the current step's clipping plane (x–w for L and R, ...).
-    #[default]
-    Follow,
-    /// The x–w plane (L, R).
-    X,
-    /// The y–w plane (B, T).
-    Y,
-    /// The z–w plane (N, F).
-    Z,
-}
-
-/// The homogeneous clipping panel.
-#[derive(Serialize, Deserialize)]
-#[serde(default)]
-pub struct ClipHomogeneousPanel {
-    /// Player, run, canvas (only the player is saved).
-    #[serde(flatten)]
-    pub shell: Shell<ClipHomogeneousAlgo>,
-    /// Point, segment or triangle.
-    pub kind: PrimitiveKind,
-    /// Up to three vertices `(x, y, z, w)`; a point uses the first, a segment two.
-    pub vertices: [Point4; 3],
-    /// How the six-bit outcodes are written.
-    pub bits: BitOrder,
-    /// The plane shown on the left.
-    pub axis: ViewAxis,
-}
-
-impl Default for ClipHomogeneousPanel {
-    fn default() -> Self {
-        let mut panel = Self {
-            shell: Shell::default(),
-            kind: PrimitiveKind::Triangle,
-            vertices: std::array::from_fn(|_| [Rational::ZERO; 4]),
-            bits: BitOrder::Lrbt,
-            axis: ViewAxis::Follow,
-        };
-        panel.set_input(&HomogeneousInput::default());
-        panel
-    }
-}
-
-/// The plane letters of a view axis: the one with `w + c` and the one with `w − c`.
-fn planes_of(axis: usize) -> (Edge, Edge) {
-    match axis {
-        0 => (Edge::L, Edge::R),
-        1 => (Edge::B, Edge::T),
-        _ => (Edge::N, Edge::F),
-    }
-}
-
-fn axis_of(plane: Edge) -> usize {
-    match plane {
-        Edge::L | Edge::R => 0,
-        Edge::B | Edge::T => 1,
-        Edge::N | Edge::F => 2,
-    }
-}
-
-fn plane_index(plane: Edge) -> usize {
-    Edge::CLIP_SPACE
-        .iter()
-        .position(|e| *e == plane)
-        .unwrap_or(0)
-}
-
-algorithm! {
-    /// Clipping in homogeneous clip space of the core.
-    ClipHomogeneousAlgo: HomogeneousInput => HomogeneousClip, ClipError;
-    run: clip::clip_homogeneous
-}
 
 impl ClipHomogeneousPanel {
-    /// The input of the core run.
-    pub fn input(&self) -> HomogeneousInput {
-        let v = &self.vertices;
-        HomogeneousInput {
-            primitive: match self.kind {
-                PrimitiveKind::Point => Primitive::Point(v[0].clone()),
-                PrimitiveKind::Segment => Primitive::Segment([v[0].clone(), v[1].clone()]),
-                PrimitiveKind::Triangle => Primitive::Triangle(v.clone()),
-            },
-            bits: self.bits,
-        }
-    }
-
-    /// Takes over a core input (a preset).
-    pub fn set_input(&mut self, input: &HomogeneousInput) {
-        match &input.primitive {
-            Primitive::Point(p) => {
-                self.kind = PrimitiveKind::Point;
-                self.vertices[0].clone_from(p);
-            }
-            Primitive::Segment(s) => {
-                self.kind = PrimitiveKind::Segment;
-                self.vertices[..2].clone_from_slice(s);
-            }
-            Primitive::Triangle(t) => {
-                self.kind = PrimitiveKind::Triangle;
-                self.vertices.clone_from(t);
-            }
-        }
-        self.bits = input.bits;
-    }
-
-    /// Whether the panel shows `input`'s primitive (whatever the bit order).
-    fn shows(&self, input: &HomogeneousInput) -> bool {
-        match &input.primitive {
-            Primitive::Point(p) => self.kind == PrimitiveKind::Point && self.vertices[0] == *p,
-            Primitive::Segment(s) => {
-                self.kind == PrimitiveKind::Segment && self.vertices.get(..2) == Some(&s[..])
-            }
-            Primitive::Triangle(t) => self.kind == PrimitiveKind::Triangle && self.vertices == *t,
-        }
-    }
-
-    /// The current run, if the input is valid.
-    pub fn run(&self) -> Option<&HomogeneousClip> {
-        self.shell.memo.ok()
-    }
-
-    fn names(&self) -> &'static [&'static str] {
-        match self.kind {
-            PrimitiveKind::Point => &["P"],
-            PrimitiveKind::Segment => &["P1", "P2"],
-            PrimitiveKind::Triangle => &["A", "B", "C"],
-        }
-    }
-
-    /// The axis shown on the left at `step`: 0 = x, 1 = y, 2 = z.
-    pub fn shown_axis(&self, step: usize) -> usize {
-        match self.axis {
-            ViewAxis::X => 0,
-            ViewAxis::Y => 1,
-            ViewAxis::Z => 2,
-            ViewAxis::Follow => self
-                .run()
-                .and_then(|r| r.frames.get(step))
-                .and_then(|fr| fr.plane)
-                .map_or(0, axis_of),
-        }
-    }
-
-    fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
-        let before = self.input();
-        // Two columns: the clip coordinates on the left, the settings on the right.
-        ui.horizontal_top(|ui| {
-            let names = self.names();
-            let warn = ui.visuals().warn_fg_color;
-            egui::Grid::new("clip-hom-vertices")
-                .spacing([5.0, 3.0])
-                .show(ui, |ui| {
-                    for (i, name) in names.iter().enumerate() {
-                        ui.label(
-                            egui::RichText::new(format!("{name} ="))
-                                .strong()
-                                .monospace(),
-                        );
-                        for (c, axis) in ["x", "y", "z", "w"].iter().enumerate() {
-                            rational_edit(
-                                ui,
-                                egui::Id::unique(("clip-hom-v", i, c)),
-                                &mut self.vertices[i][c],
-                                &format!("{axis}{}", subscript(i + 1)),
-                            );
-                        }
-                        if self.vertices[i][3] <= Rational::ZERO {
-                            ui.label(
-                                egui::RichText::new(
-                                    lang.pick("w ≤ 0: behind the eye", "w ≤ 0: hinter dem Auge"),
-                                )
-                                .color(warn),
-                            );
-                        } else {
-                            ui.label("");
-                        }
-                        ui.end_row();
-                    }
-                });
-            ui.add_space(12.0);
-            ui.separator();
-            ui.vertical(|ui| {
-                ui.horizontal(|ui| {
-                    ui.label(egui::RichText::new(lang.pick("Primitive", "Primitiv")).strong());
-                    ui.radio_value(
-                        &mut self.kind,
-                        PrimitiveKind::Point,
-                        lang.pick("Point", "Punkt"),
-                    );
-                    ui.radio_value(
-                        &mut self.kind,
-                        PrimitiveKind::Segment,
-                        lang.pick("Segment", "Strecke"),
-                    );
-                    ui.radio_value(
-                        &mut self.kind,
-                        PrimitiveKind::Triangle,
-                        lang.pick("Triangle", "Dreieck"),
-                    );
-                });
-                ui.horizontal(|ui| {
-                    ui.label(lang.pick("Bit order:", "Bitreihenfolge:"));
-                    ui.radio_value(&mut self.bits, BitOrder::Lrbt, "LRBTNF")
-                        .on_hover_text(lang.pick("left bit first: L", "linkes Bit zuerst: L"));
-                    ui.radio_value(&mut self.bits, BitOrder::Tbrl, "FNTBRL")
-                        .on_hover_text(lang.pick("left bit first: F", "linkes Bit zuerst: F"));
-                });
-                ui.horizontal(|ui| {
-                    let presets = clip::homogeneous_presets();
-                    let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();
-                    let current = presets.iter().position(|(_, p)| self.shows(p));
-                    if let Some(i) = presets_ui(ui, "clip-homogeneous", &names, current, lang) {
-                        let bits = self.bits;
-                        self.set_input(&presets[i].1);
-                        self.bits = bits;
-                    }
-                    ui.add_space(8.0);
-                    let follow = lang.pick("plane of the step", "Ebene des Schritts");
-                    let shown = match self.axis {
-                        ViewAxis::Follow => follow,
-                        ViewAxis::X => "x–w (L, R)",
-                        ViewAxis::Y => "y–w (B, T)",
-                        ViewAxis::Z => "z–w (N, F)",
-                    };
-                    egui::ComboBox::from_label(lang.pick("left view", "linke Ansicht"))
-                        .selected_text(shown)
-                        .show_ui(ui, |ui| {
-                            ui.selectable_value(&mut self.axis, ViewAxis::Follow, follow);
-                            ui.selectable_value(&mut self.axis, ViewAxis::X, "x–w (L, R)");
-                            ui.selectable_value(&mut self.axis, ViewAxis::Y, "y–w (B, T)");
-                            ui.selectable_value(&mut self.axis, ViewAxis::Z, "z–w (N, F)");
-                        });
-                });
-            });
-        });
-        if self.input() != before {
-            self.shell.pending_step = Some(0);
-            // The trace views were drawn for the old input: draw again at once.
-            ui.ctx().request_repaint();
-        }
-    }
-
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
+    pub(super) fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         // The controls may have changed the input during this frame: show its new run at the
         // step asked for.
         self.shell.memo.refresh(&self.input());
@@ -283,7 +20,7 @@ impl ClipHomogeneousPanel {
             // The canvas keeps its minimum height; the table gets the rest.
             (34.0 + 21.0 * (n + 2.0))
                 .min(full.height() * 0.4)
-                .min((full.height() - super::MIN_CANVAS.y).max(0.0))
+                .min((full.height() - crate::panels::MIN_CANVAS.y).max(0.0))
         } else {
             0.0
         };
@@ -313,138 +50,10 @@ impl ClipHomogeneousPanel {
             );
         }
     }
-
-    /// The WEC table: one row per vertex, the current plane's column highlighted.
-    fn wec_ui(&self, ui: &mut egui::Ui, step: usize, lang: Lang) {
-        let Some(run) = self.run() else {
-            return;
-        };
-        let frame = run.frames.get(step).cloned();
-        let plane = frame.and_then(|fr| fr.plane);
-        // The first steps compute one vertex's WEC each.
-        let vertex_step = (step < run.vertices.len()).then_some(step);
-        let hl = if ui.visuals().dark_mode {
-            egui::Color32::from_rgb(70, 62, 20)
-        } else {
-            egui::Color32::from_rgb(255, 240, 170)
-        };
-        let bad = ui.visuals().error_fg_color;
-        let warn = ui.visuals().warn_fg_color;
-        ui.separator();
-        ui.label(
-            egui::RichText::new(lang.pick(
-                "Window edge coordinates in clip space (inside: all ≥ 0)",
-                "Fensterkantenkoordinaten im Clip-Raum (innen: alle ≥ 0)",
-            ))
-            .strong(),
-        );
-        egui::ScrollArea::horizontal()
-            .id_salt("clip-hom-wec")
-            .show(ui, |ui| {
-                egui::Grid::new("clip-hom-wec-grid")
-                    .striped(true)
-                    .spacing([10.0, 2.0])
-                    .min_col_width(0.0)
-                    .show(ui, |ui| {
-                        // Two header rows: the plane, then its WEC.
-                        ui.label("");
-                        ui.label("");
-                        for e in Edge::CLIP_SPACE {
-                            let t = egui::RichText::new(e.symbol()).monospace();
-                            ui.label(if plane == Some(e) {
-                                t.strong().background_color(hl)
-                            } else {
-                                t.weak()
-                            });
-                        }
-                        ui.label(egui::RichText::new(lang.pick("outcode", "Outcode")).weak());
-                        ui.label("");
-                        ui.end_row();
-                        ui.label(egui::RichText::new(lang.pick("vertex", "Eckpunkt")).weak());
-                        ui.label(egui::RichText::new("(x, y, z, w)").weak());
-                        for e in Edge::CLIP_SPACE {
-                            let t = egui::RichText::new(e.clip_space_formula()).monospace();
-                            ui.label(if plane == Some(e) {
-                                t.strong().background_color(hl)
-                            } else {
-                                t.weak()
-                            });
-                        }
-                        ui.label(
-                            egui::RichText::new(run.bits.letters(&Edge::CLIP_SPACE))
-                                .monospace()
-                                .weak(),
-                        );
-                        ui.label(egui::RichText::new(lang.pick("÷ w first", "zuerst ÷ w")).weak());
-                        ui.end_row();
-                        for (i, name) in self.names().iter().enumerate() {
-                            let (Some(v), Some(w), Some(oc)) =
-                                (run.vertices.get(i), run.wec.get(i), run.outcodes.get(i))
-                            else {
-                                continue;
-                            };
-                            let on = vertex_step == Some(i);
-                            let mono = |s: String| {
-                                let t = egui::RichText::new(s).monospace();
-                                if on {
-                                    t.strong().background_color(hl)
-                                } else {
-                                    t
-                                }
-                            };
-                            ui.label(mono((*name).to_string()));
-                            ui.label(mono(show_point(v)));
-                            for (k, val) in w.iter().enumerate() {
-                                let mut t =
-                                    egui::RichText::new(display_exact(val.clone())).monospace();
-                                if *val < Rational::ZERO {
-                                    t = t.color(bad).strong();
-                                }
-                                if plane.is_some_and(|p| plane_index(p) == k) || on {
-                                    t = t.background_color(hl);
-                                }
-                                ui.label(t);
-                            }
-                            ui.label(mono(oc.bits(run.bits, &Edge::CLIP_SPACE)));
-                            let first = run.divided_first.get(i).cloned().flatten();
-                            let cube = first.clone().is_some_and(|d| {
-                                d.iter()
-                                    .all(|c| *c >= -Rational::ONE && *c <= Rational::ONE)
-                            });
-                            let misleading = cube && !oc.is_zero();
-                            let s = first.map_or_else(
-                                || {
-                                    lang.pick("w = 0: no divide", "w = 0: keine Division")
-                                        .to_string()
-                                },
-                                |d| show_point(&d),
-                            );
-                            let t = egui::RichText::new(if misleading {
-                                format!(
-                                    "{s}  {}",
-                                    lang.pick(
-                                        "⚠ in the cube, yet outside",
-                                        "⚠ im Würfel, aber außen"
-                                    )
-                                )
-                            } else {
-                                s
-                            })
-                            .monospace();
-                            ui.label(if misleading { t.color(warn) } else { t.weak() });
-                            ui.end_row();
-                        }
-                    });
-            });
-    }
-}
-
-fn display_exact(r: Rational) -> String {
-    cg_core::Value::exact(r).to_string()
 }
 
 /// What the canvas shows.
-struct Scene<'a> {
+pub(super) struct Scene<'a> {
     run: Option<&'a HomogeneousClip>,
     vertices: &'a [Point4],
     names: &'static [&'static str],
@@ -454,11 +63,11 @@ struct Scene<'a> {
 }
 
 /// `(c, w)` of a clip-space point for the view of axis `c`.
-fn cw(p: &Point4, axis: usize) -> [f64; 2] {
+pub(super) fn cw(p: &Point4, axis: usize) -> [f64; 2] {
     [f(&p[axis]), f(&p[3])]
 }
 
-fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
+pub(super) fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
     let (dx, dy) = (at[0] - from[0], at[1] - from[1]);
     let len = dx.hypot(dy);
     if len < 1e-3 {
@@ -467,7 +76,7 @@ fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
     [at[0] + dx / len * d, at[1] + dy / len * d]
 }
 
-fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
+pub(super) fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
     let n = pts.len().max(1) as f32;
     let s = pts
         .iter()
@@ -475,7 +84,7 @@ fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
     [s[0] / n, s[1] / n]
 }
 
-fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
+pub(super) fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
     let mut out = a.clone();
     for i in 0..4 {
         out[i] = a[i]
@@ -487,7 +96,7 @@ fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
 
 /// The model region of the clip-space view: every coordinate of every vertex (so switching
 /// between x–w, y–w and z–w keeps the scale), the origin and the slice w = 1, −1 ≤ c ≤ 1.
-fn clip_space_bounds(vertices: &[Point4]) -> ([f64; 2], [f64; 2]) {
+pub(super) fn clip_space_bounds(vertices: &[Point4]) -> ([f64; 2], [f64; 2]) {
     let mut lo = [-1.0_f64, 0.0_f64];
     let mut hi = [1.0_f64, 1.0_f64];
     for v in vertices {
@@ -506,7 +115,7 @@ fn clip_space_bounds(vertices: &[Point4]) -> ([f64; 2], [f64; 2]) {
 }
 
 /// The half-width of the NDC view: the square and every vertex divided first, within reason.
-fn ndc_extent(run: Option<&HomogeneousClip>) -> f64 {
+pub(super) fn ndc_extent(run: Option<&HomogeneousClip>) -> f64 {
     let mut ext = 1.0_f64;
     if let Some(r) = run {
         for d in r.divided_first.iter().flatten() {
@@ -517,7 +126,7 @@ fn ndc_extent(run: Option<&HomogeneousClip>) -> f64 {
 }
 
 /// Pixels per unit of a region shown in `size` pixels below a title of `top` pixels.
-fn fit_scale(size: [f32; 2], top: f32, margin: f32, lo: [f64; 2], hi: [f64; 2]) -> f64 {
+pub(super) fn fit_scale(size: [f32; 2], top: f32, margin: f32, lo: [f64; 2], hi: [f64; 2]) -> f64 {
     let w = f64::from((size[0] - 2.0 * margin).max(1.0)) / (hi[0] - lo[0]).max(1e-9);
     let h = f64::from((size[1] - top - 2.0 * margin).max(1.0)) / (hi[1] - lo[1]).max(1e-9);
     w.min(h)
@@ -525,7 +134,7 @@ fn fit_scale(size: [f32; 2], top: f32, margin: f32, lo: [f64; 2], hi: [f64; 2]) 
 
 /// Both views, side by side or one above the other, whichever shows them larger; each drawn
 /// into its own pixmap so nothing spills into the other.
-fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
+pub(super) fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
     let pal = Palette::new(dark);
     let ppp = p.ppp;
     let (w, h) = (p.width(), p.height());
@@ -579,7 +188,13 @@ fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
 }
 
 /// The clip-space view: the plane c–w with the wedge −w ≤ c ≤ w.
-fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], pal: &Palette) {
+pub(super) fn draw_clip_space(
+    p: &mut Painter,
+    sc: &Scene<'_>,
+    lo: [f64; 2],
+    hi: [f64; 2],
+    pal: &Palette,
+) {
     let lang = sc.lang;
     let ppp = p.ppp;
     let (w, h) = (p.width(), p.height());
@@ -907,7 +522,7 @@ fn draw_clip_space(p: &mut Painter, sc: &Scene<'_>, lo: [f64; 2], hi: [f64; 2], 
 }
 
 /// The view after the divide: the NDC square, x/w against y/w.
-fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
+pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
     let lang = sc.lang;
     let ppp = p.ppp;
     let (w, h) = (p.width(), p.height());
@@ -1085,57 +700,5 @@ fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
             pal.muted,
             Align::Left,
         );
-    }
-}
-
-impl SteppedPanel for ClipHomogeneousPanel {
-    type Algo = ClipHomogeneousAlgo;
-    shell_regions!(ClipHomogeneousPanel, ClipHomogeneousAlgo);
-    const ID: PanelId = PanelId::ClipHomogeneous;
-    const SALT: &'static str = "clip-homogeneous";
-
-    fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        // The trace's input: `{ "primitive": "point" | "segment" | "triangle",
-        // "vertices": [[x, y, z, w], …], "bits" }`.
-        let exact = super::practice::numbers_as_text(input);
-        let Ok(vertices) = serde_json::from_value::<Vec<Point4>>(exact["vertices"].clone()) else {
-            return false;
-        };
-        let Ok(bits) = serde_json::from_value::<BitOrder>(exact["bits"].clone()) else {
-            return false;
-        };
-        let (kind, count) = match exact["primitive"].as_str() {
-            Some("point") => (PrimitiveKind::Point, 1),
-            Some("segment") => (PrimitiveKind::Segment, 2),
-            Some("triangle") => (PrimitiveKind::Triangle, 3),
-            _ => return false,
-        };
-        if vertices.len() != count {
-            return false;
-        }
-        self.kind = kind;
-        for (slot, v) in self.vertices.iter_mut().zip(vertices) {
-            *slot = v;
-        }
-        self.bits = bits;
-        true
-    }
-
-    fn input(&self, _lang: Lang) -> Result<<ClipHomogeneousAlgo as Algorithm>::Input, String> {
-        Ok(self.input())
-    }
-}
-
-impl ClipHomogeneousPanel {
-    /// Bounds a saved state to the core's coordinate range; returns the fields changed.
-    pub fn sanitize(&mut self) -> Vec<&'static str> {
-        let mut changed = self.shell.player.sanitize();
-        super::bounds::rationals(
-            self.vertices.iter_mut().flatten(),
-            cg_core::clip::MAX_COORD,
-            "vertices",
-            &mut changed,
-        );
-        changed
     }
 }

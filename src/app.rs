@@ -438,9 +438,7 @@ impl WorkbenchApp {
             });
             ui.separator();
         }
-        // Thin scroll bars that stay visible: a table wider than the pane shows at once that
-        // it scrolls sideways instead of looking cut off.
-        ui.spacing_mut().scroll = egui::style::ScrollStyle::thin();
+        crate::lessons::style_pane(ui);
         egui::ScrollArea::vertical()
             .id_salt(("lesson-scroll", name))
             .show(ui, |ui| {

@@ -34,6 +34,20 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
     Some(text)
 }
 
+/// The lesson pane's style: thin scroll bars that stay visible (a table wider than the pane
+/// shows at once that it scrolls sideways), and the weak text of the boxes (conventions,
+/// pitfalls, what the exam expects) dark enough to read: at least 4.5:1 against the pane in
+/// both themes, where egui's default weak text (60 % of the text colour) falls below it.
+pub fn style_pane(ui: &mut egui::Ui) {
+    ui.spacing_mut().scroll = egui::style::ScrollStyle::thin();
+    let dark = ui.visuals().dark_mode;
+    ui.visuals_mut().weak_text_color = Some(if dark {
+        egui::Color32::from_gray(178)
+    } else {
+        egui::Color32::from_gray(92)
+    });
+}
+
 /// Every lesson name the app knows.
 pub const LESSONS: [&str; 12] = [
     "bresenham",
@@ -53,6 +67,48 @@ pub const LESSONS: [&str; 12] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// WCAG contrast of the (premultiplied, maybe translucent) colour `a` drawn over `b`.
+    fn contrast(a: egui::Color32, b: egui::Color32) -> f32 {
+        let alpha = 1.0 - f32::from(a.a()) / 255.0;
+        let over = |x: u8, y: u8| (f32::from(x) + alpha * f32::from(y)).round().min(255.0) as u8;
+        let a = egui::Color32::from_rgb(over(a.r(), b.r()), over(a.g(), b.g()), over(a.b(), b.b()));
+        let lum = |c: egui::Color32| {
+            let ch = |v: u8| {
+                let v = f32::from(v) / 255.0;
+                if v <= 0.040_45 {
+                    v / 12.92
+                } else {
+                    ((v + 0.055) / 1.055).powf(2.4)
+                }
+            };
+            0.2126 * ch(c.r()) + 0.7152 * ch(c.g()) + 0.0722 * ch(c.b())
+        };
+        let (x, y) = (lum(a), lum(b));
+        (x.max(y) + 0.05) / (x.min(y) + 0.05)
+    }
+
+    #[test]
+    fn the_boxes_of_a_lesson_are_readable_in_both_themes() {
+        for theme in [egui::Theme::Light, egui::Theme::Dark] {
+            let ctx = egui::Context::default();
+            ctx.set_theme(theme);
+            let mut checked = false;
+            let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+                let before = ui.visuals().weak_text_color();
+                let fill = ui.visuals().panel_fill;
+                style_pane(ui);
+                let weak = ui.visuals().weak_text_color();
+                let ratio = contrast(weak, fill);
+                assert!(ratio >= 4.5, "{theme:?}: {ratio}");
+                // egui's own weak text was the reason for this.
+                assert!(contrast(before, fill) < ratio);
+                checked = true;
+            });
+            out.textures_delta.clear();
+            assert!(checked);
+        }
+    }
 
     #[test]
     fn every_lesson_exists_in_both_languages() {

@@ -26,7 +26,7 @@ fn pane(md: &'static str, height: f32, wgpu: bool) -> Harness<'static> {
             fonts = true;
         }
         egui::Frame::NONE.inner_margin(8.0).show(ui, |ui| {
-            ui.spacing_mut().scroll = egui::style::ScrollStyle::thin();
+            cg_workbench::lessons::style_pane(ui);
             egui::ScrollArea::vertical().show(ui, |ui| {
                 egui_commonmark::CommonMarkViewer::new().show(ui, &mut cache, md);
             });

@@ -139,6 +139,14 @@ impl Practice {
         }
     }
 
+    /// Drops a task its panel cannot take (an input of another shape).
+    pub fn refuse_unshowable(&mut self, lang: Lang) {
+        self.refuse(lang.pick(
+            "this panel cannot show the task",
+            "dieses Panel kann die Aufgabe nicht zeigen",
+        ));
+    }
+
     /// Drops the task with a reason shown in the bar.
     pub fn refuse(&mut self, why: &str) {
         self.error = Some(why.to_string());

@@ -255,10 +255,7 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
         if let Some(input) = load
             && !panel.load_task(&input)
         {
-            panel.shell_mut().practice.refuse(env.lang.pick(
-                "this panel cannot show the task",
-                "dieses Panel kann die Aufgabe nicht zeigen",
-            ));
+            panel.shell_mut().practice.refuse_unshowable(env.lang);
         }
     }
     // While practising, the player and the pseudocode reach as far as the student has solved.

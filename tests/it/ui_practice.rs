@@ -8,6 +8,20 @@ use egui_kittest::kittest::Queryable as _;
 
 use crate::common::harness;
 
+/// Switches the shown panel to practising and draws a task (the seed 0 of a new app).
+fn new_task(h: &mut egui_kittest::Harness<'_, WorkbenchApp>, lang: Lang) {
+    let (practise, new) = match lang {
+        Lang::En => ("Practise", "🎲 New task"),
+        Lang::De => ("Üben", "🎲 Neue Aufgabe"),
+    };
+    h.get_by_role_and_label(egui::accesskit::Role::Button, practise)
+        .click();
+    h.run_steps(2);
+    h.get_by_role_and_label(egui::accesskit::Role::Button, new)
+        .click();
+    h.run_steps(3);
+}
+
 fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();
     app.settings.lang = lang;
@@ -18,12 +32,7 @@ fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
 #[test]
 fn bresenham_practice_marks_the_first_wrong_cell() {
     let mut h = harness(app(Lang::En, PanelId::Bresenham));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::En);
     let task = h.state().panels.bresenham.shell.practice.argv.clone();
     assert_eq!(task[..2], ["trace".to_string(), "bresenham".to_string()]);
     // The panel shows the task's line.
@@ -98,12 +107,7 @@ fn bresenham_practice_marks_the_first_wrong_cell() {
 #[test]
 fn scanline_practice_in_german_counts_a_clean_solve() {
     let mut h = harness(app(Lang::De, PanelId::Scanline));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Üben")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 Neue Aufgabe")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::De);
     let task = h.state().panels.scanline.shell.practice.argv.clone();
     assert_eq!(task[1], "scanline");
     let trace = cg_workbench::cli::trace::replay(&task).unwrap();
@@ -178,12 +182,7 @@ fn every_practice_panel_takes_its_tasks() {
 #[test]
 fn colour_practice_and_progress_survive_a_restart() {
     let mut h = harness(app(Lang::En, PanelId::Colour));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::En);
     let argv = h.state().panels.colour.practice.argv.clone();
     assert_eq!(argv[1], "color");
     let trace = cg_workbench::cli::trace::replay(&argv).unwrap();
@@ -206,12 +205,8 @@ fn colour_practice_and_progress_survive_a_restart() {
 #[test]
 fn pipeline_practice_sets_the_vertex_task_and_hides_the_working() {
     let mut h = harness(app(Lang::En, PanelId::Pipeline));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(4);
+    new_task(&mut h, Lang::En);
+    h.run_steps(1);
     let argv = h.state().panels.pipeline.practice.argv.clone();
     assert_eq!(argv[..2], ["trace".to_string(), "vertex".to_string()]);
     let trace = cg_workbench::cli::trace::replay(&argv).unwrap();
@@ -264,12 +259,7 @@ fn pipeline_practice_sets_the_vertex_task_and_hides_the_working() {
 #[test]
 fn a_saved_task_of_the_wrong_shape_or_panel_is_refused_or_mended() {
     let mut h = harness(app(Lang::En, PanelId::Bresenham));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::En);
     // A saved state with the cells cut short: the grid is mended, a hint fills a cell.
     h.state_mut().panels.bresenham.shell.practice.answers = vec![vec![vec![]]];
     let text = h.state().state_text();
@@ -307,12 +297,7 @@ fn a_task_is_set_and_checked_with_the_panels_course_rule() {
     let mut a = app(Lang::En, PanelId::ClipPolygon);
     a.panels.clip_polygon.on_edge = cg_core::clip::EdgeVertex::Twice;
     let mut h = harness(a);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::En);
     let p = &h.state().panels.clip_polygon.shell.practice;
     let n = p.argv.len();
     assert_eq!(
@@ -333,12 +318,7 @@ fn a_task_is_set_and_checked_with_the_panels_course_rule() {
 #[test]
 fn tab_and_enter_move_to_the_next_cell() {
     let mut h = harness(app(Lang::En, PanelId::Pipeline));
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "Practise")
-        .click();
-    h.run_steps(2);
-    h.get_by_role_and_label(egui::accesskit::Role::Button, "🎲 New task")
-        .click();
-    h.run_steps(3);
+    new_task(&mut h, Lang::En);
     // The first asked cells: row 2 (WC), columns x, y, z (row 1, MC, is given). Text goes to
     // the focused widget, wherever Tab and Enter moved the focus.
     h.get_by_label("x, row 2").click();

@@ -1017,10 +1017,7 @@ impl ColourPanel {
                 }
                 self.input = i;
             }
-            Err(_) => self.practice.refuse(lang.pick(
-                "this panel cannot show the task",
-                "dieses Panel kann die Aufgabe nicht zeigen",
-            )),
+            Err(_) => self.practice.refuse_unshowable(lang),
         }
     }
 }

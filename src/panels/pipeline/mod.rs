@@ -705,10 +705,7 @@ impl PipelinePanel {
         let camera = serde_json::from_value::<Camera>(input["camera"].clone());
         let point = serde_json::from_value::<[f64; 3]>(input["point"].clone());
         let (Ok(camera), Ok(point)) = (camera, point) else {
-            self.practice.refuse(lang.pick(
-                "this panel cannot show the task",
-                "dieses Panel kann die Aufgabe nicht zeigen",
-            ));
+            self.practice.refuse_unshowable(lang);
             return;
         };
         let i = &mut self.input;

@@ -212,8 +212,7 @@ pub fn run_exam(a: &ExamArgs) -> Result<(), Failure> {
         SheetFormat::Tex => trainer::sheet::latex(&sheet, &tasks, lang, a.solutions),
         SheetFormat::Md => {
             let stem = a.out.as_deref().map(figure_stem);
-            if let (Some(out), Some((dir, stem))) = (&a.out, &stem) {
-                let _ = out;
+            if let Some((dir, stem)) = &stem {
                 for (i, t) in tasks.iter().enumerate() {
                     if let Some(f) = trainer::sheet::figure(t) {
                         let path = dir.join(format!("{stem}-{}.svg", sheet.tasks[i].id));

@@ -2,6 +2,7 @@
 
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
+use crate::canvas::pixels::PixelRange;
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::int_edit;
 use cg_core::Lang;
@@ -199,7 +200,6 @@ impl BresenhamPanel {
                 run,
                 step,
                 &input,
-                (lo, hi),
                 show_ideal,
                 show_centres,
                 dark,
@@ -220,7 +220,6 @@ fn draw(
     run: Option<&Bresenham>,
     step: usize,
     input: &BresenhamInput,
-    (lo, hi): ([f64; 2], [f64; 2]),
     show_ideal: bool,
     show_centres: bool,
     dark: bool,
@@ -228,16 +227,17 @@ fn draw(
 ) {
     let pal = Palette::new(dark);
     let cell = view.scale as f32;
-    let _ = (lo, hi);
     // The grid fills the canvas; a band at the left and the bottom holds the coordinates.
     let band_left = 30.0 * p.ppp;
     let band_bottom = 22.0 * p.ppp;
-    let top_left = view.from_px([band_left, 0.0]);
-    let bottom_right = view.from_px([p.width(), p.height() - band_bottom]);
-    let x_lo = (top_left[0] + 0.5).ceil() as i64;
-    let x_hi = (bottom_right[0] - 0.5).floor() as i64;
-    let y_lo = (bottom_right[1] + 0.5).ceil() as i64;
-    let y_hi = (top_left[1] - 0.5).floor() as i64;
+    let px = PixelRange::visible(
+        view,
+        [band_left, 0.0],
+        [p.width(), p.height() - band_bottom],
+    );
+    let PixelRange {
+        x_lo, y_lo, y_hi, ..
+    } = px;
     // Cells: pixel (x, y) is the square around the integer point.
     let frame = run.and_then(|r| r.frames.get(step)).copied();
     let plotted = frame.map_or(0, |f| f.plotted);
@@ -254,31 +254,11 @@ fn draw(
         }
     }
     // Grid lines on the cell borders.
-    for x in x_lo..=x_hi + 1 {
-        let a = view.to_px([x as f64 - 0.5, y_lo as f64 - 0.5]);
-        let b = view.to_px([x as f64 - 0.5, y_hi as f64 + 0.5]);
-        p.line(a, b, pal.grid, 1.0, None);
-    }
-    for y in y_lo..=y_hi + 1 {
-        let a = view.to_px([x_lo as f64 - 0.5, y as f64 - 0.5]);
-        let b = view.to_px([x_hi as f64 + 0.5, y as f64 - 0.5]);
-        p.line(a, b, pal.grid, 1.0, None);
-    }
+    px.cell_borders(p, view, pal.grid);
     // Coordinates along the bottom and the left.
     let every = if cell < 18.0 * p.ppp { 5 } else { 1 };
     let label_size = 11.0_f32.min(cell / p.ppp * 0.55).max(8.0);
-    for x in x_lo..=x_hi {
-        if x % every == 0 {
-            let at = view.to_px([x as f64, y_lo as f64 - 0.5]);
-            p.text(
-                [at[0], at[1] + 10.0 * p.ppp],
-                &x.to_string(),
-                label_size,
-                pal.muted,
-                Align::Center,
-            );
-        }
-    }
+    px.column_numbers(p, view, every, (label_size, 10.0 * p.ppp), pal.muted);
     for y in y_lo..=y_hi {
         if y % every == 0 {
             let at = view.to_px([x_lo as f64 - 0.5, y as f64]);
@@ -292,15 +272,7 @@ fn draw(
         }
     }
     if show_centres {
-        for x in x_lo..=x_hi {
-            for y in y_lo..=y_hi {
-                p.disc(
-                    view.to_px([x as f64, y as f64]),
-                    1.3,
-                    with_alpha(pal.axis, 0.7),
-                );
-            }
-        }
+        px.centres(p, view, 1.3, with_alpha(pal.axis, 0.7));
     }
     let from = [input.from[0] as f64, input.from[1] as f64];
     let to = [input.to[0] as f64, input.to[1] as f64];

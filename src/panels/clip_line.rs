@@ -1,10 +1,14 @@
 //! Panel 7.1: line clipping against a window, with the outcode algorithm (Cohen–Sutherland)
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
-use super::clip_draw::{f, grid, nice_step, overlaps, show_point, snap, snap_step};
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
+use crate::canvas::{
+    grid::{grid, nice_step, snap, snap_step},
+    labels::{label_box, label_inside, overlaps},
+    text::{f, show_point},
+};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
@@ -433,7 +437,7 @@ fn draw(
                 ([p.width() - 8.0 * p.ppp, y - 12.0 * p.ppp], Align::Right)
             }
         };
-        label_in(
+        label_inside(
             p,
             pos,
             &format!("{} ({name})", edge.symbol()),
@@ -488,7 +492,7 @@ fn draw(
         for (name, t, dy) in [("α_in", ai, 14.0), ("α_out", ao, -14.0)] {
             let at = view.to_px(lerp(p1, p2, t));
             p.disc(at, 3.5, pal.current);
-            label_in(
+            label_inside(
                 p,
                 [at[0], at[1] + dy * p.ppp],
                 &format!("{name} = {}", fmt_f(t)),
@@ -538,7 +542,7 @@ fn draw(
                 )
             };
             let dy = if i == 0 { 16.0 } else { -16.0 };
-            label_in(
+            label_inside(
                 p,
                 [at[0] + 10.0 * p.ppp, at[1] + dy * p.ppp],
                 &name,
@@ -608,40 +612,6 @@ fn draw(
         pal.muted,
         Align::Right,
     );
-}
-
-/// Where a label kept inside the canvas goes: its left anchor and its box
-/// `[x_min, y_min, x_max, y_max]`.
-fn label_box(p: &Painter, pos: [f32; 2], s: &str, size: f32, align: Align) -> ([f32; 2], [f32; 4]) {
-    let w = p.text_width(s, size);
-    let margin = 6.0 * p.ppp;
-    let pad = 3.0 * p.ppp;
-    let h = size * p.ppp * 1.35;
-    let left = match align {
-        Align::Left => pos[0],
-        Align::Center => pos[0] - w / 2.0,
-        Align::Right => pos[0] - w,
-    };
-    let left = left.min(p.width() - w - margin).max(margin);
-    let y = pos[1].min(p.height() - h).max(h);
-    (
-        [left, y],
-        [left - pad, y - h / 2.0, left + w + pad, y + h / 2.0],
-    )
-}
-
-/// A label kept inside the canvas.
-fn label_in(
-    p: &mut Painter,
-    pos: [f32; 2],
-    s: &str,
-    size: f32,
-    fg: tiny_skia::Color,
-    bg: tiny_skia::Color,
-    align: Align,
-) {
-    let (at, _) = label_box(p, pos, s, size, align);
-    p.label(at, s, size, fg, bg, Align::Left);
 }
 
 /// A parameter for a label: up to four decimals, trailing zeros dropped.

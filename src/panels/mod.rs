@@ -3,7 +3,6 @@
 //! pseudocode, the variables, the explanation, the player and the trace table in their places.
 
 pub mod bresenham;
-mod clip_draw;
 pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;

@@ -187,8 +187,7 @@ pub trait SteppedPanel {
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, env: Env);
     /// Sets the panel's input to a practice task's (the `input` of the task's trace);
     /// `false` when the panel cannot take it.
-    fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        let _ = input;
+    fn load_task(&mut self, _input: &serde_json::Value) -> bool {
         false
     }
     /// The panel's settings in force that a new practice task is computed and checked with.

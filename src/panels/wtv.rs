@@ -1,8 +1,8 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
-use super::clip_draw::{snap, snap_step};
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use super::{PanelId, presets_ui};
+use crate::canvas::grid::{grid, nice_step_of, snap, snap_step};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::i18n::text;
@@ -274,44 +274,6 @@ impl WtvPanel {
     }
 }
 
-fn axis_ticks(p: &mut Painter, view: &View, lo: [f64; 2], hi: [f64; 2], step: f64, pal: &Palette) {
-    if step <= 0.0 {
-        return;
-    }
-    let i0 = (lo[0] / step).ceil() as i64;
-    let i1 = (hi[0] / step).floor() as i64;
-    for i in i0..=i1.min(i0 + 200) {
-        let x = i as f64 * step;
-        let a = view.to_px([x, lo[1]]);
-        let b = view.to_px([x, hi[1]]);
-        p.line(a, b, if i == 0 { pal.axis } else { pal.grid }, 1.0, None);
-    }
-    let j0 = (lo[1] / step).ceil() as i64;
-    let j1 = (hi[1] / step).floor() as i64;
-    for j in j0..=j1.min(j0 + 200) {
-        let y = j as f64 * step;
-        let a = view.to_px([lo[0], y]);
-        let b = view.to_px([hi[0], y]);
-        p.line(a, b, if j == 0 { pal.axis } else { pal.grid }, 1.0, None);
-    }
-}
-
-fn nice_step(span: f64) -> f64 {
-    let raw = span / 8.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let n = raw / mag;
-    let k = if n < 1.5 {
-        1.0
-    } else if n < 3.5 {
-        2.0
-    } else if n < 7.5 {
-        5.0
-    } else {
-        10.0
-    };
-    k * mag
-}
-
 fn corner_label(p: &mut Painter, at: [f32; 2], text: &str, pal: &Palette, align: Align, dy: f32) {
     p.label(
         [at[0], at[1] + dy * p.ppp],
@@ -352,12 +314,12 @@ fn draw(
     let wlo = world.from_px([0.0, first_h]);
     let whi = world.from_px([first_w, 0.0]);
     let w = input.window.each_ref().map(f);
-    axis_ticks(
+    grid(
         p,
         world,
         wlo,
         whi,
-        nice_step((whi[0] - wlo[0]).max(whi[1] - wlo[1])),
+        nice_step_of((whi[0] - wlo[0]).max(whi[1] - wlo[1]), 8.0),
         &pal,
     );
     let wa = world.to_px([w[0], w[1]]);
@@ -551,7 +513,6 @@ fn draw(
                 if is_current {
                     p.line(a, b, with_alpha(pal.current, 0.6), 1.5, Some(5.0));
                 }
-                let _ = (first_w, first_h);
             }
         }
         if !r.aspect_equal && !input.letterbox {

@@ -4,7 +4,11 @@
 use super::controls::display_exact;
 use super::{ClipHomogeneousPanel, planes_of};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
-use crate::panels::clip_draw::{Labels, badge, f, grid, nice_step};
+use crate::canvas::{
+    grid::{grid, nice_step},
+    labels::{Labels, badge},
+    text::f,
+};
 use cg_core::clip::{HomogeneousClip, Point4};
 use cg_core::{Lang, Rational};
 

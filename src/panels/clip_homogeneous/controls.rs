@@ -1,7 +1,7 @@
 //! The homogeneous-clipping panel's controls and its table of window edge coordinates.
 
 use super::{ClipHomogeneousPanel, PrimitiveKind, ViewAxis, plane_index};
-use crate::panels::clip_draw::{show_point, subscript};
+use crate::canvas::text::{show_point, subscript};
 use crate::panels::presets_ui;
 use crate::widgets::number::rational_edit;
 use cg_core::clip::{self, BitOrder, Edge};

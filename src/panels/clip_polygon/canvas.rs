@@ -4,9 +4,11 @@
 use super::lists::{display_exact, exact_approx};
 use super::{ClipKind, ClipPolygonPanel, EditTarget, Handle, Phase, phase_of};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
-use crate::panels::clip_draw::{
-    Labels, badge, f, grid, half_plane_in_rect, line_in_rect, nice_step, show_point, snap,
-    snap_step,
+use crate::canvas::{
+    geometry::{half_plane_in_rect, line_in_rect},
+    grid::{grid, nice_step, snap, snap_step},
+    labels::{Labels, badge},
+    text::{f, show_point},
 };
 use crate::panels::shell::CanvasView;
 use cg_core::clip::{ClipError, Orientation, Point, PolygonClip, ShCase, ShPair};

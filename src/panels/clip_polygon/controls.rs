@@ -2,7 +2,7 @@
 //! the window and the vertex lists.
 
 use super::{ClipKind, ClipPolygonPanel, EditTarget};
-use crate::panels::clip_draw::subscript;
+use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
 use crate::widgets::number::rational_edit;
 use cg_core::Lang;

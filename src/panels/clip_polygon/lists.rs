@@ -2,7 +2,7 @@
 //! stage, the clip edges, exact numbers shown as fractions.
 
 use super::{ClipPolygonPanel, Phase, phase_of};
-use crate::panels::clip_draw::show_point;
+use crate::canvas::text::show_point;
 use cg_core::clip::{Point, ShEmit};
 use cg_core::{Lang, Rational};
 

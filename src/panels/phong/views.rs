@@ -5,7 +5,7 @@ use super::controls::shading_name;
 use super::{
     ARROW, PhongPanel, Renders, ShownTile, TILE_BG, TileRender, TileSpot, ViewKind, ViewsLayout,
 };
-use crate::canvas::{Align, Painter, Palette, hash_of, with_alpha};
+use crate::canvas::{Align, Painter, Palette, hash_of, text::subscript, with_alpha};
 use cg_core::Lang;
 use cg_core::phong::{self, LightKind, Model, Phong, PhongInput, Term};
 use cg_core::phong_scene::{self, LitSphere, Projector};
@@ -1049,24 +1049,6 @@ pub(super) fn blit(p: &mut Painter, fb: &Framebuffer, x0: u32, y0: u32) {
 
 pub(super) fn lerp2(a: [f32; 2], b: [f32; 2], t: f32) -> [f32; 2] {
     [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t]
-}
-
-pub(super) fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '0' => '₀',
-            '1' => '₁',
-            '2' => '₂',
-            '3' => '₃',
-            '4' => '₄',
-            '5' => '₅',
-            '6' => '₆',
-            '7' => '₇',
-            '8' => '₈',
-            _ => '₉',
-        })
-        .collect()
 }
 
 /// A small sun: a disc with rays.

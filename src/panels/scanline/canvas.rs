@@ -1,7 +1,9 @@
 //! The scanline panel's canvas: the pixel grid, the polygon and its handles, the spans and
 //! crossings of the step, the labels.
 
-use super::{COORD_LIMIT, Edit, ScanlinePanel, sub, sx_label, to_f};
+use super::{COORD_LIMIT, Edit, ScanlinePanel, sx_label, to_f};
+use crate::canvas::pixels::PixelRange;
+use crate::canvas::text::subscript;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::panels::shell::CanvasView;
 use cg_core::Lang;
@@ -224,7 +226,7 @@ pub(super) fn vertex_labels(
         let (dx, dy) = (q[0] - centroid[0], q[1] - centroid[1]);
         let len = (dx * dx + dy * dy).sqrt().max(1e-3);
         let (ux, uy) = (dx / len, dy / len);
-        let t = format!("P{} ({}, {})", sub(i + 1), v[0], v[1]);
+        let t = format!("P{} ({}, {})", subscript(i + 1), v[0], v[1]);
         let w = p.text_width(&t, size);
         let gap = 15.0 * p.ppp;
         let outward = {
@@ -271,12 +273,17 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
     let cell = view.scale as f32;
     let band_left = 26.0 * p.ppp;
     let band_bottom = 18.0 * p.ppp;
-    let top_left = view.from_px([band_left, s.top]);
-    let bottom_right = view.from_px([p.width(), p.height() - band_bottom]);
-    let x_lo = (top_left[0] + 0.5).ceil() as i64;
-    let x_hi = (bottom_right[0] - 0.5).floor() as i64;
-    let y_lo = (bottom_right[1] + 0.5).ceil() as i64;
-    let y_hi = (top_left[1] - 0.5).floor() as i64;
+    let px = PixelRange::visible(
+        view,
+        [band_left, s.top],
+        [p.width(), p.height() - band_bottom],
+    );
+    let PixelRange {
+        x_lo,
+        x_hi,
+        y_lo,
+        y_hi,
+    } = px;
     let cell_rect = |x: i64, y: i64| {
         (
             view.to_px([x as f64 - 0.5, y as f64 - 0.5]),
@@ -346,27 +353,10 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
 
     // Grid lines on the cell borders, pixel centres, coordinates.
     if cell >= 4.0 * p.ppp {
-        for x in x_lo..=x_hi + 1 {
-            let a = view.to_px([x as f64 - 0.5, y_lo as f64 - 0.5]);
-            let b = view.to_px([x as f64 - 0.5, y_hi as f64 + 0.5]);
-            p.line(a, b, pal.grid, 1.0, None);
-        }
-        for y in y_lo..=y_hi + 1 {
-            let a = view.to_px([x_lo as f64 - 0.5, y as f64 - 0.5]);
-            let b = view.to_px([x_hi as f64 + 0.5, y as f64 - 0.5]);
-            p.line(a, b, pal.grid, 1.0, None);
-        }
+        px.cell_borders(p, view, pal.grid);
     }
     if cell >= 12.0 * p.ppp {
-        for x in x_lo..=x_hi {
-            for y in y_lo..=y_hi {
-                p.disc(
-                    view.to_px([x as f64, y as f64]),
-                    1.2,
-                    with_alpha(pal.axis, 0.6),
-                );
-            }
-        }
+        px.centres(p, view, 1.2, with_alpha(pal.axis, 0.6));
     }
     let every = [1, 2, 5, 10, 20, 50, 100]
         .into_iter()
@@ -379,18 +369,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
         .run
         .map(|r| r.differences.iter().map(|d| d.y).collect())
         .unwrap_or_default();
-    for x in x_lo..=x_hi {
-        if x % every == 0 {
-            let at = view.to_px([x as f64, y_lo as f64 - 0.5]);
-            p.text(
-                [at[0], at[1] + 9.0 * p.ppp],
-                &x.to_string(),
-                label_size,
-                pal.muted,
-                Align::Center,
-            );
-        }
-    }
+    px.column_numbers(p, view, every, (label_size, 9.0 * p.ppp), pal.muted);
     for y in y_lo..=y_hi {
         let at = view.to_px([x_lo as f64 - 0.5, y as f64]);
         let pos = [at[0] - 5.0 * p.ppp, at[1]];
@@ -532,7 +511,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
             let at = view.to_px([e.sx.to_f64(), y as f64]);
             p.disc(at, 4.0, pal.text);
             p.disc(at, 2.6, pal.current);
-            let t = format!("s{} = {}", sub(e.id), sx_label(e, s.decimals));
+            let t = format!("s{} = {}", subscript(e.id), sx_label(e, s.decimals));
             let w = p.text_width(&t, size);
             let x = clamp_x(p, at[0] - w / 2.0, w);
             // Left ends above the scanline, right ends below; further out where labels meet.

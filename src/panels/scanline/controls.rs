@@ -1,6 +1,7 @@
 //! The scanline panel's controls: the vertex list, the rules and switches, the presets.
 
-use super::{COORD_LIMIT, Edit, ScanlinePanel, VERTEX_COLOURS, sub};
+use super::{COORD_LIMIT, Edit, ScanlinePanel, VERTEX_COLOURS};
+use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
 use cg_core::Lang;
 use cg_core::i18n::text;
@@ -27,7 +28,7 @@ impl ScanlinePanel {
                     }
                     let chip = ui.group(|ui| {
                         ui.spacing_mut().item_spacing.x = 4.0;
-                        let name = ui.label(egui::RichText::new(format!("P{}", sub(n))).strong());
+                        let name = ui.label(egui::RichText::new(format!("P{}", subscript(n))).strong());
                         if self.gouraud
                             && let Some(c) = self.colours.get_mut(i)
                         {

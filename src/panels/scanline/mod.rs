@@ -96,17 +96,6 @@ fn default_colours(n: usize) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Subscript digits for a vertex or edge number: 12 → "₁₂".
-fn sub(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '0'..='9' => char::from_u32(0x2080 + (c as u32 - '0' as u32)).unwrap_or(c),
-            _ => c,
-        })
-        .collect()
-}
-
 /// `s_x` as the course writes it and as a decimal: `2 + 2/6 ≈ 2.333`, `9 + 2/4 = 9.5`, `6`.
 fn sx_label(a: &ActiveEdge, decimals: usize) -> String {
     let exact = a.sx_text();

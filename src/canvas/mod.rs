@@ -3,6 +3,12 @@
 //! Everything on a canvas, labels included, is drawn into the pixmap, so the PNG export shows
 //! exactly what the window shows. [`View`] maps model coordinates to pixmap pixels and back.
 
+pub mod geometry;
+pub mod grid;
+pub mod labels;
+pub mod pixels;
+pub mod text;
+
 use ab_glyph::{Font as _, FontRef, ScaleFont as _};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 

@@ -1,0 +1,79 @@
+//! The pixel raster of the Bresenham and scanline canvases: pixel (x, y) is the unit square
+//! around the integer point, drawn with its cell borders, its centre and its coordinates.
+
+use super::{Align, Painter, View};
+use tiny_skia::Color;
+
+/// The pixels wholly inside a part of the canvas.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PixelRange {
+    /// The first and last visible column.
+    pub x_lo: i64,
+    /// The last visible column.
+    pub x_hi: i64,
+    /// The first visible row.
+    pub y_lo: i64,
+    /// The last visible row.
+    pub y_hi: i64,
+}
+
+impl PixelRange {
+    /// The pixels inside the pixmap rectangle from `top_left` to `bottom_right` (pixels).
+    pub fn visible(view: &View, top_left: [f32; 2], bottom_right: [f32; 2]) -> Self {
+        let top_left = view.from_px(top_left);
+        let bottom_right = view.from_px(bottom_right);
+        Self {
+            x_lo: (top_left[0] + 0.5).ceil() as i64,
+            x_hi: (bottom_right[0] - 0.5).floor() as i64,
+            y_lo: (bottom_right[1] + 0.5).ceil() as i64,
+            y_hi: (top_left[1] - 0.5).floor() as i64,
+        }
+    }
+
+    /// The borders of every cell.
+    pub fn cell_borders(&self, p: &mut Painter, view: &View, color: Color) {
+        let (x_lo, x_hi, y_lo, y_hi) = (self.x_lo, self.x_hi, self.y_lo, self.y_hi);
+        for x in x_lo..=x_hi + 1 {
+            let a = view.to_px([x as f64 - 0.5, y_lo as f64 - 0.5]);
+            let b = view.to_px([x as f64 - 0.5, y_hi as f64 + 0.5]);
+            p.line(a, b, color, 1.0, None);
+        }
+        for y in y_lo..=y_hi + 1 {
+            let a = view.to_px([x_lo as f64 - 0.5, y as f64 - 0.5]);
+            let b = view.to_px([x_hi as f64 + 0.5, y as f64 - 0.5]);
+            p.line(a, b, color, 1.0, None);
+        }
+    }
+
+    /// A dot of radius `r` at every pixel centre.
+    pub fn centres(&self, p: &mut Painter, view: &View, r: f32, color: Color) {
+        for x in self.x_lo..=self.x_hi {
+            for y in self.y_lo..=self.y_hi {
+                p.disc(view.to_px([x as f64, y as f64]), r, color);
+            }
+        }
+    }
+
+    /// Every `every`-th column's number below the raster, `dy` pixels under its bottom edge.
+    pub fn column_numbers(
+        &self,
+        p: &mut Painter,
+        view: &View,
+        every: i64,
+        (size, dy): (f32, f32),
+        color: Color,
+    ) {
+        for x in self.x_lo..=self.x_hi {
+            if x % every == 0 {
+                let at = view.to_px([x as f64, self.y_lo as f64 - 0.5]);
+                p.text(
+                    [at[0], at[1] + dy],
+                    &x.to_string(),
+                    size,
+                    color,
+                    Align::Center,
+                );
+            }
+        }
+    }
+}

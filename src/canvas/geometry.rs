@@ -1,4 +1,4 @@
-//! Plane geometry for drawing: half-planes and lines cut to a rectangle.
+//! Plane geometry for drawing: half-planes and lines cut to a rectangle, label offsets.
 
 /// The part of the rectangle `lo`–`hi` where `a · p + c ≥ 0` (a half-plane), as a polygon.
 pub fn half_plane_in_rect(lo: [f64; 2], hi: [f64; 2], a: [f64; 2], c: f64) -> Vec<[f64; 2]> {
@@ -50,6 +50,25 @@ pub fn line_in_rect(lo: [f64; 2], hi: [f64; 2], a: [f64; 2], c: f64) -> Option<[
         d(p).total_cmp(&d(q))
     })?;
     Some([first, far])
+}
+
+/// The mean of points in pixels (the origin for none).
+pub fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
+    let n = pts.len().max(1) as f32;
+    let s = pts
+        .iter()
+        .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
+    [s[0] / n, s[1] / n]
+}
+
+/// A point `d` pixels from `at`, away from `from` (straight up when the two coincide).
+pub fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
+    let (dx, dy) = (at[0] - from[0], at[1] - from[1]);
+    let len = dx.hypot(dy);
+    if len < 1e-3 {
+        return [at[0], at[1] - d];
+    }
+    [at[0] + dx / len * d, at[1] + dy / len * d]
 }
 
 #[cfg(test)]

@@ -59,6 +59,22 @@ pub fn nice_step_of(span: f64, parts: f64) -> f64 {
     k * mag
 }
 
+/// Grid lines at a [`nice_step`] over the whole canvas below `top` pixels; returns the model
+/// rectangle shown there, its lower-left and upper-right corner.
+pub fn fill_grid(p: &mut Painter, view: &View, top: f32, pal: &Palette) -> ([f64; 2], [f64; 2]) {
+    let vlo = view.from_px([0.0, p.height()]);
+    let vhi = view.from_px([p.width(), top]);
+    grid(
+        p,
+        view,
+        vlo,
+        vhi,
+        nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
+        pal,
+    );
+    (vlo, vhi)
+}
+
 /// Grid lines every `step` over the model rectangle `lo`–`hi`, the axes darker.
 pub fn grid(p: &mut Painter, view: &View, lo: [f64; 2], hi: [f64; 2], step: f64, pal: &Palette) {
     if step <= 0.0 {

@@ -261,14 +261,7 @@ impl Painter {
         width: f32,
         dash: Option<f32>,
     ) {
-        let mut pb = PathBuilder::new();
-        for (i, p) in pts.iter().enumerate() {
-            if i == 0 {
-                pb.move_to(p[0], p[1]);
-            } else {
-                pb.line_to(p[0], p[1]);
-            }
-        }
+        let mut pb = path_through(pts);
         if closed {
             pb.close();
         }
@@ -279,14 +272,7 @@ impl Painter {
 
     /// A filled polygon (even-odd).
     pub fn fill_polygon(&mut self, pts: &[[f32; 2]], color: Color) {
-        let mut pb = PathBuilder::new();
-        for (i, p) in pts.iter().enumerate() {
-            if i == 0 {
-                pb.move_to(p[0], p[1]);
-            } else {
-                pb.line_to(p[0], p[1]);
-            }
-        }
+        let mut pb = path_through(pts);
         pb.close();
         if let Some(path) = pb.finish() {
             self.pixmap.fill_path(
@@ -489,15 +475,34 @@ pub fn drag_handles(
     if response.drag_stopped() {
         *dragging = None;
     }
-    if response.hovered() {
-        let hover = ui.input(|i| i.pointer.hover_pos());
-        if dragging.is_some() {
-            ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-        } else if hover.and_then(|p| nearest_handle(handles, p)).is_some() {
-            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
-        }
-    }
+    let hover = ui.input(|i| i.pointer.hover_pos());
+    let over = hover.and_then(|p| nearest_handle(handles, p)).is_some();
+    handle_cursor(ui, response, dragging.is_some(), over, None);
     moved
+}
+
+/// The cursor over a canvas with handles, while the pointer is on it: grabbing while a handle
+/// is dragged, grab over a handle, else `idle` (or egui's default).
+pub fn handle_cursor(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    dragging: bool,
+    over_handle: bool,
+    idle: Option<egui::CursorIcon>,
+) {
+    if !response.hovered() {
+        return;
+    }
+    let icon = if dragging {
+        Some(egui::CursorIcon::Grabbing)
+    } else if over_handle {
+        Some(egui::CursorIcon::Grab)
+    } else {
+        idle
+    };
+    if let Some(icon) = icon {
+        ui.ctx().set_cursor_icon(icon);
+    }
 }
 
 /// `v` kept inside `[lo, hi]`; when the space is too small for the range (`lo > hi`, a label
@@ -564,12 +569,7 @@ impl CanvasTexture {
             }
         }
         if let Some(t) = &self.texture {
-            ui.painter().image(
-                t.id(),
-                rect,
-                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                egui::Color32::WHITE,
-            );
+            paint_texture(ui, t, rect);
         }
     }
 }
@@ -600,6 +600,29 @@ pub fn upload(
         Some(t) => t.set(image, options),
         None => *slot = Some(ctx.load_texture(name, image, options)),
     }
+}
+
+/// A path builder that has moved to the first point and drawn lines to the others.
+fn path_through(pts: &[[f32; 2]]) -> PathBuilder {
+    let mut pb = PathBuilder::new();
+    for (i, p) in pts.iter().enumerate() {
+        if i == 0 {
+            pb.move_to(p[0], p[1]);
+        } else {
+            pb.line_to(p[0], p[1]);
+        }
+    }
+    pb
+}
+
+/// Paints a whole texture over `rect`.
+pub fn paint_texture(ui: &egui::Ui, texture: &egui::TextureHandle, rect: egui::Rect) {
+    ui.painter().image(
+        texture.id(),
+        rect,
+        egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+        egui::Color32::WHITE,
+    );
 }
 
 #[cfg(test)]

@@ -1,7 +1,7 @@
 //! Panel 7.3: midpoint / Bresenham line rasterisation on a pixel grid with draggable endpoints.
 
+use super::presets_ui;
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
-use super::{PanelId, presets_ui};
 use crate::canvas::pixels::PixelRange;
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::int_edit;
@@ -364,20 +364,17 @@ fn draw(
 }
 
 impl SteppedPanel for BresenhamPanel {
-    type Algo = BresenhamAlgo;
-    shell_regions!(BresenhamPanel, BresenhamAlgo, controls, canvas);
-
-    const ID: PanelId = PanelId::Bresenham;
-    const SALT: &'static str = "bresenham";
+    shell_regions!(
+        BresenhamPanel,
+        BresenhamAlgo,
+        Bresenham,
+        "bresenham",
+        controls,
+        canvas
+    );
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        match serde_json::from_value(input.clone()) {
-            Ok(i) => {
-                self.input = i;
-                true
-            }
-            Err(_) => false,
-        }
+        crate::panels::practice::load_plain(&mut self.input, input)
     }
 
     fn input(&self, _lang: Lang) -> Result<BresenhamInput, String> {

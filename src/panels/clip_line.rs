@@ -1,11 +1,11 @@
 //! Panel 7.1: line clipping against a window, with the outcode algorithm (Cohen–Sutherland)
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
+use super::presets_ui;
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
-use super::{PanelId, presets_ui};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::canvas::{
-    grid::{grid, nice_step, snap, snap_step},
+    grid::{fill_grid, snap, snap_step},
     labels::{label_box, label_inside, overlaps},
     text::{f, show_point},
 };
@@ -63,6 +63,7 @@ impl ClipLinePanel {
                         egui::Id::unique(("clip-line-win", i)),
                         &mut self.input.window[i],
                         n,
+                        lang,
                     );
                 }
                 ui.add_space(12.0);
@@ -72,12 +73,14 @@ impl ClipLinePanel {
                     egui::Id::unique(("clip-line-p", 0, 0)),
                     &mut self.input.from[0],
                     "x₁",
+                    lang,
                 );
                 rational_edit(
                     ui,
                     egui::Id::unique(("clip-line-p", 0, 1)),
                     &mut self.input.from[1],
                     "y₁",
+                    lang,
                 );
                 ui.add_space(8.0);
                 ui.label(egui::RichText::new("P2").strong());
@@ -86,12 +89,14 @@ impl ClipLinePanel {
                     egui::Id::unique(("clip-line-p", 1, 0)),
                     &mut self.input.to[0],
                     "x₂",
+                    lang,
                 );
                 rational_edit(
                     ui,
                     egui::Id::unique(("clip-line-p", 1, 1)),
                     &mut self.input.to[1],
                     "y₂",
+                    lang,
                 );
             });
             ui.horizontal_wrapped(|ui| {
@@ -238,16 +243,7 @@ fn draw(
     lang: Lang,
 ) {
     let pal = Palette::new(dark);
-    let vlo = view.from_px([0.0, p.height()]);
-    let vhi = view.from_px([p.width(), 0.0]);
-    grid(
-        p,
-        view,
-        vlo,
-        vhi,
-        nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
-        &pal,
-    );
+    let (vlo, vhi) = fill_grid(p, view, 0.0, &pal);
     let w = input.window.each_ref().map(f);
     let frame = run.and_then(|r| r.frames.get(step));
 
@@ -622,19 +618,10 @@ fn fmt_f(t: f64) -> String {
 }
 
 impl SteppedPanel for ClipLinePanel {
-    type Algo = ClipLineAlgo;
-    shell_regions!(ClipLinePanel, ClipLineAlgo);
-    const ID: PanelId = PanelId::ClipLine;
-    const SALT: &'static str = "clip-line";
+    shell_regions!(ClipLinePanel, ClipLineAlgo, ClipLine, "clip-line");
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        match serde_json::from_value(super::practice::numbers_as_text(input)) {
-            Ok(i) => {
-                self.input = i;
-                true
-            }
-            Err(_) => false,
-        }
+        crate::panels::practice::load_exact(&mut self.input, input)
     }
 
     fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {

@@ -658,6 +658,24 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
     })
 }
 
+/// Replaces `slot` by a task's input (its trace's `input`); `false`, and `slot` kept, when the
+/// input is not of the panel's kind.
+pub fn load_plain<T: serde::de::DeserializeOwned>(slot: &mut T, input: &serde_json::Value) -> bool {
+    match serde_json::from_value(input.clone()) {
+        Ok(i) => {
+            *slot = i;
+            true
+        }
+        Err(_) => false,
+    }
+}
+
+/// [`load_plain`] for an input of exact numbers, read back from the trace's decimals
+/// ([`numbers_as_text`]).
+pub fn load_exact<T: serde::de::DeserializeOwned>(slot: &mut T, input: &serde_json::Value) -> bool {
+    load_plain(slot, &numbers_as_text(input))
+}
+
 /// A trace's `input` with every number written as text, for inputs of exact numbers: the
 /// trace shows them as decimals, a [`cg_core::Rational`] reads them back from text (the
 /// generators' numbers are integers and halves, exact in both).

@@ -327,20 +327,28 @@ macro_rules! algorithm {
 }
 pub(crate) use algorithm;
 
-/// Inside `impl SteppedPanel`: the shell accessors of a panel whose [`Shell`] field is named
-/// `shell`, and the two regions handed to the panel's own `controls_ui(ui, lang)` and
-/// `canvas_ui(ui, step, lang)` (or the methods named).
+/// Inside `impl SteppedPanel`: `shell_regions!(Panel, Algo, PanelIdVariant, "salt")` declares
+/// the algorithm, the panel's id and salt, the accessors of its [`Shell`] field `shell`, and the
+/// two regions handed to the panel's own `controls_ui(ui, lang)` and `canvas_ui(ui, step, lang)`
+/// (or the two methods named after the salt); `shell_regions!(access Algo, Id, "salt")` leaves
+/// out the regions, for a panel that writes them itself.
 macro_rules! shell_regions {
-    ($panel:ty, $algo:ty) => {
-        $crate::panels::shell::shell_regions!($panel, $algo, controls_ui, canvas_ui);
-    };
-    ($panel:ty, $algo:ty, $controls:ident, $canvas:ident) => {
+    (access $algo:ty, $id:ident, $salt:literal) => {
+        type Algo = $algo;
+        const ID: $crate::panels::PanelId = $crate::panels::PanelId::$id;
+        const SALT: &'static str = $salt;
         fn shell(&self) -> &$crate::panels::shell::Shell<$algo> {
             &self.shell
         }
         fn shell_mut(&mut self) -> &mut $crate::panels::shell::Shell<$algo> {
             &mut self.shell
         }
+    };
+    ($panel:ty, $algo:ty, $id:ident, $salt:literal) => {
+        $crate::panels::shell::shell_regions!($panel, $algo, $id, $salt, controls_ui, canvas_ui);
+    };
+    ($panel:ty, $algo:ty, $id:ident, $salt:literal, $controls:ident, $canvas:ident) => {
+        $crate::panels::shell::shell_regions!(access $algo, $id, $salt);
         fn controls_ui(&mut self, ui: &mut egui::Ui, env: $crate::panels::Env) {
             <$panel>::$controls(self, ui, env.lang);
         }

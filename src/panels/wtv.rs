@@ -1,7 +1,7 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
+use super::presets_ui;
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
-use super::{PanelId, presets_ui};
 use crate::canvas::grid::{grid, nice_step_of, snap, snap_step};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::number::{display, rational_edit};
@@ -64,6 +64,7 @@ impl WtvPanel {
                         egui::Id::unique(("wtv-win", i)),
                         &mut self.input.window[i],
                         &format!("{n}^W"),
+                        lang,
                     );
                 }
             });
@@ -76,6 +77,7 @@ impl WtvPanel {
                         egui::Id::unique(("wtv-vp", i)),
                         &mut self.input.viewport[i],
                         &format!("{n}^V"),
+                        lang,
                     );
                 }
             });
@@ -85,8 +87,8 @@ impl WtvPanel {
                 for (i, p) in self.input.points.iter_mut().enumerate() {
                     ui.group(|ui| {
                         ui.label(format!("P{}", i + 1));
-                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 0)), &mut p[0], "x");
-                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 1)), &mut p[1], "y");
+                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 0)), &mut p[0], "x", lang);
+                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 1)), &mut p[1], "y", lang);
                         if ui
                             .small_button("✖")
                             .on_hover_text(lang.pick("Remove point", "Punkt entfernen"))
@@ -533,19 +535,10 @@ fn draw(
 }
 
 impl SteppedPanel for WtvPanel {
-    type Algo = WtvAlgo;
-    shell_regions!(WtvPanel, WtvAlgo);
-    const ID: PanelId = PanelId::Wtv;
-    const SALT: &'static str = "wtv";
+    shell_regions!(WtvPanel, WtvAlgo, Wtv, "wtv");
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        match serde_json::from_value(super::practice::numbers_as_text(input)) {
-            Ok(i) => {
-                self.input = i;
-                true
-            }
-            Err(_) => false,
-        }
+        crate::panels::practice::load_exact(&mut self.input, input)
     }
 
     fn input(&self, _lang: Lang) -> Result<<WtvAlgo as Algorithm>::Input, String> {

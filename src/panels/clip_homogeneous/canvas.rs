@@ -3,9 +3,10 @@
 
 use super::controls::display_exact;
 use super::{ClipHomogeneousPanel, planes_of};
+use crate::canvas::geometry::{away, centroid};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::canvas::{
-    grid::{grid, nice_step},
+    grid::{fill_grid, grid, nice_step},
     labels::{Labels, badge},
     text::f,
 };
@@ -69,23 +70,6 @@ pub(super) struct Scene<'a> {
 /// `(c, w)` of a clip-space point for the view of axis `c`.
 pub(super) fn cw(p: &Point4, axis: usize) -> [f64; 2] {
     [f(&p[axis]), f(&p[3])]
-}
-
-pub(super) fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
-    let (dx, dy) = (at[0] - from[0], at[1] - from[1]);
-    let len = dx.hypot(dy);
-    if len < 1e-3 {
-        return [at[0], at[1] - d];
-    }
-    [at[0] + dx / len * d, at[1] + dy / len * d]
-}
-
-pub(super) fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
-    let n = pts.len().max(1) as f32;
-    let s = pts
-        .iter()
-        .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
-    [s[0] / n, s[1] / n]
 }
 
 pub(super) fn lerp4(a: &Point4, b: &Point4, t: &Rational) -> Option<Point4> {
@@ -210,16 +194,7 @@ pub(super) fn draw_clip_space(
     let c_name = ["x", "y", "z"][axis];
     let done = frame.clone().is_some_and(|fr| fr.done);
     let view = View::fit(lo, hi, [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
-    let vlo = view.from_px([0.0, h]);
-    let vhi = view.from_px([w, top]);
-    grid(
-        p,
-        &view,
-        vlo,
-        vhi,
-        nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
-        pal,
-    );
+    let (vlo, vhi) = fill_grid(p, &view, top, pal);
     let mut labels = Labels::new([0.0, top, w, h]);
     let origin = view.to_px([0.0, 0.0]);
     // Behind the eye.

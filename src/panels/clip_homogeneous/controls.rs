@@ -30,6 +30,7 @@ impl ClipHomogeneousPanel {
                                 egui::Id::unique(("clip-hom-v", i, c)),
                                 &mut self.vertices[i][c],
                                 &format!("{axis}{}", subscript(i + 1)),
+                                lang,
                             );
                         }
                         if self.vertices[i][3] <= Rational::ZERO {

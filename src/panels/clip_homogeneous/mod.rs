@@ -3,7 +3,6 @@
 //! `−w ≤ x ≤ w`, right the same after the divide in the NDC square, below the WEC of every
 //! vertex; every plane and every pair is a step.
 
-use super::PanelId;
 use super::shell::{Algorithm, Shell, SteppedPanel, algorithm, shell_regions};
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, HomogeneousClip, HomogeneousInput, Point4, Primitive,
@@ -174,10 +173,12 @@ impl ClipHomogeneousPanel {
 }
 
 impl SteppedPanel for ClipHomogeneousPanel {
-    type Algo = ClipHomogeneousAlgo;
-    shell_regions!(ClipHomogeneousPanel, ClipHomogeneousAlgo);
-    const ID: PanelId = PanelId::ClipHomogeneous;
-    const SALT: &'static str = "clip-homogeneous";
+    shell_regions!(
+        ClipHomogeneousPanel,
+        ClipHomogeneousAlgo,
+        ClipHomogeneous,
+        "clip-homogeneous"
+    );
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         // The trace's input: `{ "primitive": "point" | "segment" | "triangle",

@@ -3,10 +3,11 @@
 
 use super::lists::{display_exact, exact_approx};
 use super::{ClipKind, ClipPolygonPanel, EditTarget, Handle, Phase, phase_of};
+use crate::canvas::geometry::{away, centroid};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::canvas::{
     geometry::{half_plane_in_rect, line_in_rect},
-    grid::{grid, nice_step, snap, snap_step},
+    grid::{fill_grid, snap, snap_step},
     labels::{Labels, badge},
     text::{f, show_point},
 };
@@ -205,16 +206,14 @@ impl ClipPolygonPanel {
                 _ => {}
             }
         }
-        if response.hovered() {
-            let hover = ui.input(|i| i.pointer.hover_pos());
-            if self.dragging.is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-            } else if hover.and_then(near).is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
-            } else {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
-            }
-        }
+        let hover = ui.input(|i| i.pointer.hover_pos());
+        crate::canvas::handle_cursor(
+            ui,
+            &response,
+            self.dragging.is_some(),
+            hover.and_then(near).is_some(),
+            Some(egui::CursorIcon::Crosshair),
+        );
 
         let dark = ui.visuals().dark_mode;
         let input = self.input();
@@ -276,24 +275,6 @@ pub(super) fn px_of(view: &View, pts: &[Point]) -> Vec<[f32; 2]> {
         .collect()
 }
 
-pub(super) fn centroid(pts: &[[f32; 2]]) -> [f32; 2] {
-    let n = pts.len().max(1) as f32;
-    let s = pts
-        .iter()
-        .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
-    [s[0] / n, s[1] / n]
-}
-
-/// A point `d` pixels from `at`, away from `from`.
-pub(super) fn away(at: [f32; 2], from: [f32; 2], d: f32) -> [f32; 2] {
-    let (dx, dy) = (at[0] - from[0], at[1] - from[1]);
-    let len = dx.hypot(dy);
-    if len < 1e-3 {
-        return [at[0], at[1] - d];
-    }
-    [at[0] + dx / len * d, at[1] + dy / len * d]
-}
-
 pub(super) fn case_text(pair: &ShPair<2>, lang: Lang) -> String {
     let on_edge = pair.vertex_on_edge;
     // By the course's rule the vertex on the edge is written once more, as I.
@@ -301,67 +282,41 @@ pub(super) fn case_text(pair: &ShPair<2>, lang: Lang) -> String {
         ShCase::OutIn => pair.emitted.len() == 2,
         _ => !pair.emitted.is_empty(),
     };
-    let (name, out) = match pair.case {
+    let name = match pair.case {
+        ShCase::InIn => ("in → in", "innen → innen"),
+        ShCase::OutIn => ("out → in", "außen → innen"),
+        ShCase::InOut => ("in → out", "innen → außen"),
+        ShCase::OutOut => ("out → out", "außen → außen"),
+    };
+    let out = match pair.case {
         ShCase::OutIn if on_edge && twice => (
-            lang.pick("out → in", "außen → innen"),
-            lang.pick(
-                "E on the edge: output I = E, then E (course)",
-                "E auf der Kante: I = E, dann E ausgeben (Kurs)",
-            ),
+            "E on the edge: output I = E, then E (course)",
+            "E auf der Kante: I = E, dann E ausgeben (Kurs)",
         ),
         ShCase::InOut if on_edge && twice => (
-            lang.pick("in → out", "innen → außen"),
-            lang.pick(
-                "S on the edge: output I = S again (course)",
-                "S auf der Kante: I = S noch einmal ausgeben (Kurs)",
-            ),
+            "S on the edge: output I = S again (course)",
+            "S auf der Kante: I = S noch einmal ausgeben (Kurs)",
         ),
-        ShCase::InIn => (
-            lang.pick("in → in", "innen → innen"),
-            lang.pick("output E", "E ausgeben"),
-        ),
+        ShCase::InIn => ("output E", "E ausgeben"),
         ShCase::OutIn if on_edge => (
-            lang.pick("out → in", "außen → innen"),
-            lang.pick(
-                "E on the edge: output E once",
-                "E auf der Kante: E einmal ausgeben",
-            ),
+            "E on the edge: output E once",
+            "E auf der Kante: E einmal ausgeben",
         ),
-        ShCase::OutIn => (
-            lang.pick("out → in", "außen → innen"),
-            lang.pick("output I, E", "I, E ausgeben"),
-        ),
+        ShCase::OutIn => ("output I, E", "I, E ausgeben"),
         ShCase::InOut if on_edge => (
-            lang.pick("in → out", "innen → außen"),
-            lang.pick(
-                "S on the edge: nothing new",
-                "S auf der Kante: nichts Neues",
-            ),
+            "S on the edge: nothing new",
+            "S auf der Kante: nichts Neues",
         ),
-        ShCase::InOut => (
-            lang.pick("in → out", "innen → außen"),
-            lang.pick("output I", "I ausgeben"),
-        ),
-        ShCase::OutOut => (
-            lang.pick("out → out", "außen → außen"),
-            lang.pick("output nothing", "nichts ausgeben"),
-        ),
+        ShCase::InOut => ("output I", "I ausgeben"),
+        ShCase::OutOut => ("output nothing", "nichts ausgeben"),
     };
-    format!("{name}: {out}")
+    format!("{}: {}", lang.pick(name.0, name.1), lang.pick(out.0, out.1))
 }
+
 pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
     let pal = Palette::new(dark);
     let lang = sc.lang;
-    let vlo = view.from_px([0.0, p.height()]);
-    let vhi = view.from_px([p.width(), 0.0]);
-    grid(
-        p,
-        view,
-        vlo,
-        vhi,
-        nice_step((vhi[0] - vlo[0]).max(vhi[1] - vlo[1])),
-        &pal,
-    );
+    let (vlo, vhi) = fill_grid(p, view, 0.0, &pal);
     let area = [0.0, 0.0, p.width(), p.height()];
     let mut labels = Labels::new(area);
     // Every handle first, so that no label covers one.

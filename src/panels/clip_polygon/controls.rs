@@ -86,6 +86,7 @@ impl ClipPolygonPanel {
                             egui::Id::unique(("clip-poly-win", i)),
                             &mut self.window[i],
                             n,
+                            lang,
                         );
                     }
                     ui.label(
@@ -190,6 +191,7 @@ pub(super) fn vertex_grid(ui: &mut egui::Ui, name: &str, pts: &mut Vec<Point>, l
                                 egui::Id::unique(("clip-poly-v", name, i, axis)),
                                 &mut p[axis],
                                 &format!("{a}{}", subscript(i + 1)),
+                                lang,
                             );
                         }
                         ui.end_row();

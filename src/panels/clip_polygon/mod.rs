@@ -2,7 +2,6 @@
 //! polygon. The subject P (and the clip polygon Q) are edited on the canvas; every clip edge
 //! and every pair (S, E) is a step, with its case, the input list and the output list so far.
 
-use super::PanelId;
 use super::shell::{Algorithm, Shell, SteppedPanel, algorithm, shell_regions};
 use crate::canvas::View;
 use cg_core::clip::{
@@ -184,10 +183,12 @@ impl ClipPolygonPanel {
 }
 
 impl SteppedPanel for ClipPolygonPanel {
-    type Algo = ClipPolygonAlgo;
-    shell_regions!(ClipPolygonPanel, ClipPolygonAlgo);
-    const ID: PanelId = PanelId::ClipPolygon;
-    const SALT: &'static str = "clip-polygon";
+    shell_regions!(
+        ClipPolygonPanel,
+        ClipPolygonAlgo,
+        ClipPolygon,
+        "clip-polygon"
+    );
 
     fn task_rules(&self) -> Vec<super::practice::Rule> {
         if self.on_edge != EdgeVertex::Twice {

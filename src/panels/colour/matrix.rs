@@ -116,9 +116,9 @@ pub(super) fn matrix_ui(panel: &mut ColourPanel, ui: &mut egui::Ui, env: Env) {
                                                 ui,
                                                 egui::Id::unique(("colour-m", i, j)),
                                                 &mut panel.custom[i][j],
-                                                l.id,
-                                                72.0,
+                                                (l.id, 72.0),
                                                 space.is_err(),
+                                                lang,
                                             );
                                         });
                                     } else {

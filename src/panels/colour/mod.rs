@@ -9,6 +9,7 @@ mod matrix;
 mod paper;
 mod solids;
 
+use crate::widgets::number::{Field, FieldName, number_field};
 use paper::paper_ui;
 
 use super::{Env, Panel, PanelId, presets_ui};
@@ -187,63 +188,22 @@ pub fn show_value(model: Model, v: &[f64], decimals: usize) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// A number typed by a user: a decimal point or comma, a Unicode minus, a trailing degree sign.
-fn parse_number(s: &str) -> Option<f64> {
-    let t = s.trim().replace(',', ".").replace('−', "-");
-    let t = t.trim_end_matches('°').trim();
-    t.parse::<f64>().ok().filter(|v| v.is_finite())
-}
-
 /// A number field that keeps what was typed while it does not parse (shown red, the reason on
 /// hover); `flagged` marks a value the core refused. Returns true when the value changed.
 pub(super) fn number_edit(
     ui: &mut egui::Ui,
     id: egui::Id,
     value: &mut f64,
-    label: egui::Id,
-    width: f32,
+    (label, width): (egui::Id, f32),
     flagged: bool,
+    lang: Lang,
 ) -> bool {
-    let shown = |v: f64| format_decimal(v, 6);
-    let mut buffer: String = ui
-        .data_mut(|d| d.get_temp::<String>(id))
-        .unwrap_or_else(|| shown(*value));
-    if parse_number(&buffer) != Some(*value) && !ui.memory(|m| m.has_focus(id)) {
-        buffer = shown(*value);
-    }
-    let parsed = parse_number(&buffer);
-    let mut edit = egui::TextEdit::singleline(&mut buffer)
-        .id(id)
-        .desired_width(width)
-        .align(egui::Align2::RIGHT_CENTER);
-    if parsed.is_none() || flagged {
-        edit = edit.text_color(ui.visuals().error_fg_color);
-    }
-    let resp = ui
-        .add_sized([width, ui.spacing().interact_size.y], edit)
-        .labelled_by(label);
-    if flagged {
-        ui.painter().rect_stroke(
-            resp.rect.expand(1.0),
-            3.0,
-            egui::Stroke::new(1.5, ui.visuals().error_fg_color),
-            egui::StrokeKind::Outside,
-        );
-    }
-    if parsed.is_none() {
-        resp.on_hover_text("not a number / keine Zahl");
-    }
-    let mut changed = false;
-    // Exact: a typed number replaces the value only when it is a different number.
-    #[allow(clippy::float_cmp)]
-    if let Some(v) = parse_number(&buffer)
-        && v != *value
-    {
-        *value = v;
-        changed = true;
-    }
-    ui.data_mut(|d| d.insert_temp(id, buffer));
-    changed
+    let field = Field {
+        sized: true,
+        flagged,
+        ..Field::new(id, FieldName::By(label), width, lang)
+    };
+    number_field(ui, value, &field)
 }
 
 /// The trace with the numbers of every computed step printed at `decimals` places (the core's
@@ -484,9 +444,9 @@ impl ColourPanel {
                         ui,
                         egui::Id::unique(("colour-value", from.name(), i)),
                         &mut self.input.value[i],
-                        name.id,
-                        76.0,
+                        (name.id, 76.0),
                         flagged.iter().any(|f| f == c),
+                        env.lang,
                     );
                     let mut hint = range_text(from, i).to_string();
                     if grey_hue && i == 0 {

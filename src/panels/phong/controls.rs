@@ -3,6 +3,7 @@
 
 use super::{PhongPanel, SHEET_LIGHTS};
 use crate::panels::presets_ui;
+use crate::widgets::number::{Field, FieldName, number_field};
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::phong::{self, Light, LightKind, Model, PhongInput, Term};
@@ -18,19 +19,10 @@ pub(super) fn shading_name(s: Shading, lang: Lang) -> &'static str {
     }
 }
 
-/// Parses a number as typed: `0.5`, `0,5`, `-2/3`.
-pub(super) fn parse_num(s: &str) -> Option<f64> {
-    let s = s.trim().replace(',', ".").replace('−', "-");
-    let x = match s.split_once('/') {
-        Some((a, b)) => a.trim().parse::<f64>().ok()? / b.trim().parse::<f64>().ok()?,
-        None => s.parse::<f64>().ok()?,
-    };
-    x.is_finite().then_some(x)
-}
-
-/// How a number is shown in its field.
-pub(super) fn show_num(x: f64) -> String {
-    format_decimal(x, 6).replace('-', "−")
+/// How a number is shown in its field (a [`Field::show`], hence the reference).
+#[allow(clippy::trivially_copy_pass_by_ref)]
+pub(super) fn show_num(x: &f64) -> String {
+    format_decimal(*x, 6).replace('-', "−")
 }
 
 /// A number field without a visible label (the sheet shows the name once); `name` is its
@@ -42,42 +34,11 @@ pub(super) fn num_edit(
     name: &str,
     lang: Lang,
 ) -> bool {
-    let mut buffer: String = ui
-        .data_mut(|d| d.get_temp::<String>(id))
-        .unwrap_or_else(|| show_num(*value));
-    if parse_num(&buffer) != Some(*value) && !ui.memory(|m| m.has_focus(id)) {
-        buffer = show_num(*value);
-    }
-    let parsed = parse_num(&buffer);
-    let mut edit = egui::TextEdit::singleline(&mut buffer)
-        .id(id)
-        .desired_width(46.0)
-        .align(egui::Align2::RIGHT_CENTER);
-    if parsed.is_none() {
-        edit = edit.text_color(ui.visuals().error_fg_color);
-    }
-    let resp = ui.add(edit).accessible_name(name);
-    let hint = if parsed.is_none() {
-        format!(
-            "{name}: {}",
-            lang.pick(
-                "not a number (examples: 0.5, 0,5, −2/3)",
-                "keine Zahl (Beispiele: 0.5, 0,5, −2/3)"
-            )
-        )
-    } else {
-        name.to_string()
+    let field = Field {
+        show: show_num,
+        ..Field::new(id, FieldName::Hidden(name), 46.0, lang)
     };
-    resp.on_hover_text(hint);
-    let mut changed = false;
-    if let Some(x) = parse_num(&buffer)
-        && x.to_bits() != value.to_bits()
-    {
-        *value = x;
-        changed = true;
-    }
-    ui.data_mut(|d| d.insert_temp(id, buffer));
-    changed
+    number_field(ui, value, &field)
 }
 
 /// `name = (x, y, z)` with three fields named `name x`, `name y`, `name z`.

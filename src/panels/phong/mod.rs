@@ -4,8 +4,8 @@
 //! Gouraud and Phong shading side by side, P and the vectors n̂, l̂, v̂, r̂ drawn on it. A click on
 //! the sphere takes P and n from the surface.
 
-use super::shell::{Algorithm, Shell, SteppedPanel, algorithm};
-use super::{Env, PanelId};
+use super::Env;
+use super::shell::{Algorithm, Shell, SteppedPanel, algorithm, shell_regions};
 use cg_core::phong::{self, Phong, PhongError, PhongInput};
 use cg_core::phong_scene::{LitSphere, Projector};
 use cg_core::render::{Framebuffer, Renderer, Shading};
@@ -162,26 +162,10 @@ impl PhongPanel {
 }
 
 impl SteppedPanel for PhongPanel {
-    type Algo = PhongAlgo;
-
-    fn shell(&self) -> &Shell<PhongAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<PhongAlgo> {
-        &mut self.shell
-    }
-    const ID: PanelId = PanelId::Phong;
-    const SALT: &'static str = "phong";
+    shell_regions!(access PhongAlgo, Phong, "phong");
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        match serde_json::from_value(input.clone()) {
-            Ok(i) => {
-                self.input = i;
-                true
-            }
-            Err(_) => false,
-        }
+        crate::panels::practice::load_plain(&mut self.input, input)
     }
 
     fn task_rules(&self) -> Vec<super::practice::Rule> {

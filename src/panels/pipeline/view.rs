@@ -65,12 +65,7 @@ impl PipelinePanel {
             self.timing.compose = Some(start.elapsed());
         }
         if let Some(t) = &self.texture {
-            ui.painter().image(
-                t.id(),
-                rect,
-                egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-                egui::Color32::WHITE,
-            );
+            crate::canvas::paint_texture(ui, t, rect);
         }
         if let Some(text) = self.timing.text(self.renderer.workers().threads(), lang) {
             response.on_hover_text(text);

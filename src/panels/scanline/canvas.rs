@@ -121,15 +121,13 @@ impl ScanlinePanel {
         let hover = ui
             .input(|i| i.pointer.hover_pos())
             .filter(|p| rect.contains(*p));
-        if response.hovered() {
-            if self.dragging.is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
-            } else if hover.and_then(near).is_some() {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
-            } else {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
-            }
-        }
+        crate::canvas::handle_cursor(
+            ui,
+            &response,
+            self.dragging.is_some(),
+            hover.and_then(near).is_some(),
+            Some(egui::CursorIcon::Crosshair),
+        );
 
         let dark = ui.visuals().dark_mode;
         let run = self.shell.memo.ok_arc();

@@ -6,8 +6,8 @@
 //! intersections `s_x = x + k/Δy` and labels every edge by its ID; beside it the ET and the AET
 //! of the current scanline, in the course's column order.
 
-use super::shell::{Shell, SteppedPanel, algorithm};
-use super::{Env, PanelId};
+use super::Env;
+use super::shell::{Shell, SteppedPanel, algorithm, shell_regions};
 use cg_core::Lang;
 use cg_core::scanline::{
     self, ActiveEdge, Removal, Rule, ScanlineError, ScanlineFill, ScanlineInput,
@@ -349,17 +349,7 @@ impl ScanlinePanel {
 }
 
 impl SteppedPanel for ScanlinePanel {
-    type Algo = ScanlineAlgo;
-
-    fn shell(&self) -> &Shell<ScanlineAlgo> {
-        &self.shell
-    }
-
-    fn shell_mut(&mut self) -> &mut Shell<ScanlineAlgo> {
-        &mut self.shell
-    }
-    const ID: PanelId = PanelId::Scanline;
-    const SALT: &'static str = "scanline";
+    shell_regions!(access ScanlineAlgo, Scanline, "scanline");
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         let Ok(i) = serde_json::from_value::<cg_core::scanline::ScanlineInput>(input.clone())

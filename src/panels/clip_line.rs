@@ -9,7 +9,8 @@ use crate::canvas::{
     labels::{label_box, label_inside, overlaps},
     text::{f, show_point},
 };
-use crate::widgets::number::{display, rational_edit};
+use crate::widgets::controls::rational_row;
+use crate::widgets::number::display;
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
 };
@@ -56,46 +57,27 @@ impl ClipLinePanel {
         ui.vertical(|ui| {
             // Wrapped: on a laptop screen the second point must not run off the right edge.
             ui.horizontal_wrapped(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Window", "Fenster")).strong());
-                for (i, n) in ["x_min", "y_min", "x_max", "y_max"].iter().enumerate() {
-                    rational_edit(
-                        ui,
-                        egui::Id::unique(("clip-line-win", i)),
-                        &mut self.input.window[i],
-                        n,
-                        lang,
-                    );
-                }
+                let names = ["x_min", "y_min", "x_max", "y_max"];
+                let (id, window) = (egui::Id::unique("clip-line-win"), &mut self.input.window);
+                rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
                 ui.add_space(12.0);
-                ui.label(egui::RichText::new("P1").strong());
-                rational_edit(
+                let from = &mut self.input.from;
+                rational_row(
                     ui,
-                    egui::Id::unique(("clip-line-p", 0, 0)),
-                    &mut self.input.from[0],
-                    "x₁",
-                    lang,
-                );
-                rational_edit(
-                    ui,
-                    egui::Id::unique(("clip-line-p", 0, 1)),
-                    &mut self.input.from[1],
-                    "y₁",
+                    "P1",
+                    egui::Id::unique("clip-line-p1"),
+                    from,
+                    &["x₁", "y₁"],
                     lang,
                 );
                 ui.add_space(8.0);
-                ui.label(egui::RichText::new("P2").strong());
-                rational_edit(
+                let to = &mut self.input.to;
+                rational_row(
                     ui,
-                    egui::Id::unique(("clip-line-p", 1, 0)),
-                    &mut self.input.to[0],
-                    "x₂",
-                    lang,
-                );
-                rational_edit(
-                    ui,
-                    egui::Id::unique(("clip-line-p", 1, 1)),
-                    &mut self.input.to[1],
-                    "y₂",
+                    "P2",
+                    egui::Id::unique("clip-line-p2"),
+                    to,
+                    &["x₂", "y₂"],
                     lang,
                 );
             });

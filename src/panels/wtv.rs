@@ -4,6 +4,7 @@ use super::presets_ui;
 use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
 use crate::canvas::grid::{grid, nice_step_of, snap, snap_step};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
+use crate::widgets::controls::{checkboxes, hint_button, radios, rational_row};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::i18n::text;
 use cg_core::wtv::{self, Wtv, WtvError, WtvInput, YAxis};
@@ -56,30 +57,14 @@ impl WtvPanel {
         let before = self.input.clone();
         ui.vertical(|ui| {
             ui.horizontal(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Window", "Fenster")).strong());
-                let names = ["x_min", "y_min", "x_max", "y_max"];
-                for (i, n) in names.iter().enumerate() {
-                    rational_edit(
-                        ui,
-                        egui::Id::unique(("wtv-win", i)),
-                        &mut self.input.window[i],
-                        &format!("{n}^W"),
-                        lang,
-                    );
-                }
+                let names = ["x_min^W", "y_min^W", "x_max^W", "y_max^W"];
+                let (id, window) = (egui::Id::unique("wtv-win"), &mut self.input.window);
+                rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
             });
             ui.horizontal(|ui| {
-                ui.label(egui::RichText::new("Viewport").strong());
-                let names = ["x_min", "y_min", "x_max", "y_max"];
-                for (i, n) in names.iter().enumerate() {
-                    rational_edit(
-                        ui,
-                        egui::Id::unique(("wtv-vp", i)),
-                        &mut self.input.viewport[i],
-                        &format!("{n}^V"),
-                        lang,
-                    );
-                }
+                let names = ["x_min^V", "y_min^V", "x_max^V", "y_max^V"];
+                let (id, viewport) = (egui::Id::unique("wtv-vp"), &mut self.input.viewport);
+                rational_row(ui, "Viewport", id, viewport, &names, lang);
             });
             ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(lang.pick("Points", "Punkte")).strong());
@@ -101,14 +86,12 @@ impl WtvPanel {
                 if let Some(i) = remove {
                     self.input.points.remove(i);
                 }
+                let hint = (
+                    "Add a point at the window centre",
+                    "Punkt in der Fenstermitte hinzufügen",
+                );
                 if self.input.points.len() < 12
-                    && ui
-                        .button(lang.pick("+ point", "+ Punkt"))
-                        .on_hover_text(lang.pick(
-                            "Add a point at the window centre",
-                            "Punkt in der Fenstermitte hinzufügen",
-                        ))
-                        .clicked()
+                    && hint_button(ui, ("+ point", "+ Punkt"), hint, lang)
                 {
                     let w = &self.input.window;
                     let half = Rational::new(1, 2).unwrap_or(Rational::ONE);
@@ -124,25 +107,24 @@ impl WtvPanel {
             });
             ui.horizontal_wrapped(|ui| {
                 ui.label(lang.pick("Raster y axis:", "Raster-y-Achse:"));
-                ui.radio_value(
-                    &mut self.input.y_axis,
-                    YAxis::Up,
-                    lang.pick("up (maths)", "nach oben (Mathematik)"),
-                );
-                ui.radio_value(
-                    &mut self.input.y_axis,
-                    YAxis::Down,
-                    lang.pick("down (screen)", "nach unten (Bildschirm)"),
-                );
+                let axes = [
+                    (YAxis::Up, ("up (maths)", "nach oben (Mathematik)")),
+                    (YAxis::Down, ("down (screen)", "nach unten (Bildschirm)")),
+                ];
+                radios(ui, &mut self.input.y_axis, &axes, lang);
                 ui.add_space(12.0);
-                ui.checkbox(
-                    &mut self.input.letterbox,
-                    lang.pick(
-                        "keep aspect ratio (letterbox)",
-                        "Seitenverhältnis erhalten (Letterbox)",
-                    ),
+                let letterbox = (
+                    "keep aspect ratio (letterbox)",
+                    "Seitenverhältnis erhalten (Letterbox)",
                 );
-                ui.checkbox(&mut self.show_circle, lang.pick("test circle", "Testkreis"));
+                checkboxes(
+                    ui,
+                    &mut [
+                        (&mut self.input.letterbox, letterbox),
+                        (&mut self.show_circle, ("test circle", "Testkreis")),
+                    ],
+                    lang,
+                );
                 ui.add_space(12.0);
                 let presets = wtv::presets();
                 let names: Vec<String> = presets.iter().map(|(k, _)| text(k, lang)).collect();

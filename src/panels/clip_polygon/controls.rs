@@ -4,6 +4,7 @@
 use super::{ClipKind, ClipPolygonPanel, EditTarget};
 use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
+use crate::widgets::controls::{hint_button, radios, rational_row};
 use crate::widgets::number::rational_edit;
 use cg_core::Lang;
 use cg_core::clip::{self, ClipRegion, EdgeVertex, Orientation, Point};
@@ -15,16 +16,17 @@ impl ClipPolygonPanel {
         ui.vertical(|ui| {
             ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(lang.pick("Clip region", "Clip-Bereich")).strong());
-                ui.radio_value(
-                    &mut self.kind,
-                    ClipKind::Window,
-                    lang.pick("Window (L, R, B, T)", "Fenster (L, R, B, T)"),
-                );
-                ui.radio_value(
-                    &mut self.kind,
-                    ClipKind::Convex,
-                    lang.pick("Convex clip polygon Q", "Konvexes Clip-Polygon Q"),
-                );
+                let kinds = [
+                    (
+                        ClipKind::Window,
+                        ("Window (L, R, B, T)", "Fenster (L, R, B, T)"),
+                    ),
+                    (
+                        ClipKind::Convex,
+                        ("Convex clip polygon Q", "Konvexes Clip-Polygon Q"),
+                    ),
+                ];
+                radios(ui, &mut self.kind, &kinds, lang);
                 ui.add_space(12.0);
                 let mut twice = self.on_edge == EdgeVertex::Twice;
                 ui.checkbox(
@@ -62,33 +64,15 @@ impl ClipPolygonPanel {
                         }
                 });
                 if let Some(i) = presets_ui(ui, "clip-polygon", &names, current, lang) {
-                    let input = presets[i].1.clone();
-                    self.subject = input.subject;
-                    match input.clip {
-                        ClipRegion::Window(w) => {
-                            self.kind = ClipKind::Window;
-                            self.window = w;
-                        }
-                        ClipRegion::Convex(q) => {
-                            self.kind = ClipKind::Convex;
-                            self.clip_polygon = q;
-                        }
-                    }
+                    self.set_input(presets[i].1.clone());
                     self.edit = EditTarget::Subject;
                 }
             });
             ui.horizontal_wrapped(|ui| match self.kind {
                 ClipKind::Window => {
-                    ui.label(egui::RichText::new(lang.pick("Window", "Fenster")).strong());
-                    for (i, n) in ["x_min", "y_min", "x_max", "y_max"].iter().enumerate() {
-                        rational_edit(
-                            ui,
-                            egui::Id::unique(("clip-poly-win", i)),
-                            &mut self.window[i],
-                            n,
-                            lang,
-                        );
-                    }
+                    let names = ["x_min", "y_min", "x_max", "y_max"];
+                    let (id, window) = (egui::Id::unique("clip-poly-win"), &mut self.window);
+                    rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
                     ui.label(
                         egui::RichText::new(lang.pick(
                             "edges in the order L, R, B, T",
@@ -99,25 +83,17 @@ impl ClipPolygonPanel {
                 }
                 ClipKind::Convex => {
                     ui.label(lang.pick("A click on the canvas adds to", "Ein Klick fügt an:"));
-                    ui.radio_value(
-                        &mut self.edit,
-                        EditTarget::Subject,
-                        lang.pick("polygon P", "Polygon P"),
-                    );
-                    ui.radio_value(
-                        &mut self.edit,
-                        EditTarget::Clip,
-                        lang.pick("clip polygon Q", "Clip-Polygon Q"),
-                    );
+                    let targets = [
+                        (EditTarget::Subject, ("polygon P", "Polygon P")),
+                        (EditTarget::Clip, ("clip polygon Q", "Clip-Polygon Q")),
+                    ];
+                    radios(ui, &mut self.edit, &targets, lang);
                     ui.add_space(8.0);
-                    if ui
-                        .button(lang.pick("⇄ Reverse Q", "⇄ Q umkehren"))
-                        .on_hover_text(lang.pick(
-                            "Reverse the vertex order of Q: the result stays the same",
-                            "Reihenfolge der Eckpunkte von Q umkehren: das Ergebnis bleibt gleich",
-                        ))
-                        .clicked()
-                    {
+                    let hint = (
+                        "Reverse the vertex order of Q: the result stays the same",
+                        "Reihenfolge der Eckpunkte von Q umkehren: das Ergebnis bleibt gleich",
+                    );
+                    if hint_button(ui, ("⇄ Reverse Q", "⇄ Q umkehren"), hint, lang) {
                         self.clip_polygon.reverse();
                     }
                     ui.add_space(8.0);

@@ -207,18 +207,8 @@ impl SteppedPanel for ClipPolygonPanel {
         else {
             return false;
         };
-        self.subject = i.subject;
         self.on_edge = i.on_edge;
-        match i.clip {
-            ClipRegion::Window(w) => {
-                self.kind = ClipKind::Window;
-                self.window = w;
-            }
-            ClipRegion::Convex(p) => {
-                self.kind = ClipKind::Convex;
-                self.clip_polygon = p;
-            }
-        }
+        self.set_input(i);
         true
     }
 
@@ -228,6 +218,21 @@ impl SteppedPanel for ClipPolygonPanel {
 }
 
 impl ClipPolygonPanel {
+    /// Takes the subject and the clip region of `input` (a preset's or a task's).
+    pub(super) fn set_input(&mut self, input: PolygonClipInput) {
+        self.subject = input.subject;
+        match input.clip {
+            ClipRegion::Window(w) => {
+                self.kind = ClipKind::Window;
+                self.window = w;
+            }
+            ClipRegion::Convex(q) => {
+                self.kind = ClipKind::Convex;
+                self.clip_polygon = q;
+            }
+        }
+    }
+
     /// The most vertices the panel's subject and clip polygon take.
     pub const MAX_VERTICES: usize = 64;
 

@@ -4,6 +4,7 @@
 
 use super::{ColourPanel, number_edit, show_value};
 use crate::panels::Env;
+use crate::widgets::controls::{hint_button, radios};
 use cg_core::colour::{self, Mat3, MatrixChoice, MatrixDirection, Model, matrix};
 use cg_core::i18n::text;
 use cg_core::trace::format_decimal;
@@ -45,41 +46,35 @@ pub(super) fn matrix_ui(panel: &mut ColourPanel, ui: &mut egui::Ui, env: Env) {
                     "The entered matrix maps",
                     "Die eingegebene Matrix bildet ab:",
                 ));
-                ui.radio_value(
-                    &mut panel.custom_direction,
-                    MatrixDirection::XyzToRgb,
-                    "XYZ → RGB",
-                );
-                ui.radio_value(
-                    &mut panel.custom_direction,
-                    MatrixDirection::RgbToXyz,
-                    "RGB → XYZ",
-                );
+                let directions = [
+                    (MatrixDirection::XyzToRgb, ("XYZ → RGB", "XYZ → RGB")),
+                    (MatrixDirection::RgbToXyz, ("RGB → XYZ", "RGB → XYZ")),
+                ];
+                radios(ui, &mut panel.custom_direction, &directions, lang);
                 ui.add_space(8.0);
-                if ui
-                    .button(lang.pick("course matrix", "Kursmatrix"))
-                    .on_hover_text(lang.pick(
-                        "XYZ → RGB of CIE RGB as the course prints it (four decimals)",
-                        "XYZ → RGB von CIE-RGB, wie der Kurs sie druckt (vier Nachkommastellen)",
-                    ))
-                    .clicked()
-                {
-                    panel.custom = matrix::CIE_RGB_RGB_FROM_XYZ_PRINTED;
-                    panel.custom_direction = MatrixDirection::XyzToRgb;
-                }
-                if ui
-                    .button(lang.pick(
-                        "misprinted matrix (pitfall)",
-                        "falsch gedruckte Matrix (Falle)",
-                    ))
-                    .on_hover_text(lang.pick(
-                        "−0.875 at row 1, column 2 and a scaled second row",
-                        "−0,875 in Zeile 1, Spalte 2 und eine skalierte zweite Zeile",
-                    ))
-                    .clicked()
-                {
-                    panel.custom = matrix::PITFALL_RGB_FROM_XYZ;
-                    panel.custom_direction = MatrixDirection::XyzToRgb;
+                let loads = [
+                    (
+                        ("course matrix", "Kursmatrix"),
+                        (
+                            "XYZ → RGB of CIE RGB as the course prints it (four decimals)",
+                            "XYZ → RGB von CIE-RGB, wie der Kurs sie druckt (vier Nachkommastellen)",
+                        ),
+                        matrix::CIE_RGB_RGB_FROM_XYZ_PRINTED,
+                    ),
+                    (
+                        ("misprinted matrix (pitfall)", "falsch gedruckte Matrix (Falle)"),
+                        (
+                            "−0.875 at row 1, column 2 and a scaled second row",
+                            "−0,875 in Zeile 1, Spalte 2 und eine skalierte zweite Zeile",
+                        ),
+                        matrix::PITFALL_RGB_FROM_XYZ,
+                    ),
+                ];
+                for (label, hint, m) in loads {
+                    if hint_button(ui, label, hint, lang) {
+                        panel.custom = m;
+                        panel.custom_direction = MatrixDirection::XyzToRgb;
+                    }
                 }
             });
         }

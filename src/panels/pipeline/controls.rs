@@ -1,6 +1,7 @@
 //! The pipeline panel's controls: the scene, the projection, the shading and view switches.
 
 use super::{Orbit, PipelinePanel, ProjectionKind};
+use crate::widgets::controls::{checkboxes, radios};
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::render::{Shading, scene};
@@ -24,21 +25,22 @@ impl PipelinePanel {
                 ui.radio_value(&mut self.input.shading, s, lang.pick(en, de));
             }
             ui.separator();
-            ui.checkbox(
-                &mut self.input.cull,
-                lang.pick("back-face culling", "Back-Face-Culling"),
-            );
-            ui.checkbox(
-                &mut self.input.depth_view,
-                lang.pick("z-buffer as grey", "z-Buffer als Grauwert"),
-            );
-            ui.checkbox(
-                &mut self.input.wireframe,
-                lang.pick("wireframe", "Drahtgitter"),
-            );
-            ui.checkbox(
-                &mut self.input.near_cuts,
-                lang.pick("near-plane cuts", "Schnitte an der Near-Ebene"),
+            let i = &mut self.input;
+            checkboxes(
+                ui,
+                &mut [
+                    (&mut i.cull, ("back-face culling", "Back-Face-Culling")),
+                    (
+                        &mut i.depth_view,
+                        ("z-buffer as grey", "z-Buffer als Grauwert"),
+                    ),
+                    (&mut i.wireframe, ("wireframe", "Drahtgitter")),
+                    (
+                        &mut i.near_cuts,
+                        ("near-plane cuts", "Schnitte an der Near-Ebene"),
+                    ),
+                ],
+                lang,
             );
             ui.checkbox(
                 &mut self.input.headlight,
@@ -98,16 +100,17 @@ impl PipelinePanel {
 
     pub(super) fn projection_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         ui.label(egui::RichText::new(lang.pick("Projection", "Projektion")).strong());
-        ui.radio_value(
-            &mut self.input.projection,
-            ProjectionKind::Perspective,
-            lang.pick("Perspective", "Perspektivisch"),
-        );
-        ui.radio_value(
-            &mut self.input.projection,
-            ProjectionKind::Orthographic,
-            lang.pick("Orthographic", "Orthographisch"),
-        );
+        let kinds = [
+            (
+                ProjectionKind::Perspective,
+                ("Perspective", "Perspektivisch"),
+            ),
+            (
+                ProjectionKind::Orthographic,
+                ("Orthographic", "Orthographisch"),
+            ),
+        ];
+        radios(ui, &mut self.input.projection, &kinds, lang);
         match self.input.projection {
             ProjectionKind::Perspective => {
                 let l = ui.label("fovy");

@@ -4,6 +4,7 @@ use super::view::draw_second_view;
 use super::{PipelinePanel, SideView, TraceKind, fmt};
 use crate::canvas::hash_of;
 use crate::panels::Env;
+use crate::widgets::controls::radios;
 use crate::widgets::player::Player;
 use crate::widgets::trace_view;
 use cg_core::i18n::text;
@@ -22,16 +23,11 @@ impl PipelinePanel {
                     ui.label(
                         egui::RichText::new(lang.pick("Second view", "Zweite Ansicht")).strong(),
                     );
-                    ui.radio_value(
-                        &mut self.input.side_view,
-                        SideView::Top,
-                        lang.pick("from above", "von oben"),
-                    );
-                    ui.radio_value(
-                        &mut self.input.side_view,
-                        SideView::Side,
-                        lang.pick("from the side", "von der Seite"),
-                    );
+                    let views = [
+                        (SideView::Top, ("from above", "von oben")),
+                        (SideView::Side, ("from the side", "von der Seite")),
+                    ];
+                    radios(ui, &mut self.input.side_view, &views, lang);
                 });
                 let width = ui.available_width();
                 let (rect, _) =
@@ -234,16 +230,11 @@ impl PipelinePanel {
                 return;
             }
             let before = self.input.trace_kind;
-            ui.radio_value(
-                &mut self.input.trace_kind,
-                TraceKind::Vertex,
-                lang.pick("vertex", "Eckpunkt"),
-            );
-            ui.radio_value(
-                &mut self.input.trace_kind,
-                TraceKind::Pixel,
-                lang.pick("pixel", "Pixel"),
-            );
+            let kinds = [
+                (TraceKind::Vertex, ("vertex", "Eckpunkt")),
+                (TraceKind::Pixel, ("pixel", "Pixel")),
+            ];
+            radios(ui, &mut self.input.trace_kind, &kinds, lang);
             if self.input.trace_kind != before {
                 player.step = 0;
                 player.playing = false;

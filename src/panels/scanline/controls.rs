@@ -3,6 +3,7 @@
 use super::{COORD_LIMIT, Edit, ScanlinePanel, VERTEX_COLOURS};
 use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
+use crate::widgets::controls::hint_button;
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::scanline::{self, Removal, Rule};
@@ -103,26 +104,21 @@ impl ScanlinePanel {
                         edit = Some(Edit::Restart);
                     }
                 }
-                if ui
-                    .button(lang.pick("Clear", "Leeren"))
-                    .on_hover_text(lang.pick(
-                        "start a new polygon: click its vertices on the grid, then close it",
-                        "neues Polygon: Eckpunkte auf das Raster klicken, dann schließen",
-                    ))
-                    .clicked()
-                {
+                let hint = (
+                    "start a new polygon: click its vertices on the grid, then close it",
+                    "neues Polygon: Eckpunkte auf das Raster klicken, dann schließen",
+                );
+                if hint_button(ui, ("Clear", "Leeren"), hint, lang) {
                     self.vertices.clear();
                     self.colours.clear();
                     self.closed = false;
                     edit = Some(Edit::Restart);
                 }
-                if ui
-                    .button("⟲ 90°")
-                    .on_hover_text(lang.pick(
-                        "turn the polygon by 90° (with its colours): does the fill turn with it?",
-                        "Polygon um 90° drehen (mit seinen Farben): dreht sich die Füllung mit?",
-                    ))
-                    .clicked()
+                let hint = (
+                    "turn the polygon by 90° (with its colours): does the fill turn with it?",
+                    "Polygon um 90° drehen (mit seinen Farben): dreht sich die Füllung mit?",
+                );
+                if hint_button(ui, ("⟲ 90°", "⟲ 90°"), hint, lang)
                 {
                     self.rotate();
                     self.bounds = None;

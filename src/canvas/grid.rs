@@ -80,30 +80,19 @@ pub fn grid(p: &mut Painter, view: &View, lo: [f64; 2], hi: [f64; 2], step: f64,
     if step <= 0.0 {
         return;
     }
-    let i0 = (lo[0] / step).ceil() as i64;
-    let i1 = (hi[0] / step).floor() as i64;
-    for i in i0..=i1.min(i0 + 400) {
-        let x = i as f64 * step;
-        let color = if i == 0 { pal.axis } else { pal.grid };
-        p.line(
-            view.to_px([x, lo[1]]),
-            view.to_px([x, hi[1]]),
-            color,
-            1.0,
-            None,
-        );
-    }
-    let j0 = (lo[1] / step).ceil() as i64;
-    let j1 = (hi[1] / step).floor() as i64;
-    for j in j0..=j1.min(j0 + 400) {
-        let y = j as f64 * step;
-        let color = if j == 0 { pal.axis } else { pal.grid };
-        p.line(
-            view.to_px([lo[0], y]),
-            view.to_px([hi[0], y]),
-            color,
-            1.0,
-            None,
-        );
+    // Vertical lines (axis 0), then horizontal ones (axis 1).
+    for axis in 0..2 {
+        let i0 = (lo[axis] / step).ceil() as i64;
+        let i1 = (hi[axis] / step).floor() as i64;
+        for i in i0..=i1.min(i0 + 400) {
+            let c = i as f64 * step;
+            let color = if i == 0 { pal.axis } else { pal.grid };
+            let (a, b) = if axis == 0 {
+                ([c, lo[1]], [c, hi[1]])
+            } else {
+                ([lo[0], c], [hi[0], c])
+            };
+            p.line(view.to_px(a), view.to_px(b), color, 1.0, None);
+        }
     }
 }

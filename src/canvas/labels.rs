@@ -1,6 +1,6 @@
 //! Labels that stay inside the canvas and keep clear of each other, and numbered badges.
 
-use super::{Align, Painter};
+use super::{Align, Painter, Tag};
 
 /// Where a label kept inside `area` (`[x_min, y_min, x_max, y_max]` in pixels) goes: its left
 /// anchor and its box.
@@ -41,17 +41,9 @@ pub fn label_box(
 }
 
 /// A label kept inside the whole canvas.
-pub fn label_inside(
-    p: &mut Painter,
-    pos: [f32; 2],
-    s: &str,
-    size: f32,
-    fg: tiny_skia::Color,
-    bg: tiny_skia::Color,
-    align: Align,
-) {
-    let (at, _) = label_box(p, pos, s, size, align);
-    p.label(at, s, size, fg, bg, Align::Left);
+pub fn label_inside(p: &mut Painter, pos: [f32; 2], s: &str, tag: Tag, align: Align) {
+    let (at, _) = label_box(p, pos, s, tag.size, align);
+    p.label(at, s, tag, Align::Left);
 }
 
 /// True when two boxes overlap.
@@ -84,17 +76,8 @@ impl Labels {
     }
 
     /// Draws a label near `pos`, moved out of the way of earlier labels.
-    #[allow(clippy::too_many_arguments)]
-    pub fn put(
-        &mut self,
-        p: &mut Painter,
-        pos: [f32; 2],
-        s: &str,
-        size: f32,
-        fg: tiny_skia::Color,
-        bg: tiny_skia::Color,
-        align: Align,
-    ) {
+    pub fn put(&mut self, p: &mut Painter, pos: [f32; 2], s: &str, tag: Tag, align: Align) {
+        let size = tag.size;
         let dy = size * p.ppp * 1.5;
         let dx = size * p.ppp * 3.0;
         let tries = [
@@ -115,7 +98,7 @@ impl Labels {
             .find(|(_, r)| !self.taken.iter().any(|t| overlaps(*t, *r)))
             .unwrap_or(first);
         self.taken.push(rect);
-        p.label(at, s, size, fg, bg, Align::Left);
+        p.label(at, s, tag, Align::Left);
     }
 }
 

@@ -45,7 +45,35 @@ fn rgb(r: u8, g: u8, b: u8) -> Color {
     Color::from_rgba8(r, g, b, 255)
 }
 
+/// How a label looks: its text size, text colour and the box behind it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tag {
+    /// Text size in points.
+    pub size: f32,
+    /// Text colour.
+    pub fg: Color,
+    /// The box behind the text.
+    pub bg: Color,
+}
+
+impl Tag {
+    /// A label of `size` in `fg` on `bg`.
+    pub fn new(size: f32, fg: Color, bg: Color) -> Self {
+        Self { size, fg, bg }
+    }
+}
+
 impl Palette {
+    /// A label in the text colour on the background at `alpha`.
+    pub fn tag(&self, size: f32, alpha: f32) -> Tag {
+        self.tag_in(self.text, size, alpha)
+    }
+
+    /// A label in `fg` on the background at `alpha`.
+    pub fn tag_in(&self, fg: Color, size: f32, alpha: f32) -> Tag {
+        Tag::new(size, fg, with_alpha(self.bg, alpha))
+    }
+
     /// The palette of the theme.
     pub fn new(dark: bool) -> Self {
         if dark {
@@ -399,15 +427,8 @@ impl Painter {
     }
 
     /// Text on a rounded background box, for labels that must stay readable.
-    pub fn label(
-        &mut self,
-        pos: [f32; 2],
-        text: &str,
-        size: f32,
-        fg: Color,
-        bg: Color,
-        align: Align,
-    ) {
+    pub fn label(&mut self, pos: [f32; 2], text: &str, tag: Tag, align: Align) {
+        let Tag { size, fg, bg } = tag;
         let w = self.text_width(text, size);
         let h = size * self.ppp * 1.35;
         let pad = 3.0 * self.ppp;
@@ -481,6 +502,17 @@ pub fn drag_handles(
     moved
 }
 
+/// [`handle_cursor`] for a canvas a click edits: the crosshair away from the handles.
+pub fn edit_cursor(ui: &egui::Ui, response: &egui::Response, dragging: bool, over_handle: bool) {
+    handle_cursor(
+        ui,
+        response,
+        dragging,
+        over_handle,
+        Some(egui::CursorIcon::Crosshair),
+    );
+}
+
 /// The cursor over a canvas with handles, while the pointer is on it: grabbing while a handle
 /// is dragged, grab over a handle, else `idle` (or egui's default).
 pub fn handle_cursor(
@@ -503,6 +535,16 @@ pub fn handle_cursor(
     if let Some(icon) = icon {
         ui.ctx().set_cursor_icon(icon);
     }
+}
+
+/// Moves endpoint `handle` of a segment (0: `from`, else `to`) to `p`; true when it moved.
+pub fn move_endpoint<T: PartialEq>(from: &mut T, to: &mut T, handle: usize, p: T) -> bool {
+    let target = if handle == 0 { from } else { to };
+    if *target == p {
+        return false;
+    }
+    *target = p;
+    true
 }
 
 /// `v` kept inside `[lo, hi]`; when the space is too small for the range (`lo > hi`, a label

@@ -4,6 +4,25 @@
 use super::{Align, Painter, View};
 use tiny_skia::Color;
 
+/// The model rectangle `lo`–`hi` of whole pixels grown to at least `min_span` pixels a side
+/// (centred, on whole pixels) and by one pixel of margin around.
+pub fn grown_bounds(
+    (mut lo, mut hi): ([f64; 2], [f64; 2]),
+    min_span: [f64; 2],
+) -> ([f64; 2], [f64; 2]) {
+    for axis in 0..2 {
+        let span = hi[axis] - lo[axis];
+        if span < min_span[axis] {
+            let pad = (min_span[axis] - span) / 2.0;
+            lo[axis] -= pad.floor();
+            hi[axis] += pad.ceil();
+        }
+        lo[axis] -= 1.0;
+        hi[axis] += 1.0;
+    }
+    (lo, hi)
+}
+
 /// The pixels wholly inside a part of the canvas.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct PixelRange {

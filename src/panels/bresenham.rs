@@ -2,8 +2,10 @@
 
 use super::presets_ui;
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
-use crate::canvas::pixels::PixelRange;
-use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
+use crate::canvas::pixels::{PixelRange, grown_bounds};
+use crate::canvas::{
+    Align, Painter, Palette, View, drag_handles, hash_of, move_endpoint, with_alpha,
+};
 use crate::widgets::number::int_edit;
 use cg_core::Lang;
 use cg_core::bresenham::{self, Bresenham, BresenhamError, BresenhamInput, Ties};
@@ -108,36 +110,19 @@ impl BresenhamPanel {
     fn fit_bounds(&self) -> ([f64; 2], [f64; 2]) {
         let [x0, y0] = self.input.from;
         let [x1, y1] = self.input.to;
-        let (mut lo, mut hi) = (
+        let line = (
             [x0.min(x1) as f64, y0.min(y1) as f64],
             [x0.max(x1) as f64, y0.max(y1) as f64],
         );
         // At least a 14 × 9 grid, one cell of margin.
-        for (axis, min_span) in [(0, 8.0), (1, 6.0)] {
-            let span = hi[axis] - lo[axis];
-            if span < min_span {
-                let pad = (min_span - span) / 2.0;
-                lo[axis] -= pad.floor();
-                hi[axis] += pad.ceil();
-            }
-            lo[axis] -= 1.0;
-            hi[axis] += 1.0;
-        }
-        (lo, hi)
+        grown_bounds(line, [8.0, 6.0])
     }
 
     fn canvas(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         let rect = ui.available_rect_before_wrap();
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let ppp = ui.ctx().pixels_per_point();
-        let size = [rect.width() * ppp, rect.height() * ppp];
-        let (lo, hi) = if let Some(b) = self.bounds {
-            b
-        } else {
-            let b = self.fit_bounds();
-            self.bounds = Some(b);
-            b
-        };
+        let (response, ppp, size) = CanvasView::allocate(ui, rect);
+        let (lo, hi) = self.bounds.unwrap_or_else(|| self.fit_bounds());
+        self.bounds = Some((lo, hi));
         let view = View::fit(
             [lo[0] - 0.5, lo[1] - 0.5],
             [hi[0] + 0.5, hi[1] + 0.5],
@@ -153,19 +138,13 @@ impl BresenhamPanel {
         // Dragging an endpoint snaps it to the nearest pixel.
         let handles =
             [self.input.from, self.input.to].map(|e| to_screen([e[0] as f64, e[1] as f64]));
-        if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
+        if let Some((i_handle, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = to_model(pos);
             let snapped = [m[0].round() as i64, m[1].round() as i64];
-            let target = if i == 0 {
-                &mut self.input.from
-            } else {
-                &mut self.input.to
-            };
-            if *target != snapped {
-                *target = snapped;
-                self.shell.memo.refresh(&self.input);
+            let i = &mut self.input;
+            if move_endpoint(&mut i.from, &mut i.to, i_handle, snapped) {
                 // Show the whole line while dragging.
-                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.show_outcome(&self.input);
             }
         }
         let hover_cell = ui
@@ -300,14 +279,7 @@ fn draw(
         } else {
             Align::Center
         };
-        p.label(
-            anchor,
-            &text,
-            12.0,
-            pal.text,
-            with_alpha(pal.bg, 0.85),
-            align,
-        );
+        p.label(anchor, &text, pal.tag(12.0, 0.85), align);
     }
     if let Some(f) = frame {
         if let Some(cands) = f.candidates {
@@ -329,14 +301,7 @@ fn draw(
                 );
                 let name = if i == 0 { "E" } else { "NE" };
                 let centre = view.to_px([c[0] as f64, c[1] as f64]);
-                p.label(
-                    centre,
-                    name,
-                    12.0,
-                    pal.text,
-                    with_alpha(pal.bg, 0.8),
-                    Align::Center,
-                );
+                p.label(centre, name, pal.tag(12.0, 0.8), Align::Center);
             }
         }
         if let Some(m) = f.midpoint {
@@ -346,9 +311,7 @@ fn draw(
             p.label(
                 [at[0] + 8.0 * p.ppp, at[1]],
                 "M",
-                12.0,
-                pal.ideal,
-                with_alpha(pal.bg, 0.8),
+                pal.tag_in(pal.ideal, 12.0, 0.8),
                 Align::Left,
             );
         }

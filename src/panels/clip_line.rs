@@ -2,8 +2,11 @@
 //! or Liang–Barsky; the nine outcode regions, draggable endpoints, the visible part as found.
 
 use super::presets_ui;
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
-use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, plain_input, shell_regions};
+use crate::canvas::Tag;
+use crate::canvas::{
+    Align, Painter, Palette, View, drag_handles, hash_of, move_endpoint, with_alpha,
+};
 use crate::canvas::{
     grid::{fill_grid, snap, snap_step},
     labels::{label_box, label_inside, overlaps},
@@ -163,42 +166,28 @@ impl ClipLinePanel {
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
         let rect = ui.available_rect_before_wrap();
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let ppp = ui.ctx().pixels_per_point();
-        let size = [rect.width() * ppp, rect.height() * ppp];
-        if self.bounds.is_none() {
-            self.bounds = Some(self.fit_bounds());
-        }
+        let (response, ppp, size) = CanvasView::allocate(ui, rect);
         let (lo, hi) = self.bounds.unwrap_or_else(|| self.fit_bounds());
+        self.bounds = Some((lo, hi));
         let view = View::fit(lo, hi, size, 40.0 * ppp, false);
-        self.shell.last_view = Some(CanvasView { rect, view, ppp });
-        let to_model = |pos: egui::Pos2| {
-            view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
-        };
-        let to_screen = |p: [f64; 2]| {
-            let px = view.to_px(p);
-            egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
-        };
+        let shown = CanvasView { rect, view, ppp };
+        self.shell.last_view = Some(shown);
+        let to_model = |pos: egui::Pos2| shown.model_from_ui(pos);
+        let to_screen = |p: [f64; 2]| shown.ui_from_model(p);
         let handles = [
             self.input.from.each_ref().map(f),
             self.input.to.each_ref().map(f),
         ]
         .map(to_screen);
-        if let Some((i, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
+        if let Some((i_handle, pos)) = drag_handles(ui, &response, &mut self.dragging, &handles) {
             let m = to_model(pos);
             let w = self.input.window.each_ref().map(f);
             let st = snap_step((w[2] - w[0]).abs().max((w[3] - w[1]).abs()));
             let snapped = [snap(m[0], st.clone()), snap(m[1], st)];
-            let target = if i == 0 {
-                &mut self.input.from
-            } else {
-                &mut self.input.to
-            };
-            if *target != snapped {
-                *target = snapped;
-                self.shell.memo.refresh(&self.input);
+            let i = &mut self.input;
+            if move_endpoint(&mut i.from, &mut i.to, i_handle, snapped) {
                 // Show the outcome while dragging.
-                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+                self.shell.show_outcome(&self.input);
             }
         }
 
@@ -336,9 +325,11 @@ fn draw(
             p.label(
                 at,
                 &region.bits,
-                13.0,
-                if holds_end { pal.text } else { pal.muted },
-                with_alpha(pal.bg, if holds_end { 0.95 } else { 0.7 }),
+                Tag::new(
+                    13.0,
+                    if holds_end { pal.text } else { pal.muted },
+                    with_alpha(pal.bg, if holds_end { 0.95 } else { 0.7 }),
+                ),
                 Align::Left,
             );
         }
@@ -358,14 +349,7 @@ fn draw(
     // Window corners.
     let corner = |p: &mut Painter, at: [f32; 2], s: &str, align: Align, dy: f32| {
         let y = at[1] + dy * p.ppp;
-        p.label(
-            [at[0], y],
-            s,
-            11.0,
-            pal.muted,
-            with_alpha(pal.bg, 0.85),
-            align,
-        );
+        p.label([at[0], y], s, pal.tag_in(pal.muted, 11.0, 0.85), align);
     };
     corner(
         p,
@@ -419,9 +403,7 @@ fn draw(
             p,
             pos,
             &format!("{} ({name})", edge.symbol()),
-            12.0,
-            pal.text,
-            with_alpha(pal.current, 0.45),
+            Tag::new(12.0, pal.text, with_alpha(pal.current, 0.45)),
             align,
         );
     }
@@ -474,9 +456,7 @@ fn draw(
                 p,
                 [at[0], at[1] + dy * p.ppp],
                 &format!("{name} = {}", fmt_f(t)),
-                11.0,
-                pal.text,
-                with_alpha(pal.bg, 0.85),
+                pal.tag(11.0, 0.85),
                 Align::Center,
             );
         }
@@ -524,9 +504,7 @@ fn draw(
                 p,
                 [at[0] + 10.0 * p.ppp, at[1] + dy * p.ppp],
                 &name,
-                12.0,
-                pal.text,
-                with_alpha(pal.bg, 0.9),
+                pal.tag(12.0, 0.9),
                 Align::Left,
             );
         }
@@ -536,14 +514,7 @@ fn draw(
     for (at, pos, s) in &end_labels {
         p.disc(*at, 4.0, pal.handle);
         p.circle(*at, 7.5, pal.handle, 2.0);
-        p.label(
-            *pos,
-            s,
-            12.0,
-            pal.text,
-            with_alpha(pal.bg, 0.9),
-            Align::Left,
-        );
+        p.label(*pos, s, pal.tag(12.0, 0.9), Align::Left);
     }
     // The clipped ends, once accepted.
     if let Some(fr) = frame
@@ -577,9 +548,7 @@ fn draw(
         p.label(
             [10.0 * p.ppp, p.height() - 16.0 * p.ppp],
             &s,
-            13.0,
-            color,
-            with_alpha(pal.bg, 0.9),
+            pal.tag_in(color, 13.0, 0.9),
             Align::Left,
         );
     }
@@ -602,13 +571,7 @@ fn fmt_f(t: f64) -> String {
 impl SteppedPanel for ClipLinePanel {
     shell_regions!(ClipLinePanel, ClipLineAlgo, ClipLine, "clip-line");
 
-    fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        crate::panels::practice::load_exact(&mut self.input, input)
-    }
-
-    fn input(&self, _lang: Lang) -> Result<<ClipLineAlgo as Algorithm>::Input, String> {
-        Ok(self.input.clone())
-    }
+    plain_input!(load_exact);
 }
 
 impl ClipLinePanel {

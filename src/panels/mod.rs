@@ -418,7 +418,7 @@ fn tables_ui(
             ui.horizontal_top(|ui| {
                 ui.vertical(|ui| {
                     title(ui, &t.table.title);
-                    if let Some(s) = trace_view::table_ui_fill(
+                    if let Some(s) = trace_view::table_ui(
                         ui,
                         &t.table,
                         current_row,
@@ -434,15 +434,7 @@ fn tables_ui(
                     ui.separator();
                     ui.vertical(|ui| {
                         title(ui, &table.title);
-                        trace_view::table_ui_fill(
-                            ui,
-                            table,
-                            None,
-                            env.decimals,
-                            env.lang,
-                            false,
-                            false,
-                        );
+                        trace_view::table_ui(ui, table, None, env.decimals, env.lang, false, false);
                     });
                 }
             });

@@ -98,6 +98,14 @@ pub struct CanvasView {
 }
 
 impl CanvasView {
+    /// Takes `rect` for a canvas that is clicked and dragged: its response, the pixels per point
+    /// and its size in pixels.
+    pub fn allocate(ui: &mut egui::Ui, rect: egui::Rect) -> (egui::Response, f32, [f32; 2]) {
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let ppp = ui.ctx().pixels_per_point();
+        (response, ppp, [rect.width() * ppp, rect.height() * ppp])
+    }
+
     /// A model point on screen.
     pub fn ui_from_model(&self, p_model: [f64; 2]) -> egui::Pos2 {
         let px = self.view.to_px(p_model);
@@ -155,6 +163,18 @@ impl<A: Algorithm> Shell<A> {
     /// The run, if the input was valid.
     pub fn run(&self) -> Option<&A::Run> {
         self.memo.ok()
+    }
+
+    /// The last step of the current run, if there is one: what an edit on the canvas shows.
+    pub fn last_step(&self) -> Option<usize> {
+        self.run()
+            .map(|r| A::trace(r).steps.len().saturating_sub(1))
+    }
+
+    /// After an edit on the canvas: the run for `input`, shown at its last step.
+    pub fn show_outcome(&mut self, input: &A::Input) {
+        self.memo.refresh(input);
+        self.pending_step = self.last_step();
     }
 
     /// A model point on screen as last shown (for tests and tooltips).
@@ -358,3 +378,22 @@ macro_rules! shell_regions {
     };
 }
 pub(crate) use shell_regions;
+
+/// Inside `impl SteppedPanel`, for a panel whose field `input` is the algorithm's input as it
+/// is: `input` returns a copy of it, and `load_task` replaces it by a task's, read by
+/// `practice::load_plain` or, for exact numbers, `practice::load_exact` (the argument).
+macro_rules! plain_input {
+    ($load:ident) => {
+        fn load_task(&mut self, input: &serde_json::Value) -> bool {
+            $crate::panels::practice::$load(&mut self.input, input)
+        }
+
+        fn input(
+            &self,
+            _lang: cg_core::Lang,
+        ) -> Result<<Self::Algo as $crate::panels::shell::Algorithm>::Input, String> {
+            Ok(self.input.clone())
+        }
+    };
+}
+pub(crate) use plain_input;

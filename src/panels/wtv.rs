@@ -1,7 +1,7 @@
 //! Panel 7.2: window-to-viewport mapping, the window and the viewport side by side.
 
 use super::presets_ui;
-use super::shell::{Algorithm, CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, plain_input, shell_regions};
 use crate::canvas::grid::{grid, nice_step_of, snap, snap_step};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
 use crate::widgets::controls::{checkboxes, hint_button, radios, rational_row};
@@ -262,9 +262,7 @@ fn corner_label(p: &mut Painter, at: [f32; 2], text: &str, pal: &Palette, align:
     p.label(
         [at[0], at[1] + dy * p.ppp],
         text,
-        11.0,
-        pal.muted,
-        with_alpha(pal.bg, 0.85),
+        pal.tag_in(pal.muted, 11.0, 0.85),
         align,
     );
 }
@@ -478,9 +476,7 @@ fn draw(
             p.label(
                 [a[0] + 9.0 * p.ppp, a[1] - 11.0 * p.ppp],
                 &format!("P{} ({}, {})", i + 1, display(&pt[0]), display(&pt[1])),
-                11.0,
-                pal.text,
-                with_alpha(pal.bg, 0.85),
+                pal.tag(11.0, 0.85),
                 Align::Left,
             );
             if mapped {
@@ -489,9 +485,7 @@ fn draw(
                 p.label(
                     [b[0] + 9.0 * p.ppp, b[1] - 11.0 * p.ppp],
                     &format!("Q{} ({}, {})", i + 1, display(&q[0]), display(&q[1])),
-                    11.0,
-                    pal.text,
-                    with_alpha(pal.bg, 0.85),
+                    pal.tag(11.0, 0.85),
                     Align::Left,
                 );
                 if is_current {
@@ -507,9 +501,7 @@ fn draw(
             p.label(
                 [p.width() - 10.0 * p.ppp, p.height() - 14.0 * p.ppp],
                 msg,
-                12.0,
-                pal.warn,
-                with_alpha(pal.bg, 0.9),
+                pal.tag_in(pal.warn, 12.0, 0.9),
                 Align::Right,
             );
         }
@@ -519,13 +511,7 @@ fn draw(
 impl SteppedPanel for WtvPanel {
     shell_regions!(WtvPanel, WtvAlgo, Wtv, "wtv");
 
-    fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        crate::panels::practice::load_exact(&mut self.input, input)
-    }
-
-    fn input(&self, _lang: Lang) -> Result<<WtvAlgo as Algorithm>::Input, String> {
-        Ok(self.input.clone())
-    }
+    plain_input!(load_exact);
 }
 
 impl WtvPanel {

@@ -130,29 +130,10 @@ pub fn variables_in_ui(
         });
 }
 
-/// A trace table; highlights `current_row`, returns the step of a clicked row.
+/// A trace table; highlights `current_row`, returns the step of a clicked row. It fills the
+/// width that is left only when `fill` is set (a table with others beside it keeps its own
+/// width, so they stay in view).
 pub fn table_ui(
-    ui: &mut egui::Ui,
-    table: &Table,
-    current_row: Option<usize>,
-    decimals: usize,
-    lang: Lang,
-    scroll_to_current: bool,
-) -> Option<usize> {
-    table_ui_fill(
-        ui,
-        table,
-        current_row,
-        decimals,
-        lang,
-        scroll_to_current,
-        true,
-    )
-}
-
-/// [`table_ui`], filling the width that is left only when `fill` is set (a table with others
-/// beside it keeps its own width, so they stay in view).
-pub fn table_ui_fill(
     ui: &mut egui::Ui,
     table: &Table,
     current_row: Option<usize>,

@@ -3,6 +3,7 @@
 
 use super::controls::display_exact;
 use super::{ClipHomogeneousPanel, planes_of};
+use crate::canvas::Tag;
 use crate::canvas::geometry::{away, centroid};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::canvas::{
@@ -207,9 +208,7 @@ pub(super) fn draw_clip_space(
         p,
         [w - 6.0 * ppp, f32::midpoint(origin[1], h)],
         lang.pick("w < 0: behind the eye", "w < 0: hinter dem Auge"),
-        11.0,
-        pal.muted,
-        with_alpha(pal.bg, 0.6),
+        pal.tag_in(pal.muted, 11.0, 0.6),
         Align::Right,
     );
     // The wedge −w ≤ c ≤ w.
@@ -243,9 +242,7 @@ pub(super) fn draw_clip_space(
             p,
             [at[0] - sign as f32 * 12.0 * ppp, at[1]],
             e.symbol(),
-            12.0,
-            color,
-            with_alpha(pal.bg, 0.85),
+            pal.tag_in(color, 12.0, 0.85),
             Align::Center,
         );
         // … and its equation in the legend under the title.
@@ -268,13 +265,15 @@ pub(super) fn draw_clip_space(
         p.label(
             [x + 20.0 * ppp, y],
             &s,
-            11.0,
-            pal.text,
-            if current {
-                with_alpha(pal.current, 0.45)
-            } else {
-                with_alpha(pal.bg, 0.85)
-            },
+            Tag::new(
+                11.0,
+                pal.text,
+                if current {
+                    with_alpha(pal.current, 0.45)
+                } else {
+                    with_alpha(pal.bg, 0.85)
+                },
+            ),
             Align::Left,
         );
         labels
@@ -303,9 +302,7 @@ pub(super) fn draw_clip_space(
         p,
         [6.0 * ppp, view.to_px([0.0, 1.0])[1] - 9.0 * ppp],
         "w = 1",
-        10.5,
-        pal.muted,
-        with_alpha(pal.bg, 0.7),
+        pal.tag_in(pal.muted, 10.5, 0.7),
         Align::Left,
     );
     p.text(
@@ -375,9 +372,7 @@ pub(super) fn draw_clip_space(
                         p,
                         [at[0] + 12.0 * ppp, at[1] + dy * ppp],
                         &format!("{name}: {formula} = {}", display_exact(wv)),
-                        11.5,
-                        pal.text,
-                        with_alpha(pal.bg, 0.9),
+                        pal.tag(11.5, 0.9),
                         Align::Left,
                     );
                 }
@@ -390,9 +385,7 @@ pub(super) fn draw_clip_space(
                         p,
                         [at[0] - 10.0 * ppp, at[1] - 16.0 * ppp],
                         &format!("I, α = {}", display_exact(a)),
-                        11.5,
-                        pal.text,
-                        with_alpha(pal.current, 0.3),
+                        Tag::new(11.5, pal.text, with_alpha(pal.current, 0.3)),
                         Align::Right,
                     );
                 }
@@ -421,9 +414,7 @@ pub(super) fn draw_clip_space(
                     p,
                     [at[0] + 10.0 * ppp, at[1] + dy * ppp],
                     &format!("{name} = {}", display_exact(t)),
-                    11.0,
-                    pal.text,
-                    with_alpha(pal.bg, 0.85),
+                    pal.tag(11.0, 0.85),
                     Align::Left,
                 );
             }
@@ -473,9 +464,7 @@ pub(super) fn draw_clip_space(
                 p,
                 [to[0], to[1] - 14.0 * ppp],
                 &format!("{} ÷ w", names[i]),
-                11.0,
-                pal.warn,
-                with_alpha(pal.bg, 0.85),
+                pal.tag_in(pal.warn, 11.0, 0.85),
                 Align::Center,
             );
         }
@@ -492,9 +481,7 @@ pub(super) fn draw_clip_space(
             p,
             away(at, in_c, 16.0 * ppp),
             names[i],
-            12.5,
-            pal.text,
-            with_alpha(pal.bg, 0.85),
+            pal.tag(12.5, 0.85),
             Align::Center,
         );
     }
@@ -544,9 +531,7 @@ pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette)
                 at[1] + if align == Align::Left { -10.0 } else { 10.0 } * ppp,
             ],
             s,
-            10.5,
-            pal.accent,
-            with_alpha(pal.bg, 0.8),
+            pal.tag_in(pal.accent, 10.5, 0.8),
             align,
         );
     }
@@ -618,9 +603,7 @@ pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette)
             p,
             [at[0] + 8.0 * ppp, at[1] - 12.0 * ppp],
             &s,
-            11.0,
-            color,
-            with_alpha(pal.bg, 0.85),
+            pal.tag_in(color, 11.0, 0.85),
             Align::Left,
         );
     }
@@ -663,9 +646,11 @@ pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette)
         p.label(
             [8.0 * ppp, h - 14.0 * ppp],
             &verdict,
-            12.5,
-            pal.text,
-            with_alpha(if r.visible { pal.chosen } else { pal.ideal }, 0.25),
+            Tag::new(
+                12.5,
+                pal.text,
+                with_alpha(if r.visible { pal.chosen } else { pal.ideal }, 0.25),
+            ),
             Align::Left,
         );
     } else {

@@ -3,6 +3,7 @@
 
 use super::lists::{display_exact, exact_approx};
 use super::{ClipKind, ClipPolygonPanel, EditTarget, Handle, Phase, phase_of};
+use crate::canvas::Tag;
 use crate::canvas::geometry::{away, centroid};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::canvas::{
@@ -102,8 +103,7 @@ impl ClipPolygonPanel {
 
     /// After an edit on the canvas: show the outcome.
     pub(super) fn edited(&mut self) {
-        self.shell.memo.refresh(&self.input());
-        self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
+        self.shell.show_outcome(&self.input());
     }
 
     pub(super) fn canvas_ui(&mut self, ui: &mut egui::Ui, step: usize, lang: Lang) {
@@ -123,27 +123,19 @@ impl ClipPolygonPanel {
         self.strip_h = Some(strip_h);
         let rect = egui::Rect::from_min_max(full.min, egui::pos2(full.max.x, full.max.y - strip_h));
         let strip = egui::Rect::from_min_max(egui::pos2(full.min.x, rect.max.y), full.max);
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let ppp = ui.ctx().pixels_per_point();
-        let size = [rect.width() * ppp, rect.height() * ppp];
-        if self.bounds.is_none() {
-            self.bounds = Some(self.fit_bounds());
-        }
+        let (response, ppp, size) = CanvasView::allocate(ui, rect);
         let (lo, hi) = self.bounds.unwrap_or_else(|| self.fit_bounds());
+        self.bounds = Some((lo, hi));
         let view = match self.drag_view {
             Some((r0, v0)) if self.dragging.is_some() => {
                 v0.offset_px((r0.min.x - rect.min.x) * ppp, (r0.min.y - rect.min.y) * ppp)
             }
             _ => View::fit(lo, hi, size, 36.0 * ppp, false),
         };
-        self.shell.last_view = Some(CanvasView { rect, view, ppp });
-        let to_model = |pos: egui::Pos2| {
-            view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
-        };
-        let to_screen = |p: [f64; 2]| {
-            let px = view.to_px(p);
-            egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
-        };
+        let shown = CanvasView { rect, view, ppp };
+        self.shell.last_view = Some(shown);
+        let to_model = |pos: egui::Pos2| shown.model_from_ui(pos);
+        let to_screen = |p: [f64; 2]| shown.ui_from_model(p);
         let handles = self.handles();
         let near = |pos: egui::Pos2| -> Option<Handle> {
             handles
@@ -207,13 +199,8 @@ impl ClipPolygonPanel {
             }
         }
         let hover = ui.input(|i| i.pointer.hover_pos());
-        crate::canvas::handle_cursor(
-            ui,
-            &response,
-            self.dragging.is_some(),
-            hover.and_then(near).is_some(),
-            Some(egui::CursorIcon::Crosshair),
-        );
+        let over_handle = hover.and_then(near).is_some();
+        crate::canvas::edit_cursor(ui, &response, self.dragging.is_some(), over_handle);
 
         let dark = ui.visuals().dark_mode;
         let input = self.input();
@@ -566,9 +553,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                         to[1] + ny / len * 9.0 * p.ppp,
                     ],
                     "n",
-                    11.0,
-                    pal.accent,
-                    with_alpha(pal.bg, 0.8),
+                    pal.tag_in(pal.accent, 11.0, 0.8),
                     Align::Center,
                 );
             } else if sc.kind == ClipKind::Convex {
@@ -594,9 +579,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                     p,
                     pos,
                     &format!("{}. {}: wec = {}", i + 1, e.label, e.formula),
-                    12.5,
-                    pal.text,
-                    with_alpha(pal.current, 0.5),
+                    Tag::new(12.5, pal.text, with_alpha(pal.current, 0.5)),
                     Align::Center,
                 );
             } else {
@@ -613,9 +596,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                     p,
                     lpos,
                     &name,
-                    11.0,
-                    pal.accent,
-                    with_alpha(pal.bg, 0.8),
+                    pal.tag_in(pal.accent, 11.0, 0.8),
                     Align::Center,
                 );
             }
@@ -647,9 +628,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 p,
                 [at[0] + 12.0 * p.ppp, at[1] + off * p.ppp],
                 &txt,
-                12.0,
-                pal.text,
-                with_alpha(pal.bg, 0.9),
+                pal.tag(12.0, 0.9),
                 Align::Left,
             );
         }
@@ -662,9 +641,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                 p,
                 [at[0] - 12.0 * p.ppp, at[1] - 18.0 * p.ppp],
                 &format!("I = {}, α = {}", show_point(&i_pt), display_exact(alpha)),
-                12.0,
-                pal.text,
-                with_alpha(pal.current, 0.3),
+                Tag::new(12.0, pal.text, with_alpha(pal.current, 0.3)),
                 Align::Right,
             );
         }
@@ -700,9 +677,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                             "Q{vertex} {} Q{edge_from}Q{edge_to}",
                             lang.pick("outside the line of", "außerhalb der Geraden durch")
                         ),
-                        11.5,
-                        pal.ideal,
-                        with_alpha(pal.bg, 0.9),
+                        pal.tag_in(pal.ideal, 11.5, 0.9),
                         Align::Left,
                     );
                 }
@@ -743,9 +718,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                         p,
                         pos,
                         &show_point(c),
-                        11.0,
-                        pal.accent,
-                        with_alpha(pal.bg, 0.85),
+                        pal.tag_in(pal.accent, 11.0, 0.85),
                         Align::Center,
                     );
                 }
@@ -763,9 +736,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
                     p,
                     away(*at, region_c, 17.0 * p.ppp),
                     &format!("Q{}", i + 1),
-                    12.0,
-                    pal.accent,
-                    with_alpha(pal.bg, 0.85),
+                    pal.tag_in(pal.accent, 12.0, 0.85),
                     Align::Center,
                 );
             }
@@ -780,9 +751,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
             p,
             away(*at, subject_c, 18.0 * p.ppp),
             &format!("P{}", i + 1),
-            12.0,
-            pal.text,
-            with_alpha(pal.bg, 0.85),
+            pal.tag(12.0, 0.85),
             Align::Center,
         );
     }
@@ -807,9 +776,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         p.label(
             [10.0 * p.ppp, 16.0 * p.ppp],
             &b,
-            13.0,
-            pal.text,
-            color,
+            Tag::new(13.0, pal.text, color),
             Align::Left,
         );
     }

@@ -2,6 +2,7 @@
 //! the gamut triangles of CIE RGB, sRGB and a user's matrix, the region where CIE RGB needs a
 //! negative weight (hatched), an approximate colour fill and the current colour.
 
+use crate::canvas::Tag;
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, View, hash_of, with_alpha};
 use cg_core::Lang;
 use cg_core::colour::spectral::{self, GamutTriangle};
@@ -258,7 +259,7 @@ fn label_beyond(
     let h = size * p.ppp * 1.2;
     let reach = gap * p.ppp + n[0].abs() * w / 2.0 + n[1].abs() * h / 2.0;
     let c = [at[0] + n[0] * reach, at[1] + n[1] * reach];
-    p.label(c, s, size, fg, bg, Align::Center);
+    p.label(c, s, Tag::new(size, fg, bg), Align::Center);
 }
 
 fn cross(p: &mut Painter, at: [f32; 2], colour: Color) {
@@ -470,21 +471,12 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
     // The region where CIE RGB needs R < 0 is the large one left of the G–B side; the
     // spectral colours there are those with r̄ < 0.
     let r_neg = px([0.115, 0.42]);
-    p.label(
-        r_neg,
-        "R < 0",
-        12.0,
-        pal.text,
-        with_alpha(pal.bg, 0.85),
-        Align::Center,
-    );
+    p.label(r_neg, "R < 0", pal.tag(12.0, 0.85), Align::Center);
     if let Some([from, to]) = spectral::negative_ranges()[0].first() {
         p.label(
             [r_neg[0], r_neg[1] + 17.0 * p.ppp],
             &format!("r(λ) < 0: {from}–{to} nm"),
-            10.0,
-            pal.text,
-            with_alpha(pal.bg, 0.85),
+            pal.tag(10.0, 0.85),
             Align::Center,
         );
     }
@@ -508,7 +500,7 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
             } else {
                 ([at[0] - 12.0 * p.ppp, at[1] - 12.0 * p.ppp], Align::Right)
             };
-            p.label(pos, &s, 12.0, pal.text, with_alpha(pal.bg, 0.9), align);
+            p.label(pos, &s, pal.tag(12.0, 0.9), align);
         }
         None => {
             p.label(
@@ -517,9 +509,7 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
                     "no chromaticity: black (X + Y + Z = 0) or an invalid input",
                     "keine Farbart: Schwarz (X + Y + Z = 0) oder eine ungültige Eingabe",
                 ),
-                12.0,
-                pal.warn,
-                with_alpha(pal.bg, 0.9),
+                pal.tag_in(pal.warn, 12.0, 0.9),
                 Align::Left,
             );
         }

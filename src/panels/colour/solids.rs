@@ -4,6 +4,7 @@
 //! the corners and hues, and the colour as a point. Dragging orbits both views.
 
 use super::{Cone, show_value};
+use crate::canvas::Tag;
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, hash_of, with_alpha};
 use cg_core::Lang;
 use cg_core::colour::{AllModels, Model};
@@ -431,9 +432,11 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
         p.label(
             [x, y],
             text,
-            10.5,
-            if vis { pal.text } else { pal.muted },
-            with_alpha(pal.bg, if vis { 0.85 } else { 0.6 }),
+            Tag::new(
+                10.5,
+                if vis { pal.text } else { pal.muted },
+                with_alpha(pal.bg, if vis { 0.85 } else { 0.6 }),
+            ),
             Align::Center,
         );
     }
@@ -473,23 +476,14 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
         } else {
             (at[0] - 12.0 * p.ppp, Align::Right)
         };
-        p.label(
-            [x, at[1] - 12.0 * p.ppp],
-            &s,
-            11.0,
-            pal.text,
-            with_alpha(pal.bg, 0.9),
-            align,
-        );
+        p.label([x, at[1] - 12.0 * p.ppp], &s, pal.tag(11.0, 0.9), align);
     }
 
     if let Some(n) = &s.note {
         p.label(
             [6.0 * p.ppp, p.height() - 12.0 * p.ppp],
             n,
-            11.0,
-            pal.warn,
-            with_alpha(pal.bg, 0.9),
+            pal.tag_in(pal.warn, 11.0, 0.9),
             Align::Left,
         );
     }

@@ -5,6 +5,7 @@ use super::controls::shading_name;
 use super::{
     ARROW, PhongPanel, Renders, ShownTile, TILE_BG, TileRender, TileSpot, ViewKind, ViewsLayout,
 };
+use crate::canvas::Tag;
 use crate::canvas::{Align, Painter, Palette, hash_of, text::subscript, with_alpha};
 use cg_core::Lang;
 use cg_core::phong::{self, LightKind, Model, Phong, PhongInput, Term};
@@ -448,7 +449,7 @@ impl Labels {
             pos[1].clamp(half_h + m, (p.height() - half_h - m).max(half_h + m)),
         ];
         self.0.push(pos);
-        p.label(pos, s, size, fg, label_bg(), Align::Center);
+        p.label(pos, s, Tag::new(size, fg, label_bg()), Align::Center);
     }
 }
 
@@ -689,9 +690,7 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
     p.label(
         [p_at[0] + 9.0 * pp, p_at[1] - 10.0 * pp],
         &name,
-        12.0,
-        white,
-        label_bg(),
+        Tag::new(12.0, white, label_bg()),
         Align::Left,
     );
 
@@ -708,9 +707,7 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
     p.label(
         [6.0 * pp, 11.0 * pp],
         title,
-        if main { 12.5 } else { 11.0 },
-        white,
-        label_bg(),
+        Tag::new(if main { 12.5 } else { 11.0 }, white, label_bg()),
         Align::Left,
     );
     if visible && let Some(px) = pixel_at(tile, run.point) {
@@ -724,9 +721,7 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
             p.label(
                 [6.0 * pp, size - 10.0 * pp],
                 &s,
-                11.0,
-                white,
-                label_bg(),
+                Tag::new(11.0, white, label_bg()),
                 Align::Left,
             );
         }
@@ -908,9 +903,7 @@ pub(super) fn side(p: &mut Painter, sc: &SceneOverlay<'_>) {
     p.label(
         [origin[0] + 8.0 * pp, origin[1] + 12.0 * pp],
         "P",
-        12.0,
-        Ink::c(WHITE),
-        label_bg(),
+        Tag::new(12.0, Ink::c(WHITE), label_bg()),
         Align::Left,
     );
     p.label(
@@ -919,9 +912,11 @@ pub(super) fn side(p: &mut Painter, sc: &SceneOverlay<'_>) {
             "Vectors at P, from the side",
             "Vektoren in P, von der Seite",
         ),
-        if size > 150.0 * pp { 12.5 } else { 11.0 },
-        Ink::c(WHITE),
-        label_bg(),
+        Tag::new(
+            if size > 150.0 * pp { 12.5 } else { 11.0 },
+            Ink::c(WHITE),
+            label_bg(),
+        ),
         Align::Left,
     );
 }

@@ -320,6 +320,7 @@ impl PipelinePanel {
                                     env.decimals,
                                     lang,
                                     player.playing,
+                                    true,
                                 ) {
                                     jump = Some(s);
                                 }
@@ -340,6 +341,7 @@ impl PipelinePanel {
                                         env.decimals,
                                         lang,
                                         false,
+                                        true,
                                     );
                                 }
                             });

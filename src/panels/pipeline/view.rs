@@ -4,6 +4,7 @@
 
 use super::panes::vec_text;
 use super::{PipelinePanel, ProjectionKind, SideView, count};
+use crate::canvas::Tag;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use cg_core::Lang;
 use cg_core::render::overlay::{self, NearCut};
@@ -190,9 +191,7 @@ impl PipelinePanel {
                     p.label(
                         [at[0] + 11.0 * ppp, at[1] - 11.0 * ppp],
                         &name,
-                        12.0,
-                        pal.text,
-                        with_alpha(pal.bg, 0.85),
+                        pal.tag(12.0, 0.85),
                         Align::Left,
                     );
                 }
@@ -205,9 +204,7 @@ impl PipelinePanel {
                             "außerhalb dieser Ansicht (geclippt oder neben dem Bildausschnitt)",
                         )
                     ),
-                    12.0,
-                    pal.text,
-                    with_alpha(pal.bg, 0.85),
+                    pal.tag(12.0, 0.85),
                     Align::Left,
                 ),
             }
@@ -232,9 +229,7 @@ impl PipelinePanel {
             p.label(
                 [8.0 * ppp, p.height() - 14.0 * ppp],
                 &s,
-                12.0,
-                pal.text,
-                muted_bg,
+                Tag::new(12.0, pal.text, muted_bg),
                 Align::Left,
             );
         }
@@ -250,9 +245,7 @@ impl PipelinePanel {
                     lang.pick("white", "weiß"),
                     lang.pick("stretched; background 1.0", "gestreckt; Hintergrund 1,0"),
                 ),
-                12.0,
-                pal.text,
-                muted_bg,
+                Tag::new(12.0, pal.text, muted_bg),
                 Align::Left,
             );
         }
@@ -262,9 +255,7 @@ impl PipelinePanel {
                 "drag: orbit · scroll: zoom · click: trace",
                 "ziehen: drehen · scrollen: zoomen · klicken: verfolgen",
             ),
-            11.0,
-            pal.muted,
-            muted_bg,
+            Tag::new(11.0, pal.muted, muted_bg),
             Align::Right,
         );
         let image = p.to_color_image();
@@ -387,9 +378,7 @@ pub(super) fn draw_near_cuts(p: &mut Painter, cuts: &[NearCut], pal: &Palette, l
             count(new as u64),
             lang.pick("new vertices (red)", "neue Eckpunkte (rot)"),
         ),
-        12.0,
-        pal.text,
-        with_alpha(pal.bg, 0.85),
+        pal.tag(12.0, 0.85),
         Align::Left,
     );
 }
@@ -553,9 +542,7 @@ pub(super) fn draw_second_view(
         p.label(
             [near_mid[0] + 8.0 * p.ppp, near_mid[1] - 10.0 * p.ppp],
             lang.pick("near plane", "Near-Ebene"),
-            10.0,
-            pal.warn,
-            with_alpha(pal.bg, 0.8),
+            pal.tag_in(pal.warn, 10.0, 0.8),
             Align::Left,
         );
     }
@@ -583,9 +570,7 @@ pub(super) fn draw_second_view(
         p.label(
             [at[0] + 13.0 * p.ppp, at[1] - 9.0 * p.ppp],
             lang.pick("light", "Licht"),
-            11.0,
-            pal.text,
-            with_alpha(pal.bg, 0.8),
+            pal.tag(11.0, 0.8),
             Align::Left,
         );
     }
@@ -596,9 +581,7 @@ pub(super) fn draw_second_view(
             [e[0] + 9.0 * p.ppp, e[1] + 10.0 * p.ppp]
         },
         lang.pick("eye V", "Beobachterpunkt V"),
-        11.0,
-        pal.text,
-        with_alpha(pal.bg, 0.8),
+        pal.tag(11.0, 0.8),
         Align::Left,
     );
     p.text(

@@ -2,6 +2,7 @@
 //! crossings of the step, the labels.
 
 use super::{COORD_LIMIT, Edit, ScanlinePanel, sx_label, to_f};
+use crate::canvas::Tag;
 use crate::canvas::pixels::PixelRange;
 use crate::canvas::text::subscript;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
@@ -17,16 +18,9 @@ impl ScanlinePanel {
         step: usize,
         lang: Lang,
     ) {
-        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
-        let ppp = ui.ctx().pixels_per_point();
-        let size = [rect.width() * ppp, rect.height() * ppp];
-        let (lo, hi) = if let Some(b) = self.bounds {
-            b
-        } else {
-            let b = self.fit_bounds();
-            self.bounds = Some(b);
-            b
-        };
+        let (response, ppp, size) = CanvasView::allocate(ui, rect);
+        let (lo, hi) = self.bounds.unwrap_or_else(|| self.fit_bounds());
+        self.bounds = Some((lo, hi));
         // Room for the coordinates at the left and the bottom, and for the legend lines at the
         // top (the scanline; the teaching mode; Gouraud).
         let legend_lines = if self.closed {
@@ -43,14 +37,10 @@ impl ScanlinePanel {
             false,
         )
         .offset_px(26.0 * ppp, top);
-        self.shell.last_view = Some(CanvasView { rect, view, ppp });
-        let to_model = |pos: egui::Pos2| {
-            view.from_px([(pos.x - rect.min.x) * ppp, (pos.y - rect.min.y) * ppp])
-        };
-        let to_screen = |p: [f64; 2]| {
-            let px = view.to_px(p);
-            egui::pos2(rect.min.x + px[0] / ppp, rect.min.y + px[1] / ppp)
-        };
+        let shown = CanvasView { rect, view, ppp };
+        self.shell.last_view = Some(shown);
+        let to_model = |pos: egui::Pos2| shown.model_from_ui(pos);
+        let to_screen = |p: [f64; 2]| shown.ui_from_model(p);
         let snap = |pos: egui::Pos2| {
             let m = to_model(pos);
             [
@@ -121,13 +111,8 @@ impl ScanlinePanel {
         let hover = ui
             .input(|i| i.pointer.hover_pos())
             .filter(|p| rect.contains(*p));
-        crate::canvas::handle_cursor(
-            ui,
-            &response,
-            self.dragging.is_some(),
-            hover.and_then(near).is_some(),
-            Some(egui::CursorIcon::Crosshair),
-        );
+        let over_handle = hover.and_then(near).is_some();
+        crate::canvas::edit_cursor(ui, &response, self.dragging.is_some(), over_handle);
 
         let dark = ui.visuals().dark_mode;
         let run = self.shell.memo.ok_arc();
@@ -377,9 +362,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
             p.label(
                 [pos[0] - w, pos[1]],
                 &t,
-                label_size + 1.0,
-                pal.text,
-                with_alpha(pal.current, 0.8),
+                Tag::new(label_size + 1.0, pal.text, with_alpha(pal.current, 0.8)),
                 Align::Left,
             );
             placed.push(label_rect(p, [pos[0] - w, pos[1]], &t, label_size + 1.0));
@@ -469,7 +452,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
         } else {
             (pal.ideal, with_alpha(pal.bg, 0.92))
         };
-        p.label(pos, &t, size, fg, bg, Align::Left);
+        p.label(pos, &t, Tag::new(size, fg, bg), Align::Left);
         placed.push(label_rect(p, pos, &t, size));
     }
 
@@ -532,28 +515,14 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
                 1.0,
                 None,
             );
-            p.label(
-                pos,
-                &t,
-                size,
-                pal.text,
-                with_alpha(pal.bg, 0.92),
-                Align::Left,
-            );
+            p.label(pos, &t, pal.tag(size, 0.92), Align::Left);
             placed.push(label_rect(p, pos, &t, size));
         }
     }
 
     for (q, (pos, t)) in pts.iter().zip(&vertex_labels) {
         p.circle(*q, 6.5, pal.handle, 2.0);
-        p.label(
-            *pos,
-            t,
-            11.0,
-            pal.text,
-            with_alpha(pal.bg, 0.85),
-            Align::Left,
-        );
+        p.label(*pos, t, pal.tag(11.0, 0.85), Align::Left);
     }
 
     // Hints and legend.
@@ -571,9 +540,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
     p.label(
         [p.width() - 6.0 * p.ppp, 10.0 * p.ppp],
         hint,
-        10.5,
-        pal.muted,
-        with_alpha(pal.bg, 0.85),
+        pal.tag_in(pal.muted, 10.5, 0.85),
         Align::Right,
     );
     let Some(r) = s.run else {
@@ -624,9 +591,7 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
         p.label(
             [band_left + 4.0 * p.ppp, y + 16.0 * p.ppp],
             &t,
-            11.0,
-            colour,
-            with_alpha(pal.bg, 0.88),
+            pal.tag_in(colour, 11.0, 0.88),
             Align::Left,
         );
         y += 17.0 * p.ppp;

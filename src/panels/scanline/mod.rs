@@ -252,9 +252,7 @@ impl ScanlinePanel {
         let _ = SteppedPanel::refresh(self, self.lang);
         match edit {
             Edit::Restart => self.shell.pending_step = Some(0),
-            Edit::Canvas => {
-                self.shell.pending_step = self.run().map(|r| r.trace.steps.len().saturating_sub(1));
-            }
+            Edit::Canvas => self.shell.pending_step = self.shell.last_step(),
             Edit::Form => {}
         }
         // A vertex typed outside the grid shown: fit the grid again (not while dragging).
@@ -274,24 +272,14 @@ impl ScanlinePanel {
     fn fit_bounds(&self) -> ([f64; 2], [f64; 2]) {
         let xs = self.vertices.iter().map(|v| v[0]);
         let ys = self.vertices.iter().map(|v| v[1]);
-        let (mut lo, mut hi) = match (xs.clone().min(), xs.max(), ys.clone().min(), ys.max()) {
+        let polygon = match (xs.clone().min(), xs.max(), ys.clone().min(), ys.max()) {
             (Some(x0), Some(x1), Some(y0), Some(y1)) => {
                 ([x0 as f64, y0 as f64], [x1 as f64, y1 as f64])
             }
             _ => ([0.0, 0.0], [16.0, 12.0]),
         };
         // At least a 13 × 10 grid, one cell of margin.
-        for (axis, min_span) in [(0, 12.0), (1, 9.0)] {
-            let span = hi[axis] - lo[axis];
-            if span < min_span {
-                let pad = (min_span - span) / 2.0;
-                lo[axis] -= pad.floor();
-                hi[axis] += pad.ceil();
-            }
-            lo[axis] -= 1.0;
-            hi[axis] += 1.0;
-        }
-        (lo, hi)
+        crate::canvas::pixels::grown_bounds(polygon, [12.0, 9.0])
     }
 
     /// The central region: the canvas, and the ET and AET beside or below it.

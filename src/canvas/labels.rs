@@ -115,3 +115,16 @@ pub fn badge(
     p.disc(at, r, fill);
     p.text(at, &s, 10.0, fg, Align::Center);
 }
+
+/// Numbers the points of an output list 1, 2, … with badges below right of each.
+pub fn number_list(
+    p: &mut Painter,
+    pts: &[[f32; 2]],
+    fill: tiny_skia::Color,
+    fg: tiny_skia::Color,
+) {
+    let d = 10.0 * p.ppp;
+    for (i, at) in pts.iter().enumerate() {
+        badge(p, [at[0] + d, at[1] + d], i + 1, fill, fg);
+    }
+}

@@ -645,7 +645,7 @@ pub fn upload(
 }
 
 /// A path builder that has moved to the first point and drawn lines to the others.
-fn path_through(pts: &[[f32; 2]]) -> PathBuilder {
+pub fn path_through(pts: &[[f32; 2]]) -> PathBuilder {
     let mut pb = PathBuilder::new();
     for (i, p) in pts.iter().enumerate() {
         if i == 0 {

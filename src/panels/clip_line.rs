@@ -64,25 +64,15 @@ impl ClipLinePanel {
                 let (id, window) = (egui::Id::unique("clip-line-win"), &mut self.input.window);
                 rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
                 ui.add_space(12.0);
-                let from = &mut self.input.from;
-                rational_row(
-                    ui,
-                    "P1",
-                    egui::Id::unique("clip-line-p1"),
-                    from,
-                    &["x₁", "y₁"],
-                    lang,
-                );
-                ui.add_space(8.0);
-                let to = &mut self.input.to;
-                rational_row(
-                    ui,
-                    "P2",
-                    egui::Id::unique("clip-line-p2"),
-                    to,
-                    &["x₂", "y₂"],
-                    lang,
-                );
+                let ends = [("P1", ["x₁", "y₁"]), ("P2", ["x₂", "y₂"])];
+                let points = [&mut self.input.from, &mut self.input.to];
+                for (k, ((title, names), point)) in ends.iter().zip(points).enumerate() {
+                    if k > 0 {
+                        ui.add_space(8.0);
+                    }
+                    let id = egui::Id::unique(("clip-line-p", k));
+                    rational_row(ui, title, id, point, names, lang);
+                }
             });
             ui.horizontal_wrapped(|ui| {
                 ui.label(lang.pick("Method:", "Verfahren:"));

@@ -258,13 +258,23 @@ impl WtvPanel {
     }
 }
 
-fn corner_label(p: &mut Painter, at: [f32; 2], text: &str, pal: &Palette, align: Align, dy: f32) {
-    p.label(
-        [at[0], at[1] + dy * p.ppp],
-        text,
-        pal.tag_in(pal.muted, 11.0, 0.85),
-        align,
-    );
+/// The two corners of a rectangle `[x_min, y_min, x_max, y_max]` drawn from `a` to `b`,
+/// labelled with their coordinates, the first `dy` points below its corner, the second above.
+fn corner_labels(
+    p: &mut Painter,
+    [a, b]: [[f32; 2]; 2],
+    r: &[Rational; 4],
+    dy: f32,
+    pal: &Palette,
+) {
+    for (at, (x, y), align, dy) in [
+        (a, (&r[0], &r[1]), Align::Left, dy),
+        (b, (&r[2], &r[3]), Align::Right, -dy),
+    ] {
+        let text = format!("({}, {})", display(x), display(y));
+        let tag = pal.tag_in(pal.muted, 11.0, 0.85);
+        p.label([at[0], at[1] + dy * p.ppp], &text, tag, align);
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -308,30 +318,7 @@ fn draw(
     let wb = world.to_px([w[2], w[3]]);
     p.rect(wa, wb, with_alpha(pal.accent, 0.08));
     p.rect_outline(wa, wb, pal.accent, 2.0);
-    corner_label(
-        p,
-        wa,
-        &format!(
-            "({}, {})",
-            display(&input.window[0]),
-            display(&input.window[1])
-        ),
-        &pal,
-        Align::Left,
-        12.0,
-    );
-    corner_label(
-        p,
-        wb,
-        &format!(
-            "({}, {})",
-            display(&input.window[2]),
-            display(&input.window[3])
-        ),
-        &pal,
-        Align::Right,
-        -12.0,
-    );
+    corner_labels(p, [wa, wb], &input.window, 12.0, &pal);
     p.text(
         [12.0 * p.ppp, 14.0 * p.ppp],
         lang.pick("Window (world coordinates)", "Fenster (Weltkoordinaten)"),
@@ -356,38 +343,12 @@ fn draw(
     let vb = device.to_px([v[2], v[3]]);
     p.rect(va, vb, pal.bg);
     p.rect_outline(va, vb, pal.candidate, 2.0);
-    corner_label(
-        p,
-        va,
-        &format!(
-            "({}, {})",
-            display(&input.viewport[0]),
-            display(&input.viewport[1])
-        ),
-        &pal,
-        Align::Left,
-        if input.y_axis == YAxis::Down {
-            -12.0
-        } else {
-            12.0
-        },
-    );
-    corner_label(
-        p,
-        vb,
-        &format!(
-            "({}, {})",
-            display(&input.viewport[2]),
-            display(&input.viewport[3])
-        ),
-        &pal,
-        Align::Right,
-        if input.y_axis == YAxis::Down {
-            12.0
-        } else {
-            -12.0
-        },
-    );
+    let dy = if input.y_axis == YAxis::Down {
+        -12.0
+    } else {
+        12.0
+    };
+    corner_labels(p, [va, vb], &input.viewport, dy, &pal);
     let title = match input.y_axis {
         YAxis::Up => lang.pick("Viewport (device, y up)", "Viewport (Gerät, y nach oben)"),
         YAxis::Down => lang.pick(
@@ -473,21 +434,17 @@ fn draw(
             let a = world.to_px(pt.each_ref().map(f));
             p.disc(a, if is_current { 6.0 } else { 4.5 }, color);
             p.circle(a, 7.5, pal.handle, 1.2);
-            p.label(
-                [a[0] + 9.0 * p.ppp, a[1] - 11.0 * p.ppp],
-                &format!("P{} ({}, {})", i + 1, display(&pt[0]), display(&pt[1])),
-                pal.tag(11.0, 0.85),
-                Align::Left,
-            );
+            // A point's name and coordinates, above right of it.
+            let name = |p: &mut Painter, at: [f32; 2], n: &str, c: &[Rational; 2]| {
+                let text = format!("{n}{} ({}, {})", i + 1, display(&c[0]), display(&c[1]));
+                let pos = [at[0] + 9.0 * p.ppp, at[1] - 11.0 * p.ppp];
+                p.label(pos, &text, pal.tag(11.0, 0.85), Align::Left);
+            };
+            name(p, a, "P", pt);
             if mapped {
                 let b = device.to_px(q.each_ref().map(f));
                 p.disc(b, if is_current { 6.0 } else { 4.5 }, color);
-                p.label(
-                    [b[0] + 9.0 * p.ppp, b[1] - 11.0 * p.ppp],
-                    &format!("Q{} ({}, {})", i + 1, display(&q[0]), display(&q[1])),
-                    pal.tag(11.0, 0.85),
-                    Align::Left,
-                );
+                name(p, b, "Q", q);
                 if is_current {
                     p.line(a, b, with_alpha(pal.current, 0.6), 1.5, Some(5.0));
                 }

@@ -8,7 +8,7 @@ use crate::canvas::geometry::{away, centroid};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::canvas::{
     grid::{fill_grid, grid, nice_step},
-    labels::{Labels, badge},
+    labels::{Labels, badge, number_list},
     text::f,
 };
 use cg_core::clip::{HomogeneousClip, Point4};
@@ -66,6 +66,13 @@ pub(super) struct Scene<'a> {
     step: usize,
     axis: usize,
     lang: Lang,
+}
+
+impl Scene<'_> {
+    /// The frame of the step shown.
+    fn frame(&self) -> Option<cg_core::clip::HomogeneousFrame> {
+        self.run.and_then(|r| r.frames.get(self.step)).cloned()
+    }
 }
 
 /// `(c, w)` of a clip-space point for the view of axis `c`.
@@ -184,12 +191,9 @@ pub(super) fn draw_clip_space(
     hi: [f64; 2],
     pal: &Palette,
 ) {
-    let lang = sc.lang;
-    let ppp = p.ppp;
-    let (w, h) = (p.width(), p.height());
-    let top = 28.0 * ppp;
-    let run = sc.run;
-    let frame = run.and_then(|r| r.frames.get(sc.step)).cloned();
+    let (lang, ppp, run, frame) = (sc.lang, p.ppp, sc.run, sc.frame());
+    // The views' caption stands in a band at the top.
+    let ((w, h), top) = ((p.width(), p.height()), 28.0 * ppp);
     let plane = frame.clone().and_then(|fr| fr.plane);
     let axis = sc.axis;
     let c_name = ["x", "y", "z"][axis];
@@ -390,15 +394,7 @@ pub(super) fn draw_clip_space(
                     );
                 }
             }
-            for (i, at) in out.iter().enumerate() {
-                badge(
-                    p,
-                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
-                    i + 1,
-                    pal.chosen,
-                    fg,
-                );
-            }
+            number_list(p, &out, pal.chosen, fg);
         }
         // Segment: the parameter interval.
         if let (Some([ai, ao]), [p1, p2]) = (frame.and_then(|fr| fr.alpha_range), sc.vertices)
@@ -439,15 +435,7 @@ pub(super) fn draw_clip_space(
                     p.disc(on_w1, 3.0, pal.chosen);
                 }
             }
-            for (i, at) in pts.iter().enumerate() {
-                badge(
-                    p,
-                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
-                    i + 1,
-                    pal.chosen,
-                    fg,
-                );
-            }
+            number_list(p, &pts, pal.chosen, fg);
         }
     }
     // Vertices with w < 0: dividing first sends them through the eye to the other side.
@@ -489,12 +477,9 @@ pub(super) fn draw_clip_space(
 
 /// The view after the divide: the NDC square, x/w against y/w.
 pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette) {
-    let lang = sc.lang;
-    let ppp = p.ppp;
-    let (w, h) = (p.width(), p.height());
-    let top = 28.0 * ppp;
-    let run = sc.run;
-    let frame = run.and_then(|r| r.frames.get(sc.step)).cloned();
+    let (lang, ppp, run, frame) = (sc.lang, p.ppp, sc.run, sc.frame());
+    // The views' caption stands in a band at the top.
+    let ((w, h), top) = ((p.width(), p.height()), 28.0 * ppp);
     let done = frame.clone().is_some_and(|fr| fr.done);
     let view =
         View::fit([-ext, -ext], [ext, ext], [w, h - top], 22.0 * ppp, false).offset_px(0.0, top);
@@ -564,15 +549,7 @@ pub(super) fn draw_ndc(p: &mut Painter, sc: &Scene<'_>, ext: f64, pal: &Palette)
             if out.len() >= 2 {
                 p.polyline(&out, closed, pal.chosen, 3.0, None);
             }
-            for (i, at) in out.iter().enumerate() {
-                badge(
-                    p,
-                    [at[0] + 10.0 * ppp, at[1] + 10.0 * ppp],
-                    i + 1,
-                    pal.chosen,
-                    fg,
-                );
-            }
+            number_list(p, &out, pal.chosen, fg);
         }
     }
     // Dividing first: right only when every w > 0.

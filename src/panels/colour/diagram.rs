@@ -66,14 +66,7 @@ fn paint(c: Color) -> Paint<'static> {
 }
 
 fn path_of(pts: &[[f32; 2]], close: bool) -> Option<tiny_skia::Path> {
-    let mut pb = PathBuilder::new();
-    for (i, q) in pts.iter().enumerate() {
-        if i == 0 {
-            pb.move_to(q[0], q[1]);
-        } else {
-            pb.line_to(q[0], q[1]);
-        }
-    }
+    let mut pb = crate::canvas::path_through(pts);
     if close {
         pb.close();
     }
@@ -184,14 +177,7 @@ fn hatch_outside(p: &mut Painter, locus: &[[f32; 2]], tri: &[[f32; 2]; 3], colou
     let Some(mut mask) = Mask::new(w, h) else {
         return;
     };
-    let mut pb = PathBuilder::new();
-    for (i, q) in locus.iter().enumerate() {
-        if i == 0 {
-            pb.move_to(q[0], q[1]);
-        } else {
-            pb.line_to(q[0], q[1]);
-        }
-    }
+    let mut pb = crate::canvas::path_through(locus);
     pb.close();
     pb.move_to(tri[0][0], tri[0][1]);
     pb.line_to(tri[1][0], tri[1][1]);

@@ -219,31 +219,30 @@ pub(super) fn et_table_ui(ui: &mut egui::Ui, run: &ScanlineFill, row: &ScanlineR
         .iter()
         .map(|e| {
             let state = edge_state(row, e.id, e.y_min);
-            let hover = match state {
-                EdgeState::Waiting => format!(
-                    "{} y_min = {} > y = {y}",
-                    lang.pick("still in the ET:", "noch in der ET:"),
-                    e.y_min
+            let (en, de, relation) = match state {
+                EdgeState::Waiting => (
+                    "still in the ET:",
+                    "noch in der ET:",
+                    format!("y_min = {} > y = {y}", e.y_min),
                 ),
-                EdgeState::New => format!(
-                    "{} y_min = y = {y}",
-                    lang.pick("taken into the AET now:", "jetzt in die AET übernommen:"),
+                EdgeState::New => (
+                    "taken into the AET now:",
+                    "jetzt in die AET übernommen:",
+                    format!("y_min = y = {y}"),
                 ),
-                EdgeState::Active => format!(
-                    "{} y_min ≤ y = {y} < y_max = {}",
-                    lang.pick("in the AET:", "in der AET:"),
-                    e.y_max
+                EdgeState::Active => (
+                    "in the AET:",
+                    "in der AET:",
+                    format!("y_min ≤ y = {y} < y_max = {}", e.y_max),
                 ),
-                EdgeState::Removed => format!(
-                    "{} y_max = y = {y}",
-                    lang.pick("removed now:", "jetzt entfernt:"),
+                EdgeState::Removed => (
+                    "removed now:",
+                    "jetzt entfernt:",
+                    format!("y_max = y = {y}"),
                 ),
-                EdgeState::Done => format!(
-                    "{} y_max = {} < y = {y}",
-                    lang.pick("done:", "fertig:"),
-                    e.y_max
-                ),
+                EdgeState::Done => ("done:", "fertig:", format!("y_max = {} < y = {y}", e.y_max)),
             };
+            let hover = format!("{} {relation}", lang.pick(en, de));
             TableRow {
                 cells: vec![
                     e.id.to_string(),

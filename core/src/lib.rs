@@ -4,6 +4,7 @@
 //! a student writes down, and the result. The app and the command line only show and export
 //! traces; nothing here knows about a GUI.
 
+pub mod approx;
 pub mod bresenham;
 pub mod clip;
 pub mod colour;

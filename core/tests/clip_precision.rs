@@ -143,7 +143,7 @@ proptest! {
         let want = sh_f64(&subject_f, wf);
         let scale = magnitude(wf.iter().chain(subject_f.iter().flatten()));
         let tol = 1e-9 * scale * scale;
-        prop_assert!((area(&got) - area(&want)).abs() <= tol, "areas {} and {}", area(&got), area(&want));
+        prop_assert!(cg_core::approx::close(area(&got), area(&want), tol), "areas {} and {}", area(&got), area(&want));
         if got.len() == want.len() {
             for (g, f) in got.iter().zip(&want) {
                 prop_assert!((g[0] - f[0]).abs() <= 1e-9 * scale && (g[1] - f[1]).abs() <= 1e-9 * scale, "{g:?} vs {f:?}");
@@ -172,8 +172,8 @@ proptest! {
             match (&c.visible, want) {
                 (Some(v), Some(f)) => {
                     for (g, f) in v.iter().zip(f) {
-                        prop_assert!((g[0].to_f64() - f[0]).abs() <= 1e-9 * scale);
-                        prop_assert!((g[1].to_f64() - f[1]).abs() <= 1e-9 * scale);
+                        prop_assert!(cg_core::approx::close(g[0].to_f64(), f[0], 1e-9 * scale));
+                        prop_assert!(cg_core::approx::close(g[1].to_f64(), f[1], 1e-9 * scale));
                     }
                 }
                 (None, None) => {}

@@ -466,7 +466,7 @@ fn snapping_pitfall_example() {
         None
     );
     let snapped = outcode_clip_f64(w, [0.21, 1.55], [0.51, -1.94], true).unwrap();
-    assert!((snapped[1][1] + 1.0).abs() < f64::EPSILON);
+    cg_core::assert_close!(snapped[1][1], -1.0, f64::EPSILON);
     let exact = clip_line(&LineClipInput {
         from: [rq(21, 100), rq(155, 100)],
         to: [rq(51, 100), rq(-194, 100)],

@@ -26,7 +26,7 @@ fn f(v: &Value) -> [f64; 2] {
 }
 
 fn near(a: [f64; 2], b: [f64; 2]) -> bool {
-    (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9
+    cg_core::approx::all_close(&a, &b, 1e-9)
 }
 
 #[test]
@@ -134,8 +134,10 @@ fn polygon_clipping_matches_shapely() {
         })
         .unwrap();
         let area = c["area"].as_f64().unwrap();
-        assert!(
-            (out.area.to_f64() - area).abs() < 1e-9 * area.max(1.0),
+        cg_core::assert_close!(
+            out.area.to_f64(),
+            area,
+            1e-9 * area.max(1.0),
             "case {i}: area {} vs shapely {area}: {c}",
             out.area
         );

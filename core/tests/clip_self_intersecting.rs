@@ -48,8 +48,10 @@ fn areas_match_shapely_make_valid() {
         })
         .unwrap();
         let area = c["area"].as_f64().unwrap();
-        assert!(
-            (out.area.to_f64() - area).abs() < 1e-9,
+        cg_core::assert_close!(
+            out.area.to_f64(),
+            area,
+            1e-9,
             "case {i}: area {} vs shapely {area}: {c}",
             out.area
         );

@@ -47,10 +47,7 @@ fn run(from: Model, to: Model, value: &[f64], matrix: MatrixChoice) -> Vec<f64> 
 fn assert_close(got: &[f64], want: &[f64], eps: f64, what: &str) {
     assert_eq!(got.len(), want.len(), "{what}");
     for (g, w) in got.iter().zip(want) {
-        assert!(
-            (g - w).abs() <= eps,
-            "{what}: got {got:?}, want {want:?} (eps {eps})"
-        );
+        cg_core::assert_close!(g, w, eps, "{what}: got {got:?}, want {want:?} (eps {eps})");
     }
 }
 

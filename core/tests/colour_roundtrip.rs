@@ -58,7 +58,7 @@ proptest! {
             let there = conv(Model::Rgb, model, &rgb, m, r);
             let back = conv(model, Model::Rgb, &there, m, r);
             for k in 0..3 {
-                prop_assert!((back[k] - rgb[k]).abs() < 1e-9, "{model:?}: {rgb:?} → {there:?} → {back:?}");
+                prop_assert!(cg_core::approx::close(back[k], rgb[k], 1e-9), "{model:?}: {rgb:?} → {there:?} → {back:?}");
             }
         }
     }
@@ -94,7 +94,7 @@ proptest! {
         .expect("valid HSI");
         let inside = c.value.iter().all(|x| (0.0..=1.0).contains(x));
         prop_assert_eq!(c.rgb_out_of_range, !inside);
-        prop_assert!((c.value.iter().sum::<f64>() - 3.0 * i).abs() < 1e-12, "R + G + B = 3I");
+        prop_assert!(cg_core::approx::close(c.value.iter().sum::<f64>(), 3.0 * i, 1e-12), "R + G + B = 3I");
         if inside {
             let back = conv(Model::Rgb, Model::Hsi, &c.value, MatrixChoice::CieRgb, CmykRule::Subtract);
             prop_assert!(hue_diff(back[0], h) < 1e-6, "{h} → {back:?}");
@@ -117,7 +117,7 @@ proptest! {
         let xyy = conv(Model::Xyz, Model::Xyy, &xyz, MatrixChoice::CieRgb, CmykRule::Subtract);
         let back = conv(Model::Xyy, Model::Xyz, &xyy, MatrixChoice::CieRgb, CmykRule::Subtract);
         for k in 0..3 {
-            prop_assert!((back[k] - xyz[k]).abs() < 1e-9, "{xyz:?} → {xyy:?} → {back:?}");
+            prop_assert!(cg_core::approx::close(back[k], xyz[k], 1e-9), "{xyz:?} → {xyy:?} → {back:?}");
         }
     }
 
@@ -136,7 +136,7 @@ proptest! {
                 let there = conv(Model::Rgb, Model::Xyz, &rgb, choice, CmykRule::Subtract);
                 let back = conv(Model::Xyz, Model::Rgb, &there, choice, CmykRule::Subtract);
                 for k in 0..3 {
-                    prop_assert!((back[k] - rgb[k]).abs() < 1e-8, "{rgb:?} → {there:?} → {back:?}");
+                    prop_assert!(cg_core::approx::close(back[k], rgb[k], 1e-8), "{rgb:?} → {there:?} → {back:?}");
                 }
             }
             Err(e) => prop_assert!(e.to_string().contains("singular"), "{e}"),
@@ -147,7 +147,7 @@ proptest! {
             if inside {
                 let back = conv(Model::Rgb, Model::Xyz, &rgb, space, CmykRule::Subtract);
                 for k in 0..3 {
-                    prop_assert!((back[k] - xyz[k]).abs() < 1e-12, "{xyz:?} → {rgb:?} → {back:?}");
+                    prop_assert!(cg_core::approx::close(back[k], xyz[k], 1e-12), "{xyz:?} → {rgb:?} → {back:?}");
                 }
             }
         }

@@ -121,12 +121,12 @@ proptest! {
         };
         let view_form = l.dot(reflect(v, n));
         let light_form = reflect(l, n).dot(v);
-        prop_assert!((view_form - light_form).abs() < 1e-12, "{view_form} vs {light_form}");
+        prop_assert!(cg_core::approx::close(view_form, light_form, 1e-12), "{view_form} vs {light_form}");
         // Both are 2(n̂·l̂)(n̂·v̂) − l̂·v̂.
         let closed = 2.0 * n.dot(l) * n.dot(v) - l.dot(v);
-        prop_assert!((view_form - closed).abs() < 1e-12);
+        prop_assert!(cg_core::approx::close(view_form, closed, 1e-12));
         // The reflected vector is a unit vector.
-        prop_assert!((reflect(v, n).length() - 1.0).abs() < 1e-12);
+        prop_assert!(cg_core::approx::close(reflect(v, n).length(), 1.0, 1e-12));
     }
 
     /// The trace shows both forms with equal values.
@@ -136,7 +136,7 @@ proptest! {
         if let Ok(r) = phong(&i) {
             for l in &r.lights {
                 let c = l.cos_alpha.expect("Phong always defines cos α");
-                prop_assert!((c - l.r_l.dot(r.v_hat)).abs() < 1e-12);
+                prop_assert!(cg_core::approx::close(c, l.r_l.dot(r.v_hat), 1e-12));
             }
         }
     }

@@ -50,7 +50,7 @@ fn load() -> Vec<Case> {
 }
 
 fn near(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * b.abs().max(1.0)
+    cg_core::approx::close(a, b, 1e-9)
 }
 
 fn check(case: usize, what: &str, got: DVec3, want: [f64; 3]) {

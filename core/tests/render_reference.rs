@@ -34,8 +34,10 @@ fn f(v: &Value) -> f64 {
 fn assert_mat_eq(a: &DMat4, b: &DMat4, rel: f64, what: &str) {
     let scale = b.to_cols_array().iter().fold(1.0f64, |m, x| m.max(x.abs()));
     for (x, y) in a.to_cols_array().iter().zip(b.to_cols_array()) {
-        assert!(
-            (x - y).abs() <= rel * scale,
+        cg_core::assert_close!(
+            *x,
+            y,
+            rel * scale,
             "{what}: {x} vs {y}\nleft  {a:?}\nright {b:?}"
         );
     }
@@ -75,7 +77,7 @@ fn gl_frustum_and_the_course_perspective() {
         // z = −n ↦ −1 and z = −f ↦ +1.
         for (z, expect) in [(-n, -1.0), (-fa, 1.0)] {
             let c = tp * DVec4::new(0.0, 0.0, z, 1.0);
-            assert!((c.z / c.w - expect).abs() < 1e-9, "z {z} ↦ {}", c.z / c.w);
+            cg_core::assert_close!(c.z / c.w, expect, 1e-9, "z {z} ↦ {}", c.z / c.w);
         }
     }
 }
@@ -105,9 +107,9 @@ fn gl_ortho_equals_the_corrected_course_form() {
         // The pitfall row maps [z_min, z_max] = [−f, −n] to [1, 3] instead of [1, −1].
         let bad = transform::orthographic_course_pitfall([l, r], [b, t], [-fa, -n]).unwrap();
         let z = |m: &DMat4, zv: f64| (*m * DVec4::new(0.0, 0.0, zv, 1.0)).z;
-        assert!((z(&bad, -fa) - 1.0).abs() < 1e-9);
-        assert!((z(&bad, -n) - 3.0).abs() < 1e-9);
-        assert!((z(&to, -n) + 1.0).abs() < 1e-9);
+        cg_core::assert_close!(z(&bad, -fa), 1.0, 1e-9);
+        cg_core::assert_close!(z(&bad, -n), 3.0, 1e-9);
+        cg_core::assert_close!(z(&to, -n), -1.0, 1e-9);
     }
 }
 

@@ -45,7 +45,7 @@ fn close(v: &Value, expected: &[f64]) {
         .collect();
     assert_eq!(got.len(), expected.len(), "{v}");
     for (g, e) in got.iter().zip(expected) {
-        assert!((g - e).abs() < 1e-12, "{v} vs {expected:?}");
+        cg_core::assert_close!(*g, *e, 1e-12, "{v} vs {expected:?}");
     }
 }
 
@@ -118,7 +118,7 @@ fn clip_line_liang_barsky_json() {
     assert_eq!(r["visible"], true);
     assert_eq!(r["from_exact"], json!(["0", "1/3"]));
     assert_eq!(r["to_exact"], json!(["1", "1/6"]));
-    assert!((r["alpha_in"].as_f64().unwrap() - 1.0 / 3.0).abs() < 1e-15);
+    cg_core::assert_close!(r["alpha_in"].as_f64().unwrap(), 1.0 / 3.0, 1e-15);
     let steps = j["steps"].as_array().unwrap();
     let rows: Vec<&Value> = steps.iter().filter(|s| s.get("p").is_some()).collect();
     assert_eq!(rows.len(), 4);

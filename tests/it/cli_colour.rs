@@ -36,7 +36,7 @@ fn value(j: &serde_json::Value) -> Vec<f64> {
 fn assert_close(got: &[f64], want: &[f64], eps: f64) {
     assert_eq!(got.len(), want.len(), "{got:?} vs {want:?}");
     for (g, w) in got.iter().zip(want) {
-        assert!((g - w).abs() <= eps, "{got:?} vs {want:?}");
+        cg_core::assert_close!(*g, *w, eps, "{got:?} vs {want:?}");
     }
 }
 

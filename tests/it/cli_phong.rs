@@ -64,7 +64,7 @@ fn vec3(v: &serde_json::Value) -> [f64; 3] {
 fn close(v: &serde_json::Value, want: [f64; 3]) {
     let got = vec3(v);
     for (g, w) in got.into_iter().zip(want) {
-        assert!((g - w).abs() < 1e-12, "{got:?} != {want:?}");
+        cg_core::assert_close!(g, w, 1e-12, "{got:?} != {want:?}");
     }
 }
 

@@ -160,15 +160,15 @@ fn trace_vertex_json() {
         "{clip:?}"
     );
     let ndc = get("ndc");
-    assert!((ndc[0] - 1.0 / h / 36.0).abs() < 1e-12);
+    cg_core::assert_close!(ndc[0], 1.0 / h / 36.0, 1e-12);
     // z_ndc = (n+f)/(n(n−f))·z/w + 2f/(n−f)/w.
     let (n, f) = (0.1, 10.0);
     let z_clip = (n + f) / (n * (n - f)) * -3.6 + 2.0 * f / (n - f);
-    assert!((ndc[2] - z_clip / 36.0).abs() < 1e-12);
+    cg_core::assert_close!(ndc[2], z_clip / 36.0, 1e-12);
     let raster = get("raster");
-    assert!((raster[0] - (ndc[0] + 1.0) * 50.0).abs() < 1e-9);
-    assert!((raster[1] - (1.0 - ndc[1]) * 50.0).abs() < 1e-9);
-    assert!((raster[2] - f64::midpoint(ndc[2], 1.0)).abs() < 1e-12);
+    cg_core::assert_close!(raster[0], (ndc[0] + 1.0) * 50.0, 1e-9);
+    cg_core::assert_close!(raster[1], (1.0 - ndc[1]) * 50.0, 1e-9);
+    cg_core::assert_close!(raster[2], f64::midpoint(ndc[2], 1.0), 1e-12);
     assert_eq!(r["inside"], true);
 }
 
@@ -275,10 +275,7 @@ fn bench_json_keys() {
     let covered = v["covered_pixels"].as_u64().unwrap();
     let r = 24.0 / (0.4f64).tan() / (3.6f64 * 3.6 - 1.0).sqrt();
     let disc = std::f64::consts::PI * r * r;
-    assert!(
-        (covered as f64 - disc).abs() < 0.05 * disc,
-        "{covered} vs {disc}"
-    );
+    cg_core::assert_close!(covered as f64, disc, 0.05 * disc, "{covered} vs {disc}");
     assert!(v["p50_ms"].as_f64().unwrap() >= v["min_ms"].as_f64().unwrap());
     let kernel = v["lighting_kernel"].as_str().unwrap();
     assert!(kernel == "avx2" || kernel == "baseline", "{kernel}");

@@ -62,10 +62,6 @@ fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
     h.run_steps(3);
 }
 
-fn close(a: f64, b: f64, eps: f64) -> bool {
-    (a - b).abs() < eps
-}
-
 // The grey exam task, worked by hand in the lesson: n̂ = (0, 0, 1), l̂ = (0.6, 0, 0.8),
 // v̂ = (0, 0.8, 0.6), r̂_v = (0, −0.8, 0.6), cos Θ = 0.8, cos α = 0.48, 0.48² = 0.2304,
 // I = 0.1 + 0.4 + 0.09216 = 0.59216.
@@ -106,7 +102,7 @@ fn phong_steps_show_the_hand_worked_values() {
     h.state_mut().settings.decimals = 5;
     h.run_steps(3);
     assert!(sheet_has(&h, 12, "= 0.1 + 0.4 + 0.09216 = 0.59216"));
-    assert!(close(total(&h).x, 0.59216, 1e-12));
+    assert!(cg_core::approx::close(total(&h).x, 0.59216, 1e-12));
     // The rendered sphere agrees at P: 0.59216 · 255 ≈ 151.
     let px = h
         .state()
@@ -124,12 +120,12 @@ fn phong_typing_an_input_changes_the_result() {
     h.run_steps(2);
     // k_d = 0,8 (German decimal comma): I_d = 0.8 · 0.8 = 0.64, I = 0.1 + 0.64 + 0.09216.
     type_into(&mut h, "k_d", "0,8");
-    assert!(close(
+    assert!(cg_core::approx::close(
         h.state().panels.phong.input.material.diffuse.rgb().x,
         0.8,
         1e-15
     ));
-    assert!(close(total(&h).x, 0.83216, 1e-12));
+    assert!(cg_core::approx::close(total(&h).x, 0.83216, 1e-12));
     // The step stays where it was: the sum, now with the new diffuse term.
     assert_eq!(h.state().panels.phong.shell.player.step, 12);
     assert!(
@@ -138,14 +134,21 @@ fn phong_typing_an_input_changes_the_result() {
     );
     // The exponent: n = 1 gives I_s = 0.48 · 0.4 = 0.192.
     type_into(&mut h, "n (Reflexionsexponent)", "1");
-    assert!(close(total(&h).x, 0.1 + 0.64 + 0.192, 1e-12));
+    assert!(cg_core::approx::close(
+        total(&h).x,
+        0.1 + 0.64 + 0.192,
+        1e-12
+    ));
     // RGB terms: k_d becomes a triple; its red channel alone changes.
     h.get_by_label("k_d RGB").click();
     h.run_steps(3);
     type_into(&mut h, "k_d R", "0.5");
     let t = total(&h);
-    assert!(close(t.x, 0.1 + 0.4 + 0.192, 1e-12), "{t}");
-    assert!(close(t.y, 0.1 + 0.64 + 0.192, 1e-12), "{t}");
+    assert!(cg_core::approx::close(t.x, 0.1 + 0.4 + 0.192, 1e-12), "{t}");
+    assert!(
+        cg_core::approx::close(t.y, 0.1 + 0.64 + 0.192, 1e-12),
+        "{t}"
+    );
 }
 
 #[test]
@@ -161,13 +164,13 @@ fn phong_switching_the_light_type() {
             direction: DVec3::new(3.0, 0.0, 4.0)
         }
     );
-    assert!(close(total(&h).x, grey, 1e-12));
+    assert!(cg_core::approx::close(total(&h).x, grey, 1e-12));
     assert!(sheet_has(&h, 2, "directional light"));
     // The direction is an input now: straight above gives cos Θ = 1.
     type_into(&mut h, "l x", "0");
     type_into(&mut h, "l z", "1");
     let r = h.state().panels.phong.run().expect("valid");
-    assert!(close(r.lights[0].cos_theta, 1.0, 1e-12));
+    assert!(cg_core::approx::close(r.lights[0].cos_theta, 1.0, 1e-12));
     // Back to a point light at L = P + l = (0, 0, 1); move it to (3, 0, 4) again.
     click_radio(&mut h, "point");
     assert_eq!(
@@ -176,13 +179,13 @@ fn phong_switching_the_light_type() {
     );
     type_into(&mut h, "L x", "3");
     type_into(&mut h, "L z", "4");
-    assert!(close(total(&h).x, grey, 1e-12));
+    assert!(cg_core::approx::close(total(&h).x, grey, 1e-12));
     // A spot at L aimed at P: one step more (the spot factor); f = 1 on the axis.
     click_radio(&mut h, "spot");
     assert_eq!(steps(&h), 14);
     let r = h.state().panels.phong.run().expect("valid");
     let spot = r.lights[0].spot.expect("a spot");
-    assert!(spot.1.inside && close(spot.1.factor, 1.0, 1e-12));
+    assert!(spot.1.inside && cg_core::approx::close(spot.1.factor, 1.0, 1e-12));
     assert!(sheet_has(&h, 3, "inside the cone"));
     // Turn the axis: d̂ = (−0.6, 0, −0.8) from L to P and d₀ = (0, 0, −1) make an angle of
     // acos 0.8 = 36.87° > 30°: P is outside the cone.
@@ -192,7 +195,7 @@ fn phong_switching_the_light_type() {
     let r = h.state().panels.phong.run().expect("valid");
     assert!(!r.lights[0].spot.expect("a spot").1.inside);
     // Only the ambient term is left, in the hand computation and in the picture.
-    assert!(close(r.total.x, 0.1, 1e-12));
+    assert!(cg_core::approx::close(r.total.x, 0.1, 1e-12));
     let px = h
         .state()
         .panels
@@ -232,13 +235,20 @@ fn phong_click_on_the_sphere_sets_p_and_n() {
         .into_iter()
         .chain(input.normal.to_array())
     {
-        assert!(close(x * 100.0, (x * 100.0).round(), 1e-9), "{x}");
+        assert!(
+            cg_core::approx::close(x * 100.0, (x * 100.0).round(), 1e-9),
+            "{x}"
+        );
     }
     // The sphere stays, and the computation is the new one.
     assert_eq!(h.state().panels.phong.sphere, Some(sphere));
     let r = h.state().panels.phong.run().expect("valid");
     assert!((r.n_hat - input.normal.normalize()).length() < 1e-12);
-    assert!(!close(r.total.x, 0.59216, 1e-3), "{}", r.total);
+    assert!(
+        !cg_core::approx::close(r.total.x, 0.59216, 1e-3),
+        "{}",
+        r.total
+    );
     // A click beside the sphere changes nothing.
     let corner = h
         .state()
@@ -274,7 +284,7 @@ fn phong_invalid_input_shows_the_message() {
     type_into(&mut h, "n z", "3x");
     assert_eq!(h.state().panels.phong.input.normal, DVec3::ZERO);
     type_into(&mut h, "n z", "2/3");
-    assert!(close(
+    assert!(cg_core::approx::close(
         h.state().panels.phong.input.normal.z,
         2.0 / 3.0,
         1e-15

@@ -89,8 +89,8 @@ fn pipeline_projection_switch_changes_the_matrices() {
     // T_P with n = 0.5, f = 20: (n+f)/(n(n−f)) = 20.5/(−9.75) = −2.1026, 2f/(n−f) = −2.0513,
     // and the last row (0, 0, −1/n, 0).
     let tp = rows(&m.clip_from_view);
-    assert!((tp[2][2] + 2.102_564).abs() < 1e-5);
-    assert!((tp[2][3] + 2.051_282).abs() < 1e-5);
+    cg_core::assert_close!(tp[2][2], -2.102_564, 1e-5);
+    cg_core::assert_close!(tp[2][3], -2.051_282, 1e-5);
     assert_eq!(tp[3], [0.0, 0.0, -2.0, 0.0]);
     assert!(shown(&h, "-2.1026"));
     assert!(shown(&h, "-2.0513"));
@@ -103,10 +103,10 @@ fn pipeline_projection_switch_changes_the_matrices() {
     // (0, 0, −2/Δz, 2z_min/Δz + 1) = (0, 0, −0.1026, −1.0513), and w = 1.
     let [w, hh] = m.viewport;
     let b = 3.0 * f64::from(w) / f64::from(hh);
-    assert!((to[0][0] - 2.0 / b).abs() < 1e-12);
-    assert!((to[1][1] - 2.0 / 3.0).abs() < 1e-12);
-    assert!((to[2][2] + 2.0 / 19.5).abs() < 1e-12);
-    assert!((to[2][3] - (2.0 * -20.0 / 19.5 + 1.0)).abs() < 1e-12);
+    cg_core::assert_close!(to[0][0], 2.0 / b, 1e-12);
+    cg_core::assert_close!(to[1][1], 2.0 / 3.0, 1e-12);
+    cg_core::assert_close!(to[2][2], -(2.0 / 19.5), 1e-12);
+    cg_core::assert_close!(to[2][3], (2.0 * -20.0 / 19.5 + 1.0), 1e-12);
     assert_eq!(to[3], [0.0, 0.0, 0.0, 1.0]);
     assert!(shown(&h, "-0.1026"));
     assert!(shown(&h, "-1.0513"));
@@ -162,7 +162,7 @@ fn pipeline_drag_orbits_the_camera() {
     assert!(after.pitch < before.pitch);
     assert_eq!(after.distance, before.distance);
     let eye = h.state().panels.pipeline.input.camera().eye;
-    assert!((eye.length() - eye_before.length()).abs() < 1e-9);
+    cg_core::assert_close!(eye.length(), eye_before.length(), 1e-9);
     assert!(eye.distance(eye_before) > 1.0);
     let tv = h
         .state()
@@ -214,7 +214,7 @@ fn pipeline_click_traces_a_vertex_and_a_pixel() {
     // WC = MC (the cube needs no fitting), VC = (1, 1, 1 − 4), w = −z_VC/n = 3/0.5 = 6.
     assert!(vt.world.abs_diff_eq(DVec3::ONE, 1e-12));
     assert!(vt.view.abs_diff_eq(DVec3::new(1.0, 1.0, -3.0), 1e-12));
-    assert!((vt.clip.w - 6.0).abs() < 1e-12);
+    cg_core::assert_close!(vt.clip.w, 6.0, 1e-12);
     let r = vt.raster.expect("in front");
     assert!((r.x - corner.x).abs() < 1e-9 && (r.y - corner.y).abs() < 1e-9);
     assert_eq!(vt.trace.table.rows.len(), 6);

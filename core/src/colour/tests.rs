@@ -58,8 +58,8 @@ fn exam_rgb_to_hls() {
         .map(|r| &r.cells[4])
         .collect();
     assert_eq!(hs.len(), 2);
-    assert!((hs[0].as_f64().unwrap() + 20.0).abs() < 1e-12);
-    assert!((hs[1].as_f64().unwrap() - 340.0).abs() < 1e-12);
+    crate::assert_close!(hs[0].as_f64().unwrap(), -20.0, 1e-12);
+    crate::assert_close!(hs[1].as_f64().unwrap(), 340.0, 1e-12);
     assert_eq!(
         c.trace.result["value"][0].as_f64().map(f64::round),
         Some(340.0)
@@ -261,7 +261,7 @@ fn hsv_by_hand() {
 fn hsi_by_hand() {
     let c = conv(Model::Rgb, Model::Hsi, &[0.8, 0.4, 0.2]);
     let theta = (0.5 / 0.28_f64.sqrt()).acos().to_degrees();
-    assert!((theta - 19.106_605).abs() < 1e-6);
+    crate::assert_close!(theta, 19.106_605, 1e-6);
     assert_close(&c.value, &[theta, 4.0 / 7.0, 1.4 / 3.0], 1e-12);
     // B > G: H = 360° − θ.
     let c = conv(Model::Rgb, Model::Hsi, &[0.8, 0.2, 0.4]);
@@ -433,7 +433,7 @@ fn srgb_white_is_d65_and_the_transfer_function_is_traced() {
         .collect();
     assert!(keys.contains(&"colour.msg.decode_high") && keys.contains(&"colour.msg.decode_low"));
     // G′ = 0.5 decodes to ((0.5 + 0.055)/1.055)^2.4 = 0.214041.
-    assert!((row(&c, "G")[4].as_f64().unwrap() - 0.214_041_140_5).abs() < 1e-9);
+    crate::assert_close!(row(&c, "G")[4].as_f64().unwrap(), 0.214_041_140_5, 1e-9);
 }
 
 #[test]
@@ -594,7 +594,7 @@ fn paths_go_through_rgb_and_xyz() {
     let direct = conv(Rgb, Xyy, &[0.8, 0.5, 0.2]);
     assert_close(&c.value, &direct.value, 1e-15);
     // XYZ by hand: X = 0.49·0.8 + 0.31·0.5 + 0.2·0.2 = 0.587.
-    assert!((c.legs[1].value[0] - 0.587).abs() < 1e-12);
+    crate::assert_close!(c.legs[1].value[0], 0.587, 1e-12);
     // The same model: only the input check.
     let same = conv(Rgb, Rgb, &[0.1, 0.2, 0.3]);
     assert!(same.legs.is_empty());

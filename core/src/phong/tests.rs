@@ -5,12 +5,12 @@ use crate::i18n::Lang;
 use crate::trace::{Trace, Value};
 
 fn close(a: f64, b: f64) {
-    assert!((a - b).abs() < 1e-12, "{a} != {b} (diff {})", a - b);
+    crate::assert_close!(a, b, 1e-12, "{a} != {b} (diff {})", a - b);
 }
 
 fn close3(a: DVec3, b: [f64; 3]) {
     for (x, y) in a.to_array().into_iter().zip(b) {
-        assert!((x - y).abs() < 1e-12, "{a} != {b:?}");
+        crate::assert_close!(x, y, 1e-12, "{a} != {b:?}");
     }
 }
 

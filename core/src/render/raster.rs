@@ -140,6 +140,9 @@ mod div_tests {
 /// The z-buffer pass of strip `s`: rasterises every triangle binned to it, in submission
 /// order, into the strip's depth buffer `depth_buf` (cleared to 1) and records the front
 /// triangle of each pixel in `ids_buf` (cleared to [`NO_FACE`]) as chunk and triangle index.
+// Inlined by measurement: as a call it costs instructions per frame (docs/design.md).
+#[allow(clippy::inline_always)]
+#[inline(always)]
 pub(crate) fn depth_pass(
     ctx: &FrameCtx<'_>,
     chunks: &[ChunkOut],

@@ -49,6 +49,9 @@ pub(crate) fn shade_fragment<R: Recorder>(
 /// The shading pass of strip `s`, after [`depth_pass`](super::raster::depth_pass): every pixel
 /// once, from its front triangle in `ids_buf` (or the background), into the strip's colour and
 /// face buffers.
+// Inlined by measurement: as a call it costs instructions per frame (docs/design.md).
+#[allow(clippy::inline_always)]
+#[inline(always)]
 pub(crate) fn shade_pass(
     ctx: &FrameCtx<'_>,
     chunks: &[ChunkOut],

@@ -94,7 +94,9 @@ pub(crate) fn to_raster(c: Vec4, width: u32, height: u32) -> RasterVertex {
 }
 
 /// The vertex stage of one vertex.
-#[inline]
+// Inlined by measurement: as a call it costs instructions per frame (docs/design.md).
+#[allow(clippy::inline_always)]
+#[inline(always)]
 pub(crate) fn vertex_stage(
     ctx: &FrameCtx<'_>,
     item: usize,

@@ -48,7 +48,7 @@ fn input(digits: bool) -> PolygonClipInput {
     PolygonClipInput {
         subject: NINE.iter().map(|[x, y]| [c(x), c(y)]).collect(),
         clip: ClipRegion::Window(WINDOW.map(c)),
-        on_edge: Default::default(),
+        on_edge: cg_core::clip::EdgeVertex::default(),
     }
 }
 

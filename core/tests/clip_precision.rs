@@ -130,7 +130,7 @@ proptest! {
         let clip = clip_polygon(&PolygonClipInput {
             subject,
             clip: ClipRegion::Window(w),
-            on_edge: Default::default(),
+            on_edge: cg_core::clip::EdgeVertex::default(),
         });
         let clip = match clip {
             Ok(c) => c,
@@ -200,7 +200,7 @@ fn nine_vertices_with_seventeen_digits() {
     let c = clip_polygon(&PolygonClipInput {
         subject,
         clip: ClipRegion::Window(window),
-        on_edge: Default::default(),
+        on_edge: cg_core::clip::EdgeVertex::default(),
     })
     .unwrap();
     assert!(!c.polygon.is_empty());

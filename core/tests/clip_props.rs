@@ -247,7 +247,7 @@ fn run(subject: &[Point], clip: ClipRegion) -> cg_core::clip::PolygonClip {
     clip_polygon(&PolygonClipInput {
         subject: subject.to_vec(),
         clip,
-        on_edge: Default::default(),
+        on_edge: cg_core::clip::EdgeVertex::default(),
     })
     .unwrap()
 }
@@ -318,7 +318,7 @@ proptest! {
     /// result or a clear error, never a panic; a result's vertices are inside.
     #[test]
     fn never_panics(s in any_polygon(), q in any_polygon()) {
-        match clip_polygon(&PolygonClipInput { subject: s, clip: ClipRegion::Convex(q), on_edge: Default::default() }) {
+        match clip_polygon(&PolygonClipInput { subject: s, clip: ClipRegion::Convex(q), on_edge: cg_core::clip::EdgeVertex::default() }) {
             Ok(c) => {
                 for p in &c.polygon {
                     for e in &c.edges {

@@ -130,7 +130,7 @@ fn polygon_clipping_matches_shapely() {
         let out = clip_polygon(&PolygonClipInput {
             subject,
             clip,
-            on_edge: Default::default(),
+            on_edge: cg_core::clip::EdgeVertex::default(),
         })
         .unwrap();
         let area = c["area"].as_f64().unwrap();

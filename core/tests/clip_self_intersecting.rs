@@ -44,7 +44,7 @@ fn areas_match_shapely_make_valid() {
         let out = clip_polygon(&PolygonClipInput {
             subject,
             clip,
-            on_edge: Default::default(),
+            on_edge: cg_core::clip::EdgeVertex::default(),
         })
         .unwrap();
         let area = c["area"].as_f64().unwrap();
@@ -78,7 +78,7 @@ fn bow_tie_inside_the_window_comes_back_whole() {
     let out = clip_polygon(&PolygonClipInput {
         subject: subject.clone(),
         clip: ClipRegion::Window(cg_core::clip::Window::NDC.rect()),
-        on_edge: Default::default(),
+        on_edge: cg_core::clip::EdgeVertex::default(),
     })
     .unwrap();
     assert_eq!(out.polygon, subject);

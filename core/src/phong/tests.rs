@@ -583,7 +583,7 @@ fn every_key_is_in_the_catalogue() {
 }
 
 /// The course's spot convention scales the whole light: the lesson's spot preset worked by
-/// hand (f = 0.8² = 0.64, k_a L_a = 0.1, k_d L_d cos Θ = 0.5 · 0.8, k_s L_s cos² α = 0.4 · 0.64)
+/// hand (f = 0.8² = 0.64, `k_a L_a` = 0.1, `k_d L_d` cos Θ = 0.5 · 0.8, `k_s L_s` cos² α = 0.4 · 0.64)
 /// gives 0.64 · (0.1 + 0.4 + 0.256) = 0.48384 instead of 0.1 + 0.64 · 0.656 = 0.51984, and
 /// outside the cone 0 instead of the ambient 0.1. Lights that are no spots are not touched.
 #[test]

@@ -9,7 +9,7 @@ fn run(subject: Vec<Point>, clip: ClipRegion) -> PolygonClip {
     clip_polygon(&PolygonClipInput {
         subject,
         clip,
-        on_edge: Default::default(),
+        on_edge: crate::clip::EdgeVertex::default(),
     })
     .unwrap()
 }

@@ -27,6 +27,106 @@ pub enum Value {
     Frac(Frac),
     /// An exact fraction whose numerator or denominator does not fit in `i64`.
     LongFrac(LongFrac),
+    /// A formula with its numbers put in, printed at the reader's decimals. In JSON it is the
+    /// text at [`Formula::DECIMALS`] places (a trace read back holds that text).
+    #[serde(serialize_with = "Formula::serialize_text", skip_deserializing)]
+    Formula(Box<Formula>),
+}
+
+/// A formula with its numbers put in, kept as its template and operands so that a view prints
+/// the numbers at its own decimals: `q = (max + min)/2 = (0.8 + 0.2)/2 = 0.5`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    /// `Some(q)`: the whole equation `q = formula = numbers = value`; `None`: the formula with
+    /// the numbers put in, alone.
+    pub quantity: Option<String>,
+    /// The formula, each operand as `{name}`: `({max} + {min})/2`.
+    pub template: String,
+    /// The operands' names and values.
+    pub operands: Vec<(String, f64)>,
+    /// The value the formula gives.
+    pub value: f64,
+}
+
+impl Formula {
+    /// The places of a trace's own texts and of the JSON.
+    pub const DECIMALS: usize = 4;
+
+    /// The formula with its numbers at `decimals` places (see [`Formula::number`]), or the whole
+    /// equation with repeats left out.
+    pub fn render(&self, decimals: usize) -> String {
+        let ops: Vec<(&str, f64)> = self
+            .operands
+            .iter()
+            .map(|(n, x)| (n.as_str(), *x))
+            .collect();
+        let substituted = substitute(&self.template, &ops, decimals);
+        let Some(q) = &self.quantity else {
+            return substituted;
+        };
+        let mut parts = vec![q.clone()];
+        let formula = self.template.replace(['{', '}'], "");
+        let value = Formula::number("", self.value, decimals);
+        for p in [formula, substituted, value] {
+            if parts.last().is_none_or(|l| *l != p) && !p.is_empty() {
+                parts.push(p);
+            }
+        }
+        parts.join(" = ")
+    }
+
+    /// A number for a formula or a table: at least six places for matrix entries (operands
+    /// named `m11` … `m99`, so the course's 0.17697 shows in full), at least four significant
+    /// digits for small numbers (0.004919, not 0.0049), else `decimals` places.
+    pub fn number(name: &str, x: f64, decimals: usize) -> String {
+        let b = name.as_bytes();
+        let is_entry =
+            b.len() == 3 && b[0] == b'm' && b[1].is_ascii_digit() && b[2].is_ascii_digit();
+        let places = if is_entry {
+            decimals.max(6)
+        } else if x != 0.0 && x.abs() < 0.1 {
+            decimals.max((3 - x.abs().log10().floor() as i32).clamp(0, 12) as usize)
+        } else {
+            decimals
+        };
+        format_decimal(x, places)
+    }
+
+    fn serialize_text<S: serde::Serializer>(f: &Formula, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&f.render(Formula::DECIMALS))
+    }
+}
+
+/// `template` with each `{name}` replaced by its operand at `decimals` places (negatives in
+/// parentheses); an unknown name stays as it is, without braces.
+pub fn substitute(template: &str, args: &[(&str, f64)], decimals: usize) -> String {
+    let mut out = String::with_capacity(template.len() + 16);
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        let Some(close) = after.find('}') else {
+            out.push_str(&rest[open..]);
+            return out;
+        };
+        let name = &after[..close];
+        match args.iter().find(|(n, _)| *n == name) {
+            Some((n, v)) => {
+                let s = Formula::number(n, *v, decimals);
+                if s.starts_with('-') {
+                    out.push('(');
+                    out.push_str(&s);
+                    out.push(')');
+                } else {
+                    out.push_str(&s);
+                }
+            }
+            None => out.push_str(name),
+        }
+        rest = &after[close + 1..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// An exact fraction as stored in JSON: `{"num": 3, "den": 2}`.
@@ -115,6 +215,7 @@ impl Value {
                 let inner: Vec<String> = items.iter().map(|v| v.format(decimals)).collect();
                 format!("({})", inner.join(", "))
             }
+            Value::Formula(f) => f.render(decimals),
         }
     }
 

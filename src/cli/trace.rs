@@ -582,6 +582,10 @@ fn value_not_finite(v: &cg_core::Value) -> bool {
         Value::Num(x) => !x.is_finite(),
         Value::Text(t) => t.contains("NaN") || t.contains('∞'),
         Value::List(items) => items.iter().any(value_not_finite),
+        Value::Formula(_) => {
+            let t = v.format(cg_core::value::Formula::DECIMALS);
+            t.contains("NaN") || t.contains('∞')
+        }
         Value::None | Value::Bool(_) | Value::Int(_) | Value::Frac(_) | Value::LongFrac(_) => false,
     }
 }

@@ -1044,15 +1044,15 @@ fn step_operands(step: &Step) -> Option<Operands<'_>> {
 /// is a decision or a fact. The trace's own texts use four places; a view with a decimals
 /// setting prints with this instead.
 pub fn substituted(step: &Step, decimals: usize) -> Option<String> {
-    let (template, ops, _) = step_operands(step)?;
-    Some(legs::substitute_with(template, &ops, decimals))
+    let (template, ops, value) = step_operands(step)?;
+    Some(legs::formula(None, template, &ops, value).render(decimals))
 }
 
 /// The whole equation of a computed step, `q = formula = numbers = value`, at `decimals` places.
 pub fn equation(step: &Step, decimals: usize) -> Option<String> {
     let (template, ops, value) = step_operands(step)?;
     let q = step.data.get("quantity")?.as_str()?;
-    Some(legs::equation_with(q, template, &ops, value, decimals))
+    Some(legs::formula(Some(q), template, &ops, value).render(decimals))
 }
 
 #[cfg(test)]

@@ -42,12 +42,12 @@ fn exam_rgb_to_hls() {
     assert!(!c.hue_undefined);
     let l = row(&c, "L");
     assert_eq!(l[2], Value::from("(max + min)/2"));
-    assert_eq!(l[3], Value::from("(0.8 + 0.2)/2"));
+    assert_eq!(l[3].format(4), "(0.8 + 0.2)/2");
     assert_eq!(l[4], Value::Num(0.5));
     let s = row(&c, "S");
     assert_eq!(s[2], Value::from("(max − min)/(max + min)"));
     assert_eq!(row(&c, "argmax")[4], Value::from("R"));
-    assert_eq!(row(&c, "H′")[3], Value::from("(0.2 − 0.4)/0.6"));
+    assert_eq!(row(&c, "H′")[3].format(4), "(0.2 − 0.4)/0.6");
     // The negative hue is corrected by a full turn, as its own step.
     let hs: Vec<&Value> = c
         .trace
@@ -110,7 +110,7 @@ fn exam_rgb_to_hls() {
 fn hls_to_rgb_by_hand() {
     let c = conv(Model::Hls, Model::Rgb, &[210.0, 0.25, 0.8]);
     assert_close(&c.value, &[0.05, 0.25, 0.45], 1e-12);
-    assert_eq!(row(&c, "m2")[3], Value::from("0.25·(1 + 0.8)"));
+    assert_eq!(row(&c, "m2")[3].format(4), "0.25·(1 + 0.8)");
     // L > 0.5 and a wrap of h_R past 360°.
     let c = conv(Model::Hls, Model::Rgb, &[340.0, 0.7, 0.5]);
     assert_close(&c.value, &[0.85, 0.55, 0.65], 1e-12);
@@ -786,4 +786,30 @@ fn errors_have_bilingual_messages() {
             .render(Lang::De)
             .starts_with("die Matrix ist singulär (det = 0)")
     );
+}
+
+/// A computed step keeps its formula as template and operands: the substituted column and the
+/// message's equation print at the reader's decimals, and the JSON holds the text at four.
+#[test]
+fn formulas_print_at_the_readers_decimals_and_as_text_in_json() {
+    let c = conv(Model::Rgb, Model::Hls, &[0.123_456, 0.2, 0.4]);
+    let l = row(&c, "L");
+    assert_eq!(l[3].format(4), "(0.4 + 0.1235)/2");
+    assert_eq!(l[3].format(6), "(0.4 + 0.123456)/2");
+    let step = c
+        .trace
+        .steps
+        .iter()
+        .find(|s| s.message.args.contains_key("eq") && s.vars.iter().any(|v| v.name == "L"))
+        .unwrap();
+    let eq = &step.message.args["eq"];
+    assert_eq!(eq.format(2), "L = (max + min)/2 = (0.4 + 0.12)/2 = 0.26");
+    assert_eq!(
+        eq.format(6),
+        "L = (max + min)/2 = (0.4 + 0.123456)/2 = 0.261728"
+    );
+    let json = serde_json::to_value(&c.trace).unwrap();
+    let rows = json["table"]["rows"].as_array().unwrap();
+    let l_json = rows.iter().find(|r| r["cells"][1] == "L").unwrap();
+    assert_eq!(l_json["cells"][3], "(0.4 + 0.1235)/2");
 }

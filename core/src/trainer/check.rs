@@ -302,6 +302,7 @@ fn same(expected: &Value, got: &str, places: u32, kind: Kind) -> bool {
                     .all(|(item, part)| same(item, part, places, Kind::default()))
         }
         Value::Text(t) => same_text(t, &got, places),
+        Value::Formula(f) => same_text(&f.render(crate::value::Formula::DECIMALS), &got, places),
     }
 }
 

@@ -21,7 +21,7 @@ use cg_core::colour::{
 };
 use cg_core::i18n::text;
 use cg_core::trace::format_decimal;
-use cg_core::{Lang, Trace, Value};
+use cg_core::{Lang, Trace};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -83,9 +83,6 @@ pub struct ColourPanel {
     /// The space of the matrix, or why it is refused.
     #[serde(skip)]
     space: Option<Result<RgbSpace, ColourError>>,
-    /// The trace with its numbers printed at the app's decimals, and those decimals.
-    #[serde(skip)]
-    shown: Option<(usize, Trace)>,
     #[serde(skip)]
     diagram: diagram::DiagramCanvas,
     #[serde(skip)]
@@ -114,7 +111,6 @@ impl Default for ColourPanel {
             all: AllModels::default(),
             gamut: None,
             space: None,
-            shown: None,
             diagram: diagram::DiagramCanvas::default(),
             solids: solids::SolidViews::default(),
             pending_step: None,
@@ -206,28 +202,6 @@ pub(super) fn number_edit(
     number_field(ui, value, &field)
 }
 
-/// The trace with the numbers of every computed step printed at `decimals` places (the core's
-/// own texts use four).
-fn at_decimals(trace: &Trace, decimals: usize) -> Trace {
-    let mut t = trace.clone();
-    for step in &mut t.steps {
-        if step.message.args.contains_key("eq")
-            && let Some(eq) = colour::equation(step, decimals)
-        {
-            step.message.args.insert("eq".into(), Value::Text(eq));
-        }
-    }
-    for row in &mut t.table.rows {
-        if let Some(s) = row.step.and_then(|i| trace.steps.get(i))
-            && let Some(sub) = colour::substituted(s, decimals)
-            && let Some(cell) = row.cells.get_mut(3)
-        {
-            *cell = Value::Text(sub);
-        }
-    }
-    t
-}
-
 impl ColourPanel {
     fn update(&mut self) {
         if self.run_for.as_ref() == Some(&self.input) {
@@ -248,7 +222,6 @@ impl ColourPanel {
         };
         self.run = Some(run);
         self.run_for = Some(self.input.clone());
-        self.shown = None;
     }
 
     /// The current conversion, if the input is valid.
@@ -992,10 +965,7 @@ impl Panel for ColourPanel {
     }
 
     fn trace(&self) -> Option<&Trace> {
-        match &self.shown {
-            Some((_, t)) => Some(t),
-            None => self.run().map(|c| &c.trace),
-        }
+        self.run().map(|c| &c.trace)
     }
 
     fn player(&mut self) -> &mut Player {
@@ -1010,16 +980,11 @@ impl Panel for ColourPanel {
             self.load_task(&input, env.lang);
         }
         self.update();
-        if self.shown.as_ref().map(|s| s.0) != Some(env.decimals)
-            && let Some(c) = self.run()
-        {
-            let t = at_decimals(&c.trace, env.decimals);
-            self.shown = Some((env.decimals, t));
-        }
         let error = self
             .error()
             .map(|e| e.message().render_with(env.lang, env.decimals));
-        let shown = self.shown.take();
+        // The run's own trace: its formulas print at the reader's decimals.
+        let run = self.run.as_ref().and_then(|r| r.as_ref().ok()).cloned();
         let before = self.input.clone();
         let mut player = std::mem::take(&mut self.player);
         // While practising, the trace reaches as far as the student has solved.
@@ -1030,7 +995,7 @@ impl Panel for ColourPanel {
         };
         let trace = match &partial {
             Some(t) => Some(&**t),
-            None => shown.as_ref().map(|s| &s.1),
+            None => run.as_ref().map(|c| &c.trace),
         };
         self.layout_ui(ui, env, trace, error.as_deref(), &mut player);
         if let Some(s) = self.pending_step.take() {
@@ -1038,9 +1003,7 @@ impl Panel for ColourPanel {
             player.playing = false;
         }
         self.player = player;
-        if self.input == before {
-            self.shown = shown;
-        } else {
+        if self.input != before {
             self.update();
             ui.ctx().request_repaint();
         }

@@ -14,7 +14,8 @@ mod tests;
 use crate::colour::matrix::RgbSpace;
 use crate::colour::{CmykRule, Model};
 use crate::i18n::Message;
-use crate::trace::{Step, Table, Trace, Value, format_decimal};
+use crate::trace::{Step, Table, Trace, Value};
+use crate::value::Formula;
 pub(super) use cie::{entry_names, matrix_tables};
 use cie::{rgb_to_xyz, xyy_to_xyz, xyz_to_rgb, xyz_to_xyy};
 use cmyk::{cmy_to_cmyk, cmy_to_rgb, cmyk_to_cmy, cmyk_to_rgb, rgb_to_cmy, rgb_to_cmyk};
@@ -55,91 +56,32 @@ pub(crate) struct Tracer {
 }
 
 /// The decimals of the trace's own texts (messages and the substituted column).
-pub(crate) const DECIMALS: usize = 4;
-
-/// A number as substituted into a formula: negatives in parentheses. Matrix entries (operands
-/// named `m11` … `m33`) keep at least six decimals, so the course's 0.17697 shows in full.
-fn num(name: &str, x: f64, decimals: usize) -> String {
-    let s = plain(name, x, decimals);
-    if s.starts_with('-') {
-        format!("({s})")
-    } else {
-        s
-    }
-}
-
-/// A number for a trace table: at least six decimals for matrix entries, at least four
-/// significant digits for small numbers, else `decimals` places.
-fn plain(name: &str, x: f64, decimals: usize) -> String {
-    let b = name.as_bytes();
-    let is_entry = b.len() == 3 && b[0] == b'm' && b[1].is_ascii_digit() && b[2].is_ascii_digit();
-    // Small numbers keep four significant digits (0.004919, not 0.0049).
-    let places = if is_entry {
-        decimals.max(6)
-    } else if x != 0.0 && x.abs() < 0.1 {
-        decimals.max((3 - x.abs().log10().floor() as i32).clamp(0, 12) as usize)
-    } else {
-        decimals
-    };
-    format_decimal(x, places)
-}
+pub(crate) const DECIMALS: usize = Formula::DECIMALS;
 
 /// The formula with the braces of its operands removed: `({max} + {min})/2` → `(max + min)/2`.
 fn strip(template: &str) -> String {
     template.replace(['{', '}'], "")
 }
 
-/// The formula with the numbers substituted, at `decimals` places.
-pub(crate) fn substitute_with(template: &str, args: &[(&str, f64)], decimals: usize) -> String {
-    let mut out = String::with_capacity(template.len() + 16);
-    let mut rest = template;
-    while let Some(open) = rest.find('{') {
-        out.push_str(&rest[..open]);
-        let after = &rest[open + 1..];
-        let Some(close) = after.find('}') else {
-            out.push_str(&rest[open..]);
-            return out;
-        };
-        let name = &after[..close];
-        match args.iter().find(|(n, _)| *n == name) {
-            Some((n, v)) => out.push_str(&num(n, *v, decimals)),
-            None => out.push_str(name),
-        }
-        rest = &after[close + 1..];
-    }
-    out.push_str(rest);
-    out
-}
-
+/// The formula with the numbers substituted at the trace's places.
 fn substitute(template: &str, args: &[(&str, f64)]) -> String {
-    substitute_with(template, args, DECIMALS)
+    crate::value::substitute(template, args, DECIMALS)
 }
 
-/// `q = formula = substituted = value` at `decimals` places, leaving out repeats.
-pub(crate) fn equation_with(
-    q: &str,
+/// The formula of `template` over `args`: the whole equation `q = … = value` when `q` is
+/// given, the substituted formula alone when not.
+pub(crate) fn formula(
+    q: Option<&str>,
     template: &str,
     args: &[(&str, f64)],
     value: f64,
-    decimals: usize,
-) -> String {
-    equation(
-        q,
-        &strip(template),
-        &substitute_with(template, args, decimals),
-        &plain("", value, decimals),
-    )
-}
-
-/// `q = formula = substituted = value`, leaving out repeats.
-fn equation(q: &str, formula: &str, subst: &str, value: &str) -> String {
-    let mut parts = vec![q.to_string()];
-    for p in [formula, subst, value] {
-        if parts.last().is_none_or(|l| l != p) && !p.is_empty() {
-            parts.push(p.to_string());
-        }
+) -> Formula {
+    Formula {
+        quantity: q.map(str::to_string),
+        template: template.to_string(),
+        operands: args.iter().map(|(n, x)| ((*n).to_string(), *x)).collect(),
+        value,
     }
-    parts.join(" = ")
 }
 
 impl Tracer {
@@ -184,6 +126,20 @@ impl Tracer {
         subst: &str,
         value: Value,
     ) {
+        self.push_value(line, message, q, formula, Value::from(subst), value);
+    }
+
+    /// [`Tracer::push`] with the substituted formula as a value (a [`Formula`] that prints at
+    /// the reader's decimals).
+    fn push_value(
+        &mut self,
+        line: Option<usize>,
+        message: Message,
+        q: &str,
+        formula: &str,
+        subst: Value,
+        value: Value,
+    ) {
         let row = self.trace.table.rows.len();
         let mut step = Step {
             line: line.map(|l| self.base + l),
@@ -205,7 +161,7 @@ impl Tracer {
                 Value::from(self.label.clone()),
                 Value::from(q),
                 Value::from(formula),
-                Value::from(subst),
+                subst,
                 value,
             ],
         );
@@ -222,15 +178,14 @@ impl Tracer {
         args: &[(&str, f64)],
         value: f64,
     ) -> f64 {
-        let formula = strip(template);
-        let subst = substitute(template, args);
-        let eq = equation_with(q, template, args, value, DECIMALS);
-        self.push(
+        let eq = formula(Some(q), template, args, value);
+        let subst = formula(None, template, args, value);
+        self.push_value(
             Some(line),
-            msg.arg("eq", eq),
+            msg.arg("eq", Value::Formula(Box::new(eq))),
             q,
-            &formula,
-            &subst,
+            &strip(template),
+            Value::Formula(Box::new(subst)),
             Value::from(value),
         );
         // The template and the operands, so a view can print the numbers at other decimals.

@@ -14,9 +14,21 @@ fn substitutes_numbers_with_negatives_in_parentheses() {
     assert_eq!(substitute("{x}", &[("x", 0.004_919_3)]), "0.004919");
     assert_eq!(substitute("{x}", &[("x", 0.012_345_6)]), "0.01235");
     assert_eq!(substitute("{x}", &[("x", -0.5)]), "(-0.5)");
-    assert_eq!(equation("V", "max", "0.8", "0.8"), "V = max = 0.8");
+    let v = formula(Some("V"), "{max}", &[("max", 0.8)], 0.8);
+    assert_eq!(v.render(DECIMALS), "V = max = 0.8");
+    let l = formula(
+        Some("L"),
+        "({max} + {min})/2",
+        &[("max", 0.8), ("min", 0.2)],
+        0.5,
+    );
     assert_eq!(
-        equation("L", "(max + min)/2", "(0.8 + 0.2)/2", "0.5"),
+        l.render(DECIMALS),
         "L = (max + min)/2 = (0.8 + 0.2)/2 = 0.5"
+    );
+    assert_eq!(l.render(1), "L = (max + min)/2 = (0.8 + 0.2)/2 = 0.5");
+    assert_eq!(
+        formula(None, "{x}/3", &[("x", 1.0)], 1.0 / 3.0).render(2),
+        "1/3"
     );
 }

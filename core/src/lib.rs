@@ -8,6 +8,7 @@ pub mod bresenham;
 pub mod clip;
 pub mod colour;
 pub mod export;
+pub mod foundations;
 pub mod i18n;
 pub mod phong;
 pub mod rational;
@@ -37,4 +38,11 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     phong::MESSAGES,
     render::MESSAGES,
     trainer::MESSAGES,
+    foundations::MESSAGES,
+    foundations::vector::MESSAGES,
+    foundations::plane::MESSAGES,
+    foundations::basis::MESSAGES,
+    foundations::optics::MESSAGES,
+    foundations::transform::MESSAGES,
+    foundations::scene_graph::MESSAGES,
 ];

@@ -10,6 +10,7 @@
 //! use `trace`.
 
 pub mod exam;
+pub mod foundations;
 pub mod input;
 pub mod numbers;
 pub mod render;

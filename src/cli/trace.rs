@@ -49,6 +49,23 @@ pub enum TraceCommand {
     Scanline(ScanlineArgs),
     /// Follow one vertex through model, world, view, clip, NDC and raster coordinates.
     Vertex(VertexArgs),
+    /// Vector calculator: dot, cross, angle, area, norm, normalize, project, reflect,
+    /// independent.
+    Vector(super::foundations::VectorArgs),
+    /// A plane in parametric, normal and Hesse normal form.
+    Plane(super::foundations::PlaneArgs),
+    /// The change-of-basis matrix from B to B′ and its inverse.
+    Basis(super::foundations::BasisArgs),
+    /// Refraction by Snell's law, total internal reflection and the critical angle.
+    Snell(super::foundations::SnellArgs),
+    /// The thin lens: image distance and magnification.
+    Lens(super::foundations::LensArgs),
+    /// A composed transformation applied to a point, e.g. "T(2,0,0) Rz(90) S(2,2,2)".
+    Transform(super::foundations::TransformArgs),
+    /// A normal transformed with (M⁻¹)ᵀ, beside the wrong M·n.
+    NormalTransform(super::foundations::NormalTransformArgs),
+    /// The depth-first walk of a scene graph with the matrix stack.
+    SceneGraph(super::foundations::SceneGraphArgs),
 }
 
 /// `trace scanline`.
@@ -559,8 +576,8 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
         }
         (None, None) => {
             return Err(Failure::refused(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex) or --load FILE; see 'cg-workbench trace --help'",
-                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex) oder --load DATEI; siehe 'cg-workbench trace --help'",
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
@@ -699,6 +716,14 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::ClipHomogeneous(a) => clip_homogeneous_command(a),
         TraceCommand::Scanline(a) => scanline_command(a),
         TraceCommand::Vertex(a) => super::render::trace_vertex(a),
+        TraceCommand::Vector(a) => super::foundations::vector_command(a),
+        TraceCommand::Plane(a) => super::foundations::plane_command(a),
+        TraceCommand::Basis(a) => super::foundations::basis_command(a),
+        TraceCommand::Snell(a) => super::foundations::snell_command(a),
+        TraceCommand::Lens(a) => super::foundations::lens_command(a),
+        TraceCommand::Transform(a) => super::foundations::transform_command(a),
+        TraceCommand::NormalTransform(a) => super::foundations::normal_transform_command(a),
+        TraceCommand::SceneGraph(a) => super::foundations::scene_graph_command(a),
     }
 }
 

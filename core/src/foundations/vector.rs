@@ -238,7 +238,7 @@ fn dot_formula(a: &str, b: &str, dim: usize) -> String {
     let axes = ["x", "y", "z"];
     let terms: Vec<String> = axes[..dim]
         .iter()
-        .map(|x| format!("{a}_{x}{b}_{x}"))
+        .map(|x| format!("{a}_{x}·{b}_{x}"))
         .collect();
     terms.join(" + ")
 }

@@ -38,6 +38,7 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     phong::MESSAGES,
     render::MESSAGES,
     trainer::MESSAGES,
+    trainer::FOUNDATIONS_MESSAGES,
     foundations::MESSAGES,
     foundations::vector::MESSAGES,
     foundations::plane::MESSAGES,

@@ -21,7 +21,8 @@ pub const MAX_COUNT: u32 = 50;
 #[derive(Debug, Args)]
 pub struct ExamArgs {
     /// The topics, comma-separated trace algorithm names: bresenham, scanline, clip-line,
-    /// clip-polygon, clip-homogeneous, wtv, color, phong, vertex.
+    /// clip-polygon, clip-homogeneous, wtv, color, phong, vertex, vector, plane, basis, snell,
+    /// lens, transform.
     #[arg(long, value_name = "T1,T2,...")]
     pub topics: String,
     /// The sheet's seed (a non-negative integer). The same arguments give the same sheet, byte

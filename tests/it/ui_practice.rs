@@ -165,6 +165,13 @@ fn every_practice_panel_takes_its_tasks() {
                     // The colour and pipeline panels take their tasks in their own `ui`
                     // (tested below).
                     Topic::Color | Topic::Vertex => true,
+                    // The foundations topics have no panel yet (#16: core and command line).
+                    Topic::Vector
+                    | Topic::Plane
+                    | Topic::Basis
+                    | Topic::Snell
+                    | Topic::Lens
+                    | Topic::Transform => true,
                 };
                 assert!(taken, "{:?}", t.argv);
             }

@@ -27,6 +27,12 @@ pub fn generate(topic: Topic, rng: &mut Rng, difficulty: Difficulty) -> Generate
         Topic::Color => colour(rng, difficulty),
         Topic::Phong => phong(rng, difficulty),
         Topic::Vertex => vertex(rng, difficulty),
+        Topic::Vector => super::generate_foundations::vector(rng, difficulty),
+        Topic::Plane => super::generate_foundations::plane(rng, difficulty),
+        Topic::Basis => super::generate_foundations::basis(rng, difficulty),
+        Topic::Snell => super::generate_foundations::snell(rng, difficulty),
+        Topic::Lens => super::generate_foundations::lens(rng, difficulty),
+        Topic::Transform => super::generate_foundations::transform(rng, difficulty),
     }
 }
 

@@ -10,12 +10,14 @@
 
 pub mod check;
 mod generate;
+mod generate_foundations;
 mod messages;
 pub mod rng;
 pub mod sheet;
 
 pub use check::{CellVerdict, FirstWrong, TaskReport, check_table, check_task};
 pub use generate::Generated;
+pub(crate) use generate_foundations::MESSAGES as FOUNDATIONS_MESSAGES;
 pub(crate) use messages::MESSAGES;
 pub use rng::Rng;
 
@@ -48,11 +50,23 @@ pub enum Topic {
     Phong,
     /// A vertex through `T_V` and `T_P`.
     Vertex,
+    /// Dot and cross products, angles, areas, reflections, independence.
+    Vector,
+    /// Conversions between the forms of a plane.
+    Plane,
+    /// The change-of-basis matrix and its inverse.
+    Basis,
+    /// Refraction and total internal reflection.
+    Snell,
+    /// The thin lens.
+    Lens,
+    /// A composed transformation applied to a point.
+    Transform,
 }
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 9] = [
+    pub const ALL: [Topic; 15] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -62,6 +76,12 @@ impl Topic {
         Topic::Color,
         Topic::Phong,
         Topic::Vertex,
+        Topic::Vector,
+        Topic::Plane,
+        Topic::Basis,
+        Topic::Snell,
+        Topic::Lens,
+        Topic::Transform,
     ];
 
     /// The `trace` algorithm's name.
@@ -76,6 +96,12 @@ impl Topic {
             Topic::Color => "color",
             Topic::Phong => "phong",
             Topic::Vertex => "vertex",
+            Topic::Vector => "vector",
+            Topic::Plane => "plane",
+            Topic::Basis => "basis",
+            Topic::Snell => "snell",
+            Topic::Lens => "lens",
+            Topic::Transform => "transform",
         }
     }
 
@@ -100,6 +126,8 @@ impl Topic {
             Topic::Bresenham | Topic::Scanline => 0,
             Topic::ClipLine | Topic::ClipPolygon | Topic::ClipHomogeneous | Topic::Wtv => 2,
             Topic::Color | Topic::Phong | Topic::Vertex => 3,
+            Topic::Vector | Topic::Basis | Topic::Snell | Topic::Lens | Topic::Transform => 2,
+            Topic::Plane => 3,
         }
     }
 }
@@ -194,7 +222,8 @@ pub fn task_tables(topic: Topic, trace: &Trace) -> Vec<&Table> {
     let mut tables = vec![&trace.table];
     let extra: &[&str] = match topic {
         Topic::Scanline => &["edge_table"],
-        Topic::Wtv => &["matrix"],
+        Topic::Wtv | Topic::Transform => &["matrix"],
+        Topic::Basis => &["matrix", "inverse"],
         _ => &[],
     };
     tables.extend(trace.tables.iter().filter(|t| {
@@ -216,6 +245,15 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::Color, _) => &["leg", "quantity", "formula"],
         (Topic::Phong, _) => &["light", "quantity", "formula"],
         (Topic::Vertex, _) => &["space"],
+        (
+            Topic::Vector
+            | Topic::Plane
+            | Topic::Basis
+            | Topic::Snell
+            | Topic::Lens
+            | Topic::Transform,
+            0,
+        ) => &["quantity", "formula"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -223,6 +261,15 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::Scanline, _) => &["k"],
         (Topic::ClipLine | Topic::ClipHomogeneous, 0) => &["decision", "case"],
         (Topic::Color, _) => &["substituted"],
+        (
+            Topic::Vector
+            | Topic::Plane
+            | Topic::Basis
+            | Topic::Snell
+            | Topic::Lens
+            | Topic::Transform,
+            0,
+        ) => &["substituted"],
         _ => &[],
     };
     table

@@ -694,7 +694,7 @@ pub struct CrossPitfall {
     pub left: Vec<Scalar>,
     /// `u×(v×w)`.
     pub right: Vec<Scalar>,
-    /// `(u×v)×w − u×(v×w)`.
+    /// `u×(v×w) − (u×v)×w`, which equals `(w×u)×v`.
     pub difference: Vec<Scalar>,
     /// `(w×u)×v`.
     pub w_u_v: Vec<Scalar>,
@@ -707,7 +707,7 @@ pub fn cross_pitfall(u: &[Rational; 3], v: &[Rational; 3], w: &[Rational; 3]) ->
     let left = cross(&cross(&u, &v), &w);
     let right = cross(&u, &cross(&v, &w));
     CrossPitfall {
-        difference: sub(&left, &right),
+        difference: sub(&right, &left),
         w_u_v: cross(&cross(&w, &u), &v),
         left,
         right,

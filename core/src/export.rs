@@ -383,12 +383,57 @@ impl TexOut {
     }
 }
 
+/// The part of a superscript character inside a `^{…}` group, or `""` for any other.
+fn superscript_tex(c: char) -> &'static str {
+    match c {
+        '¹' => "1",
+        '²' => "2",
+        '³' => "3",
+        '⁰' => "0",
+        '⁴' => "4",
+        '⁵' => "5",
+        '⁶' => "6",
+        '⁷' => "7",
+        '⁸' => "8",
+        '⁹' => "9",
+        '⁻' => "-",
+        '⁺' => "+",
+        'ᵀ' => "T",
+        '′' => "\\prime ",
+        '″' => "\\prime\\prime ",
+        _ => "",
+    }
+}
+
 /// Escapes text for LaTeX and turns the course's Unicode symbols into math. The result is
 /// ASCII only, so it compiles with pdflatex without any input encoding declared: a character
 /// without a LaTeX form is written as its code point (`U+2603`).
 pub fn tex_escape(s: &str) -> String {
     let mut out = TexOut::default();
+    // A run of two or more superscripts (`A⁻¹`, `B′⁻¹`) is one group `^{-1}`, `^{\prime-1}`:
+    // written one by one they would be a double superscript.
+    let mut sup: Vec<char> = Vec::new();
+    let flush = |out: &mut TexOut, sup: &mut Vec<char>| {
+        match sup.as_slice() {
+            [] => {}
+            [one] => {
+                if let Some(t) = tex_symbol(*one) {
+                    out.push(t);
+                }
+            }
+            many => {
+                let group: String = many.iter().map(|&c| superscript_tex(c)).collect();
+                out.push(&format!("$^{{{group}}}$"));
+            }
+        }
+        sup.clear();
+    };
     for ch in s.chars() {
+        if !superscript_tex(ch).is_empty() {
+            sup.push(ch);
+            continue;
+        }
+        flush(&mut out, &mut sup);
         match ch {
             '\\' => out.push("\\textbackslash{}"),
             '&' | '%' | '$' | '#' | '_' | '{' | '}' => out.push(&format!("\\{ch}")),
@@ -418,6 +463,7 @@ pub fn tex_escape(s: &str) -> String {
             },
         }
     }
+    flush(&mut out, &mut sup);
     out.s
 }
 
@@ -465,6 +511,15 @@ mod tests {
     use super::*;
     use crate::i18n::Message;
     use crate::rational::Rational;
+
+    #[test]
+    fn runs_of_superscripts_are_one_group() {
+        assert_eq!(tex_escape("A⁻¹"), "A$^{-1}$");
+        assert_eq!(tex_escape("B′⁻¹ · b₁"), "B$^{\\prime -1}$ $\\cdot$ b$_1$");
+        assert_eq!(tex_escape("(A⁻¹)ᵀ"), "(A$^{-1}$)$^T$");
+        // A single superscript is written as before.
+        assert_eq!(tex_escape("x² b′"), "x$^2$ b$'$");
+    }
     use crate::trace::{Step, Table};
 
     fn sample() -> Trace {

@@ -7,6 +7,7 @@ mod cli;
 mod cli_clip;
 mod cli_colour;
 mod cli_export;
+mod cli_foundations;
 mod cli_lang;
 mod cli_phong;
 mod cli_props;

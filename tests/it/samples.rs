@@ -146,4 +146,35 @@ pub const SAMPLES: &[(&str, &[&str])] = &[
             "orthographic",
         ],
     ),
+    (
+        "vector",
+        &["vector", "--op", "reflect", "--v", "1,1,0", "--n", "0,2,0"],
+    ),
+    (
+        "plane",
+        &[
+            "plane", "--point", "1,2,3", "--r1", "1,0,2", "--r2", "0,1,2",
+        ],
+    ),
+    ("basis", &["basis", "--from", "1,1;1,-1", "--to", "1,0;1,1"]),
+    (
+        "snell",
+        &["snell", "--n1", "1.62", "--n2", "1", "--angle", "60"],
+    ),
+    ("lens", &["lens", "--focal", "2", "--object", "3"]),
+    (
+        "transform",
+        &[
+            "transform",
+            "--ops",
+            "T(2,0,0) Rz(90) S(2,2,2)",
+            "--point",
+            "1,0,0",
+        ],
+    ),
+    (
+        "normal-transform",
+        &["normal-transform", "--ops", "S(2,1,1)", "--normal", "1,1,0"],
+    ),
+    ("scene-graph", &["scene-graph", "--scene", "table"]),
 ];

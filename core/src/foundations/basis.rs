@@ -218,7 +218,7 @@ pub fn basis(input: &BasisInput) -> Result<Basis, BasisError> {
                 .arg("b", vec_value(bj))
                 .arg("value", vec_value(&c))
                 .arg("sub", subst.as_str()),
-            &format!("[b{}]_B′", sub_digit(j + 1)),
+            &format!("b{} in B′", sub_digit(j + 1)),
             &format!("B′⁻¹ · b{}", sub_digit(j + 1)),
             &subst,
             vec_value(&c),

@@ -144,8 +144,8 @@ fn plane_forms() {
     // The directions lie in the plane.
     for key in ["r1", "r2"] {
         let r = nums(&h["parametric"][key]);
-        assert_eq!(r[2], 0.0, "{h}");
-        assert!(r[0] != 0.0 || r[1] != 0.0, "{h}");
+        assert!(r[2].abs() < 1e-12, "{h}");
+        assert!(r[0].abs() + r[1].abs() > 0.5, "{h}");
     }
 }
 

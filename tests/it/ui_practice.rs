@@ -163,10 +163,11 @@ fn every_practice_panel_takes_its_tasks() {
                     Topic::Wtv => panels.wtv.load_task(&trace.input),
                     Topic::Phong => panels.phong.load_task(&trace.input),
                     // The colour and pipeline panels take their tasks in their own `ui`
-                    // (tested below).
-                    Topic::Color | Topic::Vertex => true,
-                    // The foundations topics have no panel yet (#16: core and command line).
-                    Topic::Vector
+                    // (tested below); the foundations topics have no panel yet (#16: core and
+                    // command line).
+                    Topic::Color
+                    | Topic::Vertex
+                    | Topic::Vector
                     | Topic::Plane
                     | Topic::Basis
                     | Topic::Snell

@@ -22,6 +22,7 @@ use crate::trace::{Step, Table, Trace, Value};
 /// A number of a foundations trace: exact where the course's arithmetic keeps it exact, a
 /// decimal after a root or a trigonometric function.
 #[derive(Debug, Clone, PartialEq)]
+#[must_use]
 pub enum Scalar {
     /// An exact fraction.
     Exact(Rational),
@@ -198,7 +199,10 @@ pub fn vec_json(v: &[Scalar]) -> serde_json::Value {
 
 /// The exact components as strings (`"1/3"`), or `null` when one is a decimal.
 pub fn vec_exact_json(v: &[Scalar]) -> serde_json::Value {
-    let exact: Option<Vec<String>> = v.iter().map(|s| s.exact().map(|r| r.to_string())).collect();
+    let exact: Option<Vec<String>> = v
+        .iter()
+        .map(|s| s.exact().map(ToString::to_string))
+        .collect();
     serde_json::json!(exact)
 }
 
@@ -428,13 +432,13 @@ pub fn determinant(a: &[Vec<Scalar>]) -> Scalar {
             det = det.neg();
         }
         det = det.mul(&m[col][col]);
-        for r in col + 1..n {
-            let Some(f) = m[r][col].div(&m[col][col]) else {
+        let pivot_row = m[col].clone();
+        for row in m.iter_mut().skip(col + 1) {
+            let Some(f) = row[col].div(&pivot_row[col]) else {
                 return Scalar::ZERO;
             };
-            for c in col..n {
-                let v = m[r][c].sub(&f.mul(&m[col][c]));
-                m[r][c] = v;
+            for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                *x = x.sub(&f.mul(p));
             }
         }
     }

@@ -80,7 +80,7 @@ pub struct Snell {
     pub angle: Option<f64>,
     /// Whether the ray is totally reflected.
     pub total_internal_reflection: bool,
-    /// θ_c in degrees, `None` when `n1 ≤ n2`.
+    /// The critical angle `θ_c` in degrees, `None` when `n1 ≤ n2`.
     pub critical_angle: Option<f64>,
 }
 

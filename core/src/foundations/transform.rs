@@ -163,7 +163,7 @@ pub fn parse_ops(text: &str) -> Result<Vec<Op>, TransformError> {
                 Rational::parse(a).map_err(|_| TransformError::Number(a.to_string()))
             })
             .collect::<Result<_, _>>()?;
-        ops.push(make_op(name, args)?);
+        ops.push(make_op(name, &args)?);
         if ops.len() > MAX_OPS {
             return Err(TransformError::TooMany);
         }
@@ -183,7 +183,7 @@ fn known(name: &str) -> bool {
     )
 }
 
-fn make_op(name: &str, args: Vec<Rational>) -> Result<Op, TransformError> {
+fn make_op(name: &str, args: &[Rational]) -> Result<Op, TransformError> {
     let lower = name.to_ascii_lowercase();
     let want = match lower.as_str() {
         "t" | "s" => 3,
@@ -247,7 +247,7 @@ pub fn cos_sin(deg: &Rational) -> (Scalar, Scalar) {
     (cos, sin)
 }
 
-fn homogeneous(a: &[Vec<Scalar>], t: [Scalar; 3]) -> Vec<Vec<Scalar>> {
+fn homogeneous(a: &[Vec<Scalar>], t: &[Scalar; 3]) -> Vec<Vec<Scalar>> {
     let mut m = identity(4);
     for i in 0..3 {
         for j in 0..3 {
@@ -278,7 +278,10 @@ impl Op {
         let z = || Scalar::ZERO;
         let o = || Scalar::ONE;
         match self {
-            Op::T(v) => homogeneous(&identity(3), [0, 1, 2].map(|i| Scalar::Exact(v[i].clone()))),
+            Op::T(v) => homogeneous(
+                &identity(3),
+                &[0, 1, 2].map(|i| Scalar::Exact(v[i].clone())),
+            ),
             Op::S(v) => {
                 let mut m = identity(4);
                 for (i, s) in v.iter().enumerate() {
@@ -293,7 +296,7 @@ impl Op {
                     vec![z(), c.clone(), s.neg()],
                     vec![z(), s, c],
                 ];
-                homogeneous(&r, [z(), z(), z()])
+                homogeneous(&r, &[z(), z(), z()])
             }
             Op::Ry(a) => {
                 let (c, s) = cos_sin(a);
@@ -302,7 +305,7 @@ impl Op {
                     vec![z(), o(), z()],
                     vec![s.neg(), z(), c],
                 ];
-                homogeneous(&r, [z(), z(), z()])
+                homogeneous(&r, &[z(), z(), z()])
             }
             Op::Rz(a) => {
                 let (c, s) = cos_sin(a);
@@ -311,9 +314,9 @@ impl Op {
                     vec![s, c, z()],
                     vec![z(), z(), o()],
                 ];
-                homogeneous(&r, [z(), z(), z()])
+                homogeneous(&r, &[z(), z(), z()])
             }
-            Op::R { axis, angle } => homogeneous(&rodrigues(axis, angle), [z(), z(), z()]),
+            Op::R { axis, angle } => homogeneous(&rodrigues(axis, angle), &[z(), z(), z()]),
         }
     }
 }

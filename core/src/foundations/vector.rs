@@ -953,6 +953,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
 mod tests {
     use super::*;
 
+    #[allow(clippy::unnecessary_wraps)] // the input's fields are options
     fn v(a: &[i64]) -> Option<Vec<Rational>> {
         Some(a.iter().map(|&x| Rational::int(x)).collect())
     }
@@ -977,14 +978,23 @@ mod tests {
     #[test]
     fn by_hand() {
         let num = |r: &VectorResult| match &r.value {
-            VectorValue::Number(s) => s.to_f64(),
-            _ => f64::NAN,
+            VectorValue::Number(s) => s.clone(),
+            _ => Scalar::Real(f64::NAN),
         };
-        assert_eq!(num(&run(VectorOp::Dot, &[1, 2, 3], &[4, -5, 6])), 12.0);
-        assert_eq!(num(&run(VectorOp::Norm, &[1, 2, 2], &[])), 3.0);
-        assert_eq!(num(&run(VectorOp::Angle, &[1, 0, 0], &[1, 1, 0])), 45.0);
-        assert_eq!(num(&run(VectorOp::Angle, &[1, 0], &[-1, 0])), 180.0);
-        assert_eq!(num(&run(VectorOp::Area, &[3, 0], &[0, 2])), 6.0);
+        assert_eq!(
+            num(&run(VectorOp::Dot, &[1, 2, 3], &[4, -5, 6])),
+            Scalar::int(12)
+        );
+        assert_eq!(num(&run(VectorOp::Norm, &[1, 2, 2], &[])), Scalar::int(3));
+        assert_eq!(
+            num(&run(VectorOp::Angle, &[1, 0, 0], &[1, 1, 0])),
+            Scalar::int(45)
+        );
+        assert_eq!(
+            num(&run(VectorOp::Angle, &[1, 0], &[-1, 0])),
+            Scalar::int(180)
+        );
+        assert_eq!(num(&run(VectorOp::Area, &[3, 0], &[0, 2])), Scalar::int(6));
         let r = run(VectorOp::Reflect, &[1, 1, 0], &[0, 2, 0]);
         assert_eq!(
             r.value,

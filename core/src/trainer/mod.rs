@@ -124,10 +124,16 @@ impl Topic {
     pub fn places(self) -> u32 {
         match self {
             Topic::Bresenham | Topic::Scanline => 0,
-            Topic::ClipLine | Topic::ClipPolygon | Topic::ClipHomogeneous | Topic::Wtv => 2,
-            Topic::Color | Topic::Phong | Topic::Vertex => 3,
-            Topic::Vector | Topic::Basis | Topic::Snell | Topic::Lens | Topic::Transform => 2,
-            Topic::Plane => 3,
+            Topic::ClipLine
+            | Topic::ClipPolygon
+            | Topic::ClipHomogeneous
+            | Topic::Wtv
+            | Topic::Vector
+            | Topic::Basis
+            | Topic::Snell
+            | Topic::Lens
+            | Topic::Transform => 2,
+            Topic::Color | Topic::Phong | Topic::Vertex | Topic::Plane => 3,
         }
     }
 }
@@ -260,8 +266,8 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::Scanline, 0) => &["intersections"],
         (Topic::Scanline, _) => &["k"],
         (Topic::ClipLine | Topic::ClipHomogeneous, 0) => &["decision", "case"],
-        (Topic::Color, _) => &["substituted"],
-        (
+        (Topic::Color, _)
+        | (
             Topic::Vector
             | Topic::Plane
             | Topic::Basis

@@ -820,3 +820,65 @@ fn every_error_reads_the_same_in_display_and_message_and_has_german() {
         );
     }
 }
+
+#[test]
+fn every_preset_runs_and_names_a_catalogued_text() {
+    use cg_core::foundations::{basis as b, optics as o, plane as p, scene_graph as g};
+    use cg_core::foundations::{transform as t, vector as v};
+    let known = |key: &str| {
+        assert!(cg_core::i18n::entry(key).is_some(), "{key}");
+    };
+    for (key, input) in v::presets() {
+        known(key);
+        assert!(vector(&input).is_ok(), "{key}");
+    }
+    for (key, input) in p::presets() {
+        known(key);
+        assert!(plane(&input).is_ok(), "{key}");
+    }
+    for (key, input) in b::presets() {
+        known(key);
+        assert!(basis(&input).is_ok(), "{key}");
+    }
+    for (key, input) in o::snell_presets() {
+        known(key);
+        assert!(snell(&input).is_ok(), "{key}");
+    }
+    for (key, input) in o::lens_presets() {
+        known(key);
+        assert!(lens(&input).is_ok(), "{key}");
+    }
+    for (key, input) in t::presets() {
+        known(key);
+        assert!(transform(&input).is_ok(), "{key}");
+    }
+    for (key, input) in t::normal_presets() {
+        known(key);
+        assert!(normal_transform(&input).is_ok(), "{key}");
+    }
+    for name in g::SCENES {
+        let w = g::scene_graph(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(!w.draws.is_empty());
+        // Every push has its pop, and the walk ends with the identity alone on the stack.
+        let pushes = w
+            .ops
+            .iter()
+            .filter(|(op, _)| matches!(op, g::StackOp::Push { .. }))
+            .count();
+        let pops = w
+            .ops
+            .iter()
+            .filter(|(op, _)| matches!(op, g::StackOp::Pop { .. }))
+            .count();
+        assert_eq!(pushes, pops, "{name}");
+        assert_eq!(w.ops.last().map(|(_, s)| s.len()), Some(1), "{name}");
+    }
+    // The rotation about an axis explains Rodrigues' formula with its numbers.
+    let r = transform(&t::presets()[3].1).unwrap();
+    assert!(
+        r.trace
+            .steps
+            .iter()
+            .any(|s| s.message.key == "transform.msg.rodrigues")
+    );
+}

@@ -336,7 +336,7 @@ pub fn lens(input: &LensInput) -> Result<Lens, LensError> {
             .arg("sub", subst.as_str())
             .arg("value", b.value()),
             "b",
-            "f·g / (g − f)",
+            "1 / (1/b) = f·g / (g − f)",
             &subst,
             b.value(),
         );
@@ -400,6 +400,35 @@ pub fn snell_presets() -> Vec<(&'static str, SnellInput)> {
                 n1: 1.62,
                 n2: 1.0,
                 angle: 60.0,
+            },
+        ),
+    ]
+}
+
+/// Named example lenses: `(message key, input)`.
+pub fn lens_presets() -> Vec<(&'static str, LensInput)> {
+    let r = Rational::int;
+    vec![
+        ("lens.preset.real", LensInput::default()),
+        (
+            "lens.preset.virtual",
+            LensInput {
+                focal: r(4),
+                object: r(2),
+            },
+        ),
+        (
+            "lens.preset.focal_plane",
+            LensInput {
+                focal: r(2),
+                object: r(2),
+            },
+        ),
+        (
+            "lens.preset.diverging",
+            LensInput {
+                focal: r(-3),
+                object: r(6),
             },
         ),
     ]
@@ -583,6 +612,26 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Konstruktion: der achsenparallele Strahl geht hinter der Linse durch den Brennpunkt, der Mittelpunktstrahl geht geradeaus, der Brennpunktstrahl verlässt die Linse achsenparallel; der Bildpunkt liegt, wo sie sich schneiden. Auf einer Bildebene in anderem Abstand wird der Punkt zu einem unscharfen Fleck.",
     ),
     e("lens.sum", "b = {value}", "b = {value}"),
+    e(
+        "lens.preset.real",
+        "A real, inverted image",
+        "Ein reelles, umgekehrtes Bild",
+    ),
+    e(
+        "lens.preset.virtual",
+        "Inside the focal length: a virtual image (magnifier)",
+        "Innerhalb der Brennweite: ein virtuelles Bild (Lupe)",
+    ),
+    e(
+        "lens.preset.focal_plane",
+        "In the focal plane: no image",
+        "In der Brennebene: kein Bild",
+    ),
+    e(
+        "lens.preset.diverging",
+        "A diverging lens (f < 0)",
+        "Eine Zerstreuungslinse (f < 0)",
+    ),
     e(
         "lens.sum.none",
         "no image: the object stands in the focal plane",

@@ -351,6 +351,22 @@ fn rodrigues(axis: &[Rational; 3], angle: &Rational) -> Vec<Vec<Scalar>> {
         .collect()
 }
 
+/// The numbers of Rodrigues' formula for one `R` factor, as a message.
+fn rodrigues_message(axis: &[Rational; 3], angle: &Rational) -> Message {
+    let a: Vec<Scalar> = axis.iter().cloned().map(Scalar::Exact).collect();
+    let aa = dot(&a, &a);
+    let len = aa.sqrt();
+    let hat = scale(&Scalar::ONE.div(&len).unwrap_or(Scalar::ZERO), &a);
+    let (c, s) = cos_sin(angle);
+    Message::new("transform.msg.rodrigues")
+        .arg("axis", vec_value(&a))
+        .arg("len", len.value())
+        .arg("hat", vec_value(&hat))
+        .arg("angle", Scalar::Exact(angle.clone()).value())
+        .arg("cos", c.value())
+        .arg("sin", s.value())
+}
+
 /// The product of the factors in the written order.
 pub fn compose(ops: &[Op]) -> Vec<Vec<Scalar>> {
     ops.iter()
@@ -428,6 +444,9 @@ fn matrix_steps(p: &mut Paper, ops: &[Op]) -> (Vec<Vec<Vec<Scalar>>>, Vec<Vec<Sc
             .arg("factor", matrix_text(&f))
             .arg("value", matrix_text(&m)),
         );
+        if let Op::R { axis, angle } = op {
+            p.note(line::FACTOR, rodrigues_message(axis, angle));
+        }
         let step = &mut p.trace.steps[s];
         step.tables
             .push(matrix_table(&format!("factor_{}", k + 1), &labels[k], &f));
@@ -733,6 +752,50 @@ pub fn normal_transform(input: &NormalInput) -> Result<NormalTransform, Transfor
     })
 }
 
+/// Named example products: `(message key, input)`.
+pub fn presets() -> Vec<(&'static str, TransformInput)> {
+    let p = |a: [i64; 4]| a.map(Rational::int).to_vec();
+    vec![
+        ("transform.preset.course", TransformInput::default()),
+        (
+            "transform.preset.order",
+            TransformInput {
+                ops: "S(2,2,2) Rz(90) T(2,0,0)".into(),
+                point: p([1, 0, 0, 1]),
+            },
+        ),
+        (
+            "transform.preset.vector",
+            TransformInput {
+                ops: "T(2,0,0) Rz(90) S(2,2,2)".into(),
+                point: p([1, 0, 0, 0]),
+            },
+        ),
+        (
+            "transform.preset.axis",
+            TransformInput {
+                ops: "R(1,1,1,120)".into(),
+                point: p([1, 0, 0, 1]),
+            },
+        ),
+    ]
+}
+
+/// Named example normals: `(message key, input)`.
+pub fn normal_presets() -> Vec<(&'static str, NormalInput)> {
+    let n = |a: [i64; 3]| a.map(Rational::int).to_vec();
+    vec![
+        ("normal.preset.stretch", NormalInput::default()),
+        (
+            "normal.preset.rotation",
+            NormalInput {
+                ops: "T(1,2,3) Rz(90)".into(),
+                normal: n([1, 0, 0]),
+            },
+        ),
+    ]
+}
+
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
     e(
@@ -870,6 +933,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Faktor {k}: {op} = {factor}, von rechts multipliziert (in Modellkoordinaten): {product} = {value}.",
     ),
     e(
+        "transform.msg.rodrigues",
+        "Rotation about the axis a = {axis} through the origin (Rodrigues): R = cos θ I + (1 − cos θ) â âᵀ + sin θ [â]× with |a| = {len}, â = {hat}, θ = {angle}°, cos θ = {cos}, sin θ = {sin}; [â]× is the matrix of â × ·.",
+        "Drehung um die Achse a = {axis} durch den Ursprung (Rodrigues): R = cos θ I + (1 − cos θ) â âᵀ + sin θ [â]× mit |a| = {len}, â = {hat}, θ = {angle}°, cos θ = {cos}, sin θ = {sin}; [â]× ist die Matrix von â × ·.",
+    ),
+    e(
         "transform.msg.vector",
         "w = 0: P is a vector (a direction); translations do not move it.",
         "w = 0: P ist ein Vektor (eine Richtung); Translationen verändern ihn nicht.",
@@ -923,6 +991,36 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "normal.msg.pitfall_same",
         "Pitfall check: A n = {value} points the same way as n′ here (A is a rotation times a uniform scaling), but not in general; a tangent t = {t} becomes A t = {at} and n′·(A t) = {right}.",
         "Prüfung der Falle: A n = {value} zeigt hier in dieselbe Richtung wie n′ (A ist eine Drehung mal gleichmäßige Skalierung), im Allgemeinen aber nicht; eine Tangente t = {t} wird zu A t = {at} und n′·(A t) = {right}.",
+    ),
+    e(
+        "transform.preset.course",
+        "T(2,0,0)·Rz(90)·S(2,2,2)",
+        "T(2,0,0)·Rz(90)·S(2,2,2)",
+    ),
+    e(
+        "transform.preset.order",
+        "The other order: S·Rz·T",
+        "Die andere Reihenfolge: S·Rz·T",
+    ),
+    e(
+        "transform.preset.vector",
+        "A vector (w = 0)",
+        "Ein Vektor (w = 0)",
+    ),
+    e(
+        "transform.preset.axis",
+        "About the axis (1,1,1) by 120°",
+        "Um die Achse (1,1,1) um 120°",
+    ),
+    e(
+        "normal.preset.stretch",
+        "Non-uniform scaling: M n is wrong",
+        "Ungleichmäßige Skalierung: M n ist falsch",
+    ),
+    e(
+        "normal.preset.rotation",
+        "A rotation: M n happens to be right",
+        "Eine Drehung: M n ist zufällig richtig",
     ),
     e(
         "normal.sum",

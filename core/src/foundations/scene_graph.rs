@@ -631,8 +631,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "scene_graph.msg.push",
-        "Enter '{node}': push a copy of the CTM; the stack holds {depth} matrices.",
-        "'{node}' betreten: push, eine Kopie der CTM; der Stack enthält {depth} Matrizen.",
+        "Enter '{node}': push a copy of the CTM; stack depth {depth}.",
+        "'{node}' betreten: push, eine Kopie der CTM; Stack-Tiefe {depth}.",
     ),
     e(
         "scene_graph.msg.multiply",
@@ -646,8 +646,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "scene_graph.msg.pop",
-        "Leave '{node}': pop; the stack holds {depth} matrices, the parent's CTM is on top again.",
-        "'{node}' verlassen: pop; der Stack enthält {depth} Matrizen, die CTM des Elternknotens liegt wieder oben.",
+        "Leave '{node}': pop; stack depth {depth}, the parent's CTM is on top again.",
+        "'{node}' verlassen: pop; Stack-Tiefe {depth}, die CTM des Elternknotens liegt wieder oben.",
     ),
     e(
         "scene_graph.msg.done",

@@ -592,6 +592,17 @@ proptest! {
         prop_assert_eq!(mat_mul(&r.inverse, &r.matrix), identity(2));
     }
 
+    /// Any text is read or refused, never a panic.
+    #[test]
+    fn any_product_text_is_read_or_refused(text in "\\PC{0,40}", tail in "[TSRxyz(),0-9. ·*-]{0,30}") {
+        let _ = parse_ops(&text);
+        let _ = parse_ops(&tail);
+        let joined = format!("{text}{tail}");
+        if let Ok(ops) = parse_ops(&joined) {
+            prop_assert!(!ops.is_empty() && ops.len() <= cg_core::foundations::transform::MAX_OPS);
+        }
+    }
+
     /// The reflection keeps the length exactly.
     #[test]
     fn reflection_keeps_the_norm(

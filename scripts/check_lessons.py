@@ -853,6 +853,312 @@ def check_shading():
 
 
 # ---------------------------------------------------------------------------------------------
+# Vectors and planes (lessons/vectors)
+# ---------------------------------------------------------------------------------------------
+
+def r4(x):
+    """A value as the lessons print it: four decimals."""
+    return round(float(x), 4)
+
+
+def length(a):
+    return math.sqrt(dot(a, a))
+
+
+def angle_deg(u, v):
+    return math.degrees(math.acos(dot(u, v) / (length(u) * length(v))))
+
+
+def project(v, n):
+    """(v·n̂)n̂ = (v·n)/(n·n)·n, exact."""
+    k = F(dot(v, n)) / dot(n, n)
+    return tuple(k * c for c in n)
+
+
+def reflect(v, n):
+    """2(v·n̂)n̂ − v."""
+    return tuple(2 * a - b for a, b in zip(project(v, n), v))
+
+
+def det3(u, v, w):
+    """det(u, v, w) = u·(v×w)."""
+    return dot(u, cross(v, w))
+
+
+def dependent_combination(u, v, w):
+    """(a, b, −1) with a·u + b·v − w = 0 for w in the plane of u ∦ v (Cramer in the cross
+    products, as the calculator does)."""
+    c = cross(u, v)
+    cc = dot(c, c)
+    return (F(dot(cross(w, v), c)) / cc, F(dot(cross(u, w), c)) / cc, -1)
+
+
+def plane_forms(p, n):
+    """The normal form's right side n·p, |n|, n̂ and the Hesse d = n·p/|n| (exact here)."""
+    np_ = dot(n, p)
+    ln = F(math.isqrt(dot(n, n)))
+    assert ln * ln == dot(n, n), "the lesson's normals have rational length"
+    return np_, ln, tuple(F(c) / ln for c in n), F(np_) / ln
+
+
+def directions_of(n):
+    """r1 = e_k × n with e_k the axis of the smallest |component| (the first such), r2 = n × r1."""
+    k = min(range(3), key=lambda i: abs(n[i]))
+    e = tuple(1 if i == k else 0 for i in range(3))
+    r1 = cross(e, n)
+    return k, r1, cross(n, r1)
+
+
+def inv2(m):
+    (a, b), (c, d) = m
+    det = F(a * d - b * c)
+    return [[d / det, -b / det], [-c / det, a / det]]
+
+
+def mat_vec(m, v):
+    return tuple(sum(F(a) * b for a, b in zip(row, v)) for row in m)
+
+
+def change_of_basis(b, b2):
+    """B′ id B = B′⁻¹·B for bases given as lists of vectors in standard coordinates."""
+    cols = [list(c) for c in zip(*b2)]          # B′ with its vectors as columns
+    inv = inv2(cols) if len(b) == 2 else inv3([[F(x) for x in r] for r in cols])
+    coords = [mat_vec(inv, bj) for bj in b]      # b_j written in B′: column j
+    return [list(r) for r in zip(*coords)], coords
+
+
+def check_vectors():
+    # Dot product, norm, normalisation, angle (preset "Dot product").
+    u, v = (1, 2, 3), (4, -5, 6)
+    check("vectors u·v", dot(u, v), 12)
+    check("vectors |u|², |v|²", (dot(u, u), dot(v, v)), (14, 77))
+    check("vectors |u|, |v|", (r4(length(u)), r4(length(v))), (3.7417, 8.7750))
+    check("vectors û", tuple(r4(x) for x in norm(u)), (0.2673, 0.5345, 0.8018))
+    cos = dot(u, v) / (length(u) * length(v))
+    check("vectors cos θ", (r4(cos), 14 * 77), (0.3655, 1078))
+    check("vectors cos θ at six places", round(cos, 6), 0.365487)
+    check("vectors θ", r4(angle_deg(u, v)), 68.5624)
+    check("vectors θ from arccos(0.365487)", r4(math.degrees(math.acos(0.365487))), 68.5624)
+    check("vectors θ from the rounded cosine", r4(math.degrees(math.acos(0.3655))), 68.5616)
+    # Preset "A 45° angle": cos²θ = 1/2 exactly.
+    a, b = (1, 0, 0), (1, 1, 0)
+    check("vectors 45°: u·v, |u|², |v|²", (dot(a, b), dot(a, a), dot(b, b)), (1, 1, 2))
+    check("vectors 45°: cos²θ", F(dot(a, b) ** 2, dot(a, a) * dot(b, b)), F(1, 2))
+    check("vectors 45°: θ", r4(angle_deg(a, b)), 45.0)
+    # Cross product and area with the same vectors.
+    c = cross(u, v)
+    check("vectors u×v", c, (27, 6, -13))
+    check("vectors (u×v)·u, (u×v)·v", (dot(c, u), dot(c, v)), (0, 0))
+    check("vectors (u×v)·u terms", (27 * 1, 6 * 2, -13 * 3), (27, 12, -39))
+    check("vectors (u×v)·v terms", (27 * 4, 6 * -5, -13 * 6), (108, -30, -78))
+    check("vectors |u×v|²", (dot(c, c), 27 ** 2, 6 ** 2, 13 ** 2), (934, 729, 36, 169))
+    check("vectors area, triangle", (r4(length(c)), r4(length(c) / 2)), (30.5614, 15.2807))
+    check("vectors |u|²|v|² − (u·v)²", dot(u, u) * dot(v, v) - dot(u, v) ** 2, 934)
+    # Projection and reflection (preset "Reflection at n") and the fractions example.
+    v, n = (1, 1, 0), (0, 2, 0)
+    check("vectors v·n, |n|, v·n̂", (dot(v, n), length(n), dot(v, n) / length(n)), (2, 2.0, 1.0))
+    check("vectors projection", project(v, n), (0, 1, 0))
+    r = reflect(v, n)
+    check("vectors reflection", r, (-1, 1, 0))
+    check("vectors r·r = v·v", (dot(r, r), dot(v, v)), (2, 2))
+    check("vectors projection (3,4,0) on (1,1,0)",
+          (dot((3, 4, 0), (1, 1, 0)), project((3, 4, 0), (1, 1, 0))), (7, (F(7, 2), F(7, 2), 0)))
+    check("vectors reflection (3,4,0) at (1,1,0)", reflect((3, 4, 0), (1, 1, 0)), (4, 3, 0))
+    check("vectors mirror at the plane is −r",
+          tuple(a - 2 * b for a, b in zip(v, project(v, n))), tuple(-x for x in r))
+    # Independence (preset "Three dependent vectors").
+    u, v, w = (1, 0, 1), (0, 1, 1), (1, 1, 2)
+    check("vectors v×w", cross(v, w), (1, 1, -1))
+    check("vectors det(u, v, w)", det3(u, v, w), 0)
+    comb = dependent_combination(u, v, w)
+    check("vectors combination", comb, (1, 1, -1))
+    check("vectors combination is 0",
+          tuple(comb[0] * a + comb[1] * b + comb[2] * c for a, b, c in zip(u, v, w)), (0, 0, 0))
+    check("vectors w = (1,1,3): v×w, det", (cross(v, (1, 1, 3)), det3(u, v, (1, 1, 3))),
+          ((2, 1, -1), 1))
+    # Planes: preset "From the parametric form".
+    p, r1, r2 = (1, 2, 3), (1, 0, 2), (0, 1, 2)
+    n = cross(r1, r2)
+    check("vectors plane n = r1×r2", n, (-2, -2, 1))
+    np_, ln, nh, d = plane_forms(p, n)
+    check("vectors plane n·p, |n|, n̂, d", (np_, ln, nh, d),
+          (-3, 3, (F(-2, 3), F(-2, 3), F(1, 3)), -1))
+    check("vectors plane origin's signed distance", dot((0, 0, 0), nh) - d, 1)
+    check("vectors plane p + r1 in the plane",
+          (tuple(a + b for a, b in zip(p, r1)), dot(n, tuple(a + b for a, b in zip(p, r1)))),
+          ((2, 2, 5), -3))
+    # Preset "From a point and a normal": the way back.
+    p, n = (1, 1, 1), (1, 2, 2)
+    np_, ln, nh, d = plane_forms(p, n)
+    check("vectors point-normal n·p, |n|, n̂, d", (np_, ln, nh, d),
+          (5, 3, (F(1, 3), F(2, 3), F(2, 3)), F(5, 3)))
+    k, r1, r2 = directions_of(n)
+    check("vectors point-normal directions", (k, r1, r2), (0, (0, -2, 2), (8, -2, -2)))
+    check("vectors point-normal directions ⊥ n", (dot(r1, n), dot(r2, n)), (0, 0))
+    # Preset "From n·x = d".
+    n, rhs = (0, 0, 2), 6
+    foot = tuple(F(rhs, dot(n, n)) * c for c in n)
+    check("vectors n·x = d: foot", (F(rhs, dot(n, n)), foot), (F(6, 4), (0, 0, 3)))
+    check("vectors n·x = d: n̂, d", plane_forms(foot, n)[2:], ((0, 0, 1), 3))
+    # The Hesse pitfall: the distance of −2x − 2y + z = −3 is 3/|n| = 1.
+    check("vectors Hesse pitfall", F(3, math.isqrt(9)), 1)
+    # Change of basis: preset "Two bases of the plane".
+    b, b2 = [(1, 1), (1, -1)], [(1, 0), (1, 1)]
+    check("vectors det B, det B′", (1 * -1 - 1 * 1, 1 * 1 - 1 * 0), (-2, 1))
+    m, coords = change_of_basis(b, b2)
+    check("vectors b1, b2 in B′", coords, [(0, 1), (2, -1)])
+    check("vectors B′ id B", m, [[0, 2], [1, -1]])
+    mi = inv2(m)
+    check("vectors B id B′", mi, [[F(1, 2), 1], [F(1, 2), 0]])
+    check("vectors B id B′ via adjugate", [[x / -2 for x in row] for row in [[-1, -2], [-1, 0]]], mi)
+    check("vectors product is I", [[sum(m[i][k] * mi[k][j] for k in range(2)) for j in range(2)]
+                                   for i in range(2)], [[1, 0], [0, 1]])
+    check("vectors b′1, b′2 in B", [tuple(r[j] for r in mi) for j in range(2)],
+          [(F(1, 2), F(1, 2)), (1, 0)])
+    check("vectors (3, 1) in B", tuple(3 * x + y for x, y in zip(*b)), (4, 2))
+    check("vectors (3, 1) to B′", mat_vec(m, (3, 1)), (2, 2))
+    check("vectors (2, 2) in B′", tuple(2 * x + 2 * y for x, y in zip(*b2)), (4, 2))
+    mt = [list(r) for r in zip(*m)]
+    check("vectors transpose", mt, [[0, 1], [2, -1]])
+    check("vectors transpose pitfall", (mat_vec(mt, (2, 2)), mat_vec(mi, (2, 2))), ((2, 2), (3, 1)))
+    # Preset "Standard basis to a skew basis".
+    m3, coords = change_of_basis([(1, 0, 0), (0, 1, 0), (0, 0, 1)],
+                                 [(1, 1, 0), (0, 1, 1), (1, 0, 1)])
+    h = F(1, 2)
+    check("vectors skew basis", m3, [[h, h, -h], [-h, h, h], [h, -h, h]])
+    check("vectors e1 in the skew basis", coords[0], (h, -h, h))
+    # The cross product pitfall.
+    e1, e2, e3 = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+    left = lambda u, v, w: cross(cross(u, v), w)  # noqa: E731
+    right = lambda u, v, w: cross(u, cross(v, w))  # noqa: E731
+    check("vectors pitfall e1, e3, e2", (cross(e1, e3), cross(e3, e2), left(e1, e3, e2),
+                                         right(e1, e3, e2)),
+          ((0, -1, 0), (-1, 0, 0), (0, 0, 0), (0, 0, 0)))
+    check("vectors pitfall w = (1, 1, 0)", (left(e1, e3, (1, 1, 0)), right(e1, e3, (1, 1, 0))),
+          (e3, e3))
+    check("vectors pitfall u = v = e1, w = e2",
+          (left(e1, e1, e2), right(e1, e1, e2), cross(cross(e2, e1), e1)),
+          ((0, 0, 0), (0, -1, 0), (0, -1, 0)))
+    # The claim itself, on all vectors with components in {−1, 0, 1}: the difference is
+    # (w×u)×v, and the two sides are equal iff u ∥ w, or v ⊥ u and v ⊥ w.
+    vs = [(x, y, z) for x in (-1, 0, 1) for y in (-1, 0, 1) for z in (-1, 0, 1)]
+    wrong_diff = wrong_iff = 0
+    for u in vs:
+        for v in vs:
+            for w in vs:
+                diff = vec_sub(right(u, v, w), left(u, v, w))
+                wrong_diff += diff != cross(cross(w, u), v)
+                claim = cross(u, w) == (0, 0, 0) or (dot(v, u) == 0 and dot(v, w) == 0)
+                wrong_iff += (diff == (0, 0, 0)) != claim
+    check("vectors pitfall: difference = (w×u)×v, all small vectors", wrong_diff, 0)
+    check("vectors pitfall: equal iff u ∥ w or v ⊥ u, w, all small vectors", wrong_iff, 0)
+
+
+# ---------------------------------------------------------------------------------------------
+# Refraction and lenses (lessons/optics)
+# ---------------------------------------------------------------------------------------------
+
+def sin_deg(deg):
+    return {0: 0.0, 30: 0.5, 90: 1.0}.get(deg, math.sin(math.radians(deg)))
+
+
+def snell(n1, n2, theta1):
+    """Snell's law with θ from the normal: (sin θ1, sin θ2, θ2 or None on total internal
+    reflection, θ_c or None when n1 ≤ n2)."""
+    s1 = sin_deg(theta1)
+    s2 = n1 / n2 * s1
+    theta2 = None if s2 > 1 else math.degrees(math.asin(s2))
+    crit = math.degrees(math.asin(n2 / n1)) if n1 > n2 else None
+    return s1, s2, theta2, crit
+
+
+def thin_lens(f, g):
+    """1/f = 1/g + 1/b: (1/b, b or None in the focal plane, m = −b/g or None)."""
+    inv_b = F(1) / f - F(1) / g
+    if inv_b == 0:
+        return inv_b, None, None
+    b = 1 / inv_b
+    return inv_b, b, -b / g
+
+
+def line_through(p, q):
+    """y = a x + c through p and q."""
+    a = F(q[1] - p[1]) / (q[0] - p[0])
+    return a, p[1] - a * p[0]
+
+
+def meet(l1, l2):
+    (a1, c1), (a2, c2) = l1, l2
+    x = (c2 - c1) / (a1 - a2)
+    return x, a1 * x + c1
+
+
+def check_optics():
+    c = 3.0e8
+    check("optics v in water, flint glass", (r4(c / 1.333 / 1e8), r4(c / 1.62 / 1e8)),
+          (2.2506, 1.8519))
+    # Preset "Air into water".
+    s1, s2, t2, tc = snell(1.0, 1.333, 45)
+    check("optics water sin θ1, sin θ2", (r4(s1), r4(s2)), (0.7071, 0.5305))
+    check("optics water six places", (round(s1, 6), round(s2, 6)), (0.707107, 0.530463))
+    check("optics water θ2, θ_c", (r4(t2), tc), (32.0367, None))
+    check("optics water θ2 from the rounded sine", r4(math.degrees(math.asin(0.5305))), 32.0392)
+    check("optics water θ2 from six places", r4(math.degrees(math.asin(0.530463))), 32.0367)
+    check("optics reversed: water into air at θ2", r4(snell(1.333, 1.0, t2)[2]), 45.0)
+    # Preset "Flint glass into air: total internal reflection".
+    s1, s2, t2, tc = snell(1.62, 1.0, 60)
+    check("optics flint sin θ1, sin θ2", (r4(s1), r4(s2), round(s1, 6)), (0.8660, 1.4030, 0.866025))
+    check("optics flint TIR, θ_c", (t2, r4(tc)), (None, 38.1181))
+    s1, s2, t2, tc = snell(1.62, 1.0, 30)
+    check("optics flint at 30°", (s2, r4(t2)), (0.81, 54.0959))
+    check("optics water into air θ_c", r4(snell(1.333, 1.0, 0)[3]), 48.6066)
+    check("optics flint range θ_c", (r4(snell(1.57, 1.0, 0)[3]), r4(snell(1.75, 1.0, 0)[3])),
+          (39.5642, 34.8499))
+    check("optics the angle from the surface", (90 - 30, snell(1.62, 1.0, 60)[2]), (60, None))
+    check("optics sin 45 in radians", r4(math.sin(45)), 0.8509)
+    # Preset "A real, inverted image": f = 2, g = 3, G = 1.
+    inv_b, b, m = thin_lens(2, 3)
+    check("optics lens 1/b, b, m, B", (inv_b, b, m, m * 1), (F(1, 6), 6, -2, -2))
+    check("optics lens b = f·g/(g − f)", F(2 * 3, 3 - 2), 6)
+    tip = (-3, 1)
+    parallel = line_through((0, 1), (2, 0))          # through F′ after the lens
+    central = line_through(tip, (0, 0))
+    focal_in = line_through(tip, (-2, 0))             # through F, to the lens
+    check("optics parallel ray, central ray", (parallel, central), ((F(-1, 2), 1), (F(-1, 3), 0)))
+    check("optics parallel ray at x = 6", parallel[0] * 6 + parallel[1], -2)
+    check("optics rays meet", meet(parallel, central), (6, -2))
+    check("optics focal ray at the lens", focal_in[1], -2)
+    # The table of cases for f = 2.
+    cases = []
+    for g in (6, 4, 3, 2, 1):
+        _, bb, mm = thin_lens(2, g)
+        cases.append(None if bb is None else (bb > 0, mm < 0, abs(mm) > 1, abs(mm) == 1))
+    check("optics the cases for f = 2, g = 6, 4, 3, 2, 1", cases,
+          [(True, True, False, False), (True, True, False, True), (True, True, True, False),
+           None, (False, False, True, False)])
+    check("optics g > 2f: f < b < 2f", 2 < thin_lens(2, 6)[1] < 4, True)
+    # Preset "Inside the focal length": f = 4, g = 2.
+    inv_b, b, m = thin_lens(4, 2)
+    check("optics virtual 1/b, b, m", (inv_b, b, m), (F(-1, 4), -4, 2))
+    parallel = line_through((0, 1), (4, 0))
+    central = line_through((-2, 1), (0, 0))
+    check("optics virtual image point", meet(parallel, central), (-4, 2))
+    # Presets "In the focal plane" and "A diverging lens".
+    check("optics focal plane", thin_lens(2, 2), (0, None, None))
+    check("optics diverging", thin_lens(-3, 6), (F(-1, 2), -2, F(1, 3)))
+    # Pitfall: 1/f + 1/g.
+    check("optics wrong lens equation", (F(1, 2) + F(1, 3), 1 / (F(1, 2) + F(1, 3))),
+          (F(5, 6), F(6, 5)))
+    # Blur: c = D·|s − b|/b.
+    blur = lambda d, s, b: d * abs(s - b) / b  # noqa: E731
+    check("optics blur s = 5, D = 1", blur(1, 5, F(6)), F(1, 6))
+    b = thin_lens(50, 2000)[1]
+    check("optics camera b", (b, r4(b)), (F(2000, 39), 51.2821))
+    check("optics camera |s − b|", (abs(50 - b), r4(abs(50 - b))), (F(50, 39), 1.2821))
+    check("optics camera blur", blur(25, 50, b), q("0.625"))
+
+
+# ---------------------------------------------------------------------------------------------
 # Form of the texts
 # ---------------------------------------------------------------------------------------------
 
@@ -976,7 +1282,7 @@ def check_form():
 def main():
     for fn in (check_bresenham, check_wtv, check_clip_lines, check_clip_polygons, check_scanline,
                check_phong, check_colour, check_pipeline, check_transformations, check_viewing,
-               check_shading):
+               check_shading, check_vectors, check_optics):
         fn()
     numbers_failed = len(FAILURES)
     check_form()

@@ -7,6 +7,7 @@ pub mod geometry;
 pub mod grid;
 pub mod labels;
 pub mod pixels;
+pub mod space;
 pub mod text;
 
 use ab_glyph::{Font as _, FontRef, ScaleFont as _};

@@ -7,11 +7,13 @@ pub mod clip_homogeneous;
 pub mod clip_line;
 pub mod clip_polygon;
 pub mod colour;
+pub mod optics;
 pub mod phong;
 pub mod pipeline;
 pub mod practice;
 pub mod scanline;
 pub mod shell;
+pub mod vectors;
 pub mod wtv;
 
 use crate::widgets::player::Player;
@@ -124,7 +126,11 @@ macro_rules! registry {
 
 registry! {
     // id => field: type, chapter, section, (English, German title), lesson [tabs];
+    Vectors => vectors: vectors::VectorsPanel, 1, "1.1", ("Vectors and planes", "Vektoren und Ebenen"),
+        "vectors";
     Colour => colour: colour::ColourPanel, 1, "1.2", ("Colour models", "Farbmodelle"), "colour";
+    Optics => optics: optics::OpticsPanel, 2, "2", ("Refraction and lenses", "Brechung und Linsen"),
+        "optics";
     Phong => phong: phong::PhongPanel, 3, "3", ("Phong lighting", "Phong-Beleuchtung"), "phong";
     Pipeline => pipeline: pipeline::PipelinePanel, 4, "4.1", ("3D pipeline", "3D-Pipeline"),
         "pipeline" ["transformations", "viewing", "pipeline", "shading"];
@@ -146,6 +152,7 @@ registry! {
 /// The chapters of the course the panels belong to: number, English and German title.
 pub const CHAPTERS: &[(u32, &str, &str)] = &[
     (1, "Foundations", "Grundlagen"),
+    (2, "Raster graphics basics", "Grundlagen der Rastergrafik"),
     (3, "Lighting", "Beleuchtung"),
     (
         4,
@@ -470,6 +477,29 @@ fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: En
                 }
             }
         });
+}
+
+/// [`presets_ui`] over a core's `(message key, input)` presets: sets `value` to the preset
+/// chosen this frame; true when it did.
+pub fn preset_picker<T: PartialEq + Clone>(
+    ui: &mut egui::Ui,
+    salt: &str,
+    presets: &[(&str, T)],
+    value: &mut T,
+    lang: Lang,
+) -> bool {
+    let names: Vec<String> = presets
+        .iter()
+        .map(|(k, _)| cg_core::i18n::text(k, lang))
+        .collect();
+    let current = presets.iter().position(|(_, p)| p == value);
+    match presets_ui(ui, salt, &names, current, lang).and_then(|i| presets.get(i)) {
+        Some((_, p)) => {
+            *value = p.clone();
+            true
+        }
+        None => false,
+    }
 }
 
 /// A preset picker showing the preset the input equals (`current`), or "own input" once the

@@ -139,6 +139,11 @@ impl Practice {
         }
     }
 
+    /// The topic of the task set, if one is.
+    pub fn task_topic(&self) -> Option<Topic> {
+        self.argv.get(1).and_then(|name| Topic::from_name(name))
+    }
+
     /// Drops a task its panel cannot take (an input of another shape).
     pub fn refuse_unshowable(&mut self, lang: Lang) {
         self.refuse(lang.pick(
@@ -655,6 +660,8 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Phong => Topic::Phong,
         PanelId::Colour => Topic::Color,
         PanelId::Pipeline => Topic::Vertex,
+        PanelId::Vectors => Topic::Vector,
+        PanelId::Optics => Topic::Snell,
     })
 }
 

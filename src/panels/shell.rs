@@ -214,6 +214,11 @@ pub trait SteppedPanel {
     fn task_rules(&self) -> Vec<super::practice::Rule> {
         Vec::new()
     }
+    /// The exam topic the panel practises now (a panel of several topics: the one of its mode,
+    /// or of the task set).
+    fn topic(&self) -> Option<cg_core::trainer::Topic> {
+        super::practice::topic_of(Self::ID)
+    }
 
     /// Refreshes the run for the current input; the reason when there is nothing to run.
     fn refresh(&mut self, lang: Lang) -> Result<(), String> {
@@ -261,7 +266,7 @@ impl<P: SteppedPanel> Panel for P {
 /// The `ui` every stepped panel shares: the layout for the current run, then the step the panel
 /// asked for (a new input starts at step 0, a drag shows its own step).
 fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
-    if let Some(topic) = super::practice::topic_of(P::ID) {
+    if let Some(topic) = panel.topic() {
         let rules = panel.task_rules();
         let load = super::practice::frame_ui(
             ui,

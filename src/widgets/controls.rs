@@ -1,7 +1,7 @@
 //! Rows of controls the panels share: radio choices, buttons with a hint, rows of exact fields.
 //! Every text comes as an English and a German pair and is picked in the reader's language.
 
-use super::number::rational_edit;
+use super::number::{Field, FieldName, number_field, rational_edit};
 use cg_core::{Lang, Rational};
 
 /// A text in English and German.
@@ -52,5 +52,30 @@ pub fn rational_row(
     for (i, (v, n)) in values.iter_mut().zip(names).enumerate() {
         changed |= rational_edit(ui, id.with(i), v, n, lang);
     }
+    changed
+}
+
+/// `name = (a, b, c)`: a vector of exact fields named `name x`, `name y`, `name z` for screen
+/// readers (the tuple shows the names once); their ids `id.with(i)`. True when any changed.
+pub fn vector_row(
+    ui: &mut egui::Ui,
+    name: &str,
+    id: egui::Id,
+    values: &mut [Rational],
+    lang: Lang,
+) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.label(egui::RichText::new(format!("{name} = (")).strong());
+        ui.spacing_mut().item_spacing.x = 2.0;
+        let n = values.len();
+        for (i, v) in values.iter_mut().enumerate() {
+            let axis = ["x", "y", "z", "w"].get(i).copied().unwrap_or("?");
+            let label = format!("{name} {axis}");
+            let field = Field::new(id.with(i), FieldName::Hidden(&label), 44.0, lang);
+            changed |= number_field(ui, v, &field);
+            ui.label(if i + 1 < n { "," } else { ")" });
+        }
+    });
     changed
 }

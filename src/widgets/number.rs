@@ -226,6 +226,22 @@ pub fn rational_edit(
     )
 }
 
+/// A decimal field with its label before it: accepts `1.333`, `1,333`, `4/3`. Returns true
+/// when the value changed.
+pub fn decimal_edit(
+    ui: &mut egui::Ui,
+    id: egui::Id,
+    value: &mut f64,
+    label: &str,
+    lang: Lang,
+) -> bool {
+    number_field(
+        ui,
+        value,
+        &Field::new(id, FieldName::Shown(label), 52.0, lang),
+    )
+}
+
 /// How a rational is shown in an editor: the decimal if it terminates, else the fraction.
 pub fn display(r: &Rational) -> String {
     r.terminating_decimal(6).unwrap_or_else(|| r.to_string())

@@ -22,6 +22,7 @@ mod ui;
 mod ui_clip;
 mod ui_clippoly;
 mod ui_colour;
+mod ui_foundations;
 mod ui_monkey;
 mod ui_phong;
 mod ui_pipeline;

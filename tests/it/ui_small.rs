@@ -44,6 +44,8 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Wtv => "wtv",
         PanelId::Bresenham => "bresenham",
         PanelId::Scanline => "scanline",
+        PanelId::Vectors => "vectors",
+        PanelId::Optics => "optics",
     }
 }
 
@@ -96,6 +98,8 @@ keeps_canvas_tests! {
     wtv_keeps_its_canvas: Wtv,
     bresenham_keeps_its_canvas: Bresenham,
     scanline_keeps_its_canvas: Scanline,
+    vectors_keeps_its_canvas: Vectors,
+    optics_keeps_its_canvas: Optics,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

@@ -1,0 +1,170 @@
+//! UI tests of the foundations panels with `egui_kittest`: the vector calculator (an
+//! operation switched, a component typed, the plane and basis modes), refraction and the thin
+//! lens (a preset with total internal reflection, a typed focal length); snapshots at the last
+//! step in both languages.
+
+// Exact values (integers and halves from exact arithmetic) are part of the contract.
+#![allow(clippy::float_cmp)]
+
+use cg_core::Lang;
+use cg_core::foundations::vector::VectorValue;
+use cg_workbench::WorkbenchApp;
+use cg_workbench::panels::PanelId;
+use cg_workbench::panels::optics::{OpticsMode, OpticsOut};
+use cg_workbench::panels::vectors::{VectorsMode, VectorsOut};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+
+use crate::common::harness;
+
+fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
+    let mut app = WorkbenchApp::default();
+    app.settings.lang = lang;
+    app.settings.panel = panel;
+    app
+}
+
+fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
+    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
+        .click();
+    h.run_steps(3);
+}
+
+fn type_into(h: &mut Harness<'static, WorkbenchApp>, name: &str, text: &str) {
+    let field = h.get_by_label(name);
+    field.focus();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    field.type_text(text);
+    h.run_steps(2);
+    h.key_press(egui::Key::Enter);
+    h.run_steps(3);
+}
+
+fn vector_value(h: &Harness<'static, WorkbenchApp>) -> Option<Vec<f64>> {
+    match &h.state().panels.vectors.shell.memo.ok()?.out {
+        VectorsOut::Vector(r) => match &r.value {
+            VectorValue::Number(x) => Some(vec![x.to_f64()]),
+            VectorValue::Vector(v) => {
+                Some(v.iter().map(cg_core::foundations::Scalar::to_f64).collect())
+            }
+            VectorValue::Bool(b) => Some(vec![f64::from(u8::from(*b))]),
+        },
+        _ => None,
+    }
+}
+
+fn last_step(h: &mut Harness<'static, WorkbenchApp>) {
+    h.key_press(egui::Key::End);
+    h.run_steps(3);
+}
+
+#[test]
+fn vectors_calculator_switches_operation_and_reads_typed_components() {
+    let mut h = harness(app(Lang::En, PanelId::Vectors));
+    // The first preset: (1, 2, 3)·(4, −5, 6) = 4 − 10 + 18 = 12.
+    assert_eq!(vector_value(&h), Some(vec![12.0]));
+    click_radio(&mut h, "u×v");
+    // (2·6 − 3·(−5), 3·4 − 1·6, 1·(−5) − 2·4) = (27, 6, −13), by hand.
+    assert_eq!(vector_value(&h), Some(vec![27.0, 6.0, -13.0]));
+    // u = (0, 2, 3): (2·6 + 15, 3·4 − 0, 0 − 8) = (27, 12, −8).
+    type_into(&mut h, "u x", "0");
+    assert_eq!(vector_value(&h), Some(vec![27.0, 12.0, -8.0]));
+    // A comma decimal and a fraction read as the same grammar: u x = 1/2.
+    type_into(&mut h, "u x", "1/2");
+    assert_eq!(vector_value(&h), Some(vec![27.0, 9.0, -10.5]));
+    click_radio(&mut h, "Plane");
+    assert_eq!(h.state().panels.vectors.mode, VectorsMode::Plane);
+    let run = h.state().panels.vectors.shell.memo.ok().map(|r| &r.out);
+    // The default plane p = (1, 0, 0), r₁ = e2, r₂ = e3: n = r₁×r₂ = (1, 0, 0), d = p·n̂ = 1.
+    let Some(VectorsOut::Plane(pl)) = run else {
+        panic!("no plane run")
+    };
+    let n: Vec<f64> = pl
+        .normal
+        .iter()
+        .map(cg_core::foundations::Scalar::to_f64)
+        .collect();
+    assert_eq!(n, [1.0, 0.0, 0.0]);
+    assert_eq!(pl.d.to_f64(), 1.0);
+    click_radio(&mut h, "Change of basis");
+    assert!(matches!(
+        h.state().panels.vectors.shell.memo.ok().map(|r| &r.out),
+        Some(VectorsOut::Basis(_))
+    ));
+}
+
+#[test]
+fn optics_total_internal_reflection_and_the_lens_image() {
+    let mut h = harness(app(Lang::En, PanelId::Optics));
+    let snell = |h: &Harness<'static, WorkbenchApp>| match h
+        .state()
+        .panels
+        .optics
+        .shell
+        .memo
+        .ok()
+        .map(|r| &r.out)
+    {
+        Some(OpticsOut::Snell(s)) => Some((s.angle, s.total_internal_reflection, s.critical_angle)),
+        _ => None,
+    };
+    // Air into water at 45°: sin θ₂ = sin 45°/1.333, θ₂ = 32.0367°.
+    let (angle, tir, critical) = snell(&h).unwrap_or_else(|| panic!("no run"));
+    cg_core::assert_close!(angle.unwrap_or(0.0), 32.0367, 1e-4);
+    assert!(!tir && critical.is_none());
+    // Flint glass into air at 60°: sin θ₂ = 1.62·sin 60° = 1.4030 > 1, θ_c = asin(1/1.62).
+    type_into(&mut h, "n₁", "1.62");
+    type_into(&mut h, "n₂", "1");
+    type_into(&mut h, "θ₁ (°)", "60");
+    let (angle, tir, critical) = snell(&h).unwrap_or_else(|| panic!("no run"));
+    assert!(angle.is_none() && tir);
+    cg_core::assert_close!(
+        critical.unwrap_or(0.0),
+        (1.0 / 1.62_f64).asin().to_degrees(),
+        1e-9
+    );
+    click_radio(&mut h, "Thin lens");
+    assert_eq!(h.state().panels.optics.mode, OpticsMode::Lens);
+    // f = 2, g = 3: 1/b = 1/2 − 1/3 = 1/6, b = 6, m = −2.
+    let lens = |h: &Harness<'static, WorkbenchApp>| match h
+        .state()
+        .panels
+        .optics
+        .shell
+        .memo
+        .ok()
+        .map(|r| &r.out)
+    {
+        Some(OpticsOut::Lens(l)) => (
+            l.image.as_ref().map(cg_core::Rational::to_f64),
+            l.magnification.as_ref().map(cg_core::Rational::to_f64),
+        ),
+        _ => (None, None),
+    };
+    assert_eq!(lens(&h), (Some(6.0), Some(-2.0)));
+    // In the focal plane there is no image.
+    type_into(&mut h, "g", "2");
+    assert_eq!(lens(&h), (None, None));
+}
+
+#[test]
+fn foundations_snapshots() {
+    let mut results = egui_kittest::SnapshotResults::new();
+    for (lang, tag) in [(Lang::De, "de"), (Lang::En, "en")] {
+        let mut h = harness(app(lang, PanelId::Vectors));
+        click_radio(&mut h, "u×v");
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("vectors_cross_{tag}")));
+        let mut h = harness(app(lang, PanelId::Optics));
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("optics_snell_{tag}")));
+        let lens = if lang == Lang::De {
+            "Dünne Linse"
+        } else {
+            "Thin lens"
+        };
+        click_radio(&mut h, lens);
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("optics_lens_{tag}")));
+    }
+}

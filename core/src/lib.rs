@@ -13,6 +13,7 @@ pub mod foundations;
 pub mod i18n;
 pub mod phong;
 pub mod rational;
+pub mod raytrace;
 pub mod render;
 pub mod scanline;
 pub mod trace;
@@ -47,4 +48,11 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     foundations::optics::MESSAGES,
     foundations::transform::MESSAGES,
     foundations::scene_graph::MESSAGES,
+    raytrace::MESSAGES,
+    raytrace::polygon::MESSAGES,
+    raytrace::slab::MESSAGES,
+    raytrace::intersect::MESSAGES,
+    raytrace::raysum::MESSAGES,
+    raytrace::octree::MESSAGES,
+    raytrace::tracer::MESSAGES,
 ];

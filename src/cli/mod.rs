@@ -13,6 +13,7 @@ pub mod exam;
 pub mod foundations;
 pub mod input;
 pub mod numbers;
+pub mod raytrace;
 pub mod render;
 pub mod trace;
 

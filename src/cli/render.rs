@@ -166,6 +166,32 @@ pub struct RenderArgs {
     /// Language of the messages.
     #[arg(long, value_enum, default_value = "en")]
     pub lang: LangArg,
+    /// The rasteriser, or the ray tracer (with --shading unlit a ray cast that equals the
+    /// rasterised picture except on ties at shared edges; otherwise recursive ray tracing with
+    /// local Phong; --scene spheres is the tracer's own scene).
+    #[arg(long, value_enum, default_value = "raster")]
+    pub method: MethodArg,
+    /// Ray tracing: the depth limit of reflected and transmitted rays (0–16).
+    #[arg(long, value_name = "N", value_parser = parse_u32, default_value_t = 3)]
+    pub depth: u32,
+    /// Ray tracing: rays per pixel, jittered when more than one (1–256).
+    #[arg(long, value_name = "K", value_parser = parse_u32, default_value_t = 1)]
+    pub samples: u32,
+    /// Ray tracing: the seed of the jitter.
+    #[arg(long, value_name = "S", value_parser = parse_u64, default_value_t = 0)]
+    pub seed: u64,
+    /// Ray tracing: cast shadow rays (visibility ρ per light).
+    #[arg(long)]
+    pub shadows: bool,
+}
+
+/// `--method`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// The software rasteriser (default).
+    Raster,
+    /// The ray tracer.
+    Raytrace,
 }
 
 /// `--shading`.
@@ -235,6 +261,13 @@ pub struct BenchArgs {
     /// Language of the messages.
     #[arg(long, value_enum, default_value = "en")]
     pub lang: LangArg,
+    /// The rasteriser's bench scene, or ray casting the mesh (not rotated) with one primary
+    /// ray per pixel centre and the grey 0.1 + 0.9·|n·l|·lit.
+    #[arg(long, value_enum, default_value = "raster")]
+    pub method: MethodArg,
+    /// Ray casting: a shadow ray per hit towards the light (lit = 0.2 where blocked).
+    #[arg(long)]
+    pub shadows: bool,
 }
 
 /// The most frames `bench` times.
@@ -371,8 +404,51 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
             ),
         ));
     }
-    let camera = a.camera.camera()?;
+    if a.method == MethodArg::Raytrace {
+        if a.depth > cg_core::raytrace::tracer::MAX_DEPTH {
+            return Err(Failure::refused(
+                format!(
+                    "--depth must be 0–{}, got {}",
+                    cg_core::raytrace::tracer::MAX_DEPTH,
+                    a.depth
+                ),
+                format!(
+                    "--depth muss 0–{} sein, nicht {}",
+                    cg_core::raytrace::tracer::MAX_DEPTH,
+                    a.depth
+                ),
+            ));
+        }
+        if !(1..=cg_core::raytrace::tracer::MAX_SAMPLES).contains(&a.samples) {
+            return Err(Failure::refused(
+                format!(
+                    "--samples must be 1–{}, got {}",
+                    cg_core::raytrace::tracer::MAX_SAMPLES,
+                    a.samples
+                ),
+                format!(
+                    "--samples muss 1–{} sein, nicht {}",
+                    cg_core::raytrace::tracer::MAX_SAMPLES,
+                    a.samples
+                ),
+            ));
+        }
+    }
+    let mut camera = a.camera.camera()?;
     let mut fb = framebuffer(a.width, a.height)?;
+    if a.method == MethodArg::Raytrace && a.scene.as_deref() == Some("spheres") {
+        if a.camera.eye.is_none() && a.camera.target.is_none() {
+            camera = cg_core::raytrace::tracer::TraceScene::spheres_camera();
+        }
+        let tracer = cg_core::raytrace::tracer::Tracer::new(
+            cg_core::raytrace::tracer::TraceScene::spheres(),
+        )
+        .map_err(|e| Failure::core(e.message()))?;
+        tracer
+            .render(&camera, &trace_options(a), &mut fb, Workers::new(0))
+            .map_err(|e| Failure::core(e.message()))?;
+        return write_png(&a.out, &fb);
+    }
     let scene = match (&a.mesh, &a.scene) {
         (Some(path), _) => {
             let mesh = load_mesh(path)?;
@@ -408,11 +484,42 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
         background: DVec3::from_array(a.background).as_vec3(),
         ..RenderSettings::default()
     };
+    if a.method == MethodArg::Raytrace {
+        use cg_core::raytrace::{cast, tracer};
+        if settings.shading == Shading::Unlit {
+            let opts = cast::CastOptions {
+                shading: cast::CastShading::Unlit,
+                cull_back_faces: settings.cull_back_faces,
+                clip_near_far: true,
+                background: settings.background,
+            };
+            cast::Caster::new(&scene)
+                .and_then(|c| c.cast(&camera, &opts, &mut fb, Workers::new(0)))
+                .map_err(|e| Failure::core(e.message()))?;
+        } else {
+            tracer::Tracer::new(tracer::TraceScene::from_scene(scene))
+                .and_then(|t| t.render(&camera, &trace_options(a), &mut fb, Workers::new(0)))
+                .map_err(|e| Failure::core(e.message()))?;
+        }
+        return write_png(&a.out, &fb);
+    }
     Renderer::new(Workers::new(0))
         .render(&scene, &camera, &settings, &mut fb)
         .map_err(|e| Failure::core(e.message()))?;
     write_png(&a.out, &fb)?;
     Ok(())
+}
+
+/// The tracer's switches from `render`'s flags.
+fn trace_options(a: &RenderArgs) -> cg_core::raytrace::tracer::TraceOptions {
+    cg_core::raytrace::tracer::TraceOptions {
+        depth: a.depth,
+        samples: a.samples,
+        seed: a.seed,
+        shadows: a.shadows,
+        cull_back_faces: !a.no_cull,
+        background: DVec3::from_array(a.background).as_vec3(),
+    }
 }
 
 /// Writes the colour buffer as an RGBA PNG, row by row: no copy of the image is made (a
@@ -532,6 +639,9 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         ));
     }
     let mut fb = framebuffer(a.width, a.height)?;
+    if a.method == MethodArg::Raytrace {
+        return run_ray_bench(a, mesh, frames, &mut fb);
+    }
     let mut bench_scene = BenchScene::new(mesh, a.distance);
     let mut renderer = Renderer::new(Workers::new(a.threads));
     let background = Vec3::new(0.2, 0.2, 0.25);
@@ -617,6 +727,96 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
             cpu_ms_per_frame.map_or("unknown".to_string(), |c| format!("{c:.2}")),
             load.map_or("unknown".to_string(), |l| format!("{l:.2}")),
             cg_core::render::lighting_kernel(),
+        ),
+    };
+    write_output(None, &text)?;
+    Ok(())
+}
+
+/// Runs `bench --method raytrace`: the ray-cast bench scene, with the rasteriser's bench frame
+/// of the same mesh measured in the same run as the baseline.
+fn run_ray_bench(
+    a: &BenchArgs,
+    mesh: Mesh,
+    frames: usize,
+    fb: &mut Framebuffer,
+) -> Result<(), Failure> {
+    use cg_core::raytrace::cast::RayBench;
+    let workers = Workers::new(a.threads);
+    let build = std::time::Instant::now();
+    let rb = RayBench::new(mesh.clone(), a.distance, a.shadows)
+        .map_err(|e| Failure::core(e.message()))?;
+    let build_ms = build.elapsed().as_secs_f64() * 1e3;
+    let mut stats = rb
+        .frame(fb, workers)
+        .map_err(|e| Failure::core(e.message()))?;
+    let mut frame_ms = Vec::with_capacity(frames);
+    for _ in 0..frames {
+        let t = std::time::Instant::now();
+        stats = rb
+            .frame(fb, workers)
+            .map_err(|e| Failure::core(e.message()))?;
+        frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    // The baseline: the rasteriser's bench frame of the same mesh, size and distance.
+    let mut bench_scene = BenchScene::new(mesh, a.distance);
+    let mut renderer = Renderer::new(workers);
+    let mut raster_ms = Vec::with_capacity(frames);
+    for i in 0..=frames {
+        let t = std::time::Instant::now();
+        bench_scene
+            .render(&mut renderer, i, fb)
+            .map_err(|e| Failure::core(e.message()))?;
+        if i > 0 {
+            raster_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    frame_ms.sort_by(f64::total_cmp);
+    raster_ms.sort_by(f64::total_cmp);
+    let p50 = percentile(&frame_ms, 0.5);
+    let raster_p50 = percentile(&raster_ms, 0.5);
+    let rays = stats.rays();
+    let mrays = rays as f64 / (p50 / 1e3) / 1e6;
+    let report = serde_json::json!({
+        "method": "raytrace",
+        "p50_ms": p50,
+        "min_ms": frame_ms.first().copied().unwrap_or(f64::NAN),
+        "p90_ms": percentile(&frame_ms, 0.9),
+        "frames": a.frames,
+        "width": a.width,
+        "height": a.height,
+        "distance": a.distance,
+        "shadows": a.shadows,
+        "rays_per_frame": rays,
+        "primary_rays": stats.primary,
+        "shadow_rays": stats.shadow,
+        "hits": stats.hits,
+        "mrays_per_s": mrays,
+        "threads": workers.threads(),
+        "accel": "bvh-sah-binned",
+        "bvh_nodes": rb.caster.bvh.node_count(),
+        "bvh_build_ms": build_ms,
+        "triangle_tests_per_ray": stats.tests as f64 / rays.max(1) as f64,
+        "triangles": rb.caster.triangles.tris.len(),
+        "baseline_raster_p50_ms": raster_p50,
+        "ratio_to_raster": p50 / raster_p50,
+    });
+    let text = match a.format {
+        BenchFormat::Json => serde_json::to_string_pretty(&report).unwrap_or_default(),
+        BenchFormat::Text => format!(
+            "ray-cast bench: {} triangles, {}×{} pixels, distance {}, {} frames, {} threads, shadows {}\n\
+             frame p50 {p50:.2} ms, min {:.2} ms; {rays} rays per frame ({} hits), {mrays:.2} Mrays/s\n\
+             baseline (the rasterised bench frame) p50 {raster_p50:.2} ms; a ray-cast frame costs {:.2} raster frames",
+            rb.caster.triangles.tris.len(),
+            a.width,
+            a.height,
+            a.distance,
+            a.frames,
+            workers.threads(),
+            a.shadows,
+            frame_ms.first().copied().unwrap_or(f64::NAN),
+            stats.hits,
+            p50 / raster_p50,
         ),
     };
     write_output(None, &text)?;

@@ -66,6 +66,16 @@ pub enum TraceCommand {
     NormalTransform(super::foundations::NormalTransformArgs),
     /// The depth-first walk of a scene graph with the matrix stack.
     SceneGraph(super::foundations::SceneGraphArgs),
+    /// Point in polygon: drop the dominant axis, count crossings with the positive x axis.
+    PointInPolygon(super::raytrace::PointInPolygonArgs),
+    /// The slab test (Kay–Kajiya) of a ray against a box, per axis.
+    Slab(super::raytrace::SlabArgs),
+    /// A ray against a sphere, plane, triangle, polygon or quadric: every α, the nearest hit.
+    Intersect(super::raytrace::IntersectArgs),
+    /// A ray through the octree of a scene: the cells walked and the tests against brute force.
+    Octree(super::raytrace::OctreeArgs),
+    /// The intensity of a ray tree: I = I_local + k_s I_r + k_t I_t from the leaves up.
+    RayTree(super::raytrace::RayTreeArgs),
 }
 
 /// `trace scanline`.
@@ -576,8 +586,8 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
         }
         (None, None) => {
             return Err(Failure::refused(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph) or --load FILE; see 'cg-workbench trace --help'",
-                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph) oder --load DATEI; siehe 'cg-workbench trace --help'",
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
@@ -728,6 +738,11 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::Transform(a) => super::foundations::transform_command(a),
         TraceCommand::NormalTransform(a) => super::foundations::normal_transform_command(a),
         TraceCommand::SceneGraph(a) => super::foundations::scene_graph_command(a),
+        TraceCommand::PointInPolygon(a) => super::raytrace::point_in_polygon_command(a),
+        TraceCommand::Slab(a) => super::raytrace::slab_command(a),
+        TraceCommand::Intersect(a) => super::raytrace::intersect_command(a),
+        TraceCommand::Octree(a) => super::raytrace::octree_command(a),
+        TraceCommand::RayTree(a) => super::raytrace::ray_tree_command(a),
     }
 }
 

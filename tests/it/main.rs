@@ -11,6 +11,7 @@ mod cli_foundations;
 mod cli_lang;
 mod cli_phong;
 mod cli_props;
+mod cli_raytrace;
 mod cli_render;
 mod cli_robust;
 mod cli_scanline;

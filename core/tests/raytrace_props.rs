@@ -1,6 +1,8 @@
 //! Property tests of the ray-tracing chapter: the slab test against interval arithmetic,
 //! the BVH and the octree against brute force, and the ray cast against the rasteriser.
 
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
+
 use cg_core::Rational;
 use cg_core::raytrace::Ray;
 use cg_core::raytrace::accel::{Bvh, Counts, SceneTriangles, Tri, brute_force};

@@ -1,6 +1,8 @@
 //! The ray-tracing chapter against independent references: shapely's point in polygon
-//! (scripts/raytrace_reference.py) over random polygons in random planes, numpy's ray
+//! (`scripts/raytrace_reference.py`) over random polygons in random planes, numpy's ray
 //! intersections, the vertex-on-axis cases and a ray tree by hand.
+
+#![allow(clippy::unwrap_used, clippy::float_cmp)] // test helpers outside #[test] functions
 
 use cg_core::Rational;
 use cg_core::raytrace::intersect::{IntersectInput, Surface, intersect};
@@ -155,13 +157,23 @@ fn intersections_match_numpy() {
             .iter()
             .map(|a| a.as_f64().unwrap())
             .collect();
-        let got: Vec<f64> = r.alphas.iter().map(|a| a.to_f64()).collect();
+        let got: Vec<f64> = r
+            .alphas
+            .iter()
+            .map(cg_core::foundations::Scalar::to_f64)
+            .collect();
         assert_eq!(got.len(), want.len(), "{input:?}: {got:?} vs {want:?}");
         for (g, w) in got.iter().zip(&want) {
-            assert!((g - w).abs() < 1e-9, "{input:?}: {got:?} vs {want:?}");
+            cg_core::assert_close!(*g, *w, 1e-9, "{input:?}: {got:?} vs {want:?}");
         }
         let hit = want.iter().copied().find(|&a| a > 0.0);
-        assert_eq!(r.hit.as_ref().map(|h| h.to_f64()).is_some(), hit.is_some());
+        assert_eq!(
+            r.hit
+                .as_ref()
+                .map(cg_core::foundations::Scalar::to_f64)
+                .is_some(),
+            hit.is_some()
+        );
     }
 }
 

@@ -85,6 +85,8 @@ pub struct SlabArgs {
     /// The ray's direction r.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
     pub direction: Point3,
+    // The help text writes the course's symbols as they are printed, without backticks.
+    #[allow(clippy::doc_markdown)]
     /// Teaching mode: compute the misprinted α_max ← max{…} and show the false hit.
     #[arg(long)]
     pub pitfall: bool,

@@ -121,6 +121,7 @@ impl CameraArgs {
 }
 
 /// `cg-workbench render`.
+#[allow(clippy::struct_excessive_bools)] // command-line switches
 #[derive(Debug, Args)]
 #[command(group = clap::ArgGroup::new("source").required(true).args(["mesh", "scene"]))]
 pub struct RenderArgs {

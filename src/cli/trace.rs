@@ -74,6 +74,8 @@ pub enum TraceCommand {
     Intersect(super::raytrace::IntersectArgs),
     /// A ray through the octree of a scene: the cells walked and the tests against brute force.
     Octree(super::raytrace::OctreeArgs),
+    // The help text writes the course's symbols as they are printed, without backticks.
+    #[allow(clippy::doc_markdown)]
     /// The intensity of a ray tree: I = I_local + k_s I_r + k_t I_t from the leaves up.
     RayTree(super::raytrace::RayTreeArgs),
 }

@@ -1,6 +1,8 @@
 //! Contract of the ray-tracing commands: `trace point-in-polygon`, `slab`, `intersect`,
 //! `octree`, `ray-tree`, `render --method raytrace` and `bench --method raytrace`.
 
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
+
 use serde_json::Value;
 use std::process::Command;
 

@@ -45,6 +45,8 @@ impl Tri {
 
     /// Möller–Trumbore: `(α, u, v)` of the hit with `t_min < α < t_max`; with `cull` only a
     /// front face (counter-clockwise seen from the ray's origin) is hit.
+    // The innermost test of every traversal: inlined by measurement.
+    #[allow(clippy::inline_always)]
     #[inline(always)]
     pub fn hit(&self, ray: &Ray, t_min: f32, t_max: f32, cull: bool) -> Option<(f32, f32, f32)> {
         let p = ray.dir.cross(self.e2);
@@ -297,6 +299,7 @@ impl Bvh {
         self.walk(ray, t_min, t_max, false, true, counts).is_some()
     }
 
+    #[allow(clippy::inline_always)]
     #[inline(always)]
     fn walk(
         &self,
@@ -317,9 +320,7 @@ impl Bvh {
         let mut stack = [0u32; 64];
         let mut sp = 0usize;
         let root = &self.nodes[0];
-        if slab_f32(ray.origin, inv, root.lo, root.hi, t_min, t_best).is_none() {
-            return None;
-        }
+        slab_f32(ray.origin, inv, root.lo, root.hi, t_min, t_best)?;
         let mut node = 0usize;
         loop {
             let nd = &self.nodes[node];
@@ -405,7 +406,7 @@ fn best_split(
     let mut best: Option<(usize, usize, f32)> = None;
     for axis in 0..3 {
         let extent = chi[axis] - clo[axis];
-        if !(extent > 0.0) || !extent.is_finite() {
+        if !extent.is_finite() || extent <= 0.0 {
             continue;
         }
         let scale = BINS as f32 / extent;

@@ -283,6 +283,9 @@ fn plane_hit(
     Some(alpha)
 }
 
+/// The normal of the surface at a point of it.
+type NormalAt = Box<dyn Fn(&[Scalar]) -> Vec<Scalar>>;
+
 /// Intersects the ray with the surface, stepped.
 #[allow(clippy::too_many_lines)] // one case per surface, each as on paper
 pub fn intersect(input: &IntersectInput) -> Result<Intersection, RayError> {
@@ -296,7 +299,7 @@ pub fn intersect(input: &IntersectInput) -> Result<Intersection, RayError> {
     let mut barycentric = None;
     let mut polygon_result = None;
     let mut contained = false;
-    let normal_at: Box<dyn Fn(&[Scalar]) -> Vec<Scalar>>;
+    let normal_at: NormalAt;
     let alphas: Vec<Scalar> = match &input.surface {
         Surface::Sphere { center, radius } => {
             let c = three("C", center)?;

@@ -166,7 +166,7 @@ impl Octree {
         self.walk(0, ray, inv, t_min, t_max, cull, visits)
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments, clippy::single_match_else)]
     fn walk(
         &self,
         ci: usize,

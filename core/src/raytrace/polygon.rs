@@ -1,5 +1,5 @@
 //! Point in polygon as the course computes it (SYLLABUS 8): project along the dominant axis
-//! of the normal (drop the largest |n_k|), move S to the origin, and count the crossings of
+//! of the normal (drop the largest `|n_k|`), move S to the origin, and count the crossings of
 //! the edges with the positive x axis:
 //!
 //! - sure hit: `x_i > 0, x_i+1 > 0, y_i·y_i+1 < 0`;
@@ -196,7 +196,7 @@ pub fn newell(points: &[[Rational; 3]]) -> [Rational; 3] {
     n
 }
 
-/// The axis of the largest |n_k| (the first of equal ones).
+/// The axis of the largest `|n_k|` (the first of equal ones).
 pub fn dominant_axis(n: &[Rational; 3]) -> usize {
     let mut best = 0;
     for k in 1..3 {
@@ -254,7 +254,6 @@ fn classify(a: &[Rational; 2], b: &[Rational; 2]) -> (EdgeCase, bool, bool) {
 fn case_cell(key: &str) -> &'static str {
     match key {
         "pip.case.sure_hit" => "sure hit",
-        "pip.case.both_x_neg" => "x < 0",
         "pip.case.both_y_neg" => "y < 0",
         "pip.case.both_y_pos" => "y > 0",
         "pip.case.at_vertex" => "vertex",
@@ -263,6 +262,7 @@ fn case_cell(key: &str) -> &'static str {
         "pip.case.alpha_miss" => "α, x ≤ 0",
         "pip.case.vertex_differ" => "signs differ",
         "pip.case.vertex_same" => "signs equal",
+        // "pip.case.both_x_neg" and any other key.
         _ => "x < 0",
     }
 }

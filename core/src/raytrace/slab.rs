@@ -139,15 +139,15 @@ mod line {
     pub const COUNT: usize = 6;
 }
 
-fn bound(v: &Option<Rational>, neg: bool) -> Value {
+fn bound(v: Option<&Rational>, neg: bool) -> Value {
     match v {
         Some(r) => Value::exact(r.clone()),
         None => Value::from(if neg { "−∞" } else { "∞" }),
     }
 }
 
-fn bound_json(v: &Option<Rational>) -> serde_json::Value {
-    serde_json::json!(v.as_ref().map(Rational::to_f64))
+fn bound_json(v: Option<&Rational>) -> serde_json::Value {
+    serde_json::json!(v.map(Rational::to_f64))
 }
 
 /// The slab test, stepped per axis.
@@ -262,8 +262,8 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
             )
             .arg("near", Value::exact(near.clone()))
             .arg("far", Value::exact(far.clone()))
-            .arg("amin", bound(&amin, true))
-            .arg("amax", bound(&amax, false));
+            .arg("amin", bound(amin.as_ref(), true))
+            .arg("amax", bound(amax.as_ref(), false));
             case = AxisCase::Crossing {
                 alpha_lo: a1,
                 alpha_hi: a2,
@@ -295,8 +295,8 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
         };
         let s = trace.push(
             Step::new(line_no, msg)
-                .var("α_min", bound(&amin, true))
-                .var("α_max", bound(&amax, false))
+                .var("α_min", bound(amin.as_ref(), true))
+                .var("α_max", bound(amax.as_ref(), false))
                 .row(row),
         );
         trace.table.push(
@@ -309,8 +309,8 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
                 c_hi,
                 c_near,
                 c_far,
-                bound(&amin, true),
-                bound(&amax, false),
+                bound(amin.as_ref(), true),
+                bound(amax.as_ref(), false),
             ],
         );
         axes.push(SlabAxis {
@@ -341,19 +341,19 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
         "slab.msg.miss"
     };
     let msg = Message::new(key)
-        .arg("amin", bound(&amin, true))
-        .arg("amax", bound(&amax, false));
+        .arg("amin", bound(amin.as_ref(), true))
+        .arg("amax", bound(amax.as_ref(), false));
     trace.push(Step::new(line::DECIDE, msg.clone()).var("hit", hit));
     trace.summary.push(msg);
     if input.pitfall && hit != correct_hit {
-        let m = Message::new("slab.msg.false_hit").arg("amax", bound(&correct_max, false));
+        let m = Message::new("slab.msg.false_hit").arg("amax", bound(correct_max.as_ref(), false));
         trace.push(Step::new(line::DECIDE, m.clone()));
         trace.summary.push(m);
     }
     trace.result = serde_json::json!({
         "hit": hit,
-        "alpha_min": bound_json(&amin),
-        "alpha_max": bound_json(&amax),
+        "alpha_min": bound_json(amin.as_ref()),
+        "alpha_max": bound_json(amax.as_ref()),
         "correct_hit": correct_hit,
         "pitfall": input.pitfall,
     });
@@ -371,6 +371,8 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
 /// The slab test in floating point (the accelerators' box test): the entry and exit α of
 /// the ray against `[lo, hi]` within `[t0, t1]`, `None` when it misses. `inv` is `1/r`
 /// per component (±∞ for a zero component).
+// The box test of every BVH and octree node: inlined by measurement.
+#[allow(clippy::inline_always)]
 #[inline(always)]
 pub fn slab_f32(
     origin: glam::Vec3,

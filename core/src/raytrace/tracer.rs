@@ -568,6 +568,7 @@ impl Tracer {
     }
 
     /// Traces one ray; with `tree` the node is built.
+    #[allow(clippy::too_many_arguments)]
     fn trace_ray(
         &self,
         ray: &Ray,

@@ -13,6 +13,7 @@ pub mod pipeline;
 pub mod practice;
 pub mod scanline;
 pub mod shell;
+pub mod transform;
 pub mod vectors;
 pub mod wtv;
 
@@ -132,6 +133,8 @@ registry! {
     Optics => optics: optics::OpticsPanel, 2, "2", ("Refraction and lenses", "Brechung und Linsen"),
         "optics";
     Phong => phong: phong::PhongPanel, 3, "3", ("Phong lighting", "Phong-Beleuchtung"), "phong";
+    Transform => transform: transform::TransformPanel, 4, "4", ("Transformations", "Transformationen"),
+        "transformations";
     Pipeline => pipeline: pipeline::PipelinePanel, 4, "4.1", ("3D pipeline", "3D-Pipeline"),
         "pipeline" ["transformations", "viewing", "pipeline", "shading"];
     ClipLine => clip_line: clip_line::ClipLinePanel, 7, "7.1",

@@ -662,6 +662,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Pipeline => Topic::Vertex,
         PanelId::Vectors => Topic::Vector,
         PanelId::Optics => Topic::Snell,
+        PanelId::Transform => Topic::Transform,
     })
 }
 

@@ -168,3 +168,67 @@ fn foundations_snapshots() {
         results.add(h.try_snapshot(format!("optics_lens_{tag}")));
     }
 }
+
+#[test]
+fn transform_product_normals_and_the_scene_graph() {
+    use cg_workbench::panels::transform::{TransformMode, TransformOut};
+    let mut h = harness(app(Lang::En, PanelId::Transform));
+    let out = |h: &Harness<'static, WorkbenchApp>| {
+        h.state()
+            .panels
+            .transform
+            .shell
+            .memo
+            .ok()
+            .map(|r| match &r.out {
+                TransformOut::Compose(t) => t
+                    .point
+                    .iter()
+                    .map(cg_core::foundations::Scalar::to_f64)
+                    .collect(),
+                TransformOut::Normal(n) => n
+                    .normal
+                    .iter()
+                    .chain(&n.wrong)
+                    .map(cg_core::foundations::Scalar::to_f64)
+                    .collect(),
+                TransformOut::SceneGraph(w) => vec![w.draws.len() as f64],
+            })
+            .unwrap_or_default()
+    };
+    // T(2,0,0)·Rz(90)·S(2,2,2)·(1, 0, 0, 1): S gives (2, 0, 0), Rz(90) (0, 2, 0), T (2, 2, 0).
+    assert_eq!(out(&h), vec![2.0, 2.0, 0.0, 1.0]);
+    // A vector (w = 0) is not moved by T: (0, 2, 0, 0).
+    type_into(&mut h, "P w", "0");
+    assert_eq!(out(&h), vec![0.0, 2.0, 0.0, 0.0]);
+    click_radio(&mut h, "Normals");
+    assert_eq!(h.state().panels.transform.mode, TransformMode::Normal);
+    // S(2,1,1), n = (1, 1, 0): (A⁻¹)ᵀ n = (1/2, 1, 0); the wrong A·n = (2, 1, 0).
+    assert_eq!(out(&h), vec![0.5, 1.0, 0.0, 2.0, 1.0, 0.0]);
+    click_radio(&mut h, "Scene graph");
+    // The table: a top and four legs sharing one leg node, five primitives.
+    assert_eq!(out(&h), vec![5.0]);
+}
+
+#[test]
+fn transform_snapshots() {
+    let mut results = egui_kittest::SnapshotResults::new();
+    for (lang, tag, normals, graph) in [
+        (Lang::De, "de", "Normalen", "Szenengraph"),
+        (Lang::En, "en", "Normals", "Scene graph"),
+    ] {
+        let mut h = harness(app(lang, PanelId::Transform));
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("transform_compose_{tag}")));
+        click_radio(&mut h, normals);
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("transform_normals_{tag}")));
+        click_radio(&mut h, graph);
+        for _ in 0..9 {
+            h.key_press(egui::Key::ArrowRight);
+            h.run_steps(1);
+        }
+        h.run_steps(3);
+        results.add(h.try_snapshot(format!("transform_scene_graph_{tag}")));
+    }
+}

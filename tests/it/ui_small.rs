@@ -46,6 +46,7 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Scanline => "scanline",
         PanelId::Vectors => "vectors",
         PanelId::Optics => "optics",
+        PanelId::Transform => "transform",
     }
 }
 
@@ -100,6 +101,7 @@ keeps_canvas_tests! {
     scanline_keeps_its_canvas: Scanline,
     vectors_keeps_its_canvas: Vectors,
     optics_keeps_its_canvas: Optics,
+    transform_keeps_its_canvas: Transform,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

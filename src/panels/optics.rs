@@ -2,15 +2,15 @@
 //! lens with the image constructed by its three rays, each stepped as on paper.
 
 use super::preset_picker;
-use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::controls::{checkboxes, radios};
-use crate::widgets::number::{decimal_edit, display, rational_edit};
+use crate::widgets::number::{display, labelled_edit, rational_edit};
 use cg_core::foundations::optics::{
     self, Lens, LensError, LensInput, Snell, SnellError, SnellInput,
 };
 use cg_core::trainer::Topic;
-use cg_core::{Lang, Message, Rational, Trace};
+use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
 /// What the panel computes.
@@ -23,73 +23,12 @@ pub enum OpticsMode {
     Lens,
 }
 
-/// One computation of the panel.
-#[derive(Debug, Clone, PartialEq)]
-pub enum OpticsTask {
-    /// Snell's law.
-    Snell(SnellInput),
-    /// The lens equation.
-    Lens(LensInput),
-}
-
-/// What a computation gave.
-pub enum OpticsOut {
-    /// The refracted ray, or total internal reflection.
-    Snell(Snell),
-    /// The image.
-    Lens(Lens),
-}
-
-/// A run of the panel.
-pub struct OpticsRun {
-    /// The trace of the computation.
-    pub trace: Trace,
-    /// The typed result.
-    pub out: OpticsOut,
-}
-
-/// Why a computation is refused.
-#[derive(Debug, Clone)]
-pub enum OpticsError {
-    /// Snell's reason.
-    Snell(SnellError),
-    /// The lens' reason.
-    Lens(LensError),
-}
-
-impl OpticsError {
-    /// The reason as a message.
-    pub fn message(&self) -> Message {
-        match self {
-            OpticsError::Snell(e) => e.message(),
-            OpticsError::Lens(e) => e.message(),
-        }
-    }
-}
-
-fn run_task(task: &OpticsTask) -> Result<OpticsRun, OpticsError> {
-    Ok(match task {
-        OpticsTask::Snell(i) => {
-            let r = optics::snell(i).map_err(OpticsError::Snell)?;
-            OpticsRun {
-                trace: r.trace.clone(),
-                out: OpticsOut::Snell(r),
-            }
-        }
-        OpticsTask::Lens(i) => {
-            let r = optics::lens(i).map_err(OpticsError::Lens)?;
-            OpticsRun {
-                trace: r.trace.clone(),
-                out: OpticsOut::Lens(r),
-            }
-        }
-    })
-}
-
-algorithm! {
+algorithms! {
     /// Snell's law and the thin lens of the core.
-    OpticsAlgo: OpticsTask => OpticsRun, OpticsError;
-    run: run_task
+    OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError {
+        Snell(SnellInput) => Snell, SnellError: optics::snell;
+        Lens(LensInput) => Lens, LensError: optics::lens;
+    }
 }
 
 /// Refractive indices to pick from: (English, German, n).
@@ -169,7 +108,7 @@ impl OpticsPanel {
             OpticsMode::Snell => {
                 let s = &mut self.snell;
                 for (label, n, salt) in [("n₁", &mut s.n1, "n1"), ("n₂", &mut s.n2, "n2")] {
-                    decimal_edit(ui, egui::Id::unique(("optics", salt)), n, label, lang);
+                    labelled_edit(ui, egui::Id::unique(("optics", salt)), n, label, lang);
                     egui::ComboBox::new(
                         ("optics-medium", salt),
                         format!("{} {label}", lang.pick("medium", "Medium")),
@@ -194,7 +133,7 @@ impl OpticsPanel {
                     });
                     ui.add_space(10.0);
                 }
-                decimal_edit(
+                labelled_edit(
                     ui,
                     egui::Id::unique("optics-angle"),
                     &mut s.angle,
@@ -210,7 +149,7 @@ impl OpticsPanel {
                 let label = ("screen at", "Schirm bei");
                 checkboxes(ui, &mut [(&mut self.show_screen, label)], lang);
                 if self.show_screen {
-                    decimal_edit(
+                    labelled_edit(
                         ui,
                         egui::Id::unique("optics-s"),
                         &mut self.screen,
@@ -233,15 +172,9 @@ impl OpticsPanel {
         let rect = ui.available_rect_before_wrap();
         let (_response, ppp, size) = CanvasView::allocate(ui, rect);
         let dark = ui.visuals().dark_mode;
-        let run = self.shell.memo.ok_arc();
-        let last = run
-            .as_ref()
-            .map_or(0, |r| r.trace.steps.len().saturating_sub(1));
-        let done = step >= last;
+        let (run, done, run_id) = self.shell.drawn(step);
         let task = self.task();
         let screen = self.show_screen.then_some(self.screen);
-        // The run drawn is part of the key: a new input's run may arrive a frame later.
-        let run_id = run.as_ref().map(|r| std::sync::Arc::as_ptr(r) as usize);
         let key = hash_of(
             &(
                 format!("{task:?}"),
@@ -296,19 +229,7 @@ impl OpticsPanel {
 impl SteppedPanel for OpticsPanel {
     shell_regions!(OpticsPanel, OpticsAlgo, Optics, "optics");
 
-    fn input(&self, _lang: Lang) -> Result<OpticsTask, String> {
-        Ok(self.task())
-    }
-
-    fn topic(&self) -> Option<Topic> {
-        if let Some(t @ (Topic::Snell | Topic::Lens)) = self.shell.practice.task_topic() {
-            return Some(t);
-        }
-        Some(match self.mode {
-            OpticsMode::Snell => Topic::Snell,
-            OpticsMode::Lens => Topic::Lens,
-        })
-    }
+    mode_topics!(OpticsMode::Snell => Topic::Snell, OpticsMode::Lens => Topic::Lens);
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         match self.topic() {

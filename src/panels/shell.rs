@@ -171,6 +171,15 @@ impl<A: Algorithm> Shell<A> {
             .map(|r| A::trace(r).steps.len().saturating_sub(1))
     }
 
+    /// What a canvas draws at `step`: the run, whether `step` is its last step, and an id of
+    /// the run for the canvas key (a new input's run may arrive a frame after the input).
+    pub fn drawn(&self, step: usize) -> (Option<Arc<A::Run>>, bool, Option<usize>) {
+        let run = self.memo.ok_arc();
+        let last = self.last_step().unwrap_or(0);
+        let id = run.as_ref().map(|r| Arc::as_ptr(r) as usize);
+        (run, step >= last, id)
+    }
+
     /// After an edit on the canvas: the run for `input`, shown at its last step.
     pub fn show_outcome(&mut self, input: &A::Input) {
         self.memo.refresh(input);
@@ -352,6 +361,93 @@ macro_rules! algorithm {
 }
 pub(crate) use algorithm;
 
+/// Declares the algorithm of a panel that runs one of several core functions, by its mode: the
+/// task enum (one variant per function, holding its input), the typed results, the run (the
+/// trace and the result) and the errors (each reads through its own `message()`), and the
+/// [`Algorithm`] over them.
+///
+/// ```ignore
+/// algorithms! {
+///     /// doc
+///     OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError {
+///         Snell(SnellInput) => Snell, SnellError: optics::snell;
+///         Lens(LensInput) => Lens, LensError: optics::lens;
+///     }
+/// }
+/// ```
+macro_rules! algorithms {
+    (
+        $(#[$doc:meta])*
+        $algo:ident: $task:ident => $run:ident($out:ident), $err:ident {
+            $($variant:ident($input:ty) => $result:ty, $error:ty: $f:path;)+
+        }
+    ) => {
+        /// One computation of the panel: the core function of its mode, with its input.
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum $task {
+            $(
+                #[doc = concat!("`", stringify!($f), "`.")]
+                $variant($input),
+            )+
+        }
+
+        /// What a computation gave.
+        pub enum $out {
+            $(
+                #[doc = concat!("The result of `", stringify!($f), "`.")]
+                $variant($result),
+            )+
+        }
+
+        /// A run of the panel: the trace and the typed result.
+        pub struct $run {
+            /// The trace of the computation.
+            pub trace: cg_core::Trace,
+            /// The typed result.
+            pub out: $out,
+        }
+
+        /// Why a computation is refused.
+        #[derive(Debug, Clone)]
+        pub enum $err {
+            $(
+                #[doc = concat!("The reason of `", stringify!($f), "`.")]
+                $variant($error),
+            )+
+        }
+
+        impl $err {
+            /// The reason as a message.
+            pub fn message(&self) -> cg_core::Message {
+                match self {
+                    $($err::$variant(e) => e.message(),)+
+                }
+            }
+        }
+
+        fn run_task(task: &$task) -> Result<$run, $err> {
+            match task {
+                $(
+                    $task::$variant(input) => {
+                        let r = $f(input).map_err($err::$variant)?;
+                        Ok($run {
+                            trace: r.trace.clone(),
+                            out: $out::$variant(r),
+                        })
+                    }
+                )+
+            }
+        }
+
+        $crate::panels::shell::algorithm! {
+            $(#[$doc])*
+            $algo: $task => $run, $err;
+            run: run_task
+        }
+    };
+}
+pub(crate) use algorithms;
+
 /// Inside `impl SteppedPanel`: `shell_regions!(Panel, Algo, PanelIdVariant, "salt")` declares
 /// the algorithm, the panel's id and salt, the accessors of its [`Shell`] field `shell`, and the
 /// two regions handed to the panel's own `controls_ui(ui, lang)` and `canvas_ui(ui, step, lang)`
@@ -402,3 +498,28 @@ macro_rules! plain_input {
     };
 }
 pub(crate) use plain_input;
+
+/// Inside `impl SteppedPanel`, for a panel of several topics by its `mode` (a field) whose
+/// `task()` is the computation of the mode: `input` returns the task, and `topic` the topic of
+/// the task set (so that switching the mode keeps it) or else the mode's.
+macro_rules! mode_topics {
+    ($($mode:path => $topic:path),+ $(,)?) => {
+        fn input(
+            &self,
+            _lang: cg_core::Lang,
+        ) -> Result<<Self::Algo as $crate::panels::shell::Algorithm>::Input, String> {
+            Ok(self.task())
+        }
+
+        fn topic(&self) -> Option<cg_core::trainer::Topic> {
+            let set = self.shell.practice.task_topic();
+            if let Some(t) = set.filter(|t| [$($topic),+].contains(t)) {
+                return Some(t);
+            }
+            Some(match self.mode {
+                $($mode => $topic,)+
+            })
+        }
+    };
+}
+pub(crate) use mode_topics;

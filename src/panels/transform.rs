@@ -3,17 +3,17 @@
 //! and the depth-first walk of a scene graph with its matrix stack.
 
 use super::preset_picker;
-use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, shell_regions};
 use crate::canvas::grid::fill_grid;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::controls::{radios, vector_row};
+use cg_core::Lang;
 use cg_core::foundations::Scalar;
 use cg_core::foundations::scene_graph::{self, NodeKind, SceneGraphError, SceneWalk, StackOp};
 use cg_core::foundations::transform::{
     self, NormalInput, NormalTransform, Transform, TransformError, TransformInput,
 };
 use cg_core::trainer::Topic;
-use cg_core::{Lang, Message, Trace};
 use serde::{Deserialize, Serialize};
 
 /// What the panel shows.
@@ -28,85 +28,13 @@ pub enum TransformMode {
     SceneGraph,
 }
 
-/// One computation of the panel.
-#[derive(Debug, Clone, PartialEq)]
-pub enum TransformTask {
-    /// `P′ = M·P`.
-    Compose(TransformInput),
-    /// `n′ = (M⁻¹)ᵀ n`.
-    Normal(NormalInput),
-    /// The walk of a built-in scene.
-    SceneGraph(String),
-}
-
-/// What a computation gave.
-pub enum TransformOut {
-    /// The product and the point after each factor.
-    Compose(Transform),
-    /// The normal matrix and both normals.
-    Normal(NormalTransform),
-    /// The walk with the stack after each operation.
-    SceneGraph(SceneWalk),
-}
-
-/// A run of the panel.
-pub struct TransformRun {
-    /// The trace of the computation.
-    pub trace: Trace,
-    /// The typed result.
-    pub out: TransformOut,
-}
-
-/// Why a computation is refused.
-#[derive(Debug, Clone)]
-pub enum TransformPanelError {
-    /// The product's reason.
-    Transform(TransformError),
-    /// The scene's reason.
-    Scene(SceneGraphError),
-}
-
-impl TransformPanelError {
-    /// The reason as a message.
-    pub fn message(&self) -> Message {
-        match self {
-            TransformPanelError::Transform(e) => e.message(),
-            TransformPanelError::Scene(e) => e.message(),
-        }
-    }
-}
-
-fn run_task(task: &TransformTask) -> Result<TransformRun, TransformPanelError> {
-    use TransformPanelError as E;
-    Ok(match task {
-        TransformTask::Compose(i) => {
-            let r = transform::transform(i).map_err(E::Transform)?;
-            TransformRun {
-                trace: r.trace.clone(),
-                out: TransformOut::Compose(r),
-            }
-        }
-        TransformTask::Normal(i) => {
-            let r = transform::normal_transform(i).map_err(E::Transform)?;
-            TransformRun {
-                trace: r.trace.clone(),
-                out: TransformOut::Normal(r),
-            }
-        }
-        TransformTask::SceneGraph(name) => {
-            let r = scene_graph::scene_graph(name).map_err(E::Scene)?;
-            TransformRun {
-                trace: r.trace.clone(),
-                out: TransformOut::SceneGraph(r),
-            }
-        }
-    })
-}
-
-algorithm! {
+algorithms! {
     /// Composed transformations, the normal matrix and the scene-graph walk of the core.
-    TransformAlgo: TransformTask => TransformRun, TransformPanelError;
-    run: run_task
+    TransformAlgo: TransformTask => TransformRun(TransformOut), TransformPanelError {
+        Compose(TransformInput) => Transform, TransformError: transform::transform;
+        Normal(NormalInput) => NormalTransform, TransformError: transform::normal_transform;
+        SceneGraph(String) => SceneWalk, SceneGraphError: scene_graph::scene_graph;
+    }
 }
 
 /// The transformations panel.
@@ -239,9 +167,7 @@ impl TransformPanel {
         let rect = ui.available_rect_before_wrap();
         let (_response, ppp, size) = CanvasView::allocate(ui, rect);
         let dark = ui.visuals().dark_mode;
-        let run = self.shell.memo.ok_arc();
-        // The run drawn is part of the key: a new input's run may arrive a frame later.
-        let run_id = run.as_ref().map(|r| std::sync::Arc::as_ptr(r) as usize);
+        let (run, _, run_id) = self.shell.drawn(step);
         let key = hash_of(&(step, dark, lang, run_id), ppp.to_bits().into());
         let xy = |v: &[cg_core::Rational]| {
             let c = |i: usize| v.get(i).map_or(0.0, cg_core::Rational::to_f64);

@@ -3,7 +3,7 @@
 //! student turns by dragging.
 
 use super::preset_picker;
-use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, shell_regions};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use crate::canvas::space::{Orbit, Space};
 use crate::canvas::{Painter, Palette, hash_of};
 use crate::widgets::controls::{radios, vector_row};
@@ -15,7 +15,7 @@ use cg_core::foundations::vector::{
     self, VectorError, VectorInput, VectorOp, VectorResult, VectorValue,
 };
 use cg_core::trainer::Topic;
-use cg_core::{Lang, Message, Rational, Trace};
+use cg_core::{Lang, Rational};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -31,87 +31,13 @@ pub enum VectorsMode {
     Basis,
 }
 
-/// One computation of the panel.
-#[derive(Debug, Clone, PartialEq)]
-pub enum VectorsTask {
-    /// A vector operation.
-    Vector(VectorInput),
-    /// A plane conversion.
-    Plane(PlaneInput),
-    /// A change of basis.
-    Basis(BasisInput),
-}
-
-/// What a computation gave.
-pub enum VectorsOut {
-    /// The calculator's result.
-    Vector(VectorResult),
-    /// The plane in every form.
-    Plane(Plane),
-    /// The matrices of the change of basis.
-    Basis(Basis),
-}
-
-/// A run of the panel: the trace and the typed result.
-pub struct VectorsRun {
-    /// The trace of the computation.
-    pub trace: Trace,
-    /// The typed result.
-    pub out: VectorsOut,
-}
-
-/// Why a computation is refused.
-#[derive(Debug, Clone)]
-pub enum VectorsError {
-    /// The calculator's reason.
-    Vector(VectorError),
-    /// The plane's reason.
-    Plane(PlaneError),
-    /// The basis' reason.
-    Basis(BasisError),
-}
-
-impl VectorsError {
-    /// The reason as a message.
-    pub fn message(&self) -> Message {
-        match self {
-            VectorsError::Vector(e) => e.message(),
-            VectorsError::Plane(e) => e.message(),
-            VectorsError::Basis(e) => e.message(),
-        }
-    }
-}
-
-fn run_task(task: &VectorsTask) -> Result<VectorsRun, VectorsError> {
-    Ok(match task {
-        VectorsTask::Vector(i) => {
-            let r = vector::vector(i).map_err(VectorsError::Vector)?;
-            VectorsRun {
-                trace: r.trace.clone(),
-                out: VectorsOut::Vector(r),
-            }
-        }
-        VectorsTask::Plane(i) => {
-            let r = plane::plane(i).map_err(VectorsError::Plane)?;
-            VectorsRun {
-                trace: r.trace.clone(),
-                out: VectorsOut::Plane(r),
-            }
-        }
-        VectorsTask::Basis(i) => {
-            let r = basis::basis(i).map_err(VectorsError::Basis)?;
-            VectorsRun {
-                trace: r.trace.clone(),
-                out: VectorsOut::Basis(r),
-            }
-        }
-    })
-}
-
-algorithm! {
+algorithms! {
     /// The vector calculator, the plane forms and the change of basis of the core.
-    VectorsAlgo: VectorsTask => VectorsRun, VectorsError;
-    run: run_task
+    VectorsAlgo: VectorsTask => VectorsRun(VectorsOut), VectorsError {
+        Vector(VectorInput) => VectorResult, VectorError: vector::vector;
+        Plane(PlaneInput) => Plane, PlaneError: plane::plane;
+        Basis(BasisInput) => Basis, BasisError: basis::basis;
+    }
 }
 
 /// The vectors-and-planes panel.
@@ -379,15 +305,9 @@ impl VectorsPanel {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
         }
         let dark = ui.visuals().dark_mode;
-        let run = self.shell.memo.ok_arc();
-        let last = run
-            .as_ref()
-            .map_or(0, |r| r.trace.steps.len().saturating_sub(1));
-        let done = step >= last;
+        let (run, done, run_id) = self.shell.drawn(step);
         let task = self.task();
         let orbit = self.orbit;
-        // The run drawn is part of the key: a new input's run may arrive a frame later.
-        let run_id = run.as_ref().map(|r| std::sync::Arc::as_ptr(r) as usize);
         let key = hash_of(
             &(format!("{task:?}"), orbit, done, dark, lang, run_id),
             ppp.to_bits().into(),
@@ -457,21 +377,7 @@ impl VectorsPanel {
 impl SteppedPanel for VectorsPanel {
     shell_regions!(VectorsPanel, VectorsAlgo, Vectors, "vectors");
 
-    fn input(&self, _lang: Lang) -> Result<VectorsTask, String> {
-        Ok(self.task())
-    }
-
-    fn topic(&self) -> Option<Topic> {
-        let task = self.shell.practice.task_topic();
-        if let Some(t @ (Topic::Vector | Topic::Plane | Topic::Basis)) = task {
-            return Some(t);
-        }
-        Some(match self.mode {
-            VectorsMode::Vector => Topic::Vector,
-            VectorsMode::Plane => Topic::Plane,
-            VectorsMode::Basis => Topic::Basis,
-        })
-    }
+    mode_topics!(VectorsMode::Vector => Topic::Vector, VectorsMode::Plane => Topic::Plane, VectorsMode::Basis => Topic::Basis);
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         use super::practice::load_exact;

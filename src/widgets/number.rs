@@ -210,12 +210,12 @@ pub fn number_field<T: FieldNumber>(
     changed
 }
 
-/// An exact number field with its label before it: accepts `-1.25`, `0,5`, `2/3`. Returns true
-/// when the value changed.
-pub fn rational_edit(
+/// A number field with its label before it: exact numbers accept `-1.25`, `0,5`, `2/3`,
+/// decimals `1.333`, `1,333`, `4/3`. Returns true when the value changed.
+pub fn labelled_edit<T: FieldNumber>(
     ui: &mut egui::Ui,
     id: egui::Id,
-    value: &mut Rational,
+    value: &mut T,
     label: &str,
     lang: Lang,
 ) -> bool {
@@ -226,20 +226,15 @@ pub fn rational_edit(
     )
 }
 
-/// A decimal field with its label before it: accepts `1.333`, `1,333`, `4/3`. Returns true
-/// when the value changed.
-pub fn decimal_edit(
+/// [`labelled_edit`] of an exact number.
+pub fn rational_edit(
     ui: &mut egui::Ui,
     id: egui::Id,
-    value: &mut f64,
+    value: &mut Rational,
     label: &str,
     lang: Lang,
 ) -> bool {
-    number_field(
-        ui,
-        value,
-        &Field::new(id, FieldName::Shown(label), 52.0, lang),
-    )
+    labelled_edit(ui, id, value, label, lang)
 }
 
 /// How a rational is shown in an editor: the decimal if it terminates, else the fraction.

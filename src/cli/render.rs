@@ -406,34 +406,9 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
         ));
     }
     if a.method == MethodArg::Raytrace {
-        if a.depth > cg_core::raytrace::tracer::MAX_DEPTH {
-            return Err(Failure::refused(
-                format!(
-                    "--depth must be 0–{}, got {}",
-                    cg_core::raytrace::tracer::MAX_DEPTH,
-                    a.depth
-                ),
-                format!(
-                    "--depth muss 0–{} sein, nicht {}",
-                    cg_core::raytrace::tracer::MAX_DEPTH,
-                    a.depth
-                ),
-            ));
-        }
-        if !(1..=cg_core::raytrace::tracer::MAX_SAMPLES).contains(&a.samples) {
-            return Err(Failure::refused(
-                format!(
-                    "--samples must be 1–{}, got {}",
-                    cg_core::raytrace::tracer::MAX_SAMPLES,
-                    a.samples
-                ),
-                format!(
-                    "--samples muss 1–{} sein, nicht {}",
-                    cg_core::raytrace::tracer::MAX_SAMPLES,
-                    a.samples
-                ),
-            ));
-        }
+        use cg_core::raytrace::tracer::{MAX_DEPTH, MAX_SAMPLES};
+        in_range("--depth", a.depth, 0, MAX_DEPTH)?;
+        in_range("--samples", a.samples, 1, MAX_SAMPLES)?;
     }
     let mut camera = a.camera.camera()?;
     let mut fb = framebuffer(a.width, a.height)?;
@@ -822,4 +797,20 @@ fn run_ray_bench(
     };
     write_output(None, &text)?;
     Ok(())
+}
+
+/// `value` of `flag` within `lo`–`hi`, or the one-line refusal in both languages.
+fn in_range<T: PartialOrd + Copy + std::fmt::Display>(
+    flag: &str,
+    value: T,
+    lo: T,
+    hi: T,
+) -> Result<(), Failure> {
+    if (lo..=hi).contains(&value) {
+        return Ok(());
+    }
+    Err(Failure::refused(
+        format!("{flag} must be {lo}–{hi}, got {value}"),
+        format!("{flag} muss {lo}–{hi} sein, nicht {value}"),
+    ))
 }

@@ -117,28 +117,11 @@ impl VectorsPanel {
     }
 
     fn presets_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let (v, p, b) = (&mut self.vector, &mut self.plane, &mut self.basis);
         match self.mode {
-            VectorsMode::Vector => preset_picker(
-                ui,
-                "vectors-vector",
-                &vector::presets(),
-                &mut self.vector,
-                lang,
-            ),
-            VectorsMode::Plane => preset_picker(
-                ui,
-                "vectors-plane",
-                &plane::presets(),
-                &mut self.plane,
-                lang,
-            ),
-            VectorsMode::Basis => preset_picker(
-                ui,
-                "vectors-basis",
-                &basis::presets(),
-                &mut self.basis,
-                lang,
-            ),
+            VectorsMode::Vector => preset_picker(ui, "vectors-v", &vector::presets(), v, lang),
+            VectorsMode::Plane => preset_picker(ui, "vectors-p", &plane::presets(), p, lang),
+            VectorsMode::Basis => preset_picker(ui, "vectors-b", &basis::presets(), b, lang),
         };
     }
 

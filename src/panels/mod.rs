@@ -661,7 +661,9 @@ mod tests {
         let sections: Vec<&str> = PanelId::ALL.iter().map(|p| p.section()).collect();
         assert_eq!(
             sections,
-            ["1.2", "3", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4"]
+            [
+                "1.1", "1.2", "2", "3", "4", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4"
+            ]
         );
         assert_eq!(PanelId::Pipeline.lessons().len(), 4);
         assert!(PanelId::Bresenham.lessons().is_empty());

@@ -41,6 +41,7 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     render::MESSAGES,
     trainer::MESSAGES,
     trainer::FOUNDATIONS_MESSAGES,
+    trainer::RAYTRACE_MESSAGES,
     foundations::MESSAGES,
     foundations::vector::MESSAGES,
     foundations::plane::MESSAGES,

@@ -306,6 +306,112 @@ fn tasks_vary_over_forty_seeds() {
             v[3] > 0 && v[7] < 0
         }
     }));
+
+    // Point in polygon: 4 to 6 vertices, S inside and outside, never on the boundary, and
+    // on the exam level some task with a vertex on the positive x axis; on the tricky level
+    // every task has one.
+    // A vertex on the x axis adds a row after the n edges'.
+    let vertex_row = |trace: &Trace| {
+        trace.table.rows.len() > trace.input["polygon"].as_array().map_or(0, Vec::len)
+    };
+    let (mut inside, mut outside, mut on_axis) = (0, 0, 0);
+    for seed in 0..40 {
+        let t = trainer::task(Topic::PointInPolygon, seed, Difficulty::Exam);
+        let n = flag(&t.argv, "--polygon").split_whitespace().count();
+        assert!((4..=6).contains(&n), "{:?}", t.argv);
+        let trace = traced(&t);
+        assert_eq!(trace.result["on_boundary"], false, "{:?}", t.argv);
+        if trace.result["inside"] == true {
+            inside += 1;
+        } else {
+            outside += 1;
+        }
+        if vertex_row(&trace) {
+            on_axis += 1;
+        }
+    }
+    assert!(inside >= 10 && outside >= 10, "{inside} {outside}");
+    assert!(on_axis >= 5, "{on_axis} tasks with a vertex on the axis");
+    for seed in 0..40 {
+        let trace = traced(&trainer::task(
+            Topic::PointInPolygon,
+            seed,
+            Difficulty::Tricky,
+        ));
+        assert!(vertex_row(&trace), "{:?}", trace.input);
+    }
+
+    // Slab: hits and misses; no zero direction component at warm-up, some on the exam level,
+    // one in every tricky task.
+    let zero_components = |t: &trainer::Task| {
+        ints(flag(&t.argv, "--direction"))
+            .iter()
+            .filter(|c| **c == 0)
+            .count()
+    };
+    let mut hits = [0, 0];
+    for level in Difficulty::ALL {
+        let mut zeros = 0;
+        for seed in 0..40 {
+            let t = trainer::task(Topic::Slab, seed, level);
+            let z = zero_components(&t);
+            match level {
+                Difficulty::WarmUp => assert_eq!(z, 0, "{:?}", t.argv),
+                Difficulty::Tricky => assert!(z >= 1, "{:?}", t.argv),
+                Difficulty::Exam => {}
+            }
+            zeros += usize::from(z > 0);
+            hits[usize::from(traced(&t).result["hit"] == true)] += 1;
+        }
+        if level == Difficulty::Exam {
+            assert!((5..35).contains(&zeros), "{zeros} exam tasks with r_k = 0");
+        }
+    }
+    assert!(hits[0] >= 20 && hits[1] >= 20, "{hits:?}");
+
+    // Ray–sphere: every root is an integer where the ray meets the sphere; misses on the
+    // exam level.
+    let mut misses = 0;
+    for level in Difficulty::ALL {
+        for seed in 0..40 {
+            let t = trainer::task(Topic::Intersect, seed, level);
+            let trace = traced(&t);
+            let alphas = trace.result["alphas_exact"].as_array().unwrap();
+            if alphas.is_empty() {
+                misses += 1;
+                assert_ne!(level, Difficulty::WarmUp, "{:?}", t.argv);
+            }
+            for a in alphas {
+                let a = a.as_str().unwrap_or("not exact");
+                assert!(a.parse::<i64>().is_ok(), "α = {a}: {:?}", t.argv);
+            }
+        }
+    }
+    assert!(misses >= 5, "{misses} misses");
+
+    // Ray tree: two levels at least; on the tricky level a ray that brings the background.
+    let mut background = 0;
+    for seed in 0..40 {
+        let t = trainer::task(Topic::RayTree, seed, Difficulty::Exam);
+        assert!(
+            t.argv.iter().filter(|a| *a == "--node").count() >= 2,
+            "{:?}",
+            t.argv
+        );
+        let tricky = trainer::task(Topic::RayTree, seed, Difficulty::Tricky);
+        let trace = traced(&tricky);
+        if trace
+            .steps
+            .iter()
+            .any(|s| s.message.key == "rsum.msg.node_bg")
+        {
+            background += 1;
+        }
+    }
+    assert!(
+        background >= 10,
+        "{background} tricky trees with the background"
+    );
 }
 
 #[test]

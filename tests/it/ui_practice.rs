@@ -164,7 +164,8 @@ fn every_practice_panel_takes_its_tasks() {
                     Topic::Phong => panels.phong.load_task(&trace.input),
                     // The colour and pipeline panels take their tasks in their own `ui`
                     // (tested below); the foundations topics have no panel yet (#16: core and
-                    // command line).
+                    // command line); nor have the ray-tracing topics (#14: core and command
+                    // line), which are practised on sheets (`exam`, `check`) only.
                     Topic::Color
                     | Topic::Vertex
                     | Topic::Vector
@@ -172,7 +173,11 @@ fn every_practice_panel_takes_its_tasks() {
                     | Topic::Basis
                     | Topic::Snell
                     | Topic::Lens
-                    | Topic::Transform => true,
+                    | Topic::Transform
+                    | Topic::PointInPolygon
+                    | Topic::Slab
+                    | Topic::Intersect
+                    | Topic::RayTree => true,
                 };
                 assert!(taken, "{:?}", t.argv);
             }

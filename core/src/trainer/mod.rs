@@ -11,6 +11,7 @@
 pub mod check;
 mod generate;
 mod generate_foundations;
+mod generate_raytrace;
 mod messages;
 pub mod rng;
 pub mod sheet;
@@ -18,6 +19,7 @@ pub mod sheet;
 pub use check::{CellVerdict, FirstWrong, TaskReport, check_table, check_task};
 pub use generate::Generated;
 pub(crate) use generate_foundations::MESSAGES as FOUNDATIONS_MESSAGES;
+pub(crate) use generate_raytrace::MESSAGES as RAYTRACE_MESSAGES;
 pub(crate) use messages::MESSAGES;
 pub use rng::Rng;
 
@@ -62,11 +64,19 @@ pub enum Topic {
     Lens,
     /// A composed transformation applied to a point.
     Transform,
+    /// Point in polygon by the crossings with the positive x axis.
+    PointInPolygon,
+    /// The slab test of a ray against a box.
+    Slab,
+    /// A ray against a surface (the trainer sets spheres).
+    Intersect,
+    /// The intensity of a ray tree.
+    RayTree,
 }
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 15] = [
+    pub const ALL: [Topic; 19] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -82,6 +92,10 @@ impl Topic {
         Topic::Snell,
         Topic::Lens,
         Topic::Transform,
+        Topic::PointInPolygon,
+        Topic::Slab,
+        Topic::Intersect,
+        Topic::RayTree,
     ];
 
     /// The `trace` algorithm's name.
@@ -102,6 +116,10 @@ impl Topic {
             Topic::Snell => "snell",
             Topic::Lens => "lens",
             Topic::Transform => "transform",
+            Topic::PointInPolygon => "point-in-polygon",
+            Topic::Slab => "slab",
+            Topic::Intersect => "intersect",
+            Topic::RayTree => "ray-tree",
         }
     }
 
@@ -132,8 +150,11 @@ impl Topic {
             | Topic::Basis
             | Topic::Snell
             | Topic::Lens
-            | Topic::Transform => 2,
-            Topic::Color | Topic::Phong | Topic::Vertex | Topic::Plane => 3,
+            | Topic::Transform
+            | Topic::PointInPolygon
+            | Topic::Slab
+            | Topic::Intersect => 2,
+            Topic::Color | Topic::Phong | Topic::Vertex | Topic::Plane | Topic::RayTree => 3,
         }
     }
 }
@@ -257,9 +278,13 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
             | Topic::Basis
             | Topic::Snell
             | Topic::Lens
-            | Topic::Transform,
+            | Topic::Transform
+            | Topic::Intersect,
             0,
         ) => &["quantity", "formula"],
+        (Topic::PointInPolygon, 0) => &["edge"],
+        (Topic::Slab, 0) => &["axis", "v", "r"],
+        (Topic::RayTree, 0) => &["node", "local", "ks", "kt"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -273,9 +298,13 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
             | Topic::Basis
             | Topic::Snell
             | Topic::Lens
-            | Topic::Transform,
+            | Topic::Transform
+            | Topic::Intersect
+            | Topic::RayTree,
             0,
         ) => &["substituted"],
+        // The case is a short text of the course's conditions: checked where written.
+        (Topic::PointInPolygon, 0) => &["case"],
         _ => &[],
     };
     table

@@ -348,6 +348,18 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("input.scene", "scene", "Szene"),
     e("input.nodes", "nodes", "Knoten"),
     e("input.root", "root", "Wurzel"),
+    e("input.polygon", "polygon", "Polygon"),
+    e("input.min", "min", "kleinste Ecke"),
+    e("input.max", "max", "größte Ecke"),
+    e("input.origin", "origin", "Ursprung V"),
+    e("input.direction", "direction", "Richtung r"),
+    e("input.pitfall", "pitfall", "Druckfehler α_max ← max"),
+    e("input.surface", "surface", "Fläche"),
+    e("input.mesh", "mesh", "Netz"),
+    e("input.background", "background", "Hintergrund"),
+    e("input.pixel", "pixel", "Pixel"),
+    e("input.depth", "depth", "Rekursionstiefe"),
+    e("input.shadows", "shadows", "Schatten"),
 ];
 
 /// The label of the input field `key` in `lang` (the key itself where none is catalogued).

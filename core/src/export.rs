@@ -77,11 +77,16 @@ fn headers(table: &Table, lang: Lang) -> Vec<String> {
     table.columns.iter().map(|c| text(&c.label, lang)).collect()
 }
 
-fn cells(table: &Table, decimals: usize) -> Vec<Vec<String>> {
+fn cells(table: &Table, lang: Lang, decimals: usize) -> Vec<Vec<String>> {
     table
         .rows
         .iter()
-        .map(|r| r.cells.iter().map(|v| v.format(decimals)).collect())
+        .map(|r| {
+            r.cells
+                .iter()
+                .map(|v| v.format_in(decimals, lang))
+                .collect()
+        })
         .collect()
 }
 
@@ -111,7 +116,7 @@ fn width(s: &str) -> usize {
 
 fn aligned(table: &Table, lang: Lang, decimals: usize) -> String {
     let head = headers(table, lang);
-    let body = cells(table, decimals);
+    let body = cells(table, lang, decimals);
     let mut widths: Vec<usize> = head.iter().map(|h| width(h)).collect();
     for row in &body {
         for (w, c) in widths.iter_mut().zip(row) {
@@ -164,7 +169,7 @@ fn md_table(table: &Table, lang: Lang, decimals: usize) -> String {
     let head: Vec<String> = headers(table, lang).iter().map(|h| md_escape(h)).collect();
     let _ = writeln!(out, "| {} |", head.join(" | "));
     let _ = writeln!(out, "|{}|", vec!["---:"; head.len()].join("|"));
-    for row in cells(table, decimals) {
+    for row in cells(table, lang, decimals) {
         let row: Vec<String> = row.iter().map(|c| md_escape(c)).collect();
         let _ = writeln!(out, "| {} |", row.join(" | "));
     }
@@ -209,13 +214,18 @@ fn csv_field(s: &str) -> String {
 /// A cell as the CSV export writes it: numbers machine-readable, fractions as decimals of six
 /// places, nothing as an empty field.
 pub fn csv_value(v: &Value, decimals: usize) -> String {
+    csv_value_in(v, decimals, Lang::En)
+}
+
+/// [`csv_value`] with the words of a cell (see [`crate::value::cell_word`]) in `lang`.
+pub fn csv_value_in(v: &Value, decimals: usize, lang: Lang) -> String {
     // Numbers stay machine-readable; fractions are written as decimals.
     match v {
         Value::None => String::new(),
         Value::Frac(_) | Value::LongFrac(_) => v.as_f64().map_or_else(String::new, |x| {
             crate::trace::format_decimal(x, decimals.max(6))
         }),
-        other => other.format(decimals.max(6)),
+        other => other.format_in(decimals.max(6), lang),
     }
 }
 
@@ -231,7 +241,7 @@ fn render_csv(trace: &Trace, lang: Lang, decimals: usize) -> String {
             let r: Vec<String> = row
                 .cells
                 .iter()
-                .map(|v| csv_field(&csv_value(v, decimals)))
+                .map(|v| csv_field(&csv_value_in(v, decimals, lang)))
                 .collect();
             let _ = writeln!(out, "{}", r.join(","));
         }
@@ -467,7 +477,7 @@ pub fn tex_escape(s: &str) -> String {
     out.s
 }
 
-fn tex_value(v: &Value, decimals: usize) -> String {
+fn tex_value(v: &Value, decimals: usize, lang: Lang) -> String {
     match v {
         Value::Frac(f) if f.den != 1 && !f.is_long() => {
             let sign = if f.num < 0 { "-" } else { "" };
@@ -475,7 +485,7 @@ fn tex_value(v: &Value, decimals: usize) -> String {
         }
         Value::Int(i) if *i < 0 => format!("${i}$"),
         Value::Num(x) if *x < 0.0 => format!("${}$", v.format(decimals).replace('−', "-")),
-        other => tex_escape(&other.format(decimals)),
+        other => tex_escape(&other.format_in(decimals, lang)),
     }
 }
 
@@ -498,7 +508,11 @@ fn render_latex(trace: &Trace, lang: Lang, decimals: usize) -> String {
         let _ = writeln!(out, "{} \\\\", head.join(" & "));
         let _ = writeln!(out, "\\midrule");
         for row in &table.rows {
-            let r: Vec<String> = row.cells.iter().map(|v| tex_value(v, decimals)).collect();
+            let r: Vec<String> = row
+                .cells
+                .iter()
+                .map(|v| tex_value(v, decimals, lang))
+                .collect();
             let _ = writeln!(out, "{} \\\\", r.join(" & "));
         }
         let _ = writeln!(out, "\\bottomrule\n\\end{{tabular}}\n");

@@ -210,12 +210,28 @@ impl Value {
                 Some(r) => format!("≈{}", format_decimal(r.to_f64(), decimals)),
                 None => format!("{}/{}", f.num, f.den),
             },
-            Value::Text(s) => s.clone(),
+            Value::Text(s) => {
+                cell_word(s, crate::i18n::Lang::En).map_or_else(|| s.clone(), str::to_string)
+            }
             Value::List(items) => {
                 let inner: Vec<String> = items.iter().map(|v| v.format(decimals)).collect();
                 format!("({})", inner.join(", "))
             }
             Value::Formula(f) => f.render(decimals),
+        }
+    }
+
+    /// [`Value::format`] in `lang`: a word written as a catalogue key (see [`cell_word`]) in
+    /// that language, everything else as `format` writes it.
+    pub fn format_in(&self, decimals: usize, lang: crate::i18n::Lang) -> String {
+        match self {
+            Value::Text(s) => cell_word(s, lang).map_or_else(|| s.clone(), str::to_string),
+            Value::List(items) => {
+                let inner: Vec<String> =
+                    items.iter().map(|v| v.format_in(decimals, lang)).collect();
+                format!("({})", inner.join(", "))
+            }
+            other => other.format(decimals),
         }
     }
 
@@ -229,6 +245,17 @@ impl Value {
             _ => None,
         }
     }
+}
+
+/// A word of a table cell: a text that is a catalogue key (`pip.cell.sure_hit`: a dot, no
+/// space) stands for the catalogue's text in `lang`, so that a table shows its words in the
+/// reader's language while the trace (and its JSON) keeps one form for both. `None` for any
+/// other text.
+pub fn cell_word(text: &str, lang: crate::i18n::Lang) -> Option<&'static str> {
+    if !text.contains('.') || text.contains(char::is_whitespace) {
+        return None;
+    }
+    crate::i18n::entry(text).map(|e| lang.pick(e.en, e.de))
 }
 
 /// The most decimal places [`format_decimal`] writes, whatever it is asked for.

@@ -191,7 +191,7 @@ pub fn table_ui(
                                     hl,
                                 );
                             }
-                            let t = egui::RichText::new(cell.format(decimals)).monospace();
+                            let t = egui::RichText::new(cell.format_in(decimals, lang)).monospace();
                             // Not selectable: a click belongs to the row (jump to its step).
                             ui.add(
                                 egui::Label::new(if is_current { t.strong() } else { t })

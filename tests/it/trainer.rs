@@ -740,3 +740,47 @@ fn tasks_under_the_course_rules_replay_and_score_one() {
         assert!(changed > 0, "{topic:?}: {args:?} never changes a task");
     }
 }
+
+/// The words of a ray-tracing table are catalogue keys: a German sheet shows them in German,
+/// and the check takes them in either language.
+#[test]
+fn table_words_follow_the_sheet_language_and_check_in_both() {
+    let t = trainer::Task {
+        id: "point-in-polygon-1".into(),
+        topic: Topic::PointInPolygon,
+        seed: 0,
+        difficulty: Difficulty::Exam,
+        argv: [
+            "trace",
+            "point-in-polygon",
+            "--polygon",
+            "0,-2,1 2,0,1 3,0,1 4,2,1 0,2,1",
+            "--point",
+            "1,0,1",
+        ]
+        .map(String::from)
+        .to_vec(),
+        question: cg_core::Message::new("trainer.q.point_in_polygon"),
+    };
+    let trace = traced(&t);
+    let case = trace
+        .table
+        .columns
+        .iter()
+        .position(|c| c.key == "case")
+        .unwrap();
+    let de = trainer::sheet_task(&t, &trace, Lang::De, true);
+    let en = trainer::sheet_task(&t, &trace, Lang::En, true);
+    assert_eq!(de.tables[0].rows[0][case], "Ecke");
+    assert_eq!(en.tables[0].rows[0][case], "vertex");
+    assert_eq!(de.tables[0].rows[5][case], "Vorzeichen verschieden");
+    let mut grids: Vec<Vec<Vec<String>>> = en.tables.iter().map(|t| t.rows.clone()).collect();
+    grids[0][0][case] = "Ecke".into();
+    grids[0][1][case] = "on axis".into();
+    let r = trainer::check_task(&t.id, t.topic, &trace, &grids, Lang::En);
+    assert!(r.correct, "{r:?}");
+    grids[0][0][case] = "Kante".into();
+    let r = trainer::check_task(&t.id, t.topic, &trace, &grids, Lang::De);
+    let w = r.first_wrong.unwrap();
+    assert_eq!((w.row, w.column, w.expected.as_str()), (0, case, "Ecke"));
+}

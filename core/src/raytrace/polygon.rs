@@ -250,19 +250,21 @@ fn classify(a: &[Rational; 2], b: &[Rational; 2]) -> (EdgeCase, bool, bool) {
     (EdgeCase::Alpha { alpha, x }, s > 0, s == 0)
 }
 
-/// The table's short text of a case (the message key names it in words).
+/// The table's short text of a case (the message key names it in words): a condition in the
+/// course's symbols, or the catalogue key of a short word (`pip.cell.*`, shown in the
+/// table's language, see [`crate::value::cell_word`]).
 fn case_cell(key: &str) -> &'static str {
     match key {
-        "pip.case.sure_hit" => "sure hit",
+        "pip.case.sure_hit" => "pip.cell.sure_hit",
         "pip.case.both_y_neg" => "y < 0",
         "pip.case.both_y_pos" => "y > 0",
-        "pip.case.at_vertex" => "vertex",
-        "pip.case.on_axis" => "on axis",
+        "pip.case.at_vertex" => "pip.cell.vertex",
+        "pip.case.on_axis" => "pip.cell.on_axis",
         "pip.case.alpha_hit" => "α, x > 0",
         "pip.case.alpha_miss" => "α, x ≤ 0",
-        "pip.case.vertex_differ" => "signs differ",
-        "pip.case.vertex_same" => "signs equal",
-        // "pip.case.both_x_neg" and any other key.
+        "pip.case.vertex_differ" => "pip.cell.signs_differ",
+        "pip.case.vertex_same" => "pip.cell.signs_equal",
+        // "pip.case.both_x_neg", "pip.case.vertex_negative" and any other key.
         _ => "x < 0",
     }
 }
@@ -355,7 +357,7 @@ pub fn point_in_polygon(input: &PolygonInput) -> Result<PointInPolygon, RayError
     setup.push(
         Some(1),
         vec![
-            Value::from("dropped axis"),
+            Value::from("pip.cell.dropped_axis"),
             Value::from(format!("max |n_k| = |n_{}|", AXES[dropped])),
             Value::from(AXES[dropped]),
         ],
@@ -700,6 +702,21 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "S = {s} in den Ursprung verschieben: {points}",
     ),
     e("pip.case.sure_hit", "sure hit", "sicherer Schnitt"),
+    // The short words of the table's cells.
+    e("pip.cell.sure_hit", "sure hit", "sicherer Schnitt"),
+    e("pip.cell.vertex", "vertex", "Ecke"),
+    e("pip.cell.on_axis", "on axis", "auf der Achse"),
+    e(
+        "pip.cell.signs_differ",
+        "signs differ",
+        "Vorzeichen verschieden",
+    ),
+    e("pip.cell.signs_equal", "signs equal", "Vorzeichen gleich"),
+    e(
+        "pip.cell.dropped_axis",
+        "dropped axis",
+        "weggelassene Achse",
+    ),
     e(
         "pip.case.both_x_neg",
         "no hit: both x < 0",

@@ -273,7 +273,12 @@ pub fn slab(input: &SlabInput) -> Result<Slab, RayError> {
         }
         let (c_lo, c_hi, c_near, c_far) = match &case {
             AxisCase::Parallel { inside } => {
-                let t = if *inside { "skip" } else { "miss" };
+                // Words of the catalogue, shown in the table's language.
+                let t = if *inside {
+                    "slab.cell.skip"
+                } else {
+                    "slab.cell.miss"
+                };
                 (
                     Value::from("—"),
                     Value::from("—"),
@@ -393,6 +398,8 @@ pub fn slab_f32(
 
 /// The texts of the slab test.
 pub(crate) const MESSAGES: &[Entry] = &[
+    e("slab.cell.skip", "skip", "überspringen"),
+    e("slab.cell.miss", "miss", "verfehlt"),
     e(
         "slab.title",
         "Slab test (Kay–Kajiya)",

@@ -828,10 +828,11 @@ fn tree_trace(root: &RayTreeNode, x: u32, y: u32, opts: &TraceOptions) -> Trace 
         } else {
             format!("I_{}", n.path)
         };
+        // Words of the catalogue, shown in the table's language.
         let kind = match n.kind {
-            RayKind::Primary => "primary",
-            RayKind::Reflected => "reflected",
-            RayKind::Transmitted => "transmitted",
+            RayKind::Primary => "rtree.cell.primary",
+            RayKind::Reflected => "rtree.cell.reflected",
+            RayKind::Transmitted => "rtree.cell.transmitted",
         };
         let child = |c: char| {
             n.children
@@ -845,7 +846,7 @@ fn tree_trace(root: &RayTreeNode, x: u32, y: u32, opts: &TraceOptions) -> Trace 
                 Value::from(name.as_str()),
                 Value::from(kind),
                 Value::from("—"),
-                Value::from("background"),
+                Value::from("rtree.cell.background"),
                 Value::from("—"),
                 Value::from("—"),
                 Value::from("—"),
@@ -930,6 +931,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e("rtree.col.kind", "ray", "Strahl"),
     e("rtree.col.hit", "hit", "Treffer"),
+    // The words of the table's cells.
+    e("rtree.cell.primary", "primary", "primär"),
+    e("rtree.cell.reflected", "reflected", "reflektiert"),
+    e("rtree.cell.transmitted", "transmitted", "transmittiert"),
+    e("rtree.cell.background", "background", "Hintergrund"),
     e(
         "rtree.msg.node",
         "{name}: hit {what} at α = {alpha}; I = I_local + k_s I_r + k_t I_t = {value}",

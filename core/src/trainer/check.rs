@@ -14,7 +14,7 @@
 //!   `innen → außen`, `✓`/`ja`/`yes`).
 
 use super::{CellRole, Topic, roles, task_tables};
-use crate::export::csv_value;
+use crate::export::csv_value_in;
 use crate::i18n::{Lang, Message};
 use crate::trace::{Table, Trace, Value};
 use serde::{Deserialize, Serialize};
@@ -203,7 +203,7 @@ pub fn explain(
     got: &str,
     lang: Lang,
 ) -> String {
-    let expected = table.rows[row].cells[column].format(4);
+    let expected = table.rows[row].cells[column].format_in(4, lang);
     let label = table
         .columns
         .get(column)
@@ -253,7 +253,7 @@ fn first_wrong_at(
         table: t,
         row: r,
         column: c,
-        expected: csv_value(&table.rows[r].cells[c], 4),
+        expected: csv_value_in(&table.rows[r].cells[c], 4, lang),
         explanation: explain(trace, t, table, r, c, &got, lang),
         got,
     }
@@ -301,7 +301,14 @@ fn same(expected: &Value, got: &str, places: u32, kind: Kind) -> bool {
                     .zip(&parts)
                     .all(|(item, part)| same(item, part, places, Kind::default()))
         }
-        Value::Text(t) => same_text(t, &got, places),
+        // A word of the catalogue is right in either language.
+        Value::Text(t) => match (
+            crate::value::cell_word(t, Lang::En),
+            crate::value::cell_word(t, Lang::De),
+        ) {
+            (Some(en), Some(de)) => same_text(en, &got, places) || same_text(de, &got, places),
+            _ => same_text(t, &got, places),
+        },
         Value::Formula(f) => same_text(&f.render(crate::value::Formula::DECIMALS), &got, places),
     }
 }

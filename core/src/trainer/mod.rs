@@ -433,7 +433,7 @@ pub fn sheet_task(task: &Task, trace: &Trace, lang: Lang, solutions: bool) -> Sh
                             .zip(roles)
                             .map(|(v, role)| {
                                 if solutions || *role == CellRole::Given {
-                                    crate::export::csv_value(v, 4)
+                                    crate::export::csv_value_in(v, 4, lang)
                                 } else {
                                     String::new()
                                 }

@@ -212,3 +212,130 @@ fn ray_tree_sum_by_hand() {
     };
     assert!(ray_sum(&bad).is_err());
 }
+
+// The recursive tracer's ray tree on a scene small enough to work by hand: a mirror sphere
+// in front of a diffuse floor, one white point light.
+//
+// - Sphere C = (0, 0, 0), R = 1: k_a = 0.1, k_d = 0, k_s(Phong) = 0.8, n = 32, mirror
+//   k_s = 0.8. Floor y = −2 (one colour): k_a = 0.2, k_d = 0.6, no highlight, no mirror.
+//   Light at L = (0, 2, 3) with L_a = 0.5, L_d = L_s = 1.
+// - The eye E = (0, 4, 5) looks at (0, 0, 1); the one pixel of a 1 × 1 frame is cast
+//   through the centre, d = (0, −1, −1)/√2. |E + s·d̃ − C|² = 1 with d̃ = (0, −1, −1) gives
+//   2(s − 4)(s − 5) = 0: the first hit is P = (0, 0, 1), n = (0, 0, 1).
+// - At P: l = (L − P)/|L − P| = (0, 1, 1)/√2, n·l = 1/√2 > 0, the shadow ray leaves the
+//   sphere and passes nothing (ρ = 1); k_d = 0, and the highlight's r_l = 2(n·l)n − l =
+//   (0, −1, 1)/√2 is perpendicular to v = −d = (0, 1, 1)/√2, so (r_l·v)^32 = 0:
+//   I_local = k_a L_a = 0.1 · 0.5 = 0.05.
+// - The reflected ray r = d − 2(d·n)n = (0, −1, 1)/√2 from P meets the floor y = −2 at
+//   Q = (0, −2, 3) (α = 2√2 ≈ 2.828). Its normal (0, 1, 0); the light lies straight above
+//   Q: l = (0, 1, 0), n·l = 1, and the shadow ray x = 0, z = 3, y ∈ [−2, 2] keeps a distance
+//   ≥ 3 from C (ρ = 1): I_r = 0.2 · 0.5 + 0.6 · 1 · 1 = 0.7, a leaf (k_s = k_t = 0).
+// - I = I_local + k_s I_r = 0.05 + 0.8 · 0.7 = 0.61. With the depth limit 0 the reflected
+//   ray is not cast: I = 0.05.
+#[test]
+fn tracer_ray_tree_by_hand() {
+    use cg_core::raytrace::tracer::{
+        Object, RayKind, Shape, Surface as TraceSurface, TraceOptions, TraceScene, Tracer,
+    };
+    use cg_core::render::mesh::Material;
+    use cg_core::render::{Camera, Light, LightKind, Projection, Scene};
+    use glam::{DVec3, Vec3};
+
+    let grey = |a: f32, d: f32, s: f32| Material {
+        name: String::new(),
+        ambient: Vec3::splat(a),
+        diffuse: Vec3::splat(d),
+        specular: Vec3::splat(s),
+        shininess: 32.0,
+    };
+    let scene = TraceScene {
+        scene: Scene {
+            meshes: Vec::new(),
+            items: Vec::new(),
+            lights: vec![Light {
+                kind: LightKind::Point {
+                    position: Vec3::new(0.0, 2.0, 3.0),
+                },
+                ambient: Vec3::splat(0.5),
+                diffuse: Vec3::ONE,
+                specular: Vec3::ONE,
+            }],
+        },
+        item_surfaces: Vec::new(),
+        objects: vec![
+            Object {
+                shape: Shape::Sphere {
+                    center: Vec3::ZERO,
+                    radius: 1.0,
+                },
+                material: grey(0.1, 0.0, 0.8),
+                surface: TraceSurface {
+                    reflect: 0.8,
+                    ..TraceSurface::default()
+                },
+            },
+            Object {
+                shape: Shape::Checker {
+                    height: -2.0,
+                    size: 1.0,
+                    other: Vec3::splat(0.6),
+                },
+                material: grey(0.2, 0.6, 0.0),
+                surface: TraceSurface::default(),
+            },
+        ],
+    };
+    let camera = Camera {
+        eye: DVec3::new(0.0, 4.0, 5.0),
+        target: DVec3::new(0.0, 0.0, 1.0),
+        up: DVec3::Y,
+        projection: Projection::Perspective { fovy: 0.5 },
+        near: 0.1,
+        far: 100.0,
+    };
+    let tracer = Tracer::new(scene).unwrap();
+    let opts = TraceOptions {
+        background: Vec3::splat(0.3),
+        ..TraceOptions::default()
+    };
+    let close = |a: Vec3, b: f32| (a - Vec3::splat(b)).abs().max_element() < 1e-4;
+    let tree = tracer.ray_tree(&camera, &opts, 1, 1, 0, 0).unwrap();
+    let root = &tree.root;
+    let hit = root.hit.as_ref().unwrap();
+    assert_eq!(hit.what, "object 0");
+    assert!(
+        (hit.alpha - 4.0 * 2f32.sqrt()).abs() < 1e-4,
+        "{}",
+        hit.alpha
+    );
+    assert!((hit.point - Vec3::new(0.0, 0.0, 1.0)).length() < 1e-4);
+    assert!(hit.shadows.iter().all(|s| !s.blocked));
+    assert!(close(hit.local, 0.05), "{:?}", hit.local);
+    assert_eq!(root.children.len(), 1);
+    let r = &root.children[0];
+    assert_eq!((r.kind, r.path.as_str()), (RayKind::Reflected, "r"));
+    let rh = r.hit.as_ref().unwrap();
+    assert_eq!(rh.what, "object 1");
+    assert!((rh.alpha - 2.0 * 2f32.sqrt()).abs() < 1e-3, "{}", rh.alpha);
+    assert!((rh.point - Vec3::new(0.0, -2.0, 3.0)).length() < 1e-3);
+    assert!(rh.shadows.iter().all(|s| !s.blocked));
+    assert!(r.children.is_empty());
+    assert!(close(r.intensity, 0.7), "{:?}", r.intensity);
+    assert!(close(root.intensity, 0.61), "{:?}", root.intensity);
+    // The trace: leaves first, I_r then I; its result is I.
+    assert_eq!(tree.trace.table.rows.len(), 2);
+    assert_eq!(tree.trace.table.rows[1].cells[0], cg_core::Value::from("I"));
+    let i = tree.trace.result["intensity"].as_array().unwrap();
+    assert!(i.iter().all(|c| (c.as_f64().unwrap() - 0.61).abs() < 1e-4));
+
+    // No generation below the primary ray: the local intensity alone.
+    let flat = tracer
+        .ray_tree(&camera, &TraceOptions { depth: 0, ..opts }, 1, 1, 0, 0)
+        .unwrap();
+    assert!(flat.root.children.is_empty());
+    assert!(
+        close(flat.root.intensity, 0.05),
+        "{:?}",
+        flat.root.intensity
+    );
+}

@@ -536,6 +536,6 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "trainer.q.ray_tree",
         "A ray tree with the hits {nodes} (I_r is the reflected ray's hit, I_t the transmitted one's, I_rt below I_r and so on). A ray with a weight that is not listed hits nothing and brings the background intensity {background}. Compute I = I_local + k_s·I_r + k_t·I_t from the leaves up.",
-        "Ein Strahlbaum mit den Treffern {nodes} (I_r ist der Treffer des reflektierten Strahls, I_t der des transmittierten, I_rt liegt unter I_r usw.). Ein Strahl mit Gewicht, der nicht aufgeführt ist, trifft nichts und bringt die Hintergrundintensität {background}. Berechnen Sie I = I_lokal + k_s·I_r + k_t·I_t von den Blättern aufwärts.",
+        "Ein Strahlbaum mit den Treffern {nodes} (I_r ist der Treffer des reflektierten Strahls, I_t der des transmittierten, I_rt liegt unter I_r usw.). Ein Strahl mit Gewicht, der nicht aufgeführt ist, trifft nichts und bringt die Hintergrundintensität {background}. Berechnen Sie I = I_local + k_s·I_r + k_t·I_t von den Blättern aufwärts.",
     ),
 ];

@@ -408,6 +408,23 @@ mod tests {
     }
 
     #[test]
+    fn catalogue_words_in_cells_follow_the_language() {
+        let v = Value::from("pip.cell.vertex");
+        assert_eq!(v.format(2), "vertex");
+        assert_eq!(v.format_in(2, Lang::De), "Ecke");
+        assert_eq!(crate::export::csv_value_in(&v, 2, Lang::De), "Ecke");
+        // Texts that are no catalogue key stay as they are.
+        for t in ["1.5", "x < 0", "P0P1", "trace.step x", "no.such.key"] {
+            assert_eq!(Value::from(t).format_in(2, Lang::De), t);
+            assert_eq!(Value::from(t).format(2), t);
+        }
+        let pair = Value::tuple([Value::from("slab.cell.skip"), Value::Int(1)]);
+        assert_eq!(pair.format_in(0, Lang::De), "(überspringen, 1)");
+        // The JSON keeps the key.
+        assert_eq!(serde_json::to_string(&v).unwrap(), "\"pip.cell.vertex\"");
+    }
+
+    #[test]
     fn load_rejects_newer_and_inconsistent() {
         let mut t = Trace::new(
             "x",

@@ -348,6 +348,18 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("input.scene", "scene", "Szene"),
     e("input.nodes", "nodes", "Knoten"),
     e("input.root", "root", "Wurzel"),
+    e("input.polygon", "polygon", "Polygon"),
+    e("input.min", "min", "kleinste Ecke"),
+    e("input.max", "max", "größte Ecke"),
+    e("input.origin", "origin", "Ursprung V"),
+    e("input.direction", "direction", "Richtung r"),
+    e("input.pitfall", "pitfall", "Druckfehler α_max ← max"),
+    e("input.surface", "surface", "Fläche"),
+    e("input.mesh", "mesh", "Netz"),
+    e("input.background", "background", "Hintergrund"),
+    e("input.pixel", "pixel", "Pixel"),
+    e("input.depth", "depth", "Rekursionstiefe"),
+    e("input.shadows", "shadows", "Schatten"),
 ];
 
 /// The label of the input field `key` in `lang` (the key itself where none is catalogued).
@@ -393,6 +405,23 @@ mod tests {
         assert_eq!(Value::from(Rational::new(-4, 6).unwrap()).format(2), "-2/3");
         assert_eq!(Value::tuple([1i64, 2]).format(2), "(1, 2)");
         assert_eq!(Value::from(f64::NAN), Value::Text("NaN".into()));
+    }
+
+    #[test]
+    fn catalogue_words_in_cells_follow_the_language() {
+        let v = Value::from("pip.cell.vertex");
+        assert_eq!(v.format(2), "vertex");
+        assert_eq!(v.format_in(2, Lang::De), "Ecke");
+        assert_eq!(crate::export::csv_value_in(&v, 2, Lang::De), "Ecke");
+        // Texts that are no catalogue key stay as they are.
+        for t in ["1.5", "x < 0", "P0P1", "trace.step x", "no.such.key"] {
+            assert_eq!(Value::from(t).format_in(2, Lang::De), t);
+            assert_eq!(Value::from(t).format(2), t);
+        }
+        let pair = Value::tuple([Value::from("slab.cell.skip"), Value::Int(1)]);
+        assert_eq!(pair.format_in(0, Lang::De), "(überspringen, 1)");
+        // The JSON keeps the key.
+        assert_eq!(serde_json::to_string(&v).unwrap(), "\"pip.cell.vertex\"");
     }
 
     #[test]

@@ -162,18 +162,22 @@ fn every_practice_panel_takes_its_tasks() {
                     Topic::ClipHomogeneous => panels.clip_homogeneous.load_task(&trace.input),
                     Topic::Wtv => panels.wtv.load_task(&trace.input),
                     Topic::Phong => panels.phong.load_task(&trace.input),
+                    // A panel of several topics takes the task of the topic set (as the
+                    // practice bar sets it before the panel loads the task).
+                    Topic::Vector | Topic::Plane | Topic::Basis => {
+                        panels.vectors.shell.practice.argv.clone_from(&t.argv);
+                        panels.vectors.load_task(&trace.input)
+                    }
+                    Topic::Snell | Topic::Lens => {
+                        panels.optics.shell.practice.argv.clone_from(&t.argv);
+                        panels.optics.load_task(&trace.input)
+                    }
+                    Topic::Transform => panels.transform.load_task(&trace.input),
                     // The colour and pipeline panels take their tasks in their own `ui`
-                    // (tested below); the foundations topics have no panel yet (#16: core and
-                    // command line); nor have the ray-tracing topics (#14: core and command
-                    // line), which are practised on sheets (`exam`, `check`) only.
+                    // (tested below); the ray-tracing topics have no panel yet (#14: core and
+                    // command line), they are practised on sheets (`exam`, `check`) only.
                     Topic::Color
                     | Topic::Vertex
-                    | Topic::Vector
-                    | Topic::Plane
-                    | Topic::Basis
-                    | Topic::Snell
-                    | Topic::Lens
-                    | Topic::Transform
                     | Topic::PointInPolygon
                     | Topic::Slab
                     | Topic::Intersect

@@ -87,21 +87,12 @@ impl OpticsPanel {
             ];
             radios(ui, &mut self.mode, &modes, lang);
             ui.separator();
+            let (s, l) = (&mut self.snell, &mut self.lens);
             match self.mode {
-                OpticsMode::Snell => preset_picker(
-                    ui,
-                    "optics-snell",
-                    &optics::snell_presets(),
-                    &mut self.snell,
-                    lang,
-                ),
-                OpticsMode::Lens => preset_picker(
-                    ui,
-                    "optics-lens",
-                    &optics::lens_presets(),
-                    &mut self.lens,
-                    lang,
-                ),
+                OpticsMode::Snell => {
+                    preset_picker(ui, "optics-s", &optics::snell_presets(), s, lang)
+                }
+                OpticsMode::Lens => preset_picker(ui, "optics-l", &optics::lens_presets(), l, lang),
             };
         });
         ui.horizontal_wrapped(|ui| match self.mode {

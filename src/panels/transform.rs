@@ -125,11 +125,7 @@ impl TransformPanel {
         match self.mode {
             TransformMode::Compose => {
                 ui.horizontal_wrapped(|ui| {
-                    let l = ui.label(egui::RichText::new("M =").strong());
-                    ui.add(egui::TextEdit::singleline(&mut self.compose.ops).desired_width(260.0))
-                        .labelled_by(l.id)
-                        .on_hover_text(ops_hint);
-                    ui.add_space(10.0);
+                    ops_field(ui, &mut self.compose.ops, ops_hint);
                     let p = &mut self.compose.point;
                     p.resize(4, cg_core::Rational::ONE);
                     vector_row(ui, "P", egui::Id::unique("transform-p"), p, lang);
@@ -141,11 +137,7 @@ impl TransformPanel {
             }
             TransformMode::Normal => {
                 ui.horizontal_wrapped(|ui| {
-                    let l = ui.label(egui::RichText::new("M =").strong());
-                    ui.add(egui::TextEdit::singleline(&mut self.normal.ops).desired_width(260.0))
-                        .labelled_by(l.id)
-                        .on_hover_text(ops_hint);
-                    ui.add_space(10.0);
+                    ops_field(ui, &mut self.normal.ops, ops_hint);
                     let n = &mut self.normal.normal;
                     n.resize(3, cg_core::Rational::ZERO);
                     vector_row(ui, "n", egui::Id::unique("transform-n"), n, lang);
@@ -233,6 +225,25 @@ impl SteppedPanel for TransformPanel {
         self.mode = TransformMode::Compose;
         super::practice::load_exact(&mut self.compose, input)
     }
+}
+
+/// A line of explanation at the top left of a canvas.
+fn caption(p: &mut Painter, text: &str, pal: &Palette) {
+    p.label(
+        [10.0 * p.ppp, 14.0 * p.ppp],
+        text,
+        pal.tag(11.0, 0.9),
+        Align::Left,
+    );
+}
+
+/// `M = …`: the product as typed, the factors' syntax on hover.
+fn ops_field(ui: &mut egui::Ui, ops: &mut String, hint: &str) {
+    let l = ui.label(egui::RichText::new("M =").strong());
+    ui.add(egui::TextEdit::singleline(ops).desired_width(260.0))
+        .labelled_by(l.id)
+        .on_hover_text(hint);
+    ui.add_space(10.0);
 }
 
 /// The model the product is drawn on: a small house in the x–y plane, its door at the origin.
@@ -337,12 +348,7 @@ fn draw_compose(
         "right to left: the last factor acts first (dashed: after each factor)",
         "von rechts nach links: der letzte Faktor wirkt zuerst (gestrichelt: nach jedem Faktor)",
     );
-    p.label(
-        [10.0 * p.ppp, 14.0 * p.ppp],
-        reading,
-        pal.tag(11.0, 0.9),
-        Align::Left,
-    );
+    caption(p, reading, pal);
 }
 
 fn draw_normal(
@@ -406,12 +412,7 @@ fn draw_normal(
         "the surface after M (green) is perpendicular to n′, not to M·n",
         "die Fläche nach M (grün) steht senkrecht auf n′, nicht auf M·n",
     );
-    p.label(
-        [10.0 * p.ppp, 14.0 * p.ppp],
-        note,
-        pal.tag(11.0, 0.9),
-        Align::Left,
-    );
+    caption(p, note, pal);
 }
 
 fn draw_walk(p: &mut Painter, w: &SceneWalk, step: usize, steps: usize, pal: &Palette, lang: Lang) {

@@ -6,7 +6,7 @@ use super::preset_picker;
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use crate::canvas::space::{Orbit, Space};
 use crate::canvas::{Painter, Palette, hash_of};
-use crate::widgets::controls::{radios, vector_row};
+use crate::widgets::controls::{radios, titled_radios, vector_row};
 use crate::widgets::number::rational_edit;
 use cg_core::foundations::Scalar;
 use cg_core::foundations::basis::{self, Basis, BasisError, BasisInput};
@@ -129,7 +129,6 @@ impl VectorsPanel {
         let input = &mut self.vector;
         let mut dims = dims_of(input.u.as_ref().or(input.v.as_ref()));
         ui.horizontal_wrapped(|ui| {
-            ui.label(egui::RichText::new(lang.pick("Operation", "Operation")).strong());
             let ops = [
                 (VectorOp::Dot, ("u·v", "u·v")),
                 (VectorOp::Cross, ("u×v", "u×v")),
@@ -141,7 +140,7 @@ impl VectorsPanel {
                 (VectorOp::Reflect, ("reflection", "Spiegelung")),
                 (VectorOp::Independent, ("independent?", "unabhängig?")),
             ];
-            radios(ui, &mut input.op, &ops, lang);
+            titled_radios(ui, ("Operation", "Operation"), &mut input.op, &ops, lang);
             ui.separator();
             let dim_choices = [(2, ("2D", "2D")), (3, ("3D", "3D"))];
             radios(ui, &mut dims, &dim_choices, lang);
@@ -194,13 +193,12 @@ impl VectorsPanel {
             PlaneInput::NormalDistance { .. } => Form::NormalDistance,
         };
         ui.horizontal_wrapped(|ui| {
-            ui.label(egui::RichText::new(lang.pick("Given", "Gegeben")).strong());
             let forms = [
                 (Form::Parametric, ("p + λ₁r₁ + λ₂r₂", "p + λ₁r₁ + λ₂r₂")),
                 (Form::PointNormal, ("n·(x − p) = 0", "n·(x − p) = 0")),
                 (Form::NormalDistance, ("n·x = d", "n·x = d")),
             ];
-            radios(ui, &mut form, &forms, lang);
+            titled_radios(ui, ("Given", "Gegeben"), &mut form, &forms, lang);
         });
         let v = |a: [i64; 3]| a.map(Rational::int).to_vec();
         let changed_form = match (&self.plane, form) {

@@ -21,6 +21,18 @@ pub fn radios<T: PartialEq + Copy>(
     changed
 }
 
+/// A strong title, then [`radios`] for `value`; true when the choice changed.
+pub fn titled_radios<T: PartialEq + Copy>(
+    ui: &mut egui::Ui,
+    (en, de): Both<'_>,
+    value: &mut T,
+    choices: &[(T, Both<'_>)],
+    lang: Lang,
+) -> bool {
+    ui.label(egui::RichText::new(lang.pick(en, de)).strong());
+    radios(ui, value, choices, lang)
+}
+
 /// A button with a hint on hover; true when it was clicked.
 pub fn hint_button(ui: &mut egui::Ui, (en, de): Both<'_>, hint: Both<'_>, lang: Lang) -> bool {
     ui.button(lang.pick(en, de))

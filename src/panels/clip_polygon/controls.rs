@@ -4,7 +4,7 @@
 use super::{ClipKind, ClipPolygonPanel, EditTarget};
 use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
-use crate::widgets::controls::{hint_button, radios, rational_row};
+use crate::widgets::controls::{hint_button, radios, rational_row, titled_radios};
 use crate::widgets::number::rational_edit;
 use cg_core::Lang;
 use cg_core::clip::{self, ClipRegion, EdgeVertex, Orientation, Point};
@@ -15,7 +15,6 @@ impl ClipPolygonPanel {
         let before = self.input();
         ui.vertical(|ui| {
             ui.horizontal_wrapped(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Clip region", "Clip-Bereich")).strong());
                 let kinds = [
                     (
                         ClipKind::Window,
@@ -26,7 +25,8 @@ impl ClipPolygonPanel {
                         ("Convex clip polygon Q", "Konvexes Clip-Polygon Q"),
                     ),
                 ];
-                radios(ui, &mut self.kind, &kinds, lang);
+                let title = ("Clip region", "Clip-Bereich");
+                titled_radios(ui, title, &mut self.kind, &kinds, lang);
                 ui.add_space(12.0);
                 let mut twice = self.on_edge == EdgeVertex::Twice;
                 ui.checkbox(

@@ -1,7 +1,7 @@
 //! The pipeline panel's controls: the scene, the projection, the shading and view switches.
 
 use super::{Orbit, PipelinePanel, ProjectionKind};
-use crate::widgets::controls::{checkboxes, radios};
+use crate::widgets::controls::{checkboxes, titled_radios};
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::render::{Shading, scene};
@@ -99,7 +99,6 @@ impl PipelinePanel {
     }
 
     pub(super) fn projection_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
-        ui.label(egui::RichText::new(lang.pick("Projection", "Projektion")).strong());
         let kinds = [
             (
                 ProjectionKind::Perspective,
@@ -110,7 +109,13 @@ impl PipelinePanel {
                 ("Orthographic", "Orthographisch"),
             ),
         ];
-        radios(ui, &mut self.input.projection, &kinds, lang);
+        titled_radios(
+            ui,
+            ("Projection", "Projektion"),
+            &mut self.input.projection,
+            &kinds,
+            lang,
+        );
         match self.input.projection {
             ProjectionKind::Perspective => {
                 let l = ui.label("fovy");

@@ -54,6 +54,10 @@ pub struct VectorsPanel {
     pub basis: BasisInput,
     /// Where the 3D view looks from.
     pub orbit: Orbit,
+    /// Show the bracket pitfall of the cross product with a third vector w.
+    pub pitfall: bool,
+    /// The third vector of the pitfall.
+    pub pitfall_w: Vec<Rational>,
     /// Player, run, canvas.
     #[serde(flatten)]
     pub shell: Shell<VectorsAlgo>,
@@ -68,6 +72,8 @@ impl Default for VectorsPanel {
             plane: PlaneInput::default(),
             basis: BasisInput::default(),
             orbit: Orbit::default(),
+            pitfall: false,
+            pitfall_w: [0, 1, 0].map(Rational::int).to_vec(),
             shell: Shell::default(),
         }
     }
@@ -165,6 +171,10 @@ impl VectorsPanel {
                 ui.add_space(10.0);
             }
         });
+        if input.op == VectorOp::Cross && dims == 3 {
+            self.pitfall_ui(ui, lang);
+        }
+        let input = &mut self.vector;
         // Operands the operation does not take are dropped, so the input says what is used.
         for (name, slot) in [
             ("u", &mut input.u),
@@ -178,6 +188,59 @@ impl VectorsPanel {
                 sized(v, dims);
             }
         }
+    }
+
+    /// The pitfall "(u×v)×w = u×(v×w) iff u = w": both brackets for a w of the student's,
+    /// and their difference, which is always (w×u)×v.
+    fn pitfall_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        ui.horizontal_wrapped(|ui| {
+            let label = (
+                "pitfall: (u×v)×w against u×(v×w)",
+                "Falle: (u×v)×w gegen u×(v×w)",
+            );
+            crate::widgets::controls::checkboxes(ui, &mut [(&mut self.pitfall, label)], lang);
+            if !self.pitfall {
+                return;
+            }
+            self.pitfall_w.resize(3, Rational::ZERO);
+            vector_row(
+                ui,
+                "w",
+                egui::Id::unique("vectors-pitfall-w"),
+                &mut self.pitfall_w,
+                lang,
+            );
+            let three = |v: Option<&Vec<Rational>>| -> Option<[Rational; 3]> {
+                let v = v?;
+                Some([v.first()?.clone(), v.get(1)?.clone(), v.get(2)?.clone()])
+            };
+            let (Some(u), Some(v), Some(w)) = (
+                three(self.vector.u.as_ref()),
+                three(self.vector.v.as_ref()),
+                three(Some(&self.pitfall_w)),
+            ) else {
+                return;
+            };
+            let r = vector::cross_pitfall(&u, &v, &w);
+            let show = |x: &[Scalar]| cg_core::foundations::vec_text(x);
+            let same = r.left == r.right;
+            ui.label(format!(
+                "(u×v)×w = {}   u×(v×w) = {}   {} = (w×u)×v = {}",
+                show(&r.left),
+                show(&r.right),
+                lang.pick("difference", "Differenz"),
+                show(&r.difference),
+            ));
+            let verdict = if same {
+                lang.pick("equal here", "hier gleich")
+            } else {
+                lang.pick(
+                    "not equal: the brackets matter (equal only if u ∥ w, or v ⊥ u and v ⊥ w)",
+                    "ungleich: die Klammern zählen (gleich nur, wenn u ∥ w oder v ⊥ u und v ⊥ w)",
+                )
+            };
+            ui.weak(verdict);
+        });
     }
 
     fn plane_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {

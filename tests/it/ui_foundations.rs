@@ -232,3 +232,37 @@ fn transform_snapshots() {
         results.add(h.try_snapshot(format!("transform_scene_graph_{tag}")));
     }
 }
+
+#[test]
+fn the_cross_product_pitfall_shows_both_brackets() {
+    use egui_kittest::kittest::NodeT as _;
+    let mut h = harness(app(Lang::En, PanelId::Vectors));
+    click_radio(&mut h, "u×v");
+    h.get_by_label("pitfall: (u×v)×w against u×(v×w)").click();
+    h.run_steps(3);
+    // The syllabus' counterexample u = e1, v = e3, w = e2: both sides are 0 though u ≠ w.
+    for (name, text) in [
+        ("u y", "0"),
+        ("u z", "0"),
+        ("v x", "0"),
+        ("v y", "0"),
+        ("v z", "1"),
+    ] {
+        type_into(&mut h, name, text);
+    }
+    let has = |h: &Harness<'static, WorkbenchApp>, part: &str| {
+        h.root().children_recursive().any(|n| {
+            let node = n.accesskit_node();
+            node.label().is_some_and(|l| l.contains(part))
+                || node.value().is_some_and(|v| v.contains(part))
+        })
+    };
+    assert!(has(&h, "(u×v)×w = (0, 0, 0)   u×(v×w) = (0, 0, 0)"));
+    assert!(has(&h, "equal here"));
+    // u = (1, 2, 3), v = (0, 0, 1), w = e2: (u×v)×w = (2, −1, 0)×e2 = (0, 0, 2) and
+    // u×(v×w) = u×(−1, 0, 0) = (0, −3, 2); the difference (0, −3, 0) = (w×u)×v.
+    type_into(&mut h, "u y", "2");
+    type_into(&mut h, "u z", "3");
+    assert!(has(&h, "(u×v)×w = (0, 0, 2)   u×(v×w) = (0, -3, 2)"));
+    assert!(has(&h, "= (w×u)×v = (0, -3, 0)"));
+}

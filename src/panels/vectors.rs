@@ -151,12 +151,7 @@ impl VectorsPanel {
             let dim_choices = [(2, ("2D", "2D")), (3, ("3D", "3D"))];
             radios(ui, &mut dims, &dim_choices, lang);
         });
-        let names: &[&str] = match input.op {
-            VectorOp::Dot | VectorOp::Cross | VectorOp::Angle | VectorOp::Area => &["u", "v"],
-            VectorOp::Norm | VectorOp::Normalize => &["u"],
-            VectorOp::Project | VectorOp::Reflect => &["v", "n"],
-            VectorOp::Independent => &["u", "v", "w"],
-        };
+        let names = input.op.operands();
         ui.horizontal_wrapped(|ui| {
             for name in names {
                 let slot = match *name {

@@ -58,7 +58,7 @@ impl VectorOp {
 
     /// The vectors the operation takes, required ones first; the last of `independent` (w)
     /// is optional.
-    fn operands(self) -> &'static [&'static str] {
+    pub fn operands(self) -> &'static [&'static str] {
         match self {
             VectorOp::Dot | VectorOp::Cross | VectorOp::Angle | VectorOp::Area => &["u", "v"],
             VectorOp::Norm | VectorOp::Normalize => &["u"],

@@ -34,7 +34,7 @@ pub use lighting::{
     spot,
 };
 pub use presets::presets;
-pub use trace::{LightTrace, Phong, phong};
+pub use trace::{LightTrace, Phong, line, phong};
 
 use crate::i18n::Message;
 use glam::DVec3;

@@ -73,8 +73,9 @@ pub struct Phong {
     pub clamped: DVec3,
 }
 
-/// Pseudocode line numbers.
-pub(super) mod line {
+/// Pseudocode line numbers (the panel highlights the picture by them).
+pub mod line {
+    #![allow(missing_docs)] // each constant is the line its name says
     pub const NORMAL: usize = 0;
     pub const LIGHT: usize = 1;
     pub const SPOT: usize = 2;

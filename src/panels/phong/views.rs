@@ -8,7 +8,7 @@ use super::{
 use crate::canvas::Tag;
 use crate::canvas::{Align, Painter, Palette, hash_of, text::subscript, with_alpha};
 use cg_core::Lang;
-use cg_core::phong::{self, LightKind, Model, Phong, PhongInput, Term};
+use cg_core::phong::{self, LightKind, Model, Phong, PhongInput, Term, line};
 use cg_core::phong_scene::{self, LitSphere, Projector};
 use cg_core::render::{Framebuffer, Renderer, Shading};
 use cg_core::trace::format_decimal;
@@ -382,20 +382,6 @@ pub(super) enum Stage {
     Later,
     Done,
     Now,
-}
-
-/// Pseudocode lines of the core's trace (see `cg_core::phong`).
-pub(super) mod line {
-    pub const NORMAL: usize = 0;
-    pub const LIGHT: usize = 1;
-    pub const SPOT: usize = 2;
-    pub const VIEWER: usize = 3;
-    pub const REFLECT: usize = 4;
-    pub const HALF: usize = 5;
-    pub const COS_THETA: usize = 6;
-    pub const COS_ALPHA: usize = 7;
-    pub const OTHER_FORM: usize = 8;
-    pub const POWER: usize = 9;
 }
 
 pub(super) fn rgb8(r: u8, g: u8, b: u8) -> Color {

@@ -65,9 +65,9 @@ pub enum BresenhamError {
     TooLong(i64),
 }
 
-impl BresenhamError {
+impl crate::Explain for BresenhamError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             BresenhamError::OutOfRange(c) => Message::new("bresenham.err.out_of_range")
                 .arg("c", *c)

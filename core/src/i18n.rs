@@ -61,6 +61,13 @@ pub(crate) const fn e(key: &'static str, en: &'static str, de: &'static str) -> 
     Entry { key, en, de }
 }
 
+/// An error the core reports to a person: said as a catalogue message, so the app shows it in
+/// German or English and the command line prints its one line in the language asked for.
+pub trait Explain {
+    /// The error as a catalogue message (its English text is the error's `Display` text).
+    fn message(&self) -> Message;
+}
+
 /// A message: a catalogue key with its arguments.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Message {

@@ -22,7 +22,7 @@ pub mod value;
 pub mod wtv;
 
 pub use export::Format;
-pub use i18n::{Lang, Message};
+pub use i18n::{Explain, Lang, Message};
 /// The Phong panel's sphere scene, under its old path.
 pub use phong::scene as phong_scene;
 pub use rational::Rational;

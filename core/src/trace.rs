@@ -178,9 +178,9 @@ pub enum LoadError {
     Inconsistent(String),
 }
 
-impl LoadError {
+impl crate::Explain for LoadError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             LoadError::Json(e) => Message::new("trace.err.json").arg("text", e.to_string()),
             LoadError::Version { found } => Message::new("trace.err.version")

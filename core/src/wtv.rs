@@ -81,9 +81,9 @@ pub enum WtvError {
     TooManyPoints,
 }
 
-impl WtvError {
+impl crate::Explain for WtvError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             WtvError::Degenerate {
                 what,

@@ -2,6 +2,7 @@
 //! `Display` text written independently in the `#[error]` attribute, its German rendering is
 //! complete (no unfilled `{argument}`, no raw key) and uses the course's German terms.
 
+use cg_core::Explain;
 use cg_core::Lang;
 use cg_core::Message;
 

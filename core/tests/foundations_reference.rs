@@ -5,6 +5,7 @@
 //! composed transformations and normals and computes them with numpy straight from the
 //! formulas; its output is checked in as `core/tests/data/foundations_reference.json`.
 
+use cg_core::Explain;
 use cg_core::Rational;
 use cg_core::foundations::basis::{BasisInput, basis};
 use cg_core::foundations::optics::{LensInput, SnellInput, lens, snell};

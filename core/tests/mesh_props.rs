@@ -1,6 +1,7 @@
 //! The mesh readers on untrusted files: random text and mutations of valid OBJ, MTL and OFF
 //! files never panic, and what they build is bounded by the size of the file.
 
+use cg_core::Explain;
 use cg_core::render::{Mesh, MeshError};
 use proptest::prelude::*;
 

@@ -204,9 +204,7 @@ pub fn vector_command(a: &VectorArgs) -> Result<Trace, Failure> {
         w: a.w.clone().map(|n| n.0),
         n: a.n.clone().map(|n| n.0),
     };
-    vector::vector(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(vector::vector(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace plane`.
@@ -233,9 +231,7 @@ pub fn plane_command(a: &PlaneArgs) -> Result<Trace, Failure> {
             ));
         }
     };
-    plane::plane(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(plane::plane(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace basis`.
@@ -244,9 +240,7 @@ pub fn basis_command(a: &BasisArgs) -> Result<Trace, Failure> {
         from: a.from.0.clone(),
         to: a.to.0.clone(),
     };
-    basis::basis(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(basis::basis(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace snell`.
@@ -256,9 +250,7 @@ pub fn snell_command(a: &SnellArgs) -> Result<Trace, Failure> {
         n2: a.n2,
         angle: a.angle,
     };
-    optics::snell(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(optics::snell(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace lens`.
@@ -267,9 +259,7 @@ pub fn lens_command(a: &LensArgs) -> Result<Trace, Failure> {
         focal: a.focal.clone(),
         object: a.object.clone(),
     };
-    optics::lens(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(optics::lens(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace transform`.
@@ -278,9 +268,9 @@ pub fn transform_command(a: &TransformArgs) -> Result<Trace, Failure> {
         ops: a.ops.clone(),
         point: a.point.0.clone(),
     };
-    transform::transform(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(transform::transform(&input)
+        .map_err(Failure::explained)?
+        .trace)
 }
 
 /// Runs `trace normal-transform`.
@@ -289,14 +279,14 @@ pub fn normal_transform_command(a: &NormalTransformArgs) -> Result<Trace, Failur
         ops: a.ops.clone(),
         normal: a.normal.0.clone(),
     };
-    transform::normal_transform(&input)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(transform::normal_transform(&input)
+        .map_err(Failure::explained)?
+        .trace)
 }
 
 /// Runs `trace scene-graph`.
 pub fn scene_graph_command(a: &SceneGraphArgs) -> Result<Trace, Failure> {
-    scene_graph::scene_graph(&a.scene)
-        .map(|r| r.trace)
-        .map_err(|e| Failure::core(e.message()))
+    Ok(scene_graph::scene_graph(&a.scene)
+        .map_err(Failure::explained)?
+        .trace)
 }

@@ -24,6 +24,7 @@ pub use numbers::{
 pub use trace::{MatrixMapsArg, TraceArgs, TraceCommand, non_finite, parse_matrix, run_trace};
 
 use anyhow::Context as _;
+use cg_core::Explain;
 use cg_core::{Format, Lang};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -185,6 +186,13 @@ impl Failure {
     /// A core error, by its catalogue message: printed in the chosen language.
     pub fn core(message: cg_core::Message) -> Self {
         Failure::Core(message)
+    }
+
+    /// A core error, by the catalogue message it explains itself with (for `map_err`, which
+    /// hands the error over by value).
+    #[allow(clippy::needless_pass_by_value)]
+    pub fn explained(error: impl cg_core::Explain) -> Self {
+        Failure::Core(error.message())
     }
 
     /// A mesh that cannot be used, in both languages, prefixed with its file.

@@ -3,6 +3,7 @@
 
 use super::Failure;
 use super::numbers::{NumberError, parse_numbers};
+use cg_core::Explain;
 use cg_core::raytrace::{intersect, octree, polygon, raysum, slab};
 use cg_core::{Rational, Trace};
 use clap::Args;
@@ -62,6 +63,25 @@ pub fn parse_points3(s: &str) -> Result<Points3, NumberError> {
         .map(Points3)
 }
 
+/// The ray `R(α) = V + α r` of `slab`, `intersect` and `octree`.
+#[derive(Debug, Args)]
+pub struct RayArgs {
+    /// The ray's origin V.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
+    pub origin: Point3,
+    /// The ray's direction r.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
+    pub direction: Point3,
+}
+
+impl RayArgs {
+    /// The origin and the direction in floating point (for the octree's walk).
+    fn floats(&self) -> ([f64; 3], [f64; 3]) {
+        let f = |p: &Point3| [p.0[0].to_f64(), p.0[1].to_f64(), p.0[2].to_f64()];
+        (f(&self.origin), f(&self.direction))
+    }
+}
+
 /// `trace point-in-polygon`.
 #[derive(Debug, Args)]
 pub struct PointInPolygonArgs {
@@ -79,12 +99,9 @@ pub struct SlabArgs {
     /// The box: its smallest and its largest corner.
     #[arg(long = "box", value_name = "X0,Y0,Z0,X1,Y1,Z1", value_parser = parse_box, allow_hyphen_values = true)]
     pub bounds: Point3,
-    /// The ray's origin V.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
-    pub origin: Point3,
-    /// The ray's direction r.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
-    pub direction: Point3,
+    /// The ray.
+    #[command(flatten)]
+    pub ray: RayArgs,
     // The help text writes the course's symbols as they are printed, without backticks.
     #[allow(clippy::doc_markdown)]
     /// Teaching mode: compute the misprinted α_max ← max{…} and show the false hit.
@@ -96,12 +113,9 @@ pub struct SlabArgs {
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("surface").required(true).args(["sphere", "plane", "triangle", "polygon", "quadric"])))]
 pub struct IntersectArgs {
-    /// The ray's origin V.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
-    pub origin: Point3,
-    /// The ray's direction r.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_point3, allow_hyphen_values = true)]
-    pub direction: Point3,
+    /// The ray.
+    #[command(flatten)]
+    pub ray: RayArgs,
     /// A sphere: centre and radius.
     #[arg(long, value_name = "CX,CY,CZ,R", value_parser = parse_sphere, allow_hyphen_values = true)]
     pub sphere: Option<Point3>,
@@ -129,12 +143,9 @@ pub struct OctreeArgs {
     /// A mesh file (.obj or .off), centred and scaled to extent 2.
     #[arg(long, value_name = "FILE")]
     pub mesh: Option<PathBuf>,
-    /// The ray's origin V.
-    #[arg(long, value_name = "X,Y,Z", value_parser = super::numbers::parse_vec3, allow_hyphen_values = true)]
-    pub origin: [f64; 3],
-    /// The ray's direction r.
-    #[arg(long, value_name = "X,Y,Z", value_parser = super::numbers::parse_vec3, allow_hyphen_values = true)]
-    pub direction: [f64; 3],
+    /// The ray.
+    #[command(flatten)]
+    pub ray: RayArgs,
 }
 
 /// `trace ray-tree`: the intensity of a ray tree given by its nodes.
@@ -156,26 +167,26 @@ pub struct RayTreeArgs {
 
 /// Runs `trace point-in-polygon`.
 pub fn point_in_polygon_command(a: &PointInPolygonArgs) -> Result<Trace, Failure> {
-    polygon::point_in_polygon(&polygon::PolygonInput {
+    let input = polygon::PolygonInput {
         polygon: a.polygon.0.clone(),
         point: a.point.0.clone(),
-    })
-    .map(|r| r.trace)
-    .map_err(|e| Failure::core(e.message()))
+    };
+    Ok(polygon::point_in_polygon(&input)
+        .map_err(Failure::explained)?
+        .trace)
 }
 
 /// Runs `trace slab`.
 pub fn slab_command(a: &SlabArgs) -> Result<Trace, Failure> {
     let b = &a.bounds.0;
-    slab::slab(&slab::SlabInput {
+    let input = slab::SlabInput {
         min: b[..3].to_vec(),
         max: b[3..].to_vec(),
-        origin: a.origin.0.clone(),
-        direction: a.direction.0.clone(),
+        origin: a.ray.origin.0.clone(),
+        direction: a.ray.direction.0.clone(),
         pitfall: a.pitfall,
-    })
-    .map(|r| r.trace)
-    .map_err(|e| Failure::core(e.message()))
+    };
+    Ok(slab::slab(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace intersect`.
@@ -206,20 +217,21 @@ pub fn intersect_command(a: &IntersectArgs) -> Result<Trace, Failure> {
             ));
         }
     };
-    intersect::intersect(&intersect::IntersectInput {
-        origin: a.origin.0.clone(),
-        direction: a.direction.0.clone(),
+    let input = intersect::IntersectInput {
+        origin: a.ray.origin.0.clone(),
+        direction: a.ray.direction.0.clone(),
         surface,
-    })
-    .map(|r| r.trace)
-    .map_err(|e| Failure::core(e.message()))
+    };
+    Ok(intersect::intersect(&input)
+        .map_err(Failure::explained)?
+        .trace)
 }
 
 /// Runs `trace octree`.
 pub fn octree_command(a: &OctreeArgs) -> Result<Trace, Failure> {
     let scene = match (&a.scene, &a.mesh) {
         (Some(name), _) => {
-            cg_core::render::scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?
+            cg_core::render::scene::preset_scene(name).map_err(Failure::explained)?
         }
         (None, Some(path)) => {
             let mesh = super::render::load_mesh(path)?;
@@ -233,24 +245,25 @@ pub fn octree_command(a: &OctreeArgs) -> Result<Trace, Failure> {
             ));
         }
     };
-    let dir = glam::DVec3::from_array(a.direction);
+    let (origin, direction) = a.ray.floats();
+    let dir = glam::DVec3::from_array(direction);
     if dir == glam::DVec3::ZERO {
         return Err(Failure::core(
             cg_core::raytrace::RayError::ZeroDirection.message(),
         ));
     }
-    let tris = cg_core::raytrace::accel::SceneTriangles::from_scene(&scene)
-        .map_err(|e| Failure::core(e.message()))?;
+    let tris =
+        cg_core::raytrace::accel::SceneTriangles::from_scene(&scene).map_err(Failure::explained)?;
     let tree = octree::Octree::build(&tris.tris);
     let ray = cg_core::raytrace::Ray {
-        origin: glam::DVec3::from_array(a.origin).as_vec3(),
+        origin: glam::DVec3::from_array(origin).as_vec3(),
         dir: dir.as_vec3(),
     };
     let input = serde_json::json!({
         "scene": a.scene,
         "mesh": a.mesh.as_ref().map(|p| p.display().to_string()),
-        "origin": a.origin,
-        "direction": a.direction,
+        "origin": origin,
+        "direction": direction,
     });
     Ok(tree.trace(&ray, false, input).trace)
 }
@@ -278,10 +291,9 @@ pub fn ray_tree_command(a: &RayTreeArgs) -> Result<Trace, Failure> {
             kt: v[2].clone(),
         });
     }
-    raysum::ray_sum(&raysum::RaySumInput {
+    let input = raysum::RaySumInput {
         nodes,
         background: a.background.clone(),
-    })
-    .map(|r| r.trace)
-    .map_err(|e| Failure::core(e.message()))
+    };
+    Ok(raysum::ray_sum(&input).map_err(Failure::explained)?.trace)
 }

@@ -7,6 +7,7 @@
 use super::input::{MAX_MESH_BYTES, MAX_MTL_BYTES, MAX_MTL_TOTAL_BYTES, read_limited};
 use super::numbers::{parse_real, parse_size, parse_u32, parse_u64, parse_usize, parse_vec3};
 use super::{Failure, LangArg, write_output};
+use cg_core::Explain;
 use cg_core::Trace;
 use cg_core::render::bench::{self, BenchScene};
 use cg_core::render::trace::{VertexInput, trace_vertex as core_trace_vertex};
@@ -419,10 +420,10 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
         let tracer = cg_core::raytrace::tracer::Tracer::new(
             cg_core::raytrace::tracer::TraceScene::spheres(),
         )
-        .map_err(|e| Failure::core(e.message()))?;
+        .map_err(Failure::explained)?;
         tracer
             .render(&camera, &trace_options(a), &mut fb, Workers::new(0))
-            .map_err(|e| Failure::core(e.message()))?;
+            .map_err(Failure::explained)?;
         return write_png(&a.out, &fb);
     }
     let scene = match (&a.mesh, &a.scene) {
@@ -441,7 +442,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
                 "--fit und --no-fit gelten nur für --mesh (eine --scene hat eigene Koordinaten)",
             ));
         }
-        (None, Some(name)) => scene::preset_scene(name).map_err(|e| Failure::core(e.message()))?,
+        (None, Some(name)) => scene::preset_scene(name).map_err(Failure::explained)?,
         (None, None) => {
             return Err(Failure::refused(
                 "give --mesh FILE or --scene NAME",
@@ -471,17 +472,17 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
             };
             cast::Caster::new(&scene)
                 .and_then(|c| c.cast(&camera, &opts, &mut fb, Workers::new(0)))
-                .map_err(|e| Failure::core(e.message()))?;
+                .map_err(Failure::explained)?;
         } else {
             tracer::Tracer::new(tracer::TraceScene::from_scene(scene))
                 .and_then(|t| t.render(&camera, &trace_options(a), &mut fb, Workers::new(0)))
-                .map_err(|e| Failure::core(e.message()))?;
+                .map_err(Failure::explained)?;
         }
         return write_png(&a.out, &fb);
     }
     Renderer::new(Workers::new(0))
         .render(&scene, &camera, &settings, &mut fb)
-        .map_err(|e| Failure::core(e.message()))?;
+        .map_err(Failure::explained)?;
     write_png(&a.out, &fb)?;
     Ok(())
 }
@@ -529,7 +530,7 @@ pub fn trace_vertex(a: &VertexArgs) -> Result<Trace, Failure> {
     };
     core_trace_vertex(&input)
         .map(|t| t.trace)
-        .map_err(|e| Failure::core(e.message()))
+        .map_err(Failure::explained)
 }
 
 /// User plus system CPU time of this process (all threads) from `/proc/self/stat`, where the
@@ -624,7 +625,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     // Warm up the scratch buffers, then time.
     bench_scene
         .render(&mut renderer, 0, &mut fb)
-        .map_err(|e| Failure::core(e.message()))?;
+        .map_err(Failure::explained)?;
     let mut frame_ms = Vec::with_capacity(frames);
     let mut last = None;
     let cpu_start = process_cpu_seconds();
@@ -632,7 +633,7 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         let t = std::time::Instant::now();
         let frame = bench_scene
             .render(&mut renderer, i, &mut fb)
-            .map_err(|e| Failure::core(e.message()))?;
+            .map_err(Failure::explained)?;
         frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
         last = Some(frame);
     }
@@ -720,18 +721,13 @@ fn run_ray_bench(
     use cg_core::raytrace::cast::RayBench;
     let workers = Workers::new(a.threads);
     let build = std::time::Instant::now();
-    let rb = RayBench::new(mesh.clone(), a.distance, a.shadows)
-        .map_err(|e| Failure::core(e.message()))?;
+    let rb = RayBench::new(mesh.clone(), a.distance, a.shadows).map_err(Failure::explained)?;
     let build_ms = build.elapsed().as_secs_f64() * 1e3;
-    let mut stats = rb
-        .frame(fb, workers)
-        .map_err(|e| Failure::core(e.message()))?;
+    let mut stats = rb.frame(fb, workers).map_err(Failure::explained)?;
     let mut frame_ms = Vec::with_capacity(frames);
     for _ in 0..frames {
         let t = std::time::Instant::now();
-        stats = rb
-            .frame(fb, workers)
-            .map_err(|e| Failure::core(e.message()))?;
+        stats = rb.frame(fb, workers).map_err(Failure::explained)?;
         frame_ms.push(t.elapsed().as_secs_f64() * 1e3);
     }
     // The baseline: the rasteriser's bench frame of the same mesh, size and distance.
@@ -742,7 +738,7 @@ fn run_ray_bench(
         let t = std::time::Instant::now();
         bench_scene
             .render(&mut renderer, i, fb)
-            .map_err(|e| Failure::core(e.message()))?;
+            .map_err(Failure::explained)?;
         if i > 0 {
             raster_ms.push(t.elapsed().as_secs_f64() * 1e3);
         }

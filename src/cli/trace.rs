@@ -6,6 +6,7 @@ use super::numbers::{
 };
 use super::render::VertexArgs;
 use super::{Failure, OutputArgs, write_output};
+use cg_core::Explain;
 use cg_core::bresenham::{BresenhamInput, Ties};
 use cg_core::phong::{Light, LightKind, Material, Model, PhongInput, Term};
 use cg_core::{Lang, Rational, Trace};
@@ -680,7 +681,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::bresenham::bresenham(&input)
                 .map(|b| b.trace)
-                .map_err(|e| Failure::core(e.message()))
+                .map_err(Failure::explained)
         }
         TraceCommand::Wtv(a) => {
             let input = cg_core::wtv::WtvInput {
@@ -695,13 +696,13 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::wtv::wtv(&input)
                 .map(|w| w.trace)
-                .map_err(|e| Failure::core(e.message()))
+                .map_err(Failure::explained)
         }
         TraceCommand::Phong(a) => {
             let input = a.input()?;
             cg_core::phong::phong(&input)
                 .map(|p| p.trace)
-                .map_err(|e| Failure::core(e.message()))
+                .map_err(Failure::explained)
         }
         TraceCommand::Color(a) => {
             use cg_core::colour::{CmykRule, ColourInput, OutOfGamut};
@@ -725,7 +726,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
             };
             cg_core::colour::convert(&input)
                 .map(|c| c.trace)
-                .map_err(|e| Failure::core(e.message()))
+                .map_err(Failure::explained)
         }
         TraceCommand::ClipLine(a) => clip_line_command(a),
         TraceCommand::ClipPolygon(a) => clip_polygon_command(a),
@@ -765,7 +766,7 @@ fn clip_line_command(a: &ClipLineArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_line(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::core(e.message()))
+        .map_err(Failure::explained)
 }
 
 fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
@@ -783,7 +784,7 @@ fn clip_polygon_command(a: &ClipPolygonArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_polygon(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::core(e.message()))
+        .map_err(Failure::explained)
 }
 
 fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
@@ -827,7 +828,7 @@ fn clip_homogeneous_command(a: &ClipHomogeneousArgs) -> Result<Trace, Failure> {
     };
     cg_core::clip::clip_homogeneous(&input)
         .map(|c| c.trace)
-        .map_err(|e| Failure::core(e.message()))
+        .map_err(Failure::explained)
 }
 
 fn scanline_command(a: &ScanlineArgs) -> Result<Trace, Failure> {

@@ -13,20 +13,12 @@ use cg_core::trainer::Topic;
 use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 
-/// What the panel computes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum OpticsMode {
-    /// Refraction at an interface.
-    #[default]
-    Snell,
-    /// The thin lens.
-    Lens,
-}
-
 algorithms! {
     /// Snell's law and the thin lens of the core.
-    OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError {
+    OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError, mode OpticsMode {
+        /// Refraction at an interface.
         Snell(SnellInput) => Snell, SnellError: optics::snell;
+        /// The thin lens.
         Lens(LensInput) => Lens, LensError: optics::lens;
     }
 }

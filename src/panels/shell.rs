@@ -333,7 +333,7 @@ fn stepped_ui<P: SteppedPanel>(panel: &mut P, ui: &mut egui::Ui, env: Env) {
 
 /// Declares a unit struct that runs one core algorithm as an [`Algorithm`]: its input, run and
 /// error types and the core function. Every run keeps its trace in a field `trace`; every core
-/// error reads in a language through its `message()`.
+/// error reads in a language through its `Explain::message`.
 macro_rules! algorithm {
     (
         $(#[$doc:meta])*
@@ -354,7 +354,7 @@ macro_rules! algorithm {
                 &run.trace
             }
             fn error_text(error: &$error, lang: cg_core::Lang) -> String {
-                error.message().render(lang)
+                cg_core::Explain::message(error).render(lang)
             }
         }
     };
@@ -363,19 +363,56 @@ pub(crate) use algorithm;
 
 /// Declares the algorithm of a panel that runs one of several core functions, by its mode: the
 /// task enum (one variant per function, holding its input), the typed results, the run (the
-/// trace and the result) and the errors (each reads through its own `message()`), and the
-/// [`Algorithm`] over them.
+/// trace and the result) and the errors (each reads through its own `Explain::message`), and the
+/// [`Algorithm`] over them. With `, mode Name` after the error type it also declares the mode
+/// enum the student picks from, a variant per function under the same name (the first is the
+/// default), documented by the doc comments written above each function's line.
 ///
 /// ```ignore
 /// algorithms! {
 ///     /// doc
-///     OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError {
+///     OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError, mode OpticsMode {
+///         /// Refraction at an interface.
 ///         Snell(SnellInput) => Snell, SnellError: optics::snell;
+///         /// The thin lens.
 ///         Lens(LensInput) => Lens, LensError: optics::lens;
 ///     }
 /// }
 /// ```
 macro_rules! algorithms {
+    (
+        $(#[$doc:meta])*
+        $algo:ident: $task:ident => $run:ident($out:ident), $err:ident, mode $mode:ident {
+            $(#[$first_doc:meta])*
+            $first:ident($first_input:ty) => $first_result:ty, $first_error:ty: $first_f:path;
+            $(
+                $(#[$variant_doc:meta])*
+                $variant:ident($input:ty) => $result:ty, $error:ty: $f:path;
+            )*
+        }
+    ) => {
+        /// What the panel computes: one mode per core function, the first by default.
+        #[derive(
+            Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize,
+        )]
+        pub enum $mode {
+            $(#[$first_doc])*
+            #[default]
+            $first,
+            $(
+                $(#[$variant_doc])*
+                $variant,
+            )*
+        }
+
+        $crate::panels::shell::algorithms! {
+            $(#[$doc])*
+            $algo: $task => $run($out), $err {
+                $first($first_input) => $first_result, $first_error: $first_f;
+                $($variant($input) => $result, $error: $f;)*
+            }
+        }
+    };
     (
         $(#[$doc:meta])*
         $algo:ident: $task:ident => $run:ident($out:ident), $err:ident {
@@ -416,11 +453,11 @@ macro_rules! algorithms {
             )+
         }
 
-        impl $err {
+        impl cg_core::Explain for $err {
             /// The reason as a message.
-            pub fn message(&self) -> cg_core::Message {
+            fn message(&self) -> cg_core::Message {
                 match self {
-                    $($err::$variant(e) => e.message(),)+
+                    $($err::$variant(e) => cg_core::Explain::message(e),)+
                 }
             }
         }

@@ -16,23 +16,14 @@ use cg_core::foundations::transform::{
 use cg_core::trainer::Topic;
 use serde::{Deserialize, Serialize};
 
-/// What the panel shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum TransformMode {
-    /// A composed transformation applied to a point.
-    #[default]
-    Compose,
-    /// A normal through the normal matrix.
-    Normal,
-    /// The matrix stack of a scene graph.
-    SceneGraph,
-}
-
 algorithms! {
     /// Composed transformations, the normal matrix and the scene-graph walk of the core.
-    TransformAlgo: TransformTask => TransformRun(TransformOut), TransformPanelError {
+    TransformAlgo: TransformTask => TransformRun(TransformOut), TransformPanelError, mode TransformMode {
+        /// A composed transformation applied to a point.
         Compose(TransformInput) => Transform, TransformError: transform::transform;
+        /// A normal through the normal matrix.
         Normal(NormalInput) => NormalTransform, TransformError: transform::normal_transform;
+        /// The matrix stack of a scene graph.
         SceneGraph(String) => SceneWalk, SceneGraphError: scene_graph::scene_graph;
     }
 }

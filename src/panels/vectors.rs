@@ -19,23 +19,14 @@ use cg_core::{Lang, Rational};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-/// What the panel computes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum VectorsMode {
-    /// The vector calculator.
-    #[default]
-    Vector,
-    /// The forms of a plane.
-    Plane,
-    /// The change of basis.
-    Basis,
-}
-
 algorithms! {
     /// The vector calculator, the plane forms and the change of basis of the core.
-    VectorsAlgo: VectorsTask => VectorsRun(VectorsOut), VectorsError {
+    VectorsAlgo: VectorsTask => VectorsRun(VectorsOut), VectorsError, mode VectorsMode {
+        /// The vector calculator.
         Vector(VectorInput) => VectorResult, VectorError: vector::vector;
+        /// The forms of a plane.
         Plane(PlaneInput) => Plane, PlaneError: plane::plane;
+        /// The change of basis.
         Basis(BasisInput) => Basis, BasisError: basis::basis;
     }
 }

@@ -279,10 +279,10 @@ pub enum ClipError {
     Arithmetic(#[from] RationalError),
 }
 
-impl ClipError {
+impl crate::Explain for ClipError {
     /// The error as a catalogue message, so the app can show it in German or English; its
     /// English text is the `Display` text.
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let what = |what: &str| if what == "polygon" { "polygon" } else { "clip" };
         match self {
             ClipError::DegenerateWindow { axis, min, max } => {
@@ -601,6 +601,7 @@ pub(crate) fn q(s: &str) -> Rational {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use crate::Explain;
 
     fn p(x: &str, y: &str) -> Point {
         [q(x), q(y)]

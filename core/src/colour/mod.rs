@@ -304,9 +304,21 @@ fn fmt(x: f64) -> String {
 }
 
 impl ColourError {
+    /// The component of the input the error is about, where it names one (`R`, `H`, `C + K`).
+    pub fn component(&self) -> Option<&str> {
+        match self {
+            ColourError::NotFinite { component, .. }
+            | ColourError::OutOfRange { component, .. } => Some(component),
+            ColourError::ZeroY { .. } => Some("y"),
+            _ => None,
+        }
+    }
+}
+
+impl crate::Explain for ColourError {
     /// The error as a catalogue message, for a panel in either language (the `Display` form
     /// is the English line of the command line, which names its options).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             ColourError::WrongCount {
                 model,
@@ -348,16 +360,6 @@ impl ColourError {
             ColourError::Wavelength(nm) => {
                 Message::new("colour.err.wavelength").arg("nm", nm.as_str())
             }
-        }
-    }
-
-    /// The component of the input the error is about, where it names one (`R`, `H`, `C + K`).
-    pub fn component(&self) -> Option<&str> {
-        match self {
-            ColourError::NotFinite { component, .. }
-            | ColourError::OutOfRange { component, .. } => Some(component),
-            ColourError::ZeroY { .. } => Some("y"),
-            _ => None,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! Hand-worked examples and edge cases of the colour conversions.
 
 use super::*;
+use crate::Explain;
 use crate::i18n::{Lang, template};
 
 fn conv(from: Model, to: Model, value: &[f64]) -> Conversion {

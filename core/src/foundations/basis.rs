@@ -75,9 +75,9 @@ pub enum BasisError {
     },
 }
 
-impl BasisError {
+impl crate::Explain for BasisError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             BasisError::Count { which, got } => Message::new("basis.err.count")
                 .arg("which", *which)

@@ -56,9 +56,9 @@ pub enum SnellError {
     NotFinite,
 }
 
-impl SnellError {
+impl crate::Explain for SnellError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             SnellError::NonPositive { which, value } => Message::new("optics.err.index")
                 .arg("which", *which)
@@ -265,9 +265,9 @@ pub enum LensError {
     Object(String),
 }
 
-impl LensError {
+impl crate::Explain for LensError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             LensError::ZeroFocal => Message::new("lens.err.zero_focal"),
             LensError::Object(g) => Message::new("lens.err.object").arg("value", g.as_str()),

@@ -73,9 +73,9 @@ pub enum PlaneError {
     ZeroNormal,
 }
 
-impl PlaneError {
+impl crate::Explain for PlaneError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             PlaneError::Dimension { name, got } => Message::new("plane.err.dimension")
                 .arg("name", *name)

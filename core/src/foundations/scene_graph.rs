@@ -99,9 +99,9 @@ pub enum SceneGraphError {
     },
 }
 
-impl SceneGraphError {
+impl crate::Explain for SceneGraphError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             SceneGraphError::Unknown { name } => Message::new("scene_graph.err.unknown")
                 .arg("name", name.as_str())

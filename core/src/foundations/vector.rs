@@ -150,9 +150,9 @@ pub enum VectorError {
     ThreeInPlane,
 }
 
-impl VectorError {
+impl crate::Explain for VectorError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             VectorError::Missing { op, name } => Message::new("vector.err.missing")
                 .arg("op", *op)

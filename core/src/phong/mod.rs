@@ -325,10 +325,10 @@ pub enum PhongError {
     TooManyLights(usize),
 }
 
-impl PhongError {
+impl crate::Explain for PhongError {
     /// The error as a catalogue message, in German with the course terms or in English (the
     /// English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let m = Message::new;
         match self {
             PhongError::ZeroNormal => m("phong.err.zero_normal"),

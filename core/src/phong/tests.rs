@@ -1,6 +1,7 @@
 // Exact zeros (a dropped term, a spot outside its cone) are part of the contract.
 #![allow(clippy::float_cmp)]
 use super::*;
+use crate::Explain;
 use crate::i18n::Lang;
 use crate::trace::{Trace, Value};
 

@@ -92,9 +92,9 @@ pub const MAX_VERTICES: usize = 4096;
 /// The deepest node of a ray tree given by hand (the root has depth 0).
 pub const MAX_TREE_DEPTH: usize = 8;
 
-impl RayError {
+impl crate::Explain for RayError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let m = Message::new;
         match self {
             RayError::Dimension { name, got } => {

@@ -84,9 +84,11 @@ impl MeshError {
             detail: Message::new("render.mesh.err.text").arg("text", text.into()),
         }
     }
+}
 
+impl crate::Explain for MeshError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         match self {
             MeshError::Parse { format, detail } => Message::new("render.mesh.err.parse")
                 .arg("format", *format)

@@ -37,6 +37,7 @@ use super::setup::ChunkOut;
 use super::transform::{self, TransformError};
 use super::vertex::Projected;
 use super::{raster, setup, shade, vertex};
+use crate::Explain;
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
 
@@ -217,9 +218,9 @@ pub enum RenderError {
     },
 }
 
-impl RenderError {
+impl Explain for RenderError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> crate::Message {
+    fn message(&self) -> crate::Message {
         let m = crate::Message::new;
         match self {
             RenderError::Camera(e) => {

@@ -84,9 +84,9 @@ pub enum SceneError {
     UnknownPreset(String),
 }
 
-impl SceneError {
+impl crate::Explain for SceneError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let m = Message::new;
         match self {
             SceneError::NoSuchNode(n) => m("render.scene.err.no_such_node").arg("node", *n),

@@ -56,9 +56,9 @@ pub enum TransformError {
     BadFov(f64),
 }
 
-impl TransformError {
+impl crate::Explain for TransformError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let m = Message::new;
         match self {
             TransformError::NotFinite(what) => {

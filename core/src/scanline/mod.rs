@@ -209,9 +209,9 @@ pub enum ScanlineError {
     },
 }
 
-impl ScanlineError {
+impl crate::Explain for ScanlineError {
     /// The error as a catalogue message (the English text is the `Display` text).
-    pub fn message(&self) -> Message {
+    fn message(&self) -> Message {
         let m = Message::new;
         match self {
             ScanlineError::TooFewVertices(n) => m("scanline.err.too_few").arg("n", *n),

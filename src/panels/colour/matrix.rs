@@ -5,6 +5,7 @@
 use super::{ColourPanel, number_edit, show_value};
 use crate::panels::Env;
 use crate::widgets::controls::{hint_button, radios};
+use cg_core::Explain;
 use cg_core::colour::{self, Mat3, MatrixChoice, MatrixDirection, Model, matrix};
 use cg_core::i18n::text;
 use cg_core::trace::format_decimal;

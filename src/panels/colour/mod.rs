@@ -10,6 +10,7 @@ mod paper;
 mod solids;
 
 use crate::widgets::number::{Field, FieldName, number_field};
+use cg_core::Explain;
 use paper::paper_ui;
 
 use super::{Env, Panel, PanelId, presets_ui};

@@ -299,38 +299,13 @@ impl WorkbenchApp {
         let mut run = None;
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button(lang.pick("File", "Datei"), |ui| {
-                for c in [Command::Export, Command::CopyMarkdown] {
-                    if commands::menu_button(ui, c, lang) {
-                        run = Some(c);
-                        ui.close();
-                    }
-                }
+                run = run.or(commands::menu_buttons(ui, &commands::FILE_MENU, lang));
             });
             ui.menu_button(lang.pick("Step", "Schritt"), |ui| {
-                for c in [
-                    Command::First,
-                    Command::Back,
-                    Command::PlayPause,
-                    Command::Next,
-                    Command::Last,
-                ] {
-                    if commands::menu_button(ui, c, lang) {
-                        run = Some(c);
-                        ui.close();
-                    }
-                }
+                run = run.or(commands::menu_buttons(ui, &commands::STEP_MENU, lang));
             });
             ui.menu_button(lang.pick("View", "Ansicht"), |ui| {
-                for c in [
-                    Command::ToggleLanguage,
-                    Command::ToggleTheme,
-                    Command::ToggleLesson,
-                ] {
-                    if commands::menu_button(ui, c, lang) {
-                        run = Some(c);
-                        ui.close();
-                    }
-                }
+                run = run.or(commands::menu_buttons(ui, &commands::VIEW_MENU, lang));
                 ui.separator();
                 ui.horizontal(|ui| {
                     let l = ui.label(lang.pick("Decimals", "Nachkommastellen"));

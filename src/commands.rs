@@ -141,6 +141,36 @@ pub fn menu_button(ui: &mut egui::Ui, command: Command, lang: Lang) -> bool {
     ui.add(button).clicked()
 }
 
+/// The commands of the menu "File".
+pub const FILE_MENU: [Command; 2] = [Command::Export, Command::CopyMarkdown];
+
+/// The commands of the menu "Step".
+pub const STEP_MENU: [Command; 5] = [
+    Command::First,
+    Command::Back,
+    Command::PlayPause,
+    Command::Next,
+    Command::Last,
+];
+
+/// The commands of the menu "View" (the decimals follow them).
+pub const VIEW_MENU: [Command; 3] = [
+    Command::ToggleLanguage,
+    Command::ToggleTheme,
+    Command::ToggleLesson,
+];
+
+/// A [`menu_button`] per command; the one clicked, which also closes the menu.
+pub fn menu_buttons(ui: &mut egui::Ui, commands: &[Command], lang: Lang) -> Option<Command> {
+    let clicked = commands.iter().fold(None, |clicked, &c| {
+        menu_button(ui, c, lang).then_some(c).or(clicked)
+    });
+    if clicked.is_some() {
+        ui.close();
+    }
+    clicked
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -115,15 +115,22 @@ fn is_non_finite_word(t: &str) -> bool {
     matches!(w.as_str(), "nan" | "inf" | "infinity")
 }
 
-/// One exact number.
-pub fn exact(text: &str) -> Result<Rational, NumberError> {
+/// The trimmed text of a number in the grammar, or why it is none (NaN and the infinities
+/// are named as such).
+fn number_text(text: &str) -> Result<&str, NumberError> {
     let t = text.trim();
     if is_non_finite_word(t) {
-        return Err(NumberError::not_finite(t));
+        Err(NumberError::not_finite(t))
+    } else if is_number(t) {
+        Ok(t)
+    } else {
+        Err(NumberError::not_a_number(t))
     }
-    if !is_number(t) {
-        return Err(NumberError::not_a_number(t));
-    }
+}
+
+/// One exact number.
+pub fn exact(text: &str) -> Result<Rational, NumberError> {
+    let t = number_text(text)?;
     Rational::parse(t).map_err(|e| match e {
         RationalError::DivisionByZero => NumberError::new(
             format!("'{t}' divides by zero"),
@@ -145,13 +152,7 @@ pub fn exact(text: &str) -> Result<Rational, NumberError> {
 
 /// One real number, the nearest `f64`; NaN and infinities are refused.
 pub fn real(text: &str) -> Result<f64, NumberError> {
-    let t = text.trim();
-    if is_non_finite_word(t) {
-        return Err(NumberError::not_finite(t));
-    }
-    if !is_number(t) {
-        return Err(NumberError::not_a_number(t));
-    }
+    let t = number_text(text)?;
     let plain = |p: &str| p.parse::<f64>().map_err(|_| NumberError::not_a_number(t));
     let x = match t.split_once('/') {
         Some((a, b)) => {

@@ -50,11 +50,6 @@ impl ClipLinePanel {
         self.shell.memo.ok()
     }
 
-    /// The screen position of model point `p` in the last frame (for tests).
-    pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        self.shell.screen_of(p)
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = self.input.clone();
         ui.vertical(|ui| {

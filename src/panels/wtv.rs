@@ -48,11 +48,6 @@ fn f(r: &Rational) -> f64 {
 }
 
 impl WtvPanel {
-    /// The screen position of world point `p` in the last frame (for tests).
-    pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        self.shell.screen_of(p)
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let before = self.input.clone();
         ui.vertical(|ui| {
@@ -414,18 +409,13 @@ fn draw(
         }
         // Polygon through the points, and its image.
         if input.points.len() >= 3 {
-            let wp: Vec<[f32; 2]> = input
-                .points
-                .iter()
-                .map(|q| world.to_px(q.each_ref().map(f)))
-                .collect();
-            p.polyline(&wp, true, with_alpha(pal.text, 0.35), 1.2, None);
-            let dp: Vec<[f32; 2]> = r
-                .images
-                .iter()
-                .map(|q| device.to_px(q.each_ref().map(f)))
-                .collect();
-            p.polyline(&dp, true, with_alpha(pal.text, 0.35), 1.2, None);
+            for (points, frame) in [(&input.points, &world), (&r.images, &device)] {
+                let px: Vec<[f32; 2]> = points
+                    .iter()
+                    .map(|q| frame.to_px(q.each_ref().map(f)))
+                    .collect();
+                p.polyline(&px, true, with_alpha(pal.text, 0.35), 1.2, None);
+            }
         }
         for (i, (pt, q)) in input.points.iter().zip(&r.images).enumerate() {
             let is_current = current_row == Some(i);

@@ -1,11 +1,21 @@
 //! Rows of controls the panels share: radio choices, buttons with a hint, rows of exact fields.
 //! Every text comes as an English and a German pair and is picked in the reader's language.
 
-use super::number::{Field, FieldName, number_field, rational_edit};
+use super::number::{Field, FieldName, FieldNumber, number_field, rational_edit};
 use cg_core::{Lang, Rational};
 
 /// A text in English and German.
 pub type Both<'a> = (&'a str, &'a str);
+
+/// Shows a widget per item with `show` and tells whether any changed. Every item is shown,
+/// also after the first change (`Iterator::any` would stop there and drop the rest of the row).
+pub fn any_changed<I: IntoIterator>(items: I, mut show: impl FnMut(I::Item) -> bool) -> bool {
+    let mut changed = false;
+    for item in items {
+        changed |= show(item);
+    }
+    changed
+}
 
 /// One radio button per choice for `value`; true when the choice changed.
 pub fn radios<T: PartialEq + Copy>(
@@ -14,11 +24,9 @@ pub fn radios<T: PartialEq + Copy>(
     choices: &[(T, Both<'_>)],
     lang: Lang,
 ) -> bool {
-    let mut changed = false;
-    for &(choice, (en, de)) in choices {
-        changed |= ui.radio_value(value, choice, lang.pick(en, de)).changed();
-    }
-    changed
+    any_changed(choices, |&(choice, (en, de))| {
+        ui.radio_value(value, choice, lang.pick(en, de)).changed()
+    })
 }
 
 /// A strong title, then [`radios`] for `value`; true when the choice changed.
@@ -33,6 +41,12 @@ pub fn titled_radios<T: PartialEq + Copy>(
     radios(ui, value, choices, lang)
 }
 
+/// A label, then `drag` named by it for screen readers; the drag value's response.
+pub fn labelled_drag(ui: &mut egui::Ui, label: &str, drag: egui::DragValue<'_>) -> egui::Response {
+    let l = ui.label(label);
+    ui.add(drag).labelled_by(l.id)
+}
+
 /// A button with a hint on hover; true when it was clicked.
 pub fn hint_button(ui: &mut egui::Ui, (en, de): Both<'_>, hint: Both<'_>, lang: Lang) -> bool {
     ui.button(lang.pick(en, de))
@@ -42,11 +56,9 @@ pub fn hint_button(ui: &mut egui::Ui, (en, de): Both<'_>, hint: Both<'_>, lang: 
 
 /// One checkbox per `(flag, label)`; true when any changed.
 pub fn checkboxes(ui: &mut egui::Ui, flags: &mut [(&mut bool, Both<'_>)], lang: Lang) -> bool {
-    let mut changed = false;
-    for (flag, (en, de)) in flags.iter_mut() {
-        changed |= ui.checkbox(flag, lang.pick(en, de)).changed();
-    }
-    changed
+    any_changed(flags.iter_mut(), |(flag, (en, de))| {
+        ui.checkbox(flag, lang.pick(en, de)).changed()
+    })
 }
 
 /// A strong label and an exact field per value, named by `names`, their ids `id.with(i)`;
@@ -60,11 +72,25 @@ pub fn rational_row(
     lang: Lang,
 ) -> bool {
     ui.label(egui::RichText::new(title).strong());
-    let mut changed = false;
-    for (i, (v, n)) in values.iter_mut().zip(names).enumerate() {
-        changed |= rational_edit(ui, id.with(i), v, n, lang);
-    }
-    changed
+    any_changed(values.iter_mut().zip(names).enumerate(), |(i, (v, n))| {
+        rational_edit(ui, id.with(i), v, n, lang)
+    })
+}
+
+/// The fields of a tuple after its opening bracket: `a, b, c)`, each shown by `edit(ui, i,
+/// value)`, a comma after each but the last, the closing bracket after that. True when any
+/// changed.
+pub fn tuple_fields<T: FieldNumber>(
+    ui: &mut egui::Ui,
+    values: &mut [T],
+    mut edit: impl FnMut(&mut egui::Ui, usize, &mut T) -> bool,
+) -> bool {
+    let n = values.len();
+    any_changed(values.iter_mut().enumerate(), |(i, v)| {
+        let changed = edit(ui, i, v);
+        ui.label(if i + 1 < n { "," } else { ")" });
+        changed
+    })
 }
 
 /// `name = (a, b, c)`: a vector of exact fields named `name x`, `name y`, `name z` for screen
@@ -76,18 +102,18 @@ pub fn vector_row(
     values: &mut [Rational],
     lang: Lang,
 ) -> bool {
-    let mut changed = false;
     ui.horizontal(|ui| {
         ui.label(egui::RichText::new(format!("{name} = (")).strong());
         ui.spacing_mut().item_spacing.x = 2.0;
-        let n = values.len();
-        for (i, v) in values.iter_mut().enumerate() {
+        tuple_fields(ui, values, |ui, i, v| {
             let axis = ["x", "y", "z", "w"].get(i).copied().unwrap_or("?");
             let label = format!("{name} {axis}");
-            let field = Field::new(id.with(i), FieldName::Hidden(&label), 44.0, lang);
-            changed |= number_field(ui, v, &field);
-            ui.label(if i + 1 < n { "," } else { ")" });
-        }
-    });
-    changed
+            number_field(
+                ui,
+                v,
+                &Field::new(id.with(i), FieldName::Hidden(&label), 44.0, lang),
+            )
+        })
+    })
+    .inner
 }

@@ -169,12 +169,14 @@ fn wtv_drag_point() {
         .state()
         .panels
         .wtv
+        .shell
         .screen_of([2.0, 1.5])
         .expect("canvas shown");
     let to = h
         .state()
         .panels
         .wtv
+        .shell
         .screen_of([1.0, -0.5])
         .expect("canvas shown");
     h.hover_at(from);

@@ -99,12 +99,14 @@ fn clip_line_drag_endpoint_recomputes() {
         .state()
         .panels
         .clip_line
+        .shell
         .screen_of([2.0, 1.5])
         .expect("canvas");
     let to = h
         .state()
         .panels
         .clip_line
+        .shell
         .screen_of([1.5, -1.5])
         .expect("canvas");
     h.hover_at(from);

@@ -47,9 +47,16 @@ fn drag_poly(h: &mut Harness<'static, WorkbenchApp>, from: [f64; 2], to: [f64; 2
         .state()
         .panels
         .clip_polygon
+        .shell
         .screen_of(from)
         .expect("canvas");
-    let b = h.state().panels.clip_polygon.screen_of(to).expect("canvas");
+    let b = h
+        .state()
+        .panels
+        .clip_polygon
+        .shell
+        .screen_of(to)
+        .expect("canvas");
     h.hover_at(a);
     h.drag_at(a);
     h.run_steps(1);
@@ -203,6 +210,7 @@ fn clip_polygon_drag_add_and_delete_vertices() {
         .state()
         .panels
         .clip_polygon
+        .shell
         .screen_of([0.8, 0.6])
         .expect("canvas");
     h.hover_at(at);

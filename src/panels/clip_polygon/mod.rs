@@ -175,11 +175,6 @@ impl ClipPolygonPanel {
     pub fn canvas_rect(&self) -> Option<egui::Rect> {
         self.shell.last_view.map(|v| v.rect)
     }
-
-    /// The screen position of model point `p` in the last frame (for tests).
-    pub fn screen_of(&self, p: [f64; 2]) -> Option<egui::Pos2> {
-        self.shell.screen_of(p)
-    }
 }
 
 impl SteppedPanel for ClipPolygonPanel {

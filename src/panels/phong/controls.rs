@@ -3,6 +3,7 @@
 
 use super::{PhongPanel, SHEET_LIGHTS};
 use crate::panels::presets_ui;
+use crate::widgets::controls::tuple_fields;
 use crate::widgets::number::{Field, FieldName, number_field};
 use cg_core::Lang;
 use cg_core::i18n::text;
@@ -41,6 +42,19 @@ pub(super) fn num_edit(
     number_field(ui, value, &field)
 }
 
+/// `symbol =` and a [`num_edit`] with the id `id` and the accessible name `name`.
+pub(super) fn symbol_edit(
+    ui: &mut egui::Ui,
+    symbol: &str,
+    id: &str,
+    value: &mut f64,
+    name: &str,
+    lang: Lang,
+) -> bool {
+    ui.label(egui::RichText::new(format!("{symbol} =")).strong());
+    num_edit(ui, egui::Id::unique(id), value, name, lang)
+}
+
 /// `name = (x, y, z)` with three fields named `name x`, `name y`, `name z`.
 pub(super) fn vec_edit(
     ui: &mut egui::Ui,
@@ -53,15 +67,10 @@ pub(super) fn vec_edit(
     ui.spacing_mut().item_spacing.x = 2.0;
     ui.label("(");
     let mut a = v.to_array();
-    let mut changed = false;
-    for (i, axis) in ["x", "y", "z"].iter().enumerate() {
+    let changed = tuple_fields(ui, &mut a, |ui, i, x| {
         let id = egui::Id::unique(("phong-vec", salt, i));
-        changed |= num_edit(ui, id, &mut a[i], &format!("{name} {axis}"), lang);
-        if i < 2 {
-            ui.label(",");
-        }
-    }
-    ui.label(")");
+        num_edit(ui, id, x, &format!("{name} {}", ["x", "y", "z"][i]), lang)
+    });
     ui.spacing_mut().item_spacing.x = 8.0;
     if changed {
         *v = DVec3::from_array(a);
@@ -86,14 +95,10 @@ pub(super) fn term_edit(
         }
         Term::Rgb(c) => {
             ui.label("(");
-            for (i, ch) in ["R", "G", "B"].iter().enumerate() {
+            changed |= tuple_fields(ui, c, |ui, i, x| {
                 let id = egui::Id::unique(("phong-term", salt, i));
-                changed |= num_edit(ui, id, &mut c[i], &format!("{name} {ch}"), lang);
-                if i < 2 {
-                    ui.label(",");
-                }
-            }
-            ui.label(")");
+                num_edit(ui, id, x, &format!("{name} {}", ["R", "G", "B"][i]), lang)
+            });
         }
     }
     ui.spacing_mut().item_spacing.x = 3.0;
@@ -204,10 +209,10 @@ impl PhongPanel {
                         term_edit(ui, "ka", &mut m.ambient, "k_a", lang);
                         term_edit(ui, "kd", &mut m.diffuse, "k_d", lang);
                         term_edit(ui, "ks", &mut m.specular, "k_s", lang);
-                        ui.label(egui::RichText::new("n =").strong());
-                        num_edit(
+                        symbol_edit(
                             ui,
-                            egui::Id::unique("phong-shininess"),
+                            "n",
+                            "phong-shininess",
                             &mut m.shininess,
                             lang.pick("n (shininess)", "n (Reflexionsexponent)"),
                             lang,
@@ -368,18 +373,18 @@ impl PhongPanel {
                 ui.add_space(6.0);
                 vec_edit(ui, "l-axis", direction, "d₀", lang);
                 ui.add_space(6.0);
-                ui.label(egui::RichText::new("e =").strong());
-                num_edit(
+                symbol_edit(
                     ui,
-                    egui::Id::unique("phong-spot-e"),
+                    "e",
+                    "phong-spot-e",
                     exponent,
                     lang.pick("spot exponent e", "Spot-Exponent e"),
                     lang,
                 );
-                ui.label(egui::RichText::new("δ =").strong());
-                num_edit(
+                symbol_edit(
                     ui,
-                    egui::Id::unique("phong-spot-cutoff"),
+                    "δ",
+                    "phong-spot-cutoff",
                     cutoff_deg,
                     lang.pick("cut-off angle δ (degrees)", "Grenzwinkel δ (Grad)"),
                     lang,

@@ -1,7 +1,7 @@
 //! The pipeline panel's controls: the scene, the projection, the shading and view switches.
 
 use super::{Orbit, PipelinePanel, ProjectionKind};
-use crate::widgets::controls::{checkboxes, titled_radios};
+use crate::widgets::controls::{checkboxes, labelled_drag, titled_radios};
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::render::{Shading, scene};
@@ -84,13 +84,13 @@ impl PipelinePanel {
             .labelled_by(l.id);
         if self.input.scene == "teapot" {
             // Not "n": that is the near plane's distance in the projection's row.
-            let l = ui.label(lang.pick("grid", "Raster"));
-            ui.add(
+            labelled_drag(
+                ui,
+                lang.pick("grid", "Raster"),
                 egui::DragValue::new(&mut self.input.teapot_subdivisions)
                     .range(1..=32)
                     .speed(0.1),
             )
-            .labelled_by(l.id)
             .on_hover_text(lang.pick(
                 "patch grid: n × n cells per Bézier patch, 32·2n² − 8n triangles",
                 "Patch-Raster: n × n Zellen je Bézier-Fläche, 32·2n² − 8n Dreiecke",
@@ -118,44 +118,47 @@ impl PipelinePanel {
         );
         match self.input.projection {
             ProjectionKind::Perspective => {
-                let l = ui.label("fovy");
-                ui.add(
+                labelled_drag(
+                    ui,
+                    "fovy",
                     egui::DragValue::new(&mut self.input.fovy_deg)
                         .range(1.0..=170.0)
                         .speed(0.5)
                         .suffix("°")
                         .max_decimals(1),
-                )
-                .labelled_by(l.id);
+                );
             }
             ProjectionKind::Orthographic => {
-                let l = ui.label(lang.pick("height", "Höhe"));
-                ui.add(
+                labelled_drag(
+                    ui,
+                    lang.pick("height", "Höhe"),
                     egui::DragValue::new(&mut self.input.ortho_height)
                         .range(0.01..=100.0)
                         .speed(0.02)
                         .max_decimals(3),
-                )
-                .labelled_by(l.id);
+                );
             }
         }
-        let l = ui.label("n");
-        ui.add(
-            egui::DragValue::new(&mut self.input.near)
+        let planes = [
+            (
+                "n",
+                &mut self.input.near,
+                0.01,
+                ("distance of the near plane", "Abstand der Near-Ebene"),
+            ),
+            (
+                "f",
+                &mut self.input.far,
+                0.05,
+                ("distance of the far plane", "Abstand der Far-Ebene"),
+            ),
+        ];
+        for (name, distance, speed, (en, de)) in planes {
+            let drag = egui::DragValue::new(distance)
                 .range(0.001..=1000.0)
-                .speed(0.01)
-                .max_decimals(3),
-        )
-        .labelled_by(l.id)
-        .on_hover_text(lang.pick("distance of the near plane", "Abstand der Near-Ebene"));
-        let l = ui.label("f");
-        ui.add(
-            egui::DragValue::new(&mut self.input.far)
-                .range(0.001..=1000.0)
-                .speed(0.05)
-                .max_decimals(3),
-        )
-        .labelled_by(l.id)
-        .on_hover_text(lang.pick("distance of the far plane", "Abstand der Far-Ebene"));
+                .speed(speed)
+                .max_decimals(3);
+            labelled_drag(ui, name, drag).on_hover_text(lang.pick(en, de));
+        }
     }
 }

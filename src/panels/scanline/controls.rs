@@ -3,7 +3,7 @@
 use super::{COORD_LIMIT, Edit, ScanlinePanel, VERTEX_COLOURS};
 use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
-use crate::widgets::controls::hint_button;
+use crate::widgets::controls::{hint_button, labelled_drag};
 use cg_core::Lang;
 use cg_core::i18n::text;
 use cg_core::scanline::{self, Removal, Rule};
@@ -44,13 +44,13 @@ impl ScanlinePanel {
                         }
                         let v = &mut self.vertices[i];
                         for (axis, letter) in ["x", "y"].iter().enumerate() {
-                            let l = ui.label(*letter);
-                            ui.add(
+                            labelled_drag(
+                                ui,
+                                letter,
                                 egui::DragValue::new(&mut v[axis])
                                     .range(-COORD_LIMIT..=COORD_LIMIT)
                                     .speed(0.1),
-                            )
-                            .labelled_by(l.id);
+                            );
                         }
                         if ui
                             .small_button("✖")

@@ -52,15 +52,7 @@ impl ScanlinePanel {
             ui.separator();
         }
         ui.vertical(|ui| {
-            ui.label(
-                egui::RichText::new(format!(
-                    "{} y = {}",
-                    lang.pick("AET at", "AET bei"),
-                    row.y
-                ))
-                .strong(),
-            )
-            .on_hover_text(lang.pick(
+            scanline_title(ui, lang.pick("AET at", "AET bei"), row.y).on_hover_text(lang.pick(
                 "after taking in and removing, sorted by s_x; pairs (l, r) fill ⌈s_l⌉ … p_x(r)",
                 "nach Aufnehmen und Entfernen, nach s_x sortiert; Paare (l, r) füllen ⌈s_l⌉ … p_x(r)",
             ));
@@ -68,13 +60,10 @@ impl ScanlinePanel {
         });
         if with_events {
             ui.add_space(6.0);
-            ui.label(
-                egui::RichText::new(format!(
-                    "{} y = {}",
-                    lang.pick("Step by step:", "Schritt für Schritt:"),
-                    row.y
-                ))
-                .strong(),
+            scanline_title(
+                ui,
+                lang.pick("Step by step:", "Schritt für Schritt:"),
+                row.y,
             );
             events_ui(ui, &run.events(step), lang);
         }
@@ -451,4 +440,9 @@ pub(super) fn events_ui(ui: &mut egui::Ui, events: &[(usize, Message)], lang: La
                 ui.end_row();
             }
         });
+}
+
+/// `title y = Y` in bold, over a scanline's table or its events.
+fn scanline_title(ui: &mut egui::Ui, title: &str, y: i64) -> egui::Response {
+    ui.label(egui::RichText::new(format!("{title} y = {y}")).strong())
 }

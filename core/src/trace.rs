@@ -229,7 +229,6 @@ impl Trace {
                 found: trace.schema_version,
             });
         }
-        let width = trace.table.columns.len();
         let all_tables = std::iter::once(&trace.table)
             .chain(&trace.tables)
             .chain(trace.steps.iter().flat_map(|s| &s.tables));
@@ -247,7 +246,6 @@ impl Trace {
                 )));
             }
         }
-        let _ = width;
         for (i, s) in trace.steps.iter().enumerate() {
             if s.line.is_some_and(|l| l >= trace.pseudocode.len()) {
                 return Err(LoadError::Inconsistent(format!(

@@ -13,7 +13,8 @@ which core/tests/foundations_reference.rs reads.
                critical angle asin(n2/n1) for n1 > n2
     lens:      1/f = 1/g + 1/b, m = -b/g
     transform: M = F1 F2 ... Fn (the written order), P' = M P; R(a, t) by scipy-free
-               Rodrigues: cos t I + (1 - cos t) a^a^T + sin t [a^]x
+               Rodrigues: cos t I + (1 - cos t) a^a^T + sin t [a^]x; the inverse by
+               numpy.linalg.inv (null where det M = 0)
     normals:   n' = inv(A)^T n with A the upper 3x3 of M
 
 Inputs are integers and one-decimal numbers written as text (exact in the core). Run from the
@@ -256,6 +257,7 @@ def transforms():
                 "point": ps + [w],
                 "matrix": rows(m),
                 "result": fl(m @ ph),
+                "inverse": rows(np.linalg.inv(m)) if abs(np.linalg.det(m)) > 1e-9 else None,
             }
         )
     return cases

@@ -319,7 +319,7 @@ fn lens_matches_numpy() {
 #[test]
 fn transforms_match_numpy() {
     let d = doc();
-    let mut axes = 0;
+    let (mut axes, mut inverses, mut singular) = (0, 0, 0);
     for c in d["transforms"].as_array().expect("cases") {
         let ops = c["ops"].as_str().unwrap();
         axes += usize::from(ops.contains("R("));
@@ -330,8 +330,20 @@ fn transforms_match_numpy() {
         .unwrap_or_else(|e| panic!("{c}: {e}"));
         close_rows(&r.matrix, &c["matrix"], 1e-9, ops);
         close_vec(&r.point, &floats(&c["result"]), 1e-9, ops);
+        match (&r.inverse, c["inverse"].is_null()) {
+            (Some(inv), false) => {
+                inverses += 1;
+                close_rows(inv, &c["inverse"], 1e-8, ops);
+            }
+            (None, true) => singular += 1,
+            (got, _) => panic!("{ops}: inverse {got:?} against numpy {}", c["inverse"]),
+        }
     }
     assert!(axes >= 5, "only {axes} rotations about an axis");
+    assert!(
+        inverses >= 30 && singular >= 1,
+        "{inverses} inverses, {singular} singular"
+    );
 }
 
 #[test]
@@ -388,6 +400,56 @@ fn the_course_example_and_exact_quarter_turns() {
     })
     .unwrap();
     close_vec(&cyc.point, &[0.0, 1.0, 0.0, 1.0], 1e-12, "R(1,1,1,120)");
+}
+
+#[test]
+fn the_course_example_inverts_factor_by_factor_in_reverse_order() {
+    // (T(2,0,0)·Rz(90)·S(2,2,2))⁻¹ = S(1/2,1/2,1/2)·Rz(−90)·T(−2,0,0), worked by hand:
+    // rows (0, 1/2, 0, 0), (−1/2, 0, 0, 1), (0, 0, 1/2, 0), (0, 0, 0, 1); it takes
+    // P′ = (2, 2, 0, 1) back to P = (1, 0, 0, 1) through T(−2,0,0)·P′ = (0, 2, 0, 1) and
+    // Rz(−90)·(0, 2, 0, 1) = (2, 0, 0, 1).
+    let r = transform(&TransformInput::default()).unwrap();
+    let h = Rational::new(1, 2).unwrap();
+    let e = |x: &Rational| Scalar::Exact(x.clone());
+    let (z, o) = (Scalar::ZERO, Scalar::ONE);
+    let want = vec![
+        vec![z.clone(), e(&h), z.clone(), z.clone()],
+        vec![e(&-h.clone()), z.clone(), z.clone(), o.clone()],
+        vec![z.clone(), z.clone(), e(&h), z.clone()],
+        vec![z.clone(), z.clone(), z.clone(), o.clone()],
+    ];
+    assert_eq!(r.inverse.as_ref(), Some(&want));
+    let ints = |v: [i64; 4]| v.map(Scalar::int).to_vec();
+    assert_eq!(
+        r.inverse_points,
+        vec![ints([0, 2, 0, 1]), ints([2, 0, 0, 1]), ints([1, 0, 0, 1])]
+    );
+    assert_eq!(
+        Op::S([q("2"), q("-4"), q("1/3")]).inverse(),
+        Some(Op::S([h.clone(), q("-1/4"), q("3")]))
+    );
+    assert_eq!(
+        Op::R {
+            axis: [q("1"), q("1"), q("0")],
+            angle: q("30")
+        }
+        .inverse(),
+        Some(Op::R {
+            axis: [q("1"), q("1"), q("0")],
+            angle: q("-30")
+        })
+    );
+    // A scaling by 0 flattens the model: no inverse, and the trace says which factor.
+    let flat = transform(&TransformInput {
+        ops: "T(1,0,0) S(1,0,1)".into(),
+        point: vec![q("1"), q("1"), q("1")],
+    })
+    .unwrap();
+    assert!(flat.inverse.is_none() && flat.inverse_points.is_empty());
+    assert!(flat.trace.result["inverse"].is_null());
+    let last = flat.trace.steps.last().unwrap();
+    assert_eq!(last.message.key, "transform.msg.no_inverse");
+    assert_eq!(last.message.args["op"], cg_core::Value::from("S(1,0,1)"));
 }
 
 #[test]
@@ -573,6 +635,19 @@ proptest! {
         let last = r.points.last().unwrap();
         for (a, b) in last.iter().zip(&r.point) {
             prop_assert!((a.to_f64() - b.to_f64()).abs() < 1e-9, "{}", text);
+        }
+        // The inverse, built from the inverted factors in reverse order, times M is the
+        // identity, and it takes P′ back to P; it is missing exactly when a factor scales by 0.
+        let flat = ops.iter().any(|o| o.starts_with("S(") && parse_ops(o).unwrap()[0].inverse().is_none());
+        prop_assert_eq!(r.inverse.is_none(), flat, "{}", text);
+        if let Some(inv) = &r.inverse {
+            for (k, (a, b)) in mat_mul(&r.matrix, inv).iter().flatten().zip(identity(4).iter().flatten()).enumerate() {
+                prop_assert!((a.to_f64() - b.to_f64()).abs() < 1e-9, "{} entry {}", text, k);
+            }
+            let back = r.inverse_points.last().unwrap();
+            for (a, b) in back.iter().zip([p.0, p.1, p.2, 1]) {
+                prop_assert!((a.to_f64() - b as f64).abs() < 1e-9, "{}", text);
+            }
         }
     }
 

@@ -33,11 +33,26 @@ pub fn subscript(n: usize) -> String {
         .collect()
 }
 
+/// `n` written with superscript digits: `12` → `¹²`.
+pub fn superscript(n: usize) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    n.to_string()
+        .bytes()
+        .map(|b| DIGITS[usize::from(b.saturating_sub(b'0')).min(9)])
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
     fn subscript_digits() {
         assert_eq!(super::subscript(12), "₁₂");
         assert_eq!(super::subscript(90), "₉₀");
+    }
+
+    #[test]
+    fn superscript_digits() {
+        assert_eq!(super::superscript(3), "³");
+        assert_eq!(super::superscript(105), "¹⁰⁵");
     }
 }

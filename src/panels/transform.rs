@@ -5,15 +5,17 @@
 use super::preset_picker;
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, shell_regions};
 use crate::canvas::grid::fill_grid;
+use crate::canvas::text::{subscript, superscript};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::controls::{radios, vector_row};
 use cg_core::Lang;
 use cg_core::foundations::Scalar;
 use cg_core::foundations::scene_graph::{self, NodeKind, SceneGraphError, SceneWalk, StackOp};
 use cg_core::foundations::transform::{
-    self, NormalInput, NormalTransform, Transform, TransformError, TransformInput,
+    self, NormalInput, NormalTransform, Reading, Transform, TransformError, TransformInput,
 };
 use cg_core::trainer::Topic;
+use glam::{DMat4, DVec3};
 use serde::{Deserialize, Serialize};
 
 algorithms! {
@@ -151,7 +153,34 @@ impl TransformPanel {
         let (_response, ppp, size) = CanvasView::allocate(ui, rect);
         let dark = ui.visuals().dark_mode;
         let (run, _, run_id) = self.shell.drawn(step);
-        let key = hash_of(&(step, dark, lang, run_id), ppp.to_bits().into());
+        // The factor of this step is drawn as it acts: from the stage before to its own, over
+        // half a second after a step forward.
+        let readings = match run.as_deref().map(|r| &r.out) {
+            Some(TransformOut::Compose(t)) => t.readings(),
+            _ => Vec::new(),
+        };
+        let reading = readings.get(step).copied().unwrap_or(Reading::Model(0));
+        // While playing, the factor has at most 80 % of a step's time.
+        let player = &self.shell.player;
+        let seconds = if player.playing {
+            (0.8 / player.speed.max(0.1)).min(0.5)
+        } else {
+            0.5
+        };
+        let shown = ui.ctx().animate_value_with_time(
+            egui::Id::unique("transform-factor-animation"),
+            step as f32,
+            seconds,
+        );
+        let behind = step as f32 - shown;
+        let moved = step > 0 && readings.get(step - 1) != Some(&reading);
+        let partial = if moved && (0.0..1.0).contains(&behind) {
+            f64::from(1.0 - behind)
+        } else {
+            1.0
+        };
+        let frame = (partial * 64.0).round() as u8;
+        let key = hash_of(&(step, dark, lang, run_id, frame), ppp.to_bits().into());
         let xy = |v: &[cg_core::Rational]| {
             let c = |i: usize| v.get(i).map_or(0.0, cg_core::Rational::to_f64);
             [c(0), c(1)]
@@ -160,7 +189,9 @@ impl TransformPanel {
         self.shell.canvas.show(ui, rect, key, |p| {
             let pal = Palette::new(dark);
             match run.as_deref().map(|r| &r.out) {
-                Some(TransformOut::Compose(t)) => draw_compose(p, t, start, size, &pal, lang),
+                Some(TransformOut::Compose(t)) => {
+                    draw_compose(p, t, (reading, partial), start, size, &pal, lang);
+                }
                 Some(TransformOut::Normal(n)) => draw_normal(p, n, normal_in, size, &pal, lang),
                 Some(TransformOut::SceneGraph(w)) => {
                     let steps = run.as_deref().map_or(0, |r| r.trace.steps.len());
@@ -240,45 +271,96 @@ fn ops_field(ui: &mut egui::Ui, ops: &mut String, hint: &str) {
 /// The model the product is drawn on: a small house in the x–y plane, its door at the origin.
 const HOUSE: [[f64; 2]; 5] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.5, 1.5], [0.0, 1.0]];
 
+/// A matrix of the core (rows of scalars) in floating point.
+fn dmat(m: &[Vec<Scalar>]) -> DMat4 {
+    let at = |i: usize, j: usize| m.get(i).and_then(|r| r.get(j)).map_or(0.0, f);
+    DMat4::from_cols_array_2d(&[0, 1, 2, 3].map(|j| [0, 1, 2, 3].map(|i| at(i, j))))
+}
+
+/// A point of the x–y plane through a matrix.
+fn through(m: &DMat4, q: [f64; 2]) -> [f64; 2] {
+    let r = m.transform_point3(DVec3::new(q[0], q[1], 0.0));
+    [r.x, r.y]
+}
+
+/// The stages a reading passes through, as matrices applied to the model (stage 0 is where
+/// the reading starts, stage k after k factors), and the stage the reading is at.
+fn stages(t: &Transform, reading: Reading) -> (Vec<DMat4>, usize) {
+    let n = t.ops.len();
+    match reading {
+        // Left to right: the frame after F_1 · … · F_k.
+        Reading::Model(k) => {
+            let mut v = vec![DMat4::IDENTITY];
+            v.extend(t.partial.iter().map(|m| dmat(m)));
+            (v, k)
+        }
+        // Right to left: F_{n−k+1} · … · F_n, in world coordinates.
+        Reading::World(k) => {
+            let mut v = vec![DMat4::IDENTITY];
+            let mut m = DMat4::IDENTITY;
+            for op in t.ops.iter().rev() {
+                m = dmat(&op.matrix()) * m;
+                v.push(m);
+            }
+            (v, k.min(n))
+        }
+        // Undoing from M: F_k⁻¹ · … · F_1⁻¹ · M.
+        Reading::Inverse(k) => {
+            let mut m = dmat(&t.matrix);
+            let mut v = vec![m];
+            for op in &t.ops {
+                let Some(inv) = op.inverse() else { break };
+                m = dmat(&inv.matrix()) * m;
+                v.push(m);
+            }
+            let last = v.len() - 1;
+            (v, k.min(last))
+        }
+    }
+}
+
+/// The matrix of stage `k` of `reading`, its last factor only the fraction `partial` applied.
+fn stage_at(t: &Transform, reading: Reading, k: usize, partial: f64) -> Option<DMat4> {
+    let (v, _) = stages(t, reading);
+    let full = *v.get(k)?;
+    if k == 0 || partial >= 1.0 {
+        return Some(full);
+    }
+    let before = v[k - 1];
+    let n = t.ops.len();
+    Some(match reading {
+        Reading::Model(_) => before * t.ops.get(k - 1)?.matrix_at(partial),
+        Reading::World(_) => t.ops.get(n - k)?.matrix_at(partial) * before,
+        Reading::Inverse(_) => t.ops.get(k - 1)?.inverse()?.matrix_at(partial) * before,
+    })
+}
+
 fn draw_compose(
     p: &mut Painter,
     t: &Transform,
+    (reading, partial): (Reading, f64),
     start: [f64; 2],
     size: [f32; 2],
     pal: &Palette,
     lang: Lang,
 ) {
-    // The stages of the world reading: I, F_n, F_{n−1}·F_n, …, M (right to left).
     let n = t.ops.len();
-    let mut stages: Vec<(String, Vec<Vec<Scalar>>)> =
-        vec![("I".into(), cg_core::foundations::identity(4))];
-    for k in (0..n).rev() {
-        let tail: Vec<Vec<Vec<Scalar>>> = t.ops[k..].iter().map(transform::Op::matrix).collect();
-        let mut m = cg_core::foundations::identity(4);
-        for fm in &tail {
-            m = cg_core::foundations::mat_mul(&m, fm);
+    let (all, k) = stages(t, reading);
+    let now = stage_at(t, reading, k, partial).unwrap_or(DMat4::IDENTITY);
+    // One view for every reading, so that stepping from one to the next does not move the grid.
+    let mut every: Vec<[f64; 2]> = vec![start];
+    for r in [Reading::Model(n), Reading::World(n), Reading::Inverse(n)] {
+        for m in stages(t, r).0 {
+            every.extend(HOUSE.iter().map(|q| through(&m, *q)));
+            every.push(through(&m, [1.0, 0.0]));
+            every.push(through(&m, [0.0, 1.0]));
         }
-        let label: Vec<String> = t.ops[k..].iter().map(transform::Op::label).collect();
-        stages.push((label.join("·"), m));
     }
-    let shapes: Vec<Vec<[f64; 2]>> = stages
-        .iter()
-        .map(|(_, m)| {
-            HOUSE
-                .iter()
-                .map(|q| apply_xy(m, [q[0], q[1], 0.0, 1.0]))
-                .collect()
-        })
-        .collect();
-    let point = |v: &[Scalar]| [v.first().map_or(0.0, f), v.get(1).map_or(0.0, f)];
-    // P itself, then the point after each factor, right to left.
-    let mut path: Vec<[f64; 2]> = vec![start];
-    path.extend(t.points.iter().map(|v| point(v)));
     let (mut lo, mut hi) = ([-1.0_f64, -1.0], [2.0_f64, 2.0]);
-    for q in shapes.iter().flatten().chain(&path) {
-        for k in 0..2 {
-            lo[k] = lo[k].min(q[k]);
-            hi[k] = hi[k].max(q[k]);
+    for q in &every {
+        for c in 0..2 {
+            lo[c] = lo[c].min(q[c]);
+            hi[c] = hi[c].max(q[c]);
         }
     }
     let view = View::fit(
@@ -289,57 +371,125 @@ fn draw_compose(
         false,
     );
     fill_grid(p, &view, 0.0, pal);
-    let last = shapes.len().saturating_sub(1);
-    for (i, (shape, (label, _))) in shapes.iter().zip(&stages).enumerate() {
-        let px: Vec<[f32; 2]> = shape.iter().map(|q| view.to_px(*q)).collect();
-        let (colour, alpha) = if i == last {
-            (pal.chosen, 0.3)
-        } else if i == 0 {
-            (pal.accent, 0.15)
-        } else {
-            (pal.muted, 0.06)
-        };
-        p.fill_polygon(&px, with_alpha(colour, alpha));
-        p.polyline(
-            &px,
-            true,
-            colour,
-            if i == last { 2.5 } else { 1.2 },
-            (i != last && i != 0).then_some(4.0),
-        );
-        let top = px[3];
-        p.label(
-            [top[0], top[1] - 12.0 * p.ppp],
-            label,
-            pal.tag_in(colour, 11.0, 0.85),
-            Align::Center,
-        );
+    let house =
+        |m: &DMat4| -> Vec<[f32; 2]> { HOUSE.iter().map(|q| view.to_px(through(m, *q))).collect() };
+    // The stages passed, dashed; the start in the accent colour.
+    for (i, m) in all.iter().enumerate().take(k) {
+        let px = house(m);
+        let colour = if i == 0 { pal.accent } else { pal.muted };
+        p.fill_polygon(&px, with_alpha(colour, if i == 0 { 0.12 } else { 0.05 }));
+        p.polyline(&px, true, colour, 1.2, (i != 0).then_some(4.0));
     }
-    // The point after each factor, right to left, as a path.
-    let pts: Vec<[f32; 2]> = path.iter().map(|q| view.to_px(*q)).collect();
-    if pts.len() > 1 {
-        p.polyline(&pts, false, pal.current, 1.5, Some(3.0));
+    if matches!(reading, Reading::Model(_)) {
+        // The model's own frame moves with the factors: its x and y axes after each.
+        for (i, m) in all.iter().enumerate().take(k) {
+            draw_frame(p, &view, m, with_alpha(pal.muted, 0.7), i);
+        }
+        draw_frame(p, &view, &now, pal.chosen, k);
     }
-    for (k, q) in pts.iter().enumerate() {
+    let px = house(&now);
+    p.fill_polygon(&px, with_alpha(pal.chosen, 0.3));
+    p.polyline(&px, true, pal.chosen, 2.5, None);
+    let label = stage_label(t, reading, k);
+    p.label(
+        [px[3][0], px[3][1] - 12.0 * p.ppp],
+        &label,
+        pal.tag_in(pal.chosen, 11.0, 0.85),
+        Align::Center,
+    );
+    // The point: where P is at each stage (it rides along with the model).
+    let p_model = through(&DMat4::IDENTITY, start);
+    let path: Vec<[f32; 2]> = all
+        .iter()
+        .take(k)
+        .map(|m| view.to_px(through(m, p_model)))
+        .chain(std::iter::once(view.to_px(through(&now, p_model))))
+        .collect();
+    if path.len() > 1 {
+        p.polyline(&path, false, pal.current, 1.5, Some(3.0));
+    }
+    for (i, q) in path.iter().enumerate() {
         p.disc(*q, 4.0, pal.current);
-        let name = if k + 1 == pts.len() {
-            "P′".to_string()
-        } else {
-            format!("{}", k + 1)
-        };
         p.text(
             [q[0] + 7.0 * p.ppp, q[1] + 12.0 * p.ppp],
-            &name,
+            &point_name(reading, i, n),
             11.0,
             pal.current,
             Align::Left,
         );
     }
-    let reading = lang.pick(
-        "right to left: the last factor acts first (dashed: after each factor)",
-        "von rechts nach links: der letzte Faktor wirkt zuerst (gestrichelt: nach jedem Faktor)",
-    );
-    caption(p, reading, pal);
+    let reading_text = match reading {
+        Reading::Model(_) => lang.pick(
+            "left to right: each factor acts in the model's own, already moved frame",
+            "von links nach rechts: jeder Faktor wirkt im eigenen, schon bewegten Modellsystem",
+        ),
+        Reading::World(_) => lang.pick(
+            "right to left: each factor acts in world coordinates, the last factor first",
+            "von rechts nach links: jeder Faktor wirkt in Weltkoordinaten, der letzte zuerst",
+        ),
+        Reading::Inverse(_) => lang.pick(
+            "M⁻¹ = Fₙ⁻¹·…·F₁⁻¹: the first factor is undone first",
+            "M⁻¹ = Fₙ⁻¹·…·F₁⁻¹: der erste Faktor wird zuerst rückgängig gemacht",
+        ),
+    };
+    caption(p, reading_text, pal);
+}
+
+/// The product a stage has applied: `F_1·…·F_k` (model), `F_{n−k+1}·…·F_n` (world),
+/// `F_k⁻¹·…·F_1⁻¹·M` (undoing).
+fn stage_label(t: &Transform, reading: Reading, k: usize) -> String {
+    let n = t.ops.len();
+    let labels: Vec<String> = t.ops.iter().map(transform::Op::label).collect();
+    match reading {
+        Reading::Model(0) | Reading::World(0) => "I".into(),
+        Reading::Model(k) => labels[..k.min(n)].join("·"),
+        Reading::World(k) => labels[n - k.min(n)..].join("·"),
+        Reading::Inverse(_) => {
+            let undone: Vec<String> = labels[..k.min(n)]
+                .iter()
+                .rev()
+                .map(|l| format!("{l}⁻¹"))
+                .collect();
+            undone
+                .into_iter()
+                .chain(["M".to_string()])
+                .collect::<Vec<_>>()
+                .join("·")
+        }
+    }
+}
+
+/// The name of the point at stage `i`: P, P¹, P², … with P′ at the end (world reading), P,
+/// M₁·P, M₂·P, … (model reading); P′, then Pⁿ⁻¹, …, P¹ back to P when undoing.
+fn point_name(reading: Reading, i: usize, n: usize) -> String {
+    match reading {
+        Reading::Inverse(_) if i == 0 => "P′".into(),
+        Reading::Inverse(_) if i == n => "P".into(),
+        // Undoing F_1 from P′ = Pⁿ gives F_2·…·F_n·P = Pⁿ⁻¹: the way back retraces the world
+        // reading.
+        Reading::Inverse(_) => format!("P{}", superscript(n - i)),
+        _ if i == 0 => "P".into(),
+        _ if i == n => "P′".into(),
+        // Left to right, P rides with the frame: M_k·P = F_1·…·F_k·P, not the table's Pᵏ.
+        Reading::Model(_) => format!("M{}·P", subscript(i)),
+        Reading::World(_) => format!("P{}", superscript(i)),
+    }
+}
+
+/// The x and y axes of a frame (the images of the unit vectors at the image of the origin).
+fn draw_frame(p: &mut Painter, view: &View, m: &DMat4, colour: tiny_skia::Color, index: usize) {
+    let o = view.to_px(through(m, [0.0, 0.0]));
+    for (axis, letter) in [([1.0, 0.0], "x"), ([0.0, 1.0], "y")] {
+        let tip = view.to_px(through(m, axis));
+        p.arrow(o, tip, colour, 2.0);
+        p.text(
+            [tip[0] + 4.0 * p.ppp, tip[1] - 4.0 * p.ppp],
+            &format!("{letter}{}", subscript(index)),
+            11.0,
+            colour,
+            Align::Left,
+        );
+    }
 }
 
 fn draw_normal(

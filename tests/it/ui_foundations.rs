@@ -220,6 +220,18 @@ fn transform_snapshots() {
         let mut h = harness(app(lang, PanelId::Transform));
         last_step(&mut h);
         results.add(h.try_snapshot(format!("transform_compose_{tag}")));
+        // Step 4: the left-to-right reading, the model's frame after T·Rz·S; step 7: the
+        // right-to-left reading after all three factors (each factor animated, then settled).
+        h.key_press(egui::Key::Home);
+        h.run_steps(2);
+        for (step, name) in [(4, "model"), (7, "world")] {
+            while h.state().panels.transform.shell.player.step + 1 < step {
+                h.key_press(egui::Key::ArrowRight);
+                h.run_steps(2);
+            }
+            h.run_steps(40);
+            results.add(h.try_snapshot(format!("transform_{name}_reading_{tag}")));
+        }
         click_radio(&mut h, normals);
         last_step(&mut h);
         results.add(h.try_snapshot(format!("transform_normals_{tag}")));

@@ -18,10 +18,16 @@ use super::{
     mat_vec, matrix_exact_json, matrix_json, matrix_table, matrix_text, scalar_json, scale,
     transpose, vec_exact_json, vec_json, vec_text, vec_value,
 };
-use crate::i18n::{Entry, Message, e};
+use crate::i18n::Message;
 use crate::rational::Rational;
 use crate::trace::Trace;
 use serde::{Deserialize, Serialize};
+
+mod messages;
+pub(crate) use messages::MESSAGES;
+
+/// A matrix as rows of scalars.
+type Matrix = Vec<Vec<Scalar>>;
 
 /// The most factors of one product.
 pub const MAX_OPS: usize = 64;
@@ -273,6 +279,45 @@ impl Op {
         }
     }
 
+    /// The inverse factor: `T(−t)`, `S(1/s)`, the rotation through `−θ` about the same axis;
+    /// `None` for a scaling by 0, which has no inverse.
+    pub fn inverse(&self) -> Option<Op> {
+        let neg = |v: &[Rational; 3]| v.clone().map(|x| -x);
+        Some(match self {
+            Op::T(v) => Op::T(neg(v)),
+            Op::S(v) => {
+                let [a, b, c] = v.clone().map(|x| Rational::ONE.checked_div(&x).ok());
+                Op::S([a?, b?, c?])
+            }
+            Op::Rx(a) => Op::Rx(-a.clone()),
+            Op::Ry(a) => Op::Ry(-a.clone()),
+            Op::Rz(a) => Op::Rz(-a.clone()),
+            Op::R { axis, angle } => Op::R {
+                axis: axis.clone(),
+                angle: -angle.clone(),
+            },
+        })
+    }
+
+    /// The factor a fraction `t` of the way from the identity (`t = 0`) to itself (`t = 1`),
+    /// in floating point, for drawing it as it acts: `T(t·v)`, `S(1 + t(s − 1))`, the rotation
+    /// through `t·θ`.
+    pub fn matrix_at(&self, t: f64) -> glam::DMat4 {
+        use glam::{DMat4, DVec3};
+        let v3 = |v: &[Rational; 3]| DVec3::new(v[0].to_f64(), v[1].to_f64(), v[2].to_f64());
+        let rad = |a: &Rational| t * a.to_f64().to_radians();
+        match self {
+            Op::T(v) => DMat4::from_translation(t * v3(v)),
+            Op::S(v) => DMat4::from_scale(DVec3::ONE + t * (v3(v) - DVec3::ONE)),
+            Op::Rx(a) => DMat4::from_rotation_x(rad(a)),
+            Op::Ry(a) => DMat4::from_rotation_y(rad(a)),
+            Op::Rz(a) => DMat4::from_rotation_z(rad(a)),
+            Op::R { axis, angle } => {
+                DMat4::from_axis_angle(v3(axis).normalize_or(DVec3::Z), rad(angle))
+            }
+        }
+    }
+
     /// The 4×4 matrix (rows).
     pub fn matrix(&self) -> Vec<Vec<Scalar>> {
         let z = || Scalar::ZERO;
@@ -406,6 +451,11 @@ pub struct Transform {
     pub points: Vec<Vec<Scalar>>,
     /// `P′ = M·P` (homogeneous).
     pub point: Vec<Scalar>,
+    /// `M⁻¹ = F_n⁻¹ · … · F_1⁻¹`, or `None` when a factor scales by 0.
+    pub inverse: Option<Vec<Vec<Scalar>>>,
+    /// `P′` taken back by the inverse factors, right to left of `M⁻¹`: `F_1⁻¹·P′`,
+    /// `F_2⁻¹·F_1⁻¹·P′`, …, ending at P (empty without an inverse).
+    pub inverse_points: Vec<Vec<Scalar>>,
 }
 
 mod line {
@@ -413,7 +463,123 @@ mod line {
     pub const FACTOR: usize = 1;
     pub const POINT: usize = 2;
     pub const RESULT: usize = 3;
-    pub const COUNT: usize = 4;
+    pub const INVERSE: usize = 4;
+    pub const COUNT: usize = 5;
+}
+
+/// What a step of a composed transformation's trace shows, and how many factors it has applied
+/// so far (a panel draws the model at that stage).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reading {
+    /// Left to right: the model's frame after `F_1 · … · F_k`.
+    Model(usize),
+    /// Right to left: the model after the last `k` factors, in world coordinates.
+    World(usize),
+    /// Undoing the factors: the image after `F_k⁻¹ · … · F_1⁻¹`, on its way back to the model.
+    Inverse(usize),
+}
+
+impl Transform {
+    /// The reading of every step of the trace, in order.
+    pub fn readings(&self) -> Vec<Reading> {
+        let mut out = Vec::with_capacity(self.trace.steps.len());
+        let (mut model, mut world, mut back) = (0, 0, 0);
+        for step in &self.trace.steps {
+            let has = |prefix: &str| step.tables.iter().any(|t| t.id.starts_with(prefix));
+            out.push(match step.line {
+                Some(line::FACTOR) => {
+                    model += usize::from(has("product_"));
+                    Reading::Model(model)
+                }
+                Some(line::POINT) => {
+                    world += usize::from(step.row.is_some());
+                    Reading::World(world)
+                }
+                Some(line::INVERSE) => {
+                    back += usize::from(has("inverse_product_"));
+                    Reading::Inverse(back)
+                }
+                Some(line::RESULT) => Reading::World(self.ops.len()),
+                _ => Reading::Model(0),
+            });
+        }
+        out
+    }
+}
+
+/// The steps of the inverse: the factors undone one by one, the first factor first (it acted
+/// last on P), each inverse multiplied from the left, so `M⁻¹ = F_n⁻¹ · … · F_1⁻¹`; then the
+/// check `M·M⁻¹ = I`. `None` when a factor scales by 0.
+fn inverse_steps(
+    p: &mut Paper,
+    ops: &[Op],
+    matrix: &[Vec<Scalar>],
+    image: &[Scalar],
+) -> Option<(Matrix, Vec<Vec<Scalar>>)> {
+    let mut m_inv = identity(4);
+    let mut labels: Vec<String> = Vec::new();
+    let mut back = Vec::with_capacity(ops.len());
+    let mut q = image.to_vec();
+    for (k, op) in ops.iter().enumerate() {
+        let Some(inv) = op.inverse() else {
+            p.note(
+                line::INVERSE,
+                Message::new("transform.msg.no_inverse").arg("op", op.label()),
+            );
+            return None;
+        };
+        let f = inv.matrix();
+        m_inv = mat_mul(&f, &m_inv);
+        let before = q.clone();
+        q = mat_vec(&f, &q);
+        labels.insert(0, format!("{}⁻¹", op.label()));
+        let s = p.note(
+            line::INVERSE,
+            Message::new("transform.msg.inverse_factor")
+                .arg("k", k + 1)
+                .arg("op", op.label())
+                .arg("inverse", inv.label())
+                .arg("factor", matrix_text(&f))
+                .arg("product", labels.join(" · "))
+                .arg("value", matrix_text(&m_inv))
+                .arg("before", vec_value(&before))
+                .arg("point", vec_value(&q)),
+        );
+        let step = &mut p.trace.steps[s];
+        step.tables.push(matrix_table(
+            &format!("inverse_factor_{}", k + 1),
+            &format!("{}⁻¹ = {}", op.label(), inv.label()),
+            &f,
+        ));
+        step.tables.push(matrix_table(
+            &format!("inverse_product_{}", k + 1),
+            &labels.join("·"),
+            &m_inv,
+        ));
+        back.push(q.clone());
+    }
+    let check = mat_mul(matrix, &m_inv);
+    let is_identity = check.iter().enumerate().all(|(i, row)| {
+        row.iter().enumerate().all(|(j, x)| {
+            let want = if i == j { 1.0 } else { 0.0 };
+            (x.to_f64() - want).abs() < 1e-9
+        })
+    });
+    let s = p.note(
+        line::INVERSE,
+        Message::new(if is_identity {
+            "transform.msg.inverse_check"
+        } else {
+            "transform.msg.inverse_check_failed"
+        })
+        .arg("inverse", matrix_text(&m_inv))
+        .arg("image", vec_value(image))
+        .arg("value", vec_value(&q)),
+    );
+    p.trace.steps[s]
+        .tables
+        .push(matrix_table("inverse_check", "M·M⁻¹", &check));
+    Some((m_inv, back))
 }
 
 /// The factor matrices and the running product, one step each (left to right).
@@ -542,10 +708,19 @@ pub fn transform(input: &TransformInput) -> Result<Transform, TransformError> {
                 .arg("value", vec_value(c)),
         );
     }
+    let (inverse, inverse_points) = match inverse_steps(&mut p, &ops, &matrix, &direct) {
+        Some((m, back)) => (Some(m), back),
+        None => (None, Vec::new()),
+    };
     let mut trace = p.trace;
     trace
         .tables
         .push(matrix_table("matrix", "transform.table.matrix", &matrix));
+    if let Some(m) = &inverse {
+        trace
+            .tables
+            .push(matrix_table("inverse", "transform.table.inverse", m));
+    }
     trace.summary.push(
         Message::new("transform.sum")
             .arg("matrix", matrix_text(&matrix))
@@ -558,6 +733,8 @@ pub fn transform(input: &TransformInput) -> Result<Transform, TransformError> {
         "point_exact": vec_exact_json(&direct),
         "cartesian": cartesian.as_deref().map(vec_json),
         "factors": ops.iter().map(Op::label).collect::<Vec<_>>(),
+        "inverse": inverse.as_deref().map(matrix_json),
+        "inverse_exact": inverse.as_deref().map(matrix_exact_json),
     });
     Ok(Transform {
         trace,
@@ -566,6 +743,8 @@ pub fn transform(input: &TransformInput) -> Result<Transform, TransformError> {
         matrix,
         points,
         point: direct,
+        inverse,
+        inverse_points,
     })
 }
 
@@ -795,239 +974,6 @@ pub fn normal_presets() -> Vec<(&'static str, NormalInput)> {
         ),
     ]
 }
-
-/// Texts of this module.
-pub(crate) const MESSAGES: &[Entry] = &[
-    e(
-        "transform.title",
-        "Composed transformation",
-        "Zusammengesetzte Transformation",
-    ),
-    e(
-        "normal.title",
-        "Transforming a normal",
-        "Transformation einer Normale",
-    ),
-    e(
-        "transform.table.matrix",
-        "M (composed)",
-        "M (zusammengesetzt)",
-    ),
-    e(
-        "normal.table.a",
-        "A (upper 3×3 of M)",
-        "A (oberer 3×3-Block von M)",
-    ),
-    e("normal.table.a_inverse", "A⁻¹", "A⁻¹"),
-    e(
-        "normal.table.normal_matrix",
-        "(A⁻¹)ᵀ (normal matrix)",
-        "(A⁻¹)ᵀ (Normalenmatrix)",
-    ),
-    e(
-        "transform.err.empty",
-        "no transformation given; write factors such as T(2,0,0) Rz(90) S(2,2,2)",
-        "keine Transformation angegeben; Faktoren wie T(2,0,0) Rz(90) S(2,2,2) schreiben",
-    ),
-    e(
-        "transform.err.unknown",
-        "unknown transformation '{name}'; the factors are T(x,y,z), S(x,y,z), Rx(deg), Ry(deg), Rz(deg), R(ax,ay,az,deg)",
-        "unbekannte Transformation '{name}'; die Faktoren sind T(x,y,z), S(x,y,z), Rx(Grad), Ry(Grad), Rz(Grad), R(ax,ay,az,Grad)",
-    ),
-    e(
-        "transform.err.malformed",
-        "cannot read '{text}': write a factor as Name(numbers), e.g. T(2,0,0) Rz(90)",
-        "'{text}' ist nicht lesbar: einen Faktor als Name(Zahlen) schreiben, z. B. T(2,0,0) Rz(90)",
-    ),
-    e(
-        "transform.err.arguments",
-        "{op} takes {want} numbers, got {got}",
-        "{op} nimmt {want} Zahlen, angegeben sind {got}",
-    ),
-    e(
-        "transform.err.number",
-        "'{text}' is not a number (write an integer, a decimal such as -0.25 or a fraction such as 1/3)",
-        "'{text}' ist keine Zahl (erlaubt sind ganze Zahlen, Dezimalzahlen wie -0.25 und Brüche wie 1/3)",
-    ),
-    e(
-        "transform.err.too_many",
-        "at most {max} factors",
-        "höchstens {max} Faktoren",
-    ),
-    e(
-        "transform.err.zero_axis",
-        "the rotation axis of R must not be the zero vector",
-        "die Drehachse von R darf nicht der Nullvektor sein",
-    ),
-    e(
-        "transform.err.dimension_point",
-        "point must have {want} components, not {got}",
-        "der Punkt muss {want} Komponenten haben, nicht {got}",
-    ),
-    e(
-        "transform.err.dimension_normal",
-        "normal must have {want} components, not {got}",
-        "die Normale muss {want} Komponenten haben, nicht {got}",
-    ),
-    e(
-        "transform.err.zero_normal",
-        "the normal n is the zero vector",
-        "die Normale n ist der Nullvektor",
-    ),
-    e(
-        "transform.err.singular",
-        "the upper 3×3 block of M is singular (det = 0, e.g. a scaling by 0): it has no inverse, so normals cannot be transformed",
-        "der obere 3×3-Block von M ist singulär (det = 0, z. B. eine Skalierung mit 0): er hat keine Inverse, Normalen lassen sich nicht transformieren",
-    ),
-    e(
-        "transform.code.0",
-        "M = F₁ · F₂ · … · Fₙ;  P′ = M·P",
-        "M = F₁ · F₂ · … · Fₙ;  P′ = M·P",
-    ),
-    e(
-        "transform.code.1",
-        "left to right: M ← M · F_k (F_k acts in the model's coordinates)",
-        "von links nach rechts: M ← M · F_k (F_k wirkt in Modellkoordinaten)",
-    ),
-    e(
-        "transform.code.2",
-        "right to left: P ← F_k · P (F_k acts in world coordinates)",
-        "von rechts nach links: P ← F_k · P (F_k wirkt in Weltkoordinaten)",
-    ),
-    e("transform.code.3", "P′ ← M · P", "P′ ← M · P"),
-    e(
-        "normal.code.0",
-        "M = F₁ · F₂ · … · Fₙ",
-        "M = F₁ · F₂ · … · Fₙ",
-    ),
-    e(
-        "normal.code.1",
-        "M = F₁ · F₂ · … · Fₙ (running product)",
-        "M = F₁ · F₂ · … · Fₙ (laufendes Produkt)",
-    ),
-    e(
-        "normal.code.2",
-        "A ← upper 3×3 block of M (the translation does not act on normals); N ← (A⁻¹)ᵀ",
-        "A ← oberer 3×3-Block von M (die Translation wirkt nicht auf Normalen); N ← (A⁻¹)ᵀ",
-    ),
-    e("normal.code.3", "n′ ← N · n", "n′ ← N · n"),
-    e("normal.code.4", "n̂′ ← n′ / |n′|", "n̂′ ← n′ / |n′|"),
-    e(
-        "normal.code.5",
-        "pitfall: A · n is not the normal (unless A is a rotation times a uniform scaling)",
-        "Falle: A · n ist nicht die Normale (außer A ist eine Drehung mal gleichmäßige Skalierung)",
-    ),
-    e(
-        "transform.msg.reading",
-        "M = {product}. Read right to left, every factor acts in world coordinates ({first_world} first); read left to right, every factor acts in the model's own, already moved coordinates ({first_model} first). Both readings give the same M.",
-        "M = {product}. Von rechts nach links gelesen wirkt jeder Faktor in Weltkoordinaten (zuerst {first_world}); von links nach rechts gelesen wirkt jeder Faktor in den bereits bewegten Modellkoordinaten (zuerst {first_model}). Beide Lesarten ergeben dasselbe M.",
-    ),
-    e(
-        "transform.msg.first_factor",
-        "Factor {k}: {op} = {factor}; so far M = {value}.",
-        "Faktor {k}: {op} = {factor}; bisher M = {value}.",
-    ),
-    e(
-        "transform.msg.factor",
-        "Factor {k}: {op} = {factor}, multiplied from the right (in model coordinates): {product} = {value}.",
-        "Faktor {k}: {op} = {factor}, von rechts multipliziert (in Modellkoordinaten): {product} = {value}.",
-    ),
-    e(
-        "transform.msg.rodrigues",
-        "Rotation about the axis a = {axis} through the origin (Rodrigues): R = cos θ I + (1 − cos θ) â âᵀ + sin θ [â]× with |a| = {len}, â = {hat}, θ = {angle}°, cos θ = {cos}, sin θ = {sin}; [â]× is the matrix of â × ·.",
-        "Drehung um die Achse a = {axis} durch den Ursprung (Rodrigues): R = cos θ I + (1 − cos θ) â âᵀ + sin θ [â]× mit |a| = {len}, â = {hat}, θ = {angle}°, cos θ = {cos}, sin θ = {sin}; [â]× ist die Matrix von â × ·.",
-    ),
-    e(
-        "transform.msg.vector",
-        "w = 0: P is a vector (a direction); translations do not move it.",
-        "w = 0: P ist ein Vektor (eine Richtung); Translationen verändern ihn nicht.",
-    ),
-    e(
-        "transform.msg.point",
-        "Right to left, in world coordinates: {op}·{before} = {value} (so far {applied}·P).",
-        "Von rechts nach links, in Weltkoordinaten: {op}·{before} = {value} (bisher {applied}·P).",
-    ),
-    e(
-        "transform.msg.result",
-        "The same with the composed matrix: P′ = M·{point} = {value}.",
-        "Dasselbe mit der zusammengesetzten Matrix: P′ = M·{point} = {value}.",
-    ),
-    e(
-        "transform.msg.divide",
-        "w = {w} is neither 0 nor 1: divide by w for the Cartesian point {value}.",
-        "w = {w} ist weder 0 noch 1: durch w teilen ergibt den kartesischen Punkt {value}.",
-    ),
-    e(
-        "transform.sum",
-        "M = {matrix}; P′ = {value}",
-        "M = {matrix}; P′ = {value}",
-    ),
-    e(
-        "normal.msg.block",
-        "Normals are directions: only the upper 3×3 block A of M acts on them; det A = {value} ≠ 0 is needed for the inverse.",
-        "Normalen sind Richtungen: nur der obere 3×3-Block A von M wirkt auf sie; für die Inverse muss det A = {value} ≠ 0 sein.",
-    ),
-    e(
-        "normal.msg.normal_matrix",
-        "A⁻¹ = {inverse}; the normal matrix is its transpose (A⁻¹)ᵀ = {value}.",
-        "A⁻¹ = {inverse}; die Normalenmatrix ist ihre Transponierte (A⁻¹)ᵀ = {value}.",
-    ),
-    e(
-        "normal.msg.normal",
-        "The transformed normal n′ = (A⁻¹)ᵀ·{n} = {value}.",
-        "Die transformierte Normale n′ = (A⁻¹)ᵀ·{n} = {value}.",
-    ),
-    e(
-        "normal.msg.unit",
-        "Normalise again (the transformation changes lengths): |n′| = {len}, n̂′ = {value}.",
-        "Erneut normieren (die Transformation ändert Längen): |n′| = {len}, n̂′ = {value}.",
-    ),
-    e(
-        "normal.msg.pitfall",
-        "Pitfall: transforming the normal like a point gives A n = {value}, which is wrong here. A tangent t = {t} of the surface becomes A t = {at}: n′·(A t) = {right} (perpendicular), but (A n)·(A t) = {wrong_dot}.",
-        "Falle: die Normale wie einen Punkt zu transformieren ergibt A n = {value}, hier falsch. Eine Tangente t = {t} der Fläche wird zu A t = {at}: n′·(A t) = {right} (senkrecht), aber (A n)·(A t) = {wrong_dot}.",
-    ),
-    e(
-        "normal.msg.pitfall_same",
-        "Pitfall check: A n = {value} points the same way as n′ here (A is a rotation times a uniform scaling), but not in general; a tangent t = {t} becomes A t = {at} and n′·(A t) = {right}.",
-        "Prüfung der Falle: A n = {value} zeigt hier in dieselbe Richtung wie n′ (A ist eine Drehung mal gleichmäßige Skalierung), im Allgemeinen aber nicht; eine Tangente t = {t} wird zu A t = {at} und n′·(A t) = {right}.",
-    ),
-    e(
-        "transform.preset.course",
-        "T(2,0,0)·Rz(90)·S(2,2,2)",
-        "T(2,0,0)·Rz(90)·S(2,2,2)",
-    ),
-    e(
-        "transform.preset.order",
-        "The other order: S·Rz·T",
-        "Die andere Reihenfolge: S·Rz·T",
-    ),
-    e(
-        "transform.preset.vector",
-        "A vector (w = 0)",
-        "Ein Vektor (w = 0)",
-    ),
-    e(
-        "transform.preset.axis",
-        "About the axis (1,1,1) by 120°",
-        "Um die Achse (1,1,1) um 120°",
-    ),
-    e(
-        "normal.preset.stretch",
-        "Non-uniform scaling: M n is wrong",
-        "Ungleichmäßige Skalierung: M n ist falsch",
-    ),
-    e(
-        "normal.preset.rotation",
-        "A rotation: M n happens to be right",
-        "Eine Drehung: M n ist zufällig richtig",
-    ),
-    e(
-        "normal.sum",
-        "n′ = {value}; n̂′ = {unit}",
-        "n′ = {value}; n̂′ = {unit}",
-    ),
-];
 
 #[cfg(test)]
 mod tests {

@@ -188,11 +188,20 @@ pub struct NormalTransformArgs {
 
 /// `trace scene-graph`.
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("graph_source").required(true).args(["scene", "graph"])))]
 pub struct SceneGraphArgs {
     /// The scene: table (a top and four legs sharing one leg node), arm (three links) or
     /// bicycle (one wheel node with two parents).
     #[arg(long, value_name = "NAME")]
-    pub scene: String,
+    pub scene: Option<String>,
+    /// A graph of one's own as JSON: {"root": 0, "nodes": [{"name": "arm", "kind":
+    /// "transform", "ops": "Rz(90)", "children": [1]}, {"name": "box", "kind": "primitive",
+    /// "shape": "cube"}]} (a group is "kind": "group").
+    #[arg(long, value_name = "JSON", allow_hyphen_values = true)]
+    pub graph: Option<String>,
+    /// Show the stack after this operation of the walk (1 = the first push).
+    #[arg(long, value_name = "K")]
+    pub at: Option<usize>,
 }
 
 /// Runs `trace vector`.
@@ -286,7 +295,16 @@ pub fn normal_transform_command(a: &NormalTransformArgs) -> Result<Trace, Failur
 
 /// Runs `trace scene-graph`.
 pub fn scene_graph_command(a: &SceneGraphArgs) -> Result<Trace, Failure> {
-    Ok(scene_graph::scene_graph(&a.scene)
-        .map_err(Failure::explained)?
-        .trace)
+    let graph = a
+        .graph
+        .as_deref()
+        .map(scene_graph::graph_from_json)
+        .transpose()
+        .map_err(Failure::explained)?;
+    let input = scene_graph::SceneGraphInput {
+        scene: a.scene.clone().unwrap_or_else(|| "graph".into()),
+        graph,
+        at: a.at,
+    };
+    Ok(scene_graph::run(&input).map_err(Failure::explained)?.trace)
 }

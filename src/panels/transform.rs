@@ -3,14 +3,16 @@
 //! and the depth-first walk of a scene graph with its matrix stack.
 
 use super::preset_picker;
-use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, shell_regions};
+use super::shell::{CanvasView, Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use crate::canvas::grid::fill_grid;
 use crate::canvas::text::{subscript, superscript};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::controls::{radios, vector_row};
 use cg_core::Lang;
 use cg_core::foundations::Scalar;
-use cg_core::foundations::scene_graph::{self, NodeKind, SceneGraphError, SceneWalk, StackOp};
+use cg_core::foundations::scene_graph::{
+    self, Graph, NodeKind, SceneGraphError, SceneGraphInput, SceneWalk, StackOp,
+};
 use cg_core::foundations::transform::{
     self, NormalInput, NormalTransform, Reading, Transform, TransformError, TransformInput,
 };
@@ -26,7 +28,7 @@ algorithms! {
         /// A normal through the normal matrix.
         Normal(NormalInput) => NormalTransform, TransformError: transform::normal_transform;
         /// The matrix stack of a scene graph.
-        SceneGraph(String) => SceneWalk, SceneGraphError: scene_graph::scene_graph;
+        SceneGraph(SceneGraphInput) => SceneWalk, SceneGraphError: scene_graph::run;
     }
 }
 
@@ -42,6 +44,10 @@ pub struct TransformPanel {
     pub normal: NormalInput,
     /// The scene walked.
     pub scene: String,
+    /// A practice task's graph, walked instead of the scene while it is set.
+    pub graph: Option<Graph>,
+    /// The operation after which the task asks for the stack.
+    pub at: Option<usize>,
     /// Player, run, canvas.
     #[serde(flatten)]
     pub shell: Shell<TransformAlgo>,
@@ -54,6 +60,8 @@ impl Default for TransformPanel {
             compose: TransformInput::default(),
             normal: NormalInput::default(),
             scene: "table".into(),
+            graph: None,
+            at: None,
             shell: Shell::default(),
         }
     }
@@ -106,7 +114,20 @@ impl TransformPanel {
                 TransformMode::SceneGraph => {
                     ui.label(lang.pick("Scene", "Szene"));
                     for name in scene_graph::SCENES {
-                        ui.radio_value(&mut self.scene, name.to_string(), name);
+                        let chosen = self.graph.is_none() && self.scene == name;
+                        if ui.radio(chosen, name).clicked() {
+                            self.scene = name.to_string();
+                            (self.graph, self.at) = (None, None);
+                        }
+                    }
+                    if self.graph.is_some() {
+                        let _ = ui.radio(true, lang.pick("the task's graph", "Graph der Aufgabe"));
+                    }
+                    if let Some(at) = self.at {
+                        ui.weak(format!(
+                            "{} {at}",
+                            lang.pick("stack after operation", "Stack nach Operation")
+                        ));
                     }
                 }
             }
@@ -144,7 +165,11 @@ impl TransformPanel {
         match self.mode {
             TransformMode::Compose => TransformTask::Compose(self.compose.clone()),
             TransformMode::Normal => TransformTask::Normal(self.normal.clone()),
-            TransformMode::SceneGraph => TransformTask::SceneGraph(self.scene.clone()),
+            TransformMode::SceneGraph => TransformTask::SceneGraph(SceneGraphInput {
+                scene: self.scene.clone(),
+                graph: self.graph.clone(),
+                at: self.at,
+            }),
         }
     }
 
@@ -223,8 +248,11 @@ impl TransformPanel {
             .iter_mut()
             .chain(self.normal.normal.iter_mut());
         super::bounds::rationals(values, limit, "point", &mut changed);
-        if !scene_graph::SCENES.contains(&self.scene.as_str()) {
-            self.scene = "table".into();
+        let too_large = self.graph.as_ref().is_some_and(|g| g.nodes.len() > 256);
+        if too_large
+            || (self.graph.is_none() && !scene_graph::SCENES.contains(&self.scene.as_str()))
+        {
+            (self.scene, self.graph, self.at) = ("table".into(), None, None);
             changed.push("scene");
         }
         changed.dedup();
@@ -235,15 +263,23 @@ impl TransformPanel {
 impl SteppedPanel for TransformPanel {
     shell_regions!(TransformPanel, TransformAlgo, Transform, "transform");
 
-    fn input(&self, _lang: Lang) -> Result<TransformTask, String> {
-        Ok(self.task())
-    }
-
-    fn topic(&self) -> Option<Topic> {
-        Some(Topic::Transform)
-    }
+    mode_topics!(
+        TransformMode::Compose => Topic::Transform,
+        TransformMode::Normal => Topic::Transform,
+        TransformMode::SceneGraph => Topic::SceneGraph,
+    );
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
+        if self.topic() == Some(Topic::SceneGraph) {
+            let Ok(graph) = serde_json::from_value::<Graph>(input.clone()) else {
+                return false;
+            };
+            self.mode = TransformMode::SceneGraph;
+            self.scene = input["scene"].as_str().unwrap_or("graph").to_string();
+            self.at = input["at"].as_u64().and_then(|k| usize::try_from(k).ok());
+            self.graph = Some(graph);
+            return true;
+        }
         self.mode = TransformMode::Compose;
         super::practice::load_exact(&mut self.compose, input)
     }

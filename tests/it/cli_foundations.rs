@@ -369,6 +369,54 @@ fn scene_graph_walks() {
 }
 
 #[test]
+fn scene_graph_of_ones_own_and_the_stack_at_an_operation() {
+    // scene → arm = T(2,0,0) → joint = Rz(90) → box; operation 5 draws the box with the stack
+    // I, T(2,0,0), T(2,0,0)·Rz(90) (worked by hand).
+    let graph = r#"{"root": 0, "nodes": [
+        {"name": "scene", "kind": "group", "children": [1]},
+        {"name": "arm", "kind": "transform", "ops": "T(2,0,0)", "children": [2]},
+        {"name": "joint", "kind": "transform", "ops": "Rz(90)", "children": [3]},
+        {"name": "box", "kind": "primitive", "shape": "cube"}]}"#;
+    let r = result(&["scene-graph", "--graph", graph, "--at", "5"]);
+    let stack = r["stack_at"].as_array().unwrap();
+    assert_eq!(stack.len(), 3);
+    assert_eq!(rows(&stack[1])[0], vec![1.0, 0.0, 0.0, 2.0]);
+    let top = rows(&stack[2]);
+    assert_eq!(top[0], vec![0.0, -1.0, 0.0, 2.0]);
+    assert_eq!(top[1], vec![1.0, 0.0, 0.0, 0.0]);
+    assert_eq!(
+        r["draws"][0]["path"],
+        serde_json::json!(["scene", "arm", "joint", "box"])
+    );
+    // Without --at there is no stack table.
+    assert!(result(&["scene-graph", "--graph", graph])["stack_at"].is_null());
+    refused(
+        &["scene-graph", "--graph", graph, "--at", "8"],
+        "operations 1 to 7, not 8",
+    );
+    refused(
+        &["scene-graph", "--graph", graph, "--at", "0", "--lang", "de"],
+        "Operationen 1 bis 7, nicht 0",
+    );
+    refused(
+        &["scene-graph", "--graph", "{\"root\": 0"],
+        "cannot read the graph",
+    );
+    refused(
+        &["scene-graph", "--graph", r#"{"root": 3, "nodes": []}"#],
+        "node 3 does not exist",
+    );
+    refused(
+        &[
+            "scene-graph",
+            "--graph",
+            r#"{"root": 0, "nodes": [{"name": "a", "kind": "transform", "ops": "Q(1)", "children": []}]}"#,
+        ],
+        "unknown transformation 'Q'",
+    );
+}
+
+#[test]
 fn degenerate_input_is_one_line_exit_2_in_either_language() {
     refused(
         &["vector", "--op", "normalize", "--u", "0,0,0"],

@@ -172,7 +172,10 @@ fn every_practice_panel_takes_its_tasks() {
                         panels.optics.shell.practice.argv.clone_from(&t.argv);
                         panels.optics.load_task(&trace.input)
                     }
-                    Topic::Transform => panels.transform.load_task(&trace.input),
+                    Topic::Transform | Topic::SceneGraph => {
+                        panels.transform.shell.practice.argv.clone_from(&t.argv);
+                        panels.transform.load_task(&trace.input)
+                    }
                     // The colour and pipeline panels take their tasks in their own `ui`
                     // (tested below); the ray-tracing topics have no panel yet (#14: core and
                     // command line), they are practised on sheets (`exam`, `check`) only.
@@ -194,6 +197,26 @@ fn every_practice_panel_takes_its_tasks() {
     // Its run is the task's trace, cell for cell.
     let run = cg_core::clip::clip_line(&panels.clip_line.input(Lang::En).unwrap()).unwrap();
     assert_eq!(run.trace.table, trace.table);
+    // A scene-graph task: the panel walks the task's own graph and shows the stack asked for.
+    let t = task(Topic::SceneGraph, 5, Difficulty::Tricky);
+    let trace = cg_workbench::cli::trace::replay(&t.argv).unwrap();
+    panels.transform.shell.practice.argv.clone_from(&t.argv);
+    assert!(panels.transform.load_task(&trace.input));
+    let cg_workbench::panels::transform::TransformTask::SceneGraph(input) =
+        panels.transform.input(Lang::En).unwrap()
+    else {
+        panic!("not a scene-graph task");
+    };
+    let run = cg_core::foundations::scene_graph::run(&input).unwrap();
+    assert_eq!(run.trace.table, trace.table);
+    assert_eq!(run.trace.tables, trace.tables);
+    // The tricky graph draws the wheel twice and asks for the stack at the deeper draw.
+    assert_eq!(run.draws.len(), 3);
+    assert!(
+        trace.tables.iter().any(|t| t.id == "stack_at_5"),
+        "{:?}",
+        trace.tables.iter().map(|t| &t.id).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -353,4 +376,38 @@ fn tab_and_enter_move_to_the_next_cell() {
     typed(&mut h, "1");
     let p = &h.state().panels.pipeline.practice;
     assert_eq!(p.answers[0][1][1..4], ["-4", "-2", "1"]);
+}
+
+#[test]
+fn scene_graph_practice_asks_for_the_stack_of_its_own_graph() {
+    use cg_core::trainer::Topic;
+    let mut results = egui_kittest::SnapshotResults::new();
+    for (lang, tag, graph) in [
+        (Lang::En, "en", "Scene graph"),
+        (Lang::De, "de", "Szenengraph"),
+    ] {
+        let mut h = harness(app(lang, PanelId::Transform));
+        h.get_by_role_and_label(egui::accesskit::Role::RadioButton, graph)
+            .click();
+        h.run_steps(2);
+        new_task(&mut h, lang);
+        let panel = &h.state().panels.transform;
+        assert_eq!(
+            panel.mode,
+            cg_workbench::panels::transform::TransformMode::SceneGraph
+        );
+        assert_eq!(panel.shell.practice.task_topic(), Some(Topic::SceneGraph));
+        // The panel walks the task's graph, not a built-in scene, and names the operation.
+        let graph = panel.graph.as_ref().expect("the task's graph");
+        assert!(graph.nodes.iter().any(|n| n.name == "joint"));
+        let at = panel.at.expect("the operation asked for");
+        let replayed = cg_workbench::cli::trace::replay(&panel.shell.practice.argv).unwrap();
+        assert_eq!(replayed.input["at"], at);
+        let operation = match lang {
+            Lang::En => format!("stack after operation {at}"),
+            Lang::De => format!("Stack nach Operation {at}"),
+        };
+        assert!(h.query_by_label(&operation).is_some(), "{operation}");
+        results.add(h.try_snapshot(format!("practice_scene_graph_{tag}")));
+    }
 }

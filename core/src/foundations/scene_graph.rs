@@ -38,9 +38,11 @@ pub enum NodeKind {
 pub struct Node {
     /// The name the trace shows.
     pub name: String,
-    /// What it does.
+    /// What it does (written flat: `"kind": "transform", "ops": "…"`).
+    #[serde(flatten)]
     pub kind: NodeKind,
     /// Children by index.
+    #[serde(default)]
     pub children: Vec<usize>,
 }
 
@@ -89,6 +91,17 @@ pub enum SceneGraphError {
         "the graph is too deep or has a cycle (at most {MAX_DEPTH} levels and {MAX_DRAWS} drawn primitives)"
     )]
     TooLarge,
+    /// `--at` names no operation of the walk.
+    #[error("the walk has operations 1 to {count}, not {at}")]
+    NoSuchStep {
+        /// The operation asked for.
+        at: usize,
+        /// How many operations the walk has.
+        count: usize,
+    },
+    /// A graph given as JSON cannot be read.
+    #[error("cannot read the graph: {0}")]
+    BadGraph(String),
     /// A transform node's product cannot be read.
     #[error("node '{node}': {error}")]
     Ops {
@@ -112,6 +125,14 @@ impl crate::Explain for SceneGraphError {
             SceneGraphError::TooLarge => Message::new("scene_graph.err.too_large")
                 .arg("depth", MAX_DEPTH)
                 .arg("draws", MAX_DRAWS),
+            SceneGraphError::NoSuchStep { at, count } => {
+                Message::new("scene_graph.err.no_such_step")
+                    .arg("at", *at)
+                    .arg("count", *count)
+            }
+            SceneGraphError::BadGraph(reason) => {
+                Message::new("scene_graph.err.bad_graph").arg("reason", reason.as_str())
+            }
             SceneGraphError::Ops { node, error } => {
                 let inner = error.message();
                 Message::new("scene_graph.err.ops")
@@ -315,14 +336,10 @@ fn trace_of(
     );
     let input = serde_json::json!({
         "scene": scene,
-        "nodes": graph.nodes.iter().map(|n| serde_json::json!({
-            "name": n.name,
-            "kind": n.kind,
-            "children": n.children,
-        })).collect::<Vec<_>>(),
+        "nodes": graph.nodes,
         "root": graph.root,
     });
-    let mut trace = Trace::new("scene_graph", "scene_graph.title", input, table);
+    let mut trace = Trace::new("scene-graph", "scene_graph.title", input, table);
     trace.pseudocode = (0..line::COUNT)
         .map(|i| format!("scene_graph.code.{i}"))
         .collect();
@@ -560,6 +577,85 @@ pub fn scene_graph(name: &str) -> Result<SceneWalk, SceneGraphError> {
     walk(&g, name.trim())
 }
 
+/// What a walk is asked for: a built-in scene or a graph of one's own, and the operation
+/// after which the stack is wanted (the exam's "the stack at step k").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SceneGraphInput {
+    /// A built-in scene (used when `graph` is `None`; the graph's name otherwise).
+    pub scene: String,
+    /// A graph of one's own.
+    pub graph: Option<Graph>,
+    /// The operation (1-based) after which the stack is shown as tables `stack_at_<level>`.
+    pub at: Option<usize>,
+}
+
+impl Default for SceneGraphInput {
+    fn default() -> Self {
+        Self {
+            scene: "table".into(),
+            graph: None,
+            at: None,
+        }
+    }
+}
+
+/// A graph written as JSON: `{"root": 0, "nodes": [{"name": "arm", "kind": "transform",
+/// "ops": "Rz(90)", "children": [1]}, {"name": "box", "kind": "primitive", "shape": "cube",
+/// "children": []}]}` (the form the trace's input records; a group is `"kind": "group"`).
+pub fn graph_from_json(text: &str) -> Result<Graph, SceneGraphError> {
+    serde_json::from_str(text).map_err(|e| SceneGraphError::BadGraph(e.to_string()))
+}
+
+/// Walks the input's graph; with `at`, the stack after that operation is a table per level
+/// (bottom first, the top is the CTM) and `result.stack_at`.
+pub fn run(input: &SceneGraphInput) -> Result<SceneWalk, SceneGraphError> {
+    let mut w = match &input.graph {
+        Some(g) => walk(g, input.scene.trim())?,
+        None => scene_graph(&input.scene)?,
+    };
+    let Some(at) = input.at else {
+        return Ok(w);
+    };
+    let count = w.ops.len();
+    let Some((op, stack)) = at.checked_sub(1).and_then(|k| w.ops.get(k)) else {
+        return Err(SceneGraphError::NoSuchStep { at, count });
+    };
+    let node = match op {
+        StackOp::Push { node }
+        | StackOp::Multiply { node, .. }
+        | StackOp::Draw { node }
+        | StackOp::Pop { node } => *node,
+    };
+    let name = w.graph.nodes.get(node).map_or("?", |n| n.name.as_str());
+    for (level, m) in stack.iter().enumerate() {
+        let title = if level + 1 == stack.len() {
+            format!("stack[{level}] = CTM")
+        } else {
+            format!("stack[{level}]")
+        };
+        w.trace
+            .tables
+            .push(matrix_table(&format!("stack_at_{level}"), &title, m));
+    }
+    w.trace.summary.push(
+        Message::new("scene_graph.sum.stack_at")
+            .arg("at", at)
+            .arg("node", name)
+            .arg("depth", stack.len()),
+    );
+    if let Some(obj) = w.trace.input.as_object_mut() {
+        obj.insert("at".into(), serde_json::json!(at));
+    }
+    if let Some(obj) = w.trace.result.as_object_mut() {
+        obj.insert(
+            "stack_at".into(),
+            serde_json::json!(stack.iter().map(|m| matrix_json(m)).collect::<Vec<_>>()),
+        );
+    }
+    Ok(w)
+}
+
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
     e(
@@ -664,11 +760,80 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "{scene}: {draws} primitives drawn",
         "{scene}: {draws} Primitive gezeichnet",
     ),
+    e(
+        "scene_graph.sum.stack_at",
+        "After operation {at} (at '{node}') the stack holds {depth} matrices; the top one is the CTM.",
+        "Nach Operation {at} (bei '{node}') liegen {depth} Matrizen auf dem Stack; die oberste ist die CTM.",
+    ),
+    e(
+        "scene_graph.err.no_such_step",
+        "the walk has operations 1 to {count}, not {at}",
+        "der Durchlauf hat die Operationen 1 bis {count}, nicht {at}",
+    ),
+    e(
+        "scene_graph.err.bad_graph",
+        "cannot read the graph: {reason}",
+        "der Graph ist nicht lesbar: {reason}",
+    ),
 ];
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_stack_at_a_step_of_a_graph_given_as_json() {
+        // scene → arm = T(2,0,0) → joint = Rz(90) → box. The walk: push arm, CTM·M, push
+        // joint, CTM·M, draw box (operation 5), pop, pop. After operation 5 the stack is
+        // I, T(2,0,0), T(2,0,0)·Rz(90) = [[0,−1,0,2],[1,0,0,0],[0,0,1,0],[0,0,0,1]] (by hand).
+        let json = r#"{"root": 0, "nodes": [
+            {"name": "scene", "kind": "group", "children": [1]},
+            {"name": "arm", "kind": "transform", "ops": "T(2,0,0)", "children": [2]},
+            {"name": "joint", "kind": "transform", "ops": "Rz(90)", "children": [3]},
+            {"name": "box", "kind": "primitive", "shape": "cube"}]}"#;
+        let graph = graph_from_json(json).unwrap();
+        let input = SceneGraphInput {
+            scene: "arm".into(),
+            graph: Some(graph.clone()),
+            at: Some(5),
+        };
+        let w = run(&input).unwrap();
+        assert_eq!(w.ops.len(), 7);
+        let int = |rows: [[i64; 4]; 4]| -> Vec<Vec<Scalar>> {
+            rows.iter()
+                .map(|r| r.iter().map(|&x| Scalar::int(x)).collect())
+                .collect()
+        };
+        let t = int([[1, 0, 0, 2], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+        let tr = int([[0, -1, 0, 2], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+        assert_eq!(w.ops[4].1, vec![identity(4), t, tr.clone()]);
+        let ids: Vec<&str> = w.trace.tables.iter().map(|t| t.id.as_str()).collect();
+        assert_eq!(ids, ["draws", "stack_at_0", "stack_at_1", "stack_at_2"]);
+        assert_eq!(w.trace.result["stack_at"][2], matrix_json(&tr));
+        assert_eq!(w.trace.input["at"], 5);
+        // The trace's input holds the graph in the form it is read from.
+        let again: Graph = serde_json::from_value(w.trace.input.clone()).unwrap();
+        assert_eq!(again, graph);
+        for at in [0, 8] {
+            let e = run(&SceneGraphInput {
+                at: Some(at),
+                ..input.clone()
+            })
+            .unwrap_err();
+            assert_eq!(e, SceneGraphError::NoSuchStep { at, count: 7 });
+        }
+        assert!(matches!(
+            graph_from_json("{\"root\": 0"),
+            Err(SceneGraphError::BadGraph(_))
+        ));
+        let cyclic = r#"{"root": 0, "nodes": [{"name": "a", "kind": "group", "children": [0]}]}"#;
+        let e = run(&SceneGraphInput {
+            graph: Some(graph_from_json(cyclic).unwrap()),
+            at: None,
+            scene: "a".into(),
+        });
+        assert_eq!(e.unwrap_err(), SceneGraphError::TooLarge);
+    }
 
     #[test]
     fn the_table_draws_its_shared_leg_four_times() {

@@ -33,6 +33,7 @@ pub fn generate(topic: Topic, rng: &mut Rng, difficulty: Difficulty) -> Generate
         Topic::Snell => super::generate_foundations::snell(rng, difficulty),
         Topic::Lens => super::generate_foundations::lens(rng, difficulty),
         Topic::Transform => super::generate_foundations::transform(rng, difficulty),
+        Topic::SceneGraph => super::generate_foundations::scene_graph(rng, difficulty),
         Topic::PointInPolygon => super::generate_raytrace::point_in_polygon(rng, difficulty),
         Topic::Slab => super::generate_raytrace::slab(rng, difficulty),
         Topic::Intersect => super::generate_raytrace::intersect(rng, difficulty),

@@ -422,7 +422,102 @@ pub(super) fn transform(r: &mut Rng, level: Difficulty) -> Generated {
 }
 
 /// The questions of this chapter.
+/// A node of a generated graph, written as `--graph` reads it.
+fn node(name: &str, kind: &str, what: &str, children: &[usize]) -> serde_json::Value {
+    let mut n = serde_json::json!({"name": name, "kind": kind, "children": children});
+    match kind {
+        "transform" => n["ops"] = what.into(),
+        "primitive" => n["shape"] = what.into(),
+        _ => {}
+    }
+    n
+}
+
+pub(super) fn scene_graph(r: &mut Rng, level: Difficulty) -> Generated {
+    use crate::foundations::scene_graph::{SceneGraphInput, StackOp, graph_from_json, run};
+    let turn = *r.pick(&[90, -90, 180]);
+    let (a, b) = (r.range(-3, 3), r.range(1, 3));
+    let base = format!("T({a},{b},0)");
+    let mut nodes = vec![node("scene", "group", "", &[1])];
+    nodes.push(node("base", "transform", &base, &[2, 3]));
+    nodes.push(node("plate", "primitive", "cube", &[]));
+    nodes.push(node("joint", "transform", &format!("Rz({turn})"), &[4]));
+    if level == Difficulty::WarmUp {
+        nodes.push(node("box", "primitive", "cube", &[]));
+    } else {
+        let link = format!("T({},0,0) S({},1,1)", r.range(1, 3), r.range(2, 3));
+        if level == Difficulty::Tricky {
+            // The wheel hangs below the link twice: a node with two parents.
+            nodes.push(node("link", "transform", &link, &[5, 6]));
+            let w = r.range(1, 2);
+            nodes.push(node("left", "transform", &format!("T(0,{w},0)"), &[7]));
+            nodes.push(node("right", "transform", &format!("T(0,-{w},0)"), &[7]));
+            nodes.push(node("wheel", "transform", &format!("Rz({})", -turn), &[8]));
+            nodes.push(node("disc", "primitive", "cylinder", &[]));
+        } else {
+            nodes.push(node("link", "transform", &link, &[5]));
+            nodes.push(node("box", "primitive", "cube", &[]));
+        }
+    }
+    let json = serde_json::json!({"root": 0, "nodes": nodes}).to_string();
+    // The stack is asked at the last primitive drawn at the greatest depth.
+    let at = graph_from_json(&json)
+        .ok()
+        .and_then(|g| {
+            let input = SceneGraphInput {
+                scene: "graph".into(),
+                graph: Some(g),
+                at: None,
+            };
+            run(&input).ok()
+        })
+        .and_then(|w| {
+            w.ops
+                .iter()
+                .enumerate()
+                .filter(|(_, (op, _))| matches!(op, StackOp::Draw { .. }))
+                .max_by_key(|(i, (_, stack))| (stack.len(), *i))
+                .map(|(i, _)| i + 1)
+        })
+        .unwrap_or(1);
+    let at_text = at.to_string();
+    let described: Vec<String> = nodes
+        .iter()
+        .map(|n| {
+            let name = n["name"].as_str().unwrap_or("?");
+            let what = n["ops"].as_str().or(n["shape"].as_str()).unwrap_or("");
+            let children: Vec<&str> = n["children"]
+                .as_array()
+                .map(|c| {
+                    c.iter()
+                        .filter_map(|i| {
+                            i.as_u64().and_then(|i| nodes.get(usize::try_from(i).ok()?))
+                        })
+                        .filter_map(|c| c["name"].as_str())
+                        .collect()
+                })
+                .unwrap_or_default();
+            match (what.is_empty(), children.is_empty()) {
+                (true, _) => format!("{name} → {}", children.join(", ")),
+                (false, true) => format!("{name} ({what})"),
+                (false, false) => format!("{name} = {what} → {}", children.join(", ")),
+            }
+        })
+        .collect();
+    Generated {
+        argv: argv(Topic::SceneGraph, &["--graph", &json, "--at", &at_text]),
+        question: Message::new("trainer.q.scene_graph")
+            .arg("graph", described.join("; "))
+            .arg("at", at),
+    }
+}
+
 pub(crate) const MESSAGES: &[Entry] = &[
+    e(
+        "trainer.q.scene_graph",
+        "Walk the scene graph {graph} depth first with a matrix stack (push, CTM ← CTM·M, draw, pop; the stack starts with I). Give every matrix on the stack after operation {at}.",
+        "Durchlaufen Sie den Szenengraphen {graph} in die Tiefe mit einem Matrix-Stack (push, CTM ← CTM·M, zeichnen, pop; der Stack beginnt mit I). Geben Sie jede Matrix auf dem Stack nach Operation {at} an.",
+    ),
     e(
         "trainer.q.vector.dot",
         "Compute the dot product u·v of u = {u} and v = {v}.",

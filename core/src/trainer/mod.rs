@@ -64,6 +64,8 @@ pub enum Topic {
     Lens,
     /// A composed transformation applied to a point.
     Transform,
+    /// The matrix stack of a scene-graph walk at a given operation.
+    SceneGraph,
     /// Point in polygon by the crossings with the positive x axis.
     PointInPolygon,
     /// The slab test of a ray against a box.
@@ -76,7 +78,7 @@ pub enum Topic {
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 19] = [
+    pub const ALL: [Topic; 20] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -92,6 +94,7 @@ impl Topic {
         Topic::Snell,
         Topic::Lens,
         Topic::Transform,
+        Topic::SceneGraph,
         Topic::PointInPolygon,
         Topic::Slab,
         Topic::Intersect,
@@ -116,6 +119,7 @@ impl Topic {
             Topic::Snell => "snell",
             Topic::Lens => "lens",
             Topic::Transform => "transform",
+            Topic::SceneGraph => "scene-graph",
             Topic::PointInPolygon => "point-in-polygon",
             Topic::Slab => "slab",
             Topic::Intersect => "intersect",
@@ -151,6 +155,7 @@ impl Topic {
             | Topic::Snell
             | Topic::Lens
             | Topic::Transform
+            | Topic::SceneGraph
             | Topic::PointInPolygon
             | Topic::Slab
             | Topic::Intersect => 2,
@@ -251,6 +256,7 @@ pub fn task_tables(topic: Topic, trace: &Trace) -> Vec<&Table> {
         Topic::Scanline => &["edge_table"],
         Topic::Wtv | Topic::Transform => &["matrix"],
         Topic::Basis => &["matrix", "inverse"],
+        Topic::SceneGraph => &["stack_at"],
         _ => &[],
     };
     tables.extend(trace.tables.iter().filter(|t| {
@@ -285,6 +291,8 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::PointInPolygon, 0) => &["edge"],
         (Topic::Slab, 0) => &["axis", "v", "r"],
         (Topic::RayTree, 0) => &["node", "local", "ks", "kt"],
+        // The walk's order is given; the matrices are the task.
+        (Topic::SceneGraph, 0) => &["op", "node", "depth"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -305,6 +313,8 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         ) => &["substituted"],
         // The case is a short text of the course's conditions: checked where written.
         (Topic::PointInPolygon, 0) => &["case"],
+        // The CTM of every operation is working towards the stack asked for.
+        (Topic::SceneGraph, 0) => &["ctm"],
         _ => &[],
     };
     table

@@ -1159,6 +1159,118 @@ def check_optics():
 
 
 # ---------------------------------------------------------------------------------------------
+# Ray tracing (lessons/raytracing)
+# ---------------------------------------------------------------------------------------------
+
+def sphere_roots(v, r, c, radius):
+    """Both roots of a α² + b α + c = 0 for the ray V + α r and the sphere |x − C| = R."""
+    vc = vec_sub(v, c)
+    a, b, cc = dot(r, r), 2 * dot(r, vc), dot(vc, vc) - radius * radius
+    disc = b * b - 4 * a * cc
+    root = math.isqrt(disc) if disc >= 0 and math.isqrt(disc) ** 2 == disc else None
+    return a, b, cc, disc, sorted([F(-b - root, 2 * a), F(-b + root, 2 * a)])
+
+
+def point_in_polygon(poly, s):
+    """The course's test, with the vertex rule; returns (dropped axis, moved, cases, count)."""
+    n = [0, 0, 0]
+    for i, p in enumerate(poly):
+        q = poly[(i + 1) % len(poly)]
+        c = cross(p, q)
+        n = [n[k] + c[k] for k in range(3)]
+    drop = max(range(3), key=lambda k: (abs(n[k]), -k))
+    keep = [k for k in range(3) if k != drop]
+    moved = [(F(p[keep[0]] - s[keep[0]]), F(p[keep[1]] - s[keep[1]])) for p in poly]
+    cases, count = [], 0
+    m = len(moved)
+    for i in range(m):
+        (xa, ya), (xb, yb) = moved[i], moved[(i + 1) % m]
+        if xa > 0 and xb > 0 and ya * yb < 0:
+            cases.append("sure")
+            count += 1
+        elif (xa < 0 and xb < 0) or (ya < 0 and yb < 0) or (ya > 0 and yb > 0):
+            cases.append("none")
+        elif ya == 0 or yb == 0:
+            cases.append("vertex")
+        else:
+            alpha = -ya / (yb - ya)
+            x = xa + alpha * (xb - xa)
+            cases.append(("alpha", alpha, x))
+            count += x > 0
+    # Runs of vertices on the positive x axis: their neighbours decide.
+    on = [y == 0 and x > 0 for (x, y) in moved]
+    for i in range(m):
+        if on[i] and not on[i - 1]:
+            j = i
+            while on[(j + 1) % m]:
+                j += 1
+            before, after = moved[i - 1][1], moved[(j + 1) % m][1]
+            count += (before > 0) != (after > 0)
+    return n, "xyz"[drop], moved, cases, count
+
+
+def slab(lo, hi, v, r, pitfall=False):
+    amin = amax = None
+    rows = []
+    for k in range(3):
+        if r[k] == 0:
+            rows.append(("skip" if lo[k] <= v[k] <= hi[k] else "miss", amin, amax))
+            continue
+        a1, a2 = F(lo[k] - v[k], r[k]), F(hi[k] - v[k], r[k])
+        near, far = min(a1, a2), max(a1, a2)
+        amin = near if amin is None else max(amin, near)
+        amax = far if amax is None else (max(amax, far) if pitfall else min(amax, far))
+        rows.append((near, far, amin, amax))
+    return rows, amin, amax, amin <= amax and amax > 0
+
+
+def ray_sum(nodes, background):
+    """I = I_local + k_s I_r + k_t I_t from the leaves up; missing children bring the background."""
+    def intensity(path):
+        if path not in nodes:
+            return background
+        local, ks, kt = nodes[path]
+        return local + ks * intensity(path + "r") + kt * intensity(path + "t")
+    return intensity
+
+
+def check_raytrace():
+    a, b, c, disc, roots = sphere_roots((0, 0, 0), (0, 0, -1), (0, 0, -5), 3)
+    check("raytracing sphere a, b, c, disc", (a, b, c, disc), (1, -10, 16, 36))
+    check("raytracing sphere roots", roots, [2, 8])
+    check("raytracing sphere hit point", tuple(0 + roots[0] * d for d in (0, 0, -1)), (0, 0, -2))
+    check("raytracing sphere from inside", sphere_roots((0, 0, -5), (0, 0, -1), (0, 0, -5), 3)[4],
+          [-3, 3])
+    n, drop, moved, cases, count = point_in_polygon(
+        [(0, 0, 0), (4, 0, 0), (4, 4, 0), (2, 2, 0), (0, 4, 0)], (1, 2, 0))
+    check("raytracing pip normal, dropped", (n, drop), ([0, 0, 24], "z"))
+    check("raytracing pip moved", moved, [(-1, -2), (3, -2), (3, 2), (1, 0), (-1, 2)])
+    check("raytracing pip cases", cases, ["none", "sure", "vertex", "vertex", "none"])
+    check("raytracing pip crossings", count, 1)
+    n, drop, moved, cases, count = point_in_polygon(
+        [(0, 0, 0), (4, 1, 0), (1, 4, 0)], (2, q("1.5"), 0))
+    check("raytracing pip triangle moved", moved[1:],
+          [(2, q("-0.5")), (-1, q("2.5"))])
+    check("raytracing pip triangle α, x", cases[1], ("alpha", F(1, 6), q("1.5")))
+    check("raytracing pip triangle crossings", count, 1)
+    box = ((1, 1, 1), (3, 3, 3))
+    rows, amin, amax, hit = slab(*box, (0, 0, 2), (1, 2, 0))
+    check("raytracing slab rows", rows, [(1, 3, 1, 3), (F(1, 2), F(3, 2), 1, F(3, 2)),
+                                          ("skip", 1, F(3, 2))])
+    check("raytracing slab hit", (amin, amax, hit), (1, F(3, 2), True))
+    rows, amin, amax, hit = slab(*box, (0, 0, 2), (1, 4, 0))
+    check("raytracing slab miss y", rows[1][:2], (F(1, 4), F(3, 4)))
+    check("raytracing slab miss", (amin, amax, hit), (1, F(3, 4), False))
+    rows, amin, amax, hit = slab(*box, (0, 0, 2), (1, 4, 0), pitfall=True)
+    check("raytracing slab pitfall", (amin, amax, hit), (1, 3, True))
+    nodes = {"": (F(1, 2), F(1, 2), F(1, 4)), "r": (F(2, 5), F(1, 2), 0), "t": (F(3, 5), 0, 0)}
+    total = ray_sum(nodes, F(1, 10))
+    check("raytracing ray-tree sums", (total("t"), total("r"), total("")),
+          (F(3, 5), F(9, 20), F(7, 8)))
+    check("raytracing ray-tree decimal", float(total("")), 0.875)
+
+
+# ---------------------------------------------------------------------------------------------
 # Form of the texts
 # ---------------------------------------------------------------------------------------------
 
@@ -1282,7 +1394,7 @@ def check_form():
 def main():
     for fn in (check_bresenham, check_wtv, check_clip_lines, check_clip_polygons, check_scanline,
                check_phong, check_colour, check_pipeline, check_transformations, check_viewing,
-               check_shading, check_vectors, check_optics):
+               check_shading, check_vectors, check_optics, check_raytrace):
         fn()
     numbers_failed = len(FAILURES)
     check_form()

@@ -31,6 +31,8 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("viewing", Lang::De) => include_str!("../lessons/viewing/de.md"),
         ("shading", Lang::En) => include_str!("../lessons/shading/en.md"),
         ("shading", Lang::De) => include_str!("../lessons/shading/de.md"),
+        ("raytracing", Lang::En) => include_str!("../lessons/raytracing/en.md"),
+        ("raytracing", Lang::De) => include_str!("../lessons/raytracing/de.md"),
         ("practice", Lang::En) => include_str!("../lessons/practice/en.md"),
         ("practice", Lang::De) => include_str!("../lessons/practice/de.md"),
         _ => return None,
@@ -53,7 +55,7 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 12] = [
+pub const LESSONS: [&str; 13] = [
     "bresenham",
     "window-viewport",
     "clipping-lines",
@@ -65,6 +67,7 @@ pub const LESSONS: [&str; 12] = [
     "transformations",
     "viewing",
     "shading",
+    "raytracing",
     "practice",
 ];
 

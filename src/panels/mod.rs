@@ -11,6 +11,7 @@ pub mod optics;
 pub mod phong;
 pub mod pipeline;
 pub mod practice;
+pub mod raytrace;
 pub mod scanline;
 pub mod shell;
 pub mod transform;
@@ -150,6 +151,8 @@ registry! {
         ("Bresenham line", "Bresenham-Linie"), "bresenham";
     Scanline => scanline: scanline::ScanlinePanel, 7, "7.4",
         ("Scanline polygon fill", "Scanline-Polygonfüllung"), "scanline";
+    Raytrace => raytrace: raytrace::RaytracePanel, 8, "8", ("Ray tracing", "Raytracing"),
+        "raytracing";
 }
 
 /// The chapters of the course the panels belong to: number, English and German title.
@@ -163,6 +166,7 @@ pub const CHAPTERS: &[(u32, &str, &str)] = &[
         "Transformationen, Betrachtung, Hierarchien",
     ),
     (7, "Raster algorithms", "Rasteralgorithmen"),
+    (8, "Ray tracing", "Raytracing"),
 ];
 
 impl PanelId {
@@ -662,7 +666,7 @@ mod tests {
         assert_eq!(
             sections,
             [
-                "1.1", "1.2", "2", "3", "4", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4"
+                "1.1", "1.2", "2", "3", "4", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4", "8"
             ]
         );
         assert_eq!(PanelId::Pipeline.lessons().len(), 4);

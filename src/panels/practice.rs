@@ -663,6 +663,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Vectors => Topic::Vector,
         PanelId::Optics => Topic::Snell,
         PanelId::Transform => Topic::Transform,
+        PanelId::Raytrace => Topic::RayTree,
     })
 }
 

@@ -28,5 +28,6 @@ mod ui_monkey;
 mod ui_phong;
 mod ui_pipeline;
 mod ui_practice;
+mod ui_raytrace;
 mod ui_scanline;
 mod ui_small;

@@ -173,15 +173,21 @@ fn every_practice_panel_takes_its_tasks() {
                         panels.optics.load_task(&trace.input)
                     }
                     Topic::Transform => panels.transform.load_task(&trace.input),
+                    Topic::PointInPolygon | Topic::Slab | Topic::Intersect | Topic::RayTree => {
+                        panels.raytrace.shell.practice.argv.clone_from(&t.argv);
+                        let taken = panels.raytrace.load_task(&trace.input);
+                        // The panel then runs exactly the task's trace.
+                        let run = panels.raytrace.input(Lang::En).map(|task| {
+                            <cg_workbench::panels::raytrace::RtAlgo as cg_workbench::panels::shell::Algorithm>::run(&task)
+                                .map(|r| r.trace.table)
+                                .ok()
+                        });
+                        assert_eq!(run, Ok(Some(trace.table.clone())), "{:?}", t.argv);
+                        taken
+                    }
                     // The colour and pipeline panels take their tasks in their own `ui`
-                    // (tested below); the ray-tracing topics have no panel yet (#14: core and
-                    // command line), they are practised on sheets (`exam`, `check`) only.
-                    Topic::Color
-                    | Topic::Vertex
-                    | Topic::PointInPolygon
-                    | Topic::Slab
-                    | Topic::Intersect
-                    | Topic::RayTree => true,
+                    // (tested below).
+                    Topic::Color | Topic::Vertex => true,
                 };
                 assert!(taken, "{:?}", t.argv);
             }

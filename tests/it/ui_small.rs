@@ -47,6 +47,7 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Vectors => "vectors",
         PanelId::Optics => "optics",
         PanelId::Transform => "transform",
+        PanelId::Raytrace => "raytrace",
     }
 }
 
@@ -102,6 +103,7 @@ keeps_canvas_tests! {
     vectors_keeps_its_canvas: Vectors,
     optics_keeps_its_canvas: Optics,
     transform_keeps_its_canvas: Transform,
+    raytrace_keeps_its_canvas: Raytrace,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

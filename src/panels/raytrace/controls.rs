@@ -1,0 +1,416 @@
+//! The controls of the ray-tracing panel: the mode, and per mode its presets and inputs.
+
+use super::scenes::{OCTREE_SCENES, PICTURE_H, PICTURE_W, RtScene};
+use super::{MODES, RaytracePanel, RtMode};
+use crate::panels::preset_picker;
+use crate::widgets::controls::{Both, checkboxes, hint_button, radios, titled_radios, vector_row};
+use crate::widgets::number::{Field, FieldName, number_field, rational_edit};
+use cg_core::raytrace::intersect::{self, Surface};
+use cg_core::raytrace::raysum::RayNode;
+use cg_core::raytrace::{polygon, slab};
+use cg_core::{Lang, Rational};
+
+/// The deepest depth limit the panel offers.
+pub const MAX_DEPTH_SHOWN: u32 = 8;
+/// The most vertices of the point-in-polygon input.
+pub const MAX_POLYGON: usize = 16;
+/// The most nodes of the ray-tree sum.
+pub const MAX_NODES: usize = 16;
+
+/// The triangle of the intersection preset.
+pub fn default_triangle() -> Vec<Vec<Rational>> {
+    let v = |a: [i64; 3]| a.map(Rational::int).to_vec();
+    vec![v([0, 0, 0]), v([4, 0, 0]), v([0, 4, 0])]
+}
+
+/// Which kind of surface the intersection has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Sphere,
+    Plane,
+    Triangle,
+}
+
+fn kind_of(s: &Surface) -> Kind {
+    match s {
+        Surface::Plane { .. } => Kind::Plane,
+        Surface::Triangle { .. } | Surface::Polygon { .. } => Kind::Triangle,
+        Surface::Sphere { .. } | Surface::Quadric { .. } => Kind::Sphere,
+    }
+}
+
+/// A preset's surface of `kind` (the first preset with one).
+fn surface_of(kind: Kind) -> Surface {
+    intersect::presets()
+        .into_iter()
+        .map(|(_, i)| i.surface)
+        .find(|s| kind_of(s) == kind)
+        .unwrap_or_else(|| intersect::IntersectInput::default().surface)
+}
+
+/// An integer dragged within `range`, named by a label before it.
+fn u32_drag(
+    ui: &mut egui::Ui,
+    value: &mut u32,
+    range: std::ops::RangeInclusive<u32>,
+    label: &str,
+) -> bool {
+    let name = ui.label(label);
+    ui.add(egui::DragValue::new(value).range(range).speed(0.2))
+        .labelled_by(name.id)
+        .changed()
+}
+
+/// `name = (x, y, z)` of floating-point fields named `name x`, `name y`, `name z`.
+fn float_row(ui: &mut egui::Ui, name: &str, id: egui::Id, values: &mut [f64; 3], lang: Lang) {
+    ui.horizontal(|ui| {
+        ui.label(egui::RichText::new(format!("{name} = (")).strong());
+        ui.spacing_mut().item_spacing.x = 2.0;
+        for (i, v) in values.iter_mut().enumerate() {
+            let label = format!("{name} {}", ["x", "y", "z"][i]);
+            let field = Field::new(id.with(i), FieldName::Hidden(&label), 44.0, lang);
+            number_field(ui, v, &field);
+            ui.label(if i < 2 { "," } else { ")" });
+        }
+    });
+}
+
+/// `+` and `−` buttons for a list; returns +1, −1 or 0.
+fn grow_shrink(
+    ui: &mut egui::Ui,
+    (en, de): Both<'_>,
+    (len, min, max): (usize, usize, usize),
+    lang: Lang,
+) -> i32 {
+    let mut d = 0;
+    let (add_en, add_de) = (format!("+ {en}"), format!("+ {de}"));
+    let (remove_en, remove_de) = (format!("− {en}"), format!("− {de}"));
+    ui.add_enabled_ui(len < max, |ui| {
+        let hint = ("Append one at the end", "Eins am Ende anfügen");
+        if hint_button(ui, (&add_en, &add_de), hint, lang) {
+            d = 1;
+        }
+    });
+    ui.add_enabled_ui(len > min, |ui| {
+        let hint = ("Remove the last one", "Das letzte entfernen");
+        if hint_button(ui, (&remove_en, &remove_de), hint, lang) {
+            d = -1;
+        }
+    });
+    d
+}
+
+impl RaytracePanel {
+    pub(super) fn controls_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        ui.vertical(|ui| self.controls_column(ui, lang));
+    }
+
+    fn controls_column(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        ui.horizontal_wrapped(|ui| {
+            radios(ui, &mut self.mode, &MODES, lang);
+        });
+        match self.mode {
+            RtMode::Tracer => self.tracer_ui(ui, lang),
+            RtMode::PointInPolygon => self.pip_ui(ui, lang),
+            RtMode::Slab => self.slab_ui(ui, lang),
+            RtMode::Intersect => self.intersect_ui(ui, lang),
+            RtMode::Octree => self.octree_ui(ui, lang),
+            RtMode::RaySum => self.sum_ui(ui, lang),
+        }
+    }
+
+    fn tracer_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let s = &mut self.switches;
+        ui.horizontal_wrapped(|ui| {
+            let current = RtScene::ALL
+                .iter()
+                .find(|(k, _)| *k == s.scene)
+                .map_or("", |(_, (en, de))| lang.pick(en, de));
+            egui::ComboBox::new("raytrace-scene", lang.pick("Scene", "Szene"))
+                .selected_text(current)
+                .show_ui(ui, |ui| {
+                    for (k, (en, de)) in RtScene::ALL {
+                        ui.selectable_value(&mut s.scene, k, lang.pick(en, de));
+                    }
+                });
+            ui.separator();
+            u32_drag(
+                ui,
+                &mut s.depth,
+                0..=MAX_DEPTH_SHOWN,
+                lang.pick("depth limit", "Rekursionstiefe"),
+            );
+            checkboxes(
+                ui,
+                &mut [(&mut s.shadows, ("shadow rays", "Schattenstrahlen"))],
+                lang,
+            );
+            ui.separator();
+            let samples = [(1, ("1", "1")), (4, ("4", "4")), (16, ("16", "16"))];
+            titled_radios(
+                ui,
+                ("rays per pixel:", "Strahlen pro Pixel:"),
+                &mut s.samples,
+                &samples,
+                lang,
+            );
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label(lang.pick(
+                "Click a pixel of the picture for its ray tree.",
+                "Ein Pixel im Bild anklicken: sein Strahlbaum.",
+            ));
+            u32_drag(
+                ui,
+                &mut self.pixel[0],
+                0..=PICTURE_W - 1,
+                lang.pick("pixel x", "Pixel x"),
+            );
+            u32_drag(
+                ui,
+                &mut self.pixel[1],
+                0..=PICTURE_H - 1,
+                lang.pick("pixel y", "Pixel y"),
+            );
+        });
+    }
+
+    fn pip_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let input = &mut self.pip;
+        ui.horizontal_wrapped(|ui| {
+            preset_picker(ui, "raytrace-pip", &polygon::presets(), input, lang);
+            ui.separator();
+            vector_row(
+                ui,
+                "S",
+                egui::Id::unique("rt-pip-s"),
+                &mut input.point,
+                lang,
+            );
+            ui.separator();
+            let what = ("vertex", "Ecke");
+            match grow_shrink(ui, what, (input.polygon.len(), 3, MAX_POLYGON), lang) {
+                1 => {
+                    let last = input.polygon.last().cloned().unwrap_or_default();
+                    input.polygon.push(last);
+                }
+                -1 => {
+                    input.polygon.pop();
+                }
+                _ => {}
+            }
+        });
+        // As many vertices to a row as fit (a row of fields does not wrap by itself).
+        let per_row = ((ui.available_width() / 190.0).floor() as usize).max(1);
+        for (r, row) in input.polygon.chunks_mut(per_row).enumerate() {
+            ui.horizontal(|ui| {
+                for (k, p) in row.iter_mut().enumerate() {
+                    let i = r * per_row + k;
+                    let id = egui::Id::unique(("rt-pip-p", i));
+                    vector_row(ui, &format!("P{i}"), id, p, lang);
+                    ui.add_space(6.0);
+                }
+            });
+        }
+    }
+
+    fn slab_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let input = &mut self.slab;
+        ui.horizontal_wrapped(|ui| {
+            preset_picker(ui, "raytrace-slab", &slab::presets(), input, lang);
+            ui.separator();
+            checkboxes(
+                ui,
+                &mut [(
+                    &mut input.pitfall,
+                    (
+                        "pitfall: α_max ← max{…} (misprinted)",
+                        "Falle: α_max ← max{…} (Druckfehler)",
+                    ),
+                )],
+                lang,
+            );
+        });
+        ui.horizontal_wrapped(|ui| {
+            let rows: [(&str, &mut Vec<Rational>); 4] = [
+                ("min", &mut input.min),
+                ("max", &mut input.max),
+                ("V", &mut input.origin),
+                ("r", &mut input.direction),
+            ];
+            for (name, v) in rows {
+                vector_row(ui, name, egui::Id::unique(("rt-slab", name)), v, lang);
+                ui.add_space(6.0);
+            }
+        });
+    }
+
+    fn intersect_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let input = &mut self.intersect;
+        ui.horizontal_wrapped(|ui| {
+            preset_picker(ui, "raytrace-isect", &intersect::presets(), input, lang);
+            ui.separator();
+            let mut kind = kind_of(&input.surface);
+            let kinds = [
+                (Kind::Sphere, ("sphere", "Kugel")),
+                (Kind::Plane, ("plane", "Ebene")),
+                (Kind::Triangle, ("triangle", "Dreieck")),
+            ];
+            if radios(ui, &mut kind, &kinds, lang) {
+                input.surface = surface_of(kind);
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            vector_row(
+                ui,
+                "V",
+                egui::Id::unique("rt-isect-v"),
+                &mut input.origin,
+                lang,
+            );
+            ui.add_space(6.0);
+            vector_row(
+                ui,
+                "r",
+                egui::Id::unique("rt-isect-r"),
+                &mut input.direction,
+                lang,
+            );
+            ui.separator();
+            match &mut input.surface {
+                Surface::Sphere { center, radius } => {
+                    vector_row(ui, "C", egui::Id::unique("rt-isect-c"), center, lang);
+                    rational_edit(ui, egui::Id::unique("rt-isect-radius"), radius, "R", lang);
+                }
+                Surface::Plane { point, normal } => {
+                    vector_row(ui, "P", egui::Id::unique("rt-isect-p"), point, lang);
+                    vector_row(ui, "n", egui::Id::unique("rt-isect-n"), normal, lang);
+                }
+                Surface::Triangle { vertices } | Surface::Polygon { vertices } => {
+                    for (i, v) in vertices.iter_mut().enumerate() {
+                        let name = ["A", "B", "C"]
+                            .get(i)
+                            .map_or_else(|| format!("P{i}"), |s| (*s).to_string());
+                        vector_row(ui, &name, egui::Id::unique(("rt-isect-t", i)), v, lang);
+                    }
+                }
+                Surface::Quadric { .. } => {
+                    ui.label(lang.pick(
+                        "a quadric (from the command line)",
+                        "eine Quadrik (von der Kommandozeile)",
+                    ));
+                }
+            }
+        });
+    }
+
+    fn octree_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let input = &mut self.octree;
+        ui.horizontal_wrapped(|ui| {
+            let current = OCTREE_SCENES
+                .iter()
+                .find(|(n, _)| *n == input.scene)
+                .map_or("", |(_, (en, de))| lang.pick(en, de));
+            egui::ComboBox::new("raytrace-octree-scene", lang.pick("Scene", "Szene"))
+                .selected_text(current)
+                .show_ui(ui, |ui| {
+                    for (name, (en, de)) in OCTREE_SCENES {
+                        if ui
+                            .selectable_label(input.scene == name, lang.pick(en, de))
+                            .clicked()
+                        {
+                            input.scene = name.to_string();
+                        }
+                    }
+                });
+            ui.separator();
+            float_row(
+                ui,
+                "V",
+                egui::Id::unique("rt-oct-v"),
+                &mut input.origin,
+                lang,
+            );
+            ui.add_space(6.0);
+            float_row(
+                ui,
+                "r",
+                egui::Id::unique("rt-oct-r"),
+                &mut input.direction,
+                lang,
+            );
+        });
+    }
+
+    fn sum_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let input = &mut self.sum;
+        ui.horizontal_wrapped(|ui| {
+            let what = ("node", "Knoten");
+            match grow_shrink(ui, what, (input.nodes.len(), 1, MAX_NODES), lang) {
+                1 => input.nodes.push(RayNode {
+                    path: String::new(),
+                    local: Rational::ZERO,
+                    ks: Rational::ZERO,
+                    kt: Rational::ZERO,
+                }),
+                -1 => {
+                    input.nodes.pop();
+                }
+                _ => {}
+            }
+            ui.separator();
+            rational_edit(
+                ui,
+                egui::Id::unique("rt-sum-bg"),
+                &mut input.background,
+                lang.pick("background", "Hintergrund"),
+                lang,
+            );
+            ui.label(lang.pick(
+                "path: empty for the primary ray's hit, r reflected, t transmitted (rt, tr, …)",
+                "Pfad: leer für den Treffer des Primärstrahls, r reflektiert, t transmittiert (rt, tr, …)",
+            ));
+        });
+        ui.horizontal_wrapped(|ui| {
+            for (i, n) in input.nodes.iter_mut().enumerate() {
+                ui.horizontal(|ui| {
+                    ui.spacing_mut().item_spacing.x = 3.0;
+                    let path_name = format!(
+                        "{} {} {}",
+                        lang.pick("node", "Knoten"),
+                        i + 1,
+                        lang.pick("path", "Pfad")
+                    );
+                    ui.label(egui::RichText::new(format!("{}:", i + 1)).strong());
+                    ui.add(
+                        egui::TextEdit::singleline(&mut n.path)
+                            .id(egui::Id::unique(("rt-sum-path", i)))
+                            .desired_width(34.0)
+                            .char_limit(cg_core::raytrace::MAX_TREE_DEPTH + 1),
+                    )
+                    .accessible_name(path_name.as_str())
+                    .on_hover_text(path_name.as_str());
+                    for (k, (label, v)) in [
+                        ("I_local", &mut n.local),
+                        ("k_s", &mut n.ks),
+                        ("k_t", &mut n.kt),
+                    ]
+                    .into_iter()
+                    .enumerate()
+                    {
+                        ui.label(label);
+                        let name = format!("{} {} {label}", lang.pick("node", "Knoten"), i + 1);
+                        let field = Field::new(
+                            egui::Id::unique(("rt-sum", i, k)),
+                            FieldName::Hidden(&name),
+                            40.0,
+                            lang,
+                        );
+                        number_field(ui, v, &field);
+                    }
+                });
+                ui.add_space(10.0);
+            }
+        });
+    }
+}

@@ -12,7 +12,6 @@ use cg_core::raytrace::tracer::{RayKind, RayTreeNode, Shape};
 use cg_core::render::LightKind;
 use cg_core::trace::format_decimal;
 use glam::Vec3;
-use std::fmt::Write as _;
 use std::sync::Arc;
 use tiny_skia::Color;
 
@@ -20,7 +19,7 @@ use tiny_skia::Color;
 /// left (or on top in a tall canvas) at the largest whole-pixel scale that fits.
 pub(super) fn tracer_layout(size: [f32; 2], ppp: f32) -> ([f32; 4], [f32; 4]) {
     let gap = 12.0 * ppp;
-    let caption = 34.0 * ppp;
+    let caption = 62.0 * ppp;
     let (w, h) = (PICTURE_W as f32, PICTURE_H as f32);
     let wide = size[0] >= size[1] * 1.2;
     let (room_w, room_h) = if wide {
@@ -127,6 +126,21 @@ impl RaytracePanel {
     }
 }
 
+/// Terms joined by spaces into lines no wider than `width` pixels at `size` points.
+pub(super) fn wrap(p: &Painter, terms: &[String], size: f32, width: f32) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for t in terms {
+        match lines.last_mut() {
+            Some(line) if p.text_width(&format!("{line} {t}"), size) <= width => {
+                line.push(' ');
+                line.push_str(t);
+            }
+            _ => lines.push(t.clone()),
+        }
+    }
+    lines
+}
+
 /// A colour as the table writes it, three places.
 pub(super) fn rgb_text(c: Vec3) -> String {
     format!(
@@ -223,48 +237,107 @@ fn draw_picture(
     p.line([cx, cy - arm - scale], [cx, cy - scale], mark, 1.5, None);
     p.line([cx, cy + scale], [cx, cy + arm + scale], mark, 1.5, None);
     let s = &picture.stats;
-    let line1 = format!(
-        "{} {}×{}, {} ({}, {}): {}; {} {}",
-        lang.pick("picture", "Bild"),
-        PICTURE_W,
-        PICTURE_H,
-        lang.pick("pixel", "Pixel"),
-        pixel[0],
-        pixel[1],
-        lang.pick(
-            "click another for its ray tree",
-            "ein anderes anklicken: sein Strahlbaum"
+    // The caption as terms, put into as many lines as the width needs.
+    let terms = [
+        format!(
+            "{} {}×{},",
+            lang.pick("picture", "Bild"),
+            PICTURE_W,
+            PICTURE_H
         ),
-        picture.switches.samples,
-        lang.pick("rays per pixel", "Strahlen pro Pixel"),
-    );
-    let line2 = format!(
-        "{}: {} {}, {} {}, {} {}, {} {}",
-        lang.pick("rays", "Strahlen"),
-        s.primary,
-        lang.pick("primary", "primär"),
-        s.shadow,
-        lang.pick("shadow", "Schatten"),
-        s.reflected,
-        lang.pick("reflected", "reflektiert"),
-        s.transmitted,
-        lang.pick("transmitted", "transmittiert"),
-    );
-    let y = pic[3] + 10.0 * p.ppp;
-    label_inside(
-        p,
-        [pic[0], y],
-        &line1,
-        pal.tag_in(pal.muted, 11.0, 0.0),
-        Align::Left,
-    );
-    label_inside(
-        p,
-        [pic[0], y + 15.0 * p.ppp],
-        &line2,
-        pal.tag_in(pal.muted, 11.0, 0.0),
-        Align::Left,
-    );
+        format!(
+            "{} ({}, {}),",
+            lang.pick("pixel", "Pixel"),
+            pixel[0],
+            pixel[1]
+        ),
+        format!(
+            "{}: {};",
+            lang.pick("rays per pixel", "Strahlen pro Pixel"),
+            picture.switches.samples
+        ),
+        format!(
+            "{}: {} {},",
+            lang.pick("rays", "Strahlen"),
+            s.primary,
+            lang.pick("primary", "primär")
+        ),
+        format!("{} {},", s.shadow, lang.pick("shadow", "Schatten")),
+        format!("{} {},", s.reflected, lang.pick("reflected", "reflektiert")),
+        format!(
+            "{} {}",
+            s.transmitted,
+            lang.pick("transmitted", "transmittiert")
+        ),
+    ];
+    // Beside the side view the caption keeps to the picture's width, below it the canvas's.
+    let wide = tracer_layout([p.width(), p.height()], p.ppp).1[1] < pic[3];
+    let width = if wide {
+        pic[2] - pic[0] + 8.0 * p.ppp
+    } else {
+        p.width() - pic[0]
+    };
+    let lines = wrap(p, &terms, 10.5, width);
+    for (k, line) in lines.iter().enumerate() {
+        label_inside(
+            p,
+            [pic[0], pic[3] + (10.0 + 13.0 * k as f32) * p.ppp],
+            line,
+            pal.tag_in(pal.muted, 10.5, 0.0),
+            Align::Left,
+        );
+    }
+}
+
+/// A legend entry: the colour, the name and the dash of its line.
+type LegendItem = (Color, &'static str, Option<f32>);
+
+fn legend_items(pal: &Palette, lang: Lang) -> [LegendItem; 5] {
+    [
+        (pal.accent, lang.pick("primary", "primär"), None),
+        (pal.chosen, lang.pick("reflected", "reflektiert"), None),
+        (
+            ray_colour(RayKind::Transmitted, pal),
+            lang.pick("transmitted", "transmittiert"),
+            None,
+        ),
+        (
+            pal.muted,
+            lang.pick("shadow ray, ρ = 1", "Schattenstrahl, ρ = 1"),
+            Some(4.0),
+        ),
+        (
+            pal.ideal,
+            lang.pick(
+                "shadow ray, blocked: ρ = 0",
+                "Schattenstrahl, verdeckt: ρ = 0",
+            ),
+            Some(4.0),
+        ),
+    ]
+}
+
+/// Where the legend's entries go at the bottom of `area`, in rows that fit its width; and
+/// the number of rows.
+fn legend_layout(p: &Painter, items: &[LegendItem], area: [f32; 4]) -> (Vec<[f32; 2]>, usize) {
+    let left = area[0] + 6.0 * p.ppp;
+    let mut spots = Vec::new();
+    let (mut x, mut row) = (left, 0usize);
+    for (_, name, _) in items {
+        let w = 34.0 * p.ppp + p.text_width(name, 10.5);
+        if x + w > area[2] && x > left {
+            x = left;
+            row += 1;
+        }
+        spots.push([x, row as f32]);
+        x += w;
+    }
+    let rows = row + 1;
+    let y0 = area[3] - (rows as f32 * 15.0 - 4.0) * p.ppp;
+    for s in &mut spots {
+        s[1] = y0 + s[1] * 15.0 * p.ppp;
+    }
+    (spots, rows)
 }
 
 /// The colours of the rays by kind.
@@ -390,8 +463,43 @@ fn draw_side_view(
     }
     let pad = 0.1 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0);
     let (lo, hi) = ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]);
-    let top = 56.0 * p.ppp;
-    let bottom = 40.0 * p.ppp;
+    // The title and the tree's sum, in as many lines as the width needs.
+    let mut terms = vec![format!(
+        "I = I_{} + k_s I_r + k_t I_t",
+        lang.pick("local", "lokal")
+    )];
+    match &root.hit {
+        Some(hit) => {
+            let child = |c: char| {
+                root.children
+                    .iter()
+                    .find(|k| k.path.len() == 1 && k.path.ends_with(c))
+                    .map(|k| k.intensity)
+            };
+            terms.push(format!("= {}", rgb_text(hit.local)));
+            for (k, c) in [(hit.ks, 'r'), (hit.kt, 't')] {
+                if k > 0.0 {
+                    let i = child(c).map_or_else(|| "—".into(), rgb_text);
+                    terms.push(format!("+ {}·{i}", format_decimal(f64::from(k), 3)));
+                }
+            }
+            terms.push(format!("= {}", rgb_text(root.intensity)));
+        }
+        None => terms.push(format!(
+            "= {} {}",
+            rgb_text(root.intensity),
+            lang.pick("(background)", "(Hintergrund)")
+        )),
+    }
+    let mut header = vec![
+        lang.pick("Side view of the ray tree", "Seitenansicht des Strahlbaums")
+            .to_string(),
+    ];
+    header.extend(wrap(p, &terms, 11.0, area[2] - area[0] - 8.0 * p.ppp));
+    let legend = legend_items(pal, lang);
+    let (spots, rows) = legend_layout(p, &legend, area);
+    let top = (8.0 + 15.0 * header.len() as f32) * p.ppp;
+    let bottom = (10.0 + 15.0 * rows as f32) * p.ppp;
     let w = area[2] - area[0];
     let h = (area[3] - area[1] - top - bottom).max(10.0);
     let view = View::fit(lo, hi, [w, h], 14.0 * p.ppp, false).offset_px(area[0], area[1] + top);
@@ -409,11 +517,11 @@ fn draw_side_view(
                 let y = view.to_px([0.0, f64::from(height)])[1];
                 p.line([area[0], y], [area[2], y], pal.axis, 2.0, None);
                 p.text(
-                    [area[2] - 6.0 * p.ppp, y + 10.0 * p.ppp],
+                    [area[0] + 6.0 * p.ppp, y + 10.0 * p.ppp],
                     lang.pick("checkered plane", "Schachbrettebene"),
                     10.5,
                     pal.muted,
-                    Align::Right,
+                    Align::Left,
                 );
             }
             Shape::Sphere { center, radius } => {
@@ -521,100 +629,32 @@ fn draw_side_view(
             p.circle(b, 8.0, pal.current, 2.0);
         }
     }
-    // The title and the tree's sum.
-    let title = lang.pick(
-        "Side view of the pixel's ray tree (world y up, the eye to the left)",
-        "Seitenansicht des Strahlbaums (Welt-y nach oben, das Auge links)",
-    );
-    label_inside(
-        p,
-        [area[0] + 4.0 * p.ppp, area[1] + 12.0 * p.ppp],
-        title,
-        pal.tag(12.0, 0.85),
-        Align::Left,
-    );
-    let sum = match &root.hit {
-        Some(hit) => {
-            let child = |c: char| {
-                root.children
-                    .iter()
-                    .find(|k| k.path.len() == 1 && k.path.ends_with(c))
-                    .map(|k| k.intensity)
-            };
-            let mut s = rgb_text(hit.local);
-            if hit.ks > 0.0 {
-                let ir = child('r').map_or_else(|| "—".into(), rgb_text);
-                let _ = write!(s, " + {}·{ir}", format_decimal(f64::from(hit.ks), 3));
-            }
-            if hit.kt > 0.0 {
-                let it = child('t').map_or_else(|| "—".into(), rgb_text);
-                let _ = write!(s, " + {}·{it}", format_decimal(f64::from(hit.kt), 3));
-            }
-            [
-                format!(
-                    "I = I_{} + k_s I_r + k_t I_t = {}",
-                    lang.pick("local", "lokal"),
-                    rgb_text(root.intensity)
-                ),
-                format!("  = {s}"),
-            ]
-        }
-        None => [
-            format!(
-                "I = {} {}",
-                rgb_text(root.intensity),
-                lang.pick("(background)", "(Hintergrund)")
-            ),
-            String::new(),
-        ],
-    };
-    for (k, line) in sum.iter().enumerate() {
+    for (k, line) in header.iter().enumerate() {
+        let tag = if k == 0 {
+            pal.tag(12.0, 0.85)
+        } else {
+            pal.tag(11.0, 0.85)
+        };
         label_inside(
             p,
             [
                 area[0] + 4.0 * p.ppp,
-                area[1] + (28.0 + 14.0 * k as f32) * p.ppp,
+                area[1] + (12.0 + 15.0 * k as f32) * p.ppp,
             ],
             line,
-            pal.tag(11.0, 0.85),
+            tag,
             Align::Left,
         );
     }
     // The legend.
-    let legend: [(Color, &str, Option<f32>); 5] = [
-        (pal.accent, lang.pick("primary", "primär"), None),
-        (pal.chosen, lang.pick("reflected", "reflektiert"), None),
-        (
-            ray_colour(RayKind::Transmitted, pal),
-            lang.pick("transmitted", "transmittiert"),
-            None,
-        ),
-        (
-            pal.muted,
-            lang.pick("shadow ray, ρ = 1", "Schattenstrahl, ρ = 1"),
-            Some(4.0),
-        ),
-        (
-            pal.ideal,
-            lang.pick(
-                "shadow ray, blocked: ρ = 0",
-                "Schattenstrahl, verdeckt: ρ = 0",
-            ),
-            Some(4.0),
-        ),
-    ];
-    // Two rows when one does not fit.
-    let mut x = area[0] + 6.0 * p.ppp;
-    let mut y = area[3] - 26.0 * p.ppp;
-    for (c, name, dash) in legend {
-        let w = 34.0 * p.ppp + p.text_width(name, 10.5);
-        if x + w > area[2] && x > area[0] + 6.0 * p.ppp {
-            x = area[0] + 6.0 * p.ppp;
-            y += 15.0 * p.ppp;
-        }
-        p.line([x, y], [x + 18.0 * p.ppp, y], c, 2.0, dash);
-        x += 22.0 * p.ppp;
-        p.text([x, y], name, 10.5, pal.text, Align::Left);
-        x += p.text_width(name, 10.5) + 12.0 * p.ppp;
+    for ((c, name, dash), at) in legend.iter().zip(spots) {
+        p.line(at, [at[0] + 18.0 * p.ppp, at[1]], *c, 2.0, *dash);
+        p.text(
+            [at[0] + 22.0 * p.ppp, at[1]],
+            name,
+            10.5,
+            pal.text,
+            Align::Left,
+        );
     }
 }

@@ -75,6 +75,21 @@ fn float_row(ui: &mut egui::Ui, name: &str, id: egui::Id, values: &mut [f64; 3],
     });
 }
 
+/// Rows of `name = (x, y, z)` fields, as many to a row as fit (a row of fields does not wrap
+/// by itself).
+fn vector_rows(ui: &mut egui::Ui, rows: Vec<(String, egui::Id, &mut Vec<Rational>)>, lang: Lang) {
+    let per_row = ((ui.available_width() / 190.0).floor() as usize).max(1);
+    let mut rows = rows.into_iter().peekable();
+    while rows.peek().is_some() {
+        ui.horizontal(|ui| {
+            for (name, id, v) in rows.by_ref().take(per_row) {
+                vector_row(ui, &name, id, v, lang);
+                ui.add_space(6.0);
+            }
+        });
+    }
+}
+
 /// `+` and `−` buttons for a list; returns +1, −1 or 0.
 fn grow_shrink(
     ui: &mut egui::Ui,
@@ -85,17 +100,20 @@ fn grow_shrink(
     let mut d = 0;
     let (add_en, add_de) = (format!("+ {en}"), format!("+ {de}"));
     let (remove_en, remove_de) = (format!("− {en}"), format!("− {de}"));
-    ui.add_enabled_ui(len < max, |ui| {
-        let hint = ("Append one at the end", "Eins am Ende anfügen");
-        if hint_button(ui, (&add_en, &add_de), hint, lang) {
-            d = 1;
-        }
-    });
-    ui.add_enabled_ui(len > min, |ui| {
-        let hint = ("Remove the last one", "Das letzte entfernen");
-        if hint_button(ui, (&remove_en, &remove_de), hint, lang) {
-            d = -1;
-        }
+    // One group, so that a wrapped row moves both buttons to the next line.
+    ui.horizontal(|ui| {
+        ui.add_enabled_ui(len < max, |ui| {
+            let hint = ("Append one at the end", "Eins am Ende anfügen");
+            if hint_button(ui, (&add_en, &add_de), hint, lang) {
+                d = 1;
+            }
+        });
+        ui.add_enabled_ui(len > min, |ui| {
+            let hint = ("Remove the last one", "Das letzte entfernen");
+            if hint_button(ui, (&remove_en, &remove_de), hint, lang) {
+                d = -1;
+            }
+        });
     });
     d
 }
@@ -200,18 +218,13 @@ impl RaytracePanel {
                 _ => {}
             }
         });
-        // As many vertices to a row as fit (a row of fields does not wrap by itself).
-        let per_row = ((ui.available_width() / 190.0).floor() as usize).max(1);
-        for (r, row) in input.polygon.chunks_mut(per_row).enumerate() {
-            ui.horizontal(|ui| {
-                for (k, p) in row.iter_mut().enumerate() {
-                    let i = r * per_row + k;
-                    let id = egui::Id::unique(("rt-pip-p", i));
-                    vector_row(ui, &format!("P{i}"), id, p, lang);
-                    ui.add_space(6.0);
-                }
-            });
-        }
+        let rows = input
+            .polygon
+            .iter_mut()
+            .enumerate()
+            .map(|(i, p)| (format!("P{i}"), egui::Id::unique(("rt-pip-p", i)), p))
+            .collect();
+        vector_rows(ui, rows, lang);
     }
 
     fn slab_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -231,18 +244,16 @@ impl RaytracePanel {
                 lang,
             );
         });
-        ui.horizontal_wrapped(|ui| {
-            let rows: [(&str, &mut Vec<Rational>); 4] = [
-                ("min", &mut input.min),
-                ("max", &mut input.max),
-                ("V", &mut input.origin),
-                ("r", &mut input.direction),
-            ];
-            for (name, v) in rows {
-                vector_row(ui, name, egui::Id::unique(("rt-slab", name)), v, lang);
-                ui.add_space(6.0);
-            }
-        });
+        let rows = [
+            ("min", &mut input.min),
+            ("max", &mut input.max),
+            ("V", &mut input.origin),
+            ("r", &mut input.direction),
+        ]
+        .into_iter()
+        .map(|(name, v)| (name.to_string(), egui::Id::unique(("rt-slab", name)), v))
+        .collect();
+        vector_rows(ui, rows, lang);
     }
 
     fn intersect_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -260,48 +271,44 @@ impl RaytracePanel {
                 input.surface = surface_of(kind);
             }
         });
-        ui.horizontal_wrapped(|ui| {
-            vector_row(
-                ui,
-                "V",
+        let mut rows = vec![
+            (
+                "V".to_string(),
                 egui::Id::unique("rt-isect-v"),
                 &mut input.origin,
-                lang,
-            );
-            ui.add_space(6.0);
-            vector_row(
-                ui,
-                "r",
+            ),
+            (
+                "r".to_string(),
                 egui::Id::unique("rt-isect-r"),
                 &mut input.direction,
-                lang,
-            );
-            ui.separator();
-            match &mut input.surface {
-                Surface::Sphere { center, radius } => {
-                    vector_row(ui, "C", egui::Id::unique("rt-isect-c"), center, lang);
-                    rational_edit(ui, egui::Id::unique("rt-isect-radius"), radius, "R", lang);
-                }
-                Surface::Plane { point, normal } => {
-                    vector_row(ui, "P", egui::Id::unique("rt-isect-p"), point, lang);
-                    vector_row(ui, "n", egui::Id::unique("rt-isect-n"), normal, lang);
-                }
-                Surface::Triangle { vertices } | Surface::Polygon { vertices } => {
-                    for (i, v) in vertices.iter_mut().enumerate() {
-                        let name = ["A", "B", "C"]
-                            .get(i)
-                            .map_or_else(|| format!("P{i}"), |s| (*s).to_string());
-                        vector_row(ui, &name, egui::Id::unique(("rt-isect-t", i)), v, lang);
-                    }
-                }
-                Surface::Quadric { .. } => {
-                    ui.label(lang.pick(
-                        "a quadric (from the command line)",
-                        "eine Quadrik (von der Kommandozeile)",
-                    ));
+            ),
+        ];
+        let mut radius = None;
+        match &mut input.surface {
+            Surface::Sphere { center, radius: r } => {
+                rows.push(("C".into(), egui::Id::unique("rt-isect-c"), center));
+                radius = Some(r);
+            }
+            Surface::Plane { point, normal } => {
+                rows.push(("P".into(), egui::Id::unique("rt-isect-p"), point));
+                rows.push(("n".into(), egui::Id::unique("rt-isect-n"), normal));
+            }
+            Surface::Triangle { vertices } | Surface::Polygon { vertices } => {
+                for (i, v) in vertices.iter_mut().enumerate() {
+                    let name = ["A", "B", "C"]
+                        .get(i)
+                        .map_or_else(|| format!("P{i}"), |s| (*s).to_string());
+                    rows.push((name, egui::Id::unique(("rt-isect-t", i)), v));
                 }
             }
-        });
+            Surface::Quadric { .. } => {}
+        }
+        vector_rows(ui, rows, lang);
+        if let Some(r) = radius {
+            ui.horizontal(|ui| {
+                rational_edit(ui, egui::Id::unique("rt-isect-radius"), r, "R", lang);
+            });
+        }
     }
 
     fn octree_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {

@@ -302,7 +302,7 @@ fn tracer_ray_tree_by_hand() {
     let tree = tracer.ray_tree(&camera, &opts, 1, 1, 0, 0).unwrap();
     let root = &tree.root;
     let hit = root.hit.as_ref().unwrap();
-    assert_eq!(hit.what, "object 0");
+    assert_eq!(hit.what, "#0");
     assert!(
         (hit.alpha - 4.0 * 2f32.sqrt()).abs() < 1e-4,
         "{}",
@@ -315,7 +315,7 @@ fn tracer_ray_tree_by_hand() {
     let r = &root.children[0];
     assert_eq!((r.kind, r.path.as_str()), (RayKind::Reflected, "r"));
     let rh = r.hit.as_ref().unwrap();
-    assert_eq!(rh.what, "object 1");
+    assert_eq!(rh.what, "#1");
     assert!((rh.alpha - 2.0 * 2f32.sqrt()).abs() < 1e-3, "{}", rh.alpha);
     assert!((rh.point - Vec3::new(0.0, -2.0, 3.0)).length() < 1e-3);
     assert!(rh.shadows.iter().all(|s| !s.blocked));

@@ -91,7 +91,7 @@ fn clicking_a_pixel_shows_its_ray_tree() {
         .hit
         .as_ref()
         .unwrap_or_else(|| panic!("the primary ray misses"));
-    assert_eq!(hit.what, "object 2");
+    assert_eq!(hit.what, "#2");
     assert_eq!((hit.ks, hit.kt), (0.1, 0.85));
     assert_eq!(hit.shadows.len(), 1);
     let paths: Vec<&str> = nodes(root).iter().map(|n| n.path.as_str()).collect();
@@ -116,12 +116,12 @@ fn clicking_a_pixel_shows_its_ray_tree() {
         .hit
         .as_ref()
         .unwrap_or_else(|| panic!("the primary ray misses"));
-    assert_eq!((hit.what.as_str(), hit.ks, hit.kt), ("object 1", 0.8, 0.0));
+    assert_eq!((hit.what.as_str(), hit.ks, hit.kt), ("#1", 0.8, 0.0));
     let reflected = &root.children[0];
     assert_eq!(reflected.kind, RayKind::Reflected);
     assert_eq!(
         reflected.hit.as_ref().map(|h| h.what.as_str()),
-        Some("object 0")
+        Some("#0")
     );
     assert_eq!(t.trace.table.rows.len(), 2);
     // I = I_local + k_s I_r, channel by channel, as the tracer summed it.

@@ -257,7 +257,8 @@ pub struct NodeHit {
     pub point: Vec3,
     /// The unit normal, facing the ray.
     pub normal: Vec3,
-    /// What was hit: `object N` or `face N`.
+    /// What was hit, in either language: `#N` (object N of the scene) or `△N` (face N of
+    /// the meshes, numbered as the rasteriser numbers them).
     pub what: String,
     /// The local Phong intensity with the visibilities.
     pub local: Vec3,
@@ -430,7 +431,7 @@ impl Tracer {
                     .get(item)
                     .copied()
                     .unwrap_or_default(),
-                what: format!("face {}", self.caster.triangles.face[t]),
+                what: format!("△{}", self.caster.triangles.face[t]),
             });
         }
         for (k, o) in self.scene.objects.iter().enumerate() {
@@ -487,7 +488,7 @@ impl Tracer {
                     normal: n,
                     material,
                     surface: o.surface,
-                    what: format!("object {k}"),
+                    what: format!("#{k}"),
                 });
             }
         }

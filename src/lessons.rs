@@ -55,7 +55,9 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 13] = [
+pub const LESSONS: [&str; 15] = [
+    "vectors",
+    "optics",
     "bresenham",
     "window-viewport",
     "clipping-lines",

@@ -119,10 +119,7 @@ fn clicking_a_pixel_shows_its_ray_tree() {
     assert_eq!((hit.what.as_str(), hit.ks, hit.kt), ("#1", 0.8, 0.0));
     let reflected = &root.children[0];
     assert_eq!(reflected.kind, RayKind::Reflected);
-    assert_eq!(
-        reflected.hit.as_ref().map(|h| h.what.as_str()),
-        Some("#0")
-    );
+    assert_eq!(reflected.hit.as_ref().map(|h| h.what.as_str()), Some("#0"));
     assert_eq!(t.trace.table.rows.len(), 2);
     // I = I_local + k_s I_r, channel by channel, as the tracer summed it.
     let sum = hit.local + hit.ks * reflected.intensity;

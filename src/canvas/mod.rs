@@ -314,6 +314,19 @@ impl Painter {
         }
     }
 
+    /// Draws the pixmap `other` (a canvas of its own, e.g. an inset view) with its top left
+    /// corner at pixel `at`.
+    pub fn paste(&mut self, other: &tiny_skia::Pixmap, at: [i32; 2]) {
+        self.pixmap.draw_pixmap(
+            at[0],
+            at[1],
+            other.as_ref(),
+            &tiny_skia::PixmapPaint::default(),
+            tiny_skia::Transform::identity(),
+            None,
+        );
+    }
+
     /// A filled disc of radius `r` points.
     pub fn disc(&mut self, c: [f32; 2], r: f32, color: Color) {
         if let Some(path) = PathBuilder::from_circle(c[0], c[1], r * self.ppp) {

@@ -12,7 +12,7 @@ use crate::canvas::{
     labels::{label_box, label_inside, overlaps},
     text::{f, show_point},
 };
-use crate::widgets::controls::rational_row;
+use crate::widgets::controls::{rational_row, window_row};
 use crate::widgets::number::display;
 use cg_core::clip::{
     self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
@@ -55,9 +55,8 @@ impl ClipLinePanel {
         ui.vertical(|ui| {
             // Wrapped: on a laptop screen the second point must not run off the right edge.
             ui.horizontal_wrapped(|ui| {
-                let names = ["x_min", "y_min", "x_max", "y_max"];
                 let (id, window) = (egui::Id::unique("clip-line-win"), &mut self.input.window);
-                rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
+                window_row(ui, id, window, &["x_min", "y_min", "x_max", "y_max"], lang);
                 ui.add_space(12.0);
                 let ends = [("P1", ["x₁", "y₁"]), ("P2", ["x₂", "y₂"])];
                 let points = [&mut self.input.from, &mut self.input.to];

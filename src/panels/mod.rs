@@ -297,6 +297,15 @@ pub fn side_range(width: f32, preferred_min: f32) -> egui::Rangef {
     egui::Rangef::new(preferred_min.min(max), max)
 }
 
+/// A resizable panel starting at `preferred` points, kept inside `range` (a [`bottom_range`] or
+/// [`side_range`]).
+pub fn sized_panel(panel: egui::Panel, preferred: f32, range: egui::Rangef) -> egui::Panel {
+    panel
+        .resizable(true)
+        .default_size(preferred.clamp(range.min, range.max))
+        .size_range(range)
+}
+
 /// The shared layout: controls on top, trace views on the right, player and tables at the
 /// bottom, canvas in the middle. `region` fills the controls and the canvas. In a narrow panel
 /// the trace views share the bottom panel with the tables, so the canvas keeps its room.
@@ -337,41 +346,38 @@ pub fn layout(
     let beside = trace_column_beside(room.x);
     let range = bottom_range(room.y, 120.0);
     let mut jump = None;
-    egui::Panel::bottom(format!("{salt}-tables"))
-        .resizable(true)
-        // A short window gives the tables a smaller share at first (they scroll).
-        .default_size((230.0_f32.min(room.y * 0.36)).clamp(range.min, range.max))
-        .size_range(range)
-        .show(ui, |ui| {
-            ui.add_space(4.0);
-            let before = player.step;
-            ui.horizontal_wrapped(|ui| player.ui(ui, len, env.lang));
-            if player.step != before {
-                // The views above were drawn for the old step.
-                ui.ctx().request_repaint();
-            }
-            ui.separator();
-            let Some(t) = trace else {
-                return;
-            };
-            if beside {
-                jump = tables_ui(ui, salt, t, step, player.playing, env);
-            } else {
-                let rect = ui.available_rect_before_wrap();
-                let split = (rect.width() * 0.45).round();
-                let left =
-                    egui::Rect::from_min_max(rect.min, egui::pos2(rect.min.x + split, rect.max.y));
-                let right =
-                    egui::Rect::from_min_max(egui::pos2(left.max.x + 8.0, rect.min.y), rect.max);
-                let mut left_ui = ui.new_child(egui::UiBuilder::new().max_rect(left));
-                left_ui.shrink_clip_rect(left);
-                trace_views_ui(&mut left_ui, salt, t, step, env);
-                let mut right_ui = ui.new_child(egui::UiBuilder::new().max_rect(right));
-                right_ui.shrink_clip_rect(right);
-                jump = tables_ui(&mut right_ui, salt, t, step, player.playing, env);
-                ui.advance_cursor_after_rect(rect);
-            }
-        });
+    // A short window gives the tables a smaller share at first (they scroll).
+    let tables = egui::Panel::bottom(format!("{salt}-tables"));
+    sized_panel(tables, 230.0_f32.min(room.y * 0.36), range).show(ui, |ui| {
+        ui.add_space(4.0);
+        let before = player.step;
+        ui.horizontal_wrapped(|ui| player.ui(ui, len, env.lang));
+        if player.step != before {
+            // The views above were drawn for the old step.
+            ui.ctx().request_repaint();
+        }
+        ui.separator();
+        let Some(t) = trace else {
+            return;
+        };
+        if beside {
+            jump = tables_ui(ui, salt, t, step, player.playing, env);
+        } else {
+            let rect = ui.available_rect_before_wrap();
+            let split = (rect.width() * 0.45).round();
+            let left =
+                egui::Rect::from_min_max(rect.min, egui::pos2(rect.min.x + split, rect.max.y));
+            let right =
+                egui::Rect::from_min_max(egui::pos2(left.max.x + 8.0, rect.min.y), rect.max);
+            let mut left_ui = ui.new_child(egui::UiBuilder::new().max_rect(left));
+            left_ui.shrink_clip_rect(left);
+            trace_views_ui(&mut left_ui, salt, t, step, env);
+            let mut right_ui = ui.new_child(egui::UiBuilder::new().max_rect(right));
+            right_ui.shrink_clip_rect(right);
+            jump = tables_ui(&mut right_ui, salt, t, step, player.playing, env);
+            ui.advance_cursor_after_rect(rect);
+        }
+    });
     if let Some(s) = jump {
         player.step = s;
         player.playing = false;

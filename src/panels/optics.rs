@@ -17,9 +17,11 @@ algorithms! {
     /// Snell's law and the thin lens of the core.
     OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError, mode OpticsMode {
         /// Refraction at an interface.
-        Snell(SnellInput) => Snell, SnellError: optics::snell;
+        Snell ("Refraction (Snell)", "Brechung (Snellius)"),
+            (SnellInput) => Snell, SnellError: optics::snell;
         /// The thin lens.
-        Lens(LensInput) => Lens, LensError: optics::lens;
+        Lens ("Thin lens", "Dünne Linse"),
+            (LensInput) => Lens, LensError: optics::lens;
     }
 }
 
@@ -70,14 +72,7 @@ impl OpticsPanel {
 
     fn controls_column(&mut self, ui: &mut egui::Ui, lang: Lang) {
         ui.horizontal_wrapped(|ui| {
-            let modes = [
-                (
-                    OpticsMode::Snell,
-                    ("Refraction (Snell)", "Brechung (Snellius)"),
-                ),
-                (OpticsMode::Lens, ("Thin lens", "Dünne Linse")),
-            ];
-            radios(ui, &mut self.mode, &modes, lang);
+            radios(ui, &mut self.mode, OpticsMode::CHOICES, lang);
             ui.separator();
             let (s, l) = (&mut self.snell, &mut self.lens);
             match self.mode {
@@ -215,17 +210,16 @@ impl SteppedPanel for OpticsPanel {
     mode_topics!(OpticsMode::Snell => Topic::Snell, OpticsMode::Lens => Topic::Lens);
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
-        match self.topic() {
+        let mode = match self.topic() {
             Some(Topic::Snell) => {
-                self.mode = OpticsMode::Snell;
-                super::practice::load_plain(&mut self.snell, input)
+                super::practice::load_plain(&mut self.snell, input).then_some(OpticsMode::Snell)
             }
             Some(Topic::Lens) => {
-                self.mode = OpticsMode::Lens;
-                super::practice::load_exact(&mut self.lens, input)
+                super::practice::load_exact(&mut self.lens, input).then_some(OpticsMode::Lens)
             }
-            _ => false,
-        }
+            _ => None,
+        };
+        mode.map(|m| self.mode = m).is_some()
     }
 }
 

@@ -366,16 +366,17 @@ pub(crate) use algorithm;
 /// trace and the result) and the errors (each reads through its own `Explain::message`), and the
 /// [`Algorithm`] over them. With `, mode Name` after the error type it also declares the mode
 /// enum the student picks from, a variant per function under the same name (the first is the
-/// default), documented by the doc comments written above each function's line.
+/// default), documented by the doc comments written above each function's line, and its
+/// `CHOICES`: each mode with the English and German name written after the variant.
 ///
 /// ```ignore
 /// algorithms! {
 ///     /// doc
 ///     OpticsAlgo: OpticsTask => OpticsRun(OpticsOut), OpticsError, mode OpticsMode {
 ///         /// Refraction at an interface.
-///         Snell(SnellInput) => Snell, SnellError: optics::snell;
+///         Snell ("Refraction", "Brechung"), (SnellInput) => Snell, SnellError: optics::snell;
 ///         /// The thin lens.
-///         Lens(LensInput) => Lens, LensError: optics::lens;
+///         Lens ("Thin lens", "Dünne Linse"), (LensInput) => Lens, LensError: optics::lens;
 ///     }
 /// }
 /// ```
@@ -384,10 +385,12 @@ macro_rules! algorithms {
         $(#[$doc:meta])*
         $algo:ident: $task:ident => $run:ident($out:ident), $err:ident, mode $mode:ident {
             $(#[$first_doc:meta])*
-            $first:ident($first_input:ty) => $first_result:ty, $first_error:ty: $first_f:path;
+            $first:ident $first_names:expr,
+                ($first_input:ty) => $first_result:ty, $first_error:ty: $first_f:path;
             $(
                 $(#[$variant_doc:meta])*
-                $variant:ident($input:ty) => $result:ty, $error:ty: $f:path;
+                $variant:ident $names:expr,
+                    ($input:ty) => $result:ty, $error:ty: $f:path;
             )*
         }
     ) => {
@@ -403,6 +406,12 @@ macro_rules! algorithms {
                 $(#[$variant_doc])*
                 $variant,
             )*
+        }
+
+        impl $mode {
+            /// Every mode with its English and German name, as the mode radios offer them.
+            pub const CHOICES: &'static [($mode, (&'static str, &'static str))] =
+                &[($mode::$first, $first_names) $(, ($mode::$variant, $names))*];
         }
 
         $crate::panels::shell::algorithms! {

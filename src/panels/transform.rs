@@ -9,6 +9,7 @@ use crate::canvas::text::{subscript, superscript};
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::widgets::controls::{radios, vector_row};
 use cg_core::Lang;
+use cg_core::Rational;
 use cg_core::foundations::Scalar;
 use cg_core::foundations::scene_graph::{
     self, Graph, NodeKind, SceneGraphError, SceneGraphInput, SceneWalk, StackOp,
@@ -24,11 +25,14 @@ algorithms! {
     /// Composed transformations, the normal matrix and the scene-graph walk of the core.
     TransformAlgo: TransformTask => TransformRun(TransformOut), TransformPanelError, mode TransformMode {
         /// A composed transformation applied to a point.
-        Compose(TransformInput) => Transform, TransformError: transform::transform;
+        Compose ("Product · point", "Produkt · Punkt"),
+            (TransformInput) => Transform, TransformError: transform::transform;
         /// A normal through the normal matrix.
-        Normal(NormalInput) => NormalTransform, TransformError: transform::normal_transform;
+        Normal ("Normals", "Normalen"),
+            (NormalInput) => NormalTransform, TransformError: transform::normal_transform;
         /// The matrix stack of a scene graph.
-        SceneGraph(SceneGraphInput) => SceneWalk, SceneGraphError: scene_graph::run;
+        SceneGraph ("Scene graph", "Szenengraph"),
+            (SceneGraphInput) => SceneWalk, SceneGraphError: scene_graph::run;
     }
 }
 
@@ -87,15 +91,7 @@ impl TransformPanel {
 
     fn controls_column(&mut self, ui: &mut egui::Ui, lang: Lang) {
         ui.horizontal_wrapped(|ui| {
-            let modes = [
-                (
-                    TransformMode::Compose,
-                    ("Product · point", "Produkt · Punkt"),
-                ),
-                (TransformMode::Normal, ("Normals", "Normalen")),
-                (TransformMode::SceneGraph, ("Scene graph", "Szenengraph")),
-            ];
-            radios(ui, &mut self.mode, &modes, lang);
+            radios(ui, &mut self.mode, TransformMode::CHOICES, lang);
             ui.separator();
             match self.mode {
                 TransformMode::Compose => {
@@ -136,29 +132,29 @@ impl TransformPanel {
             "factors: T(x,y,z) S(x,y,z) Rx(°) Ry(°) Rz(°) R(ax,ay,az,°), written as the product",
             "Faktoren: T(x,y,z) S(x,y,z) Rx(°) Ry(°) Rz(°) R(ax,ay,az,°), als Produkt geschrieben",
         );
-        match self.mode {
-            TransformMode::Compose => {
-                ui.horizontal_wrapped(|ui| {
-                    ops_field(ui, &mut self.compose.ops, ops_hint);
-                    let p = &mut self.compose.point;
-                    p.resize(4, cg_core::Rational::ONE);
-                    vector_row(ui, "P", egui::Id::unique("transform-p"), p, lang);
-                    ui.weak(lang.pick(
-                        "w = 1: a point, w = 0: a vector",
-                        "w = 1: Punkt, w = 0: Vektor",
-                    ));
-                });
+        // The product, then the point (w = 1) or vector (w = 0) it maps, or the normal.
+        let compose = self.mode == TransformMode::Compose;
+        let (ops, v) = match self.mode {
+            TransformMode::Compose => (&mut self.compose.ops, &mut self.compose.point),
+            TransformMode::Normal => (&mut self.normal.ops, &mut self.normal.normal),
+            TransformMode::SceneGraph => return,
+        };
+        let (name, id, len, fill) = if compose {
+            ("P", "transform-p", 4, Rational::ONE)
+        } else {
+            ("n", "transform-n", 3, Rational::ZERO)
+        };
+        ui.horizontal_wrapped(|ui| {
+            ops_field(ui, ops, ops_hint);
+            v.resize(len, fill);
+            vector_row(ui, name, egui::Id::unique(id), v, lang);
+            if compose {
+                ui.weak(lang.pick(
+                    "w = 1: a point, w = 0: a vector",
+                    "w = 1: Punkt, w = 0: Vektor",
+                ));
             }
-            TransformMode::Normal => {
-                ui.horizontal_wrapped(|ui| {
-                    ops_field(ui, &mut self.normal.ops, ops_hint);
-                    let n = &mut self.normal.normal;
-                    n.resize(3, cg_core::Rational::ZERO);
-                    vector_row(ui, "n", egui::Id::unique("transform-n"), n, lang);
-                });
-            }
-            TransformMode::SceneGraph => {}
-        }
+        });
     }
 
     fn task(&self) -> TransformTask {

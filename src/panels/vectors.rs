@@ -23,11 +23,14 @@ algorithms! {
     /// The vector calculator, the plane forms and the change of basis of the core.
     VectorsAlgo: VectorsTask => VectorsRun(VectorsOut), VectorsError, mode VectorsMode {
         /// The vector calculator.
-        Vector(VectorInput) => VectorResult, VectorError: vector::vector;
+        Vector ("Vectors", "Vektoren"),
+            (VectorInput) => VectorResult, VectorError: vector::vector;
         /// The forms of a plane.
-        Plane(PlaneInput) => Plane, PlaneError: plane::plane;
+        Plane ("Plane", "Ebene"),
+            (PlaneInput) => Plane, PlaneError: plane::plane;
         /// The change of basis.
-        Basis(BasisInput) => Basis, BasisError: basis::basis;
+        Basis ("Change of basis", "Basiswechsel"),
+            (BasisInput) => Basis, BasisError: basis::basis;
     }
 }
 
@@ -97,12 +100,7 @@ impl VectorsPanel {
 
     fn controls_column(&mut self, ui: &mut egui::Ui, lang: Lang) {
         ui.horizontal_wrapped(|ui| {
-            let modes = [
-                (VectorsMode::Vector, ("Vectors", "Vektoren")),
-                (VectorsMode::Plane, ("Plane", "Ebene")),
-                (VectorsMode::Basis, ("Change of basis", "Basiswechsel")),
-            ];
-            radios(ui, &mut self.mode, &modes, lang);
+            radios(ui, &mut self.mode, VectorsMode::CHOICES, lang);
             ui.separator();
             self.presets_ui(ui, lang);
         });
@@ -411,21 +409,15 @@ impl SteppedPanel for VectorsPanel {
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         use super::practice::load_exact;
-        match self.topic() {
+        let mode = match self.topic() {
             Some(Topic::Vector) => {
-                self.mode = VectorsMode::Vector;
-                load_exact(&mut self.vector, input)
+                load_exact(&mut self.vector, input).then_some(VectorsMode::Vector)
             }
-            Some(Topic::Plane) => {
-                self.mode = VectorsMode::Plane;
-                load_exact(&mut self.plane, input)
-            }
-            Some(Topic::Basis) => {
-                self.mode = VectorsMode::Basis;
-                load_exact(&mut self.basis, input)
-            }
-            _ => false,
-        }
+            Some(Topic::Plane) => load_exact(&mut self.plane, input).then_some(VectorsMode::Plane),
+            Some(Topic::Basis) => load_exact(&mut self.basis, input).then_some(VectorsMode::Basis),
+            _ => None,
+        };
+        mode.map(|m| self.mode = m).is_some()
     }
 }
 

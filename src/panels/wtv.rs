@@ -4,7 +4,7 @@ use super::presets_ui;
 use super::shell::{CanvasView, Shell, SteppedPanel, algorithm, plain_input, shell_regions};
 use crate::canvas::grid::{grid, nice_step_of, snap, snap_step};
 use crate::canvas::{Align, Painter, Palette, View, drag_handles, hash_of, with_alpha};
-use crate::widgets::controls::{checkboxes, hint_button, radios, rational_row};
+use crate::widgets::controls::{checkboxes, hint_button, radios, rational_row, window_row};
 use crate::widgets::number::{display, rational_edit};
 use cg_core::i18n::text;
 use cg_core::wtv::{self, Wtv, WtvError, WtvInput, YAxis};
@@ -52,9 +52,14 @@ impl WtvPanel {
         let before = self.input.clone();
         ui.vertical(|ui| {
             ui.horizontal(|ui| {
-                let names = ["x_min^W", "y_min^W", "x_max^W", "y_max^W"];
                 let (id, window) = (egui::Id::unique("wtv-win"), &mut self.input.window);
-                rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
+                window_row(
+                    ui,
+                    id,
+                    window,
+                    &["x_min^W", "y_min^W", "x_max^W", "y_max^W"],
+                    lang,
+                );
             });
             ui.horizontal(|ui| {
                 let names = ["x_min^V", "y_min^V", "x_max^V", "y_max^V"];

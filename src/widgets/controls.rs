@@ -47,6 +47,38 @@ pub fn labelled_drag(ui: &mut egui::Ui, label: &str, drag: egui::DragValue<'_>) 
     ui.add(drag).labelled_by(l.id)
 }
 
+/// A combo box titled `title` choosing `value` among `choices`, showing the chosen one's name;
+/// true when the choice changed. The choices may be of another type than the value (names of
+/// scenes for a `String`).
+pub fn choice_combo<V: PartialEq<C>, C: Copy + Into<V>>(
+    ui: &mut egui::Ui,
+    salt: &str,
+    (en, de): Both<'_>,
+    value: &mut V,
+    choices: &[(C, Both<'_>)],
+    lang: Lang,
+) -> bool {
+    let current = choices
+        .iter()
+        .find(|(c, _)| *value == *c)
+        .map_or("", |(_, (en, de))| lang.pick(en, de));
+    let mut changed = false;
+    egui::ComboBox::new(salt, lang.pick(en, de))
+        .selected_text(current)
+        .show_ui(ui, |ui| {
+            for &(c, (en, de)) in choices {
+                if ui
+                    .selectable_label(*value == c, lang.pick(en, de))
+                    .clicked()
+                {
+                    *value = c.into();
+                    changed = true;
+                }
+            }
+        });
+    changed
+}
+
 /// A button with a hint on hover; true when it was clicked.
 pub fn hint_button(ui: &mut egui::Ui, (en, de): Both<'_>, hint: Both<'_>, lang: Lang) -> bool {
     ui.button(lang.pick(en, de))
@@ -93,13 +125,25 @@ pub fn tuple_fields<T: FieldNumber>(
     })
 }
 
+/// The clipping window (or the world window) `x_min, y_min, x_max, y_max` under the title
+/// "Window", its fields named `names`, their ids `id.with(i)`; true when any changed.
+pub fn window_row(
+    ui: &mut egui::Ui,
+    id: egui::Id,
+    window: &mut [Rational],
+    names: &[&str; 4],
+    lang: Lang,
+) -> bool {
+    rational_row(ui, lang.pick("Window", "Fenster"), id, window, names, lang)
+}
+
 /// `name = (a, b, c)`: a vector of exact fields named `name x`, `name y`, `name z` for screen
 /// readers (the tuple shows the names once); their ids `id.with(i)`. True when any changed.
-pub fn vector_row(
+pub fn vector_row<T: FieldNumber>(
     ui: &mut egui::Ui,
     name: &str,
     id: egui::Id,
-    values: &mut [Rational],
+    values: &mut [T],
     lang: Lang,
 ) -> bool {
     ui.horizontal(|ui| {

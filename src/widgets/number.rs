@@ -242,17 +242,15 @@ pub fn display(r: &Rational) -> String {
     r.terminating_decimal(6).unwrap_or_else(|| r.to_string())
 }
 
-/// An integer field with drag support.
-pub fn int_edit(
+/// An integer field with drag support within `range`, named by a label before it.
+pub fn int_edit<T: egui::emath::Numeric>(
     ui: &mut egui::Ui,
-    value: &mut i64,
-    range: std::ops::RangeInclusive<i64>,
+    value: &mut T,
+    range: std::ops::RangeInclusive<T>,
     label: &str,
 ) -> bool {
-    let name = ui.label(label);
-    ui.add(egui::DragValue::new(value).range(range).speed(0.1))
-        .labelled_by(name.id)
-        .changed()
+    let drag = egui::DragValue::new(value).range(range).speed(0.1);
+    super::controls::labelled_drag(ui, label, drag).changed()
 }
 
 #[cfg(test)]

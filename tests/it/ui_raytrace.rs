@@ -83,7 +83,7 @@ fn clicking_a_pixel_shows_its_ray_tree() {
     // The default pixel lies on the glass sphere (object 2, k_s = 0.1, k_t = 0.85): a
     // reflected ray onto the checkered plane, a transmitted ray that runs on inside the glass
     // down to the depth limit 3, and a shadow ray towards the one light.
-    let Some(RtOut::Tree(t)) = out(&h) else {
+    let Some(RtOut::Tracer(t)) = out(&h) else {
         panic!("no ray tree")
     };
     let root = &t.tree.root;
@@ -108,7 +108,7 @@ fn clicking_a_pixel_shows_its_ray_tree() {
         .unwrap_or_else(|| panic!("the picture was not shown"));
     click_at(&mut h, at);
     assert_eq!(h.state().panels.raytrace.pixel, [56, 56]);
-    let Some(RtOut::Tree(t)) = out(&h) else {
+    let Some(RtOut::Tracer(t)) = out(&h) else {
         panic!("no ray tree")
     };
     let root = &t.tree.root;
@@ -141,7 +141,7 @@ fn point_in_polygon_counts_the_crossings() {
     assert_eq!(h.state().panels.raytrace.mode, RtMode::PointInPolygon);
     // The concave pentagon and S = (1, 2, 0): P1P2 is a sure hit, the notch vertex P3 = (1, 0)
     // after the move has neighbours with y = 2 and y = 2 and counts nothing: one crossing.
-    let Some(RtOut::Pip(r)) = out(&h) else {
+    let Some(RtOut::PointInPolygon(r)) = out(&h) else {
         panic!("no run")
     };
     assert_eq!((r.crossings, r.inside, r.dropped_axis), (1, true, 2));
@@ -149,7 +149,7 @@ fn point_in_polygon_counts_the_crossings() {
     assert!(!r.vertices[0].counted);
     // S = (5, 2, 0) lies right of the polygon: no crossing.
     type_into(&mut h, "S x", "5");
-    let Some(RtOut::Pip(r)) = out(&h) else {
+    let Some(RtOut::PointInPolygon(r)) = out(&h) else {
         panic!("no run")
     };
     assert_eq!((r.crossings, r.inside), (0, false));
@@ -266,14 +266,14 @@ fn the_octree_tests_fewer_triangles_than_brute_force() {
 fn the_ray_tree_sum_is_seven_eighths() {
     let mut h = harness(app(Lang::En));
     click_radio(&mut h, "Ray-tree sum");
-    let Some(RtOut::Sum(r)) = out(&h) else {
+    let Some(RtOut::RaySum(r)) = out(&h) else {
         panic!("no sum")
     };
     // I_t = 3/5, I_r = 2/5 + 1/2·1/10 = 9/20, I = 1/2 + 1/2·9/20 + 1/4·3/5 = 7/8.
     assert_eq!(r.intensity.to_f64(), 0.875);
     // The background 0: I_r = 2/5, I = 1/2 + 1/5 + 3/20 = 17/20.
     type_into(&mut h, "background", "0");
-    let Some(RtOut::Sum(r)) = out(&h) else {
+    let Some(RtOut::RaySum(r)) = out(&h) else {
         panic!("no sum")
     };
     assert_eq!(r.intensity.to_f64(), q(17, 20));

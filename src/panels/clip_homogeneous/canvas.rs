@@ -153,25 +153,11 @@ pub(super) fn draw(p: &mut Painter, sc: &Scene<'_>, dark: bool) {
     let (pw, ph) = (size[0].max(1.0) as u32, size[1].max(1.0) as u32);
     if let Some(mut a) = Painter::new(pw, ph, ppp, pal.bg) {
         draw_clip_space(&mut a, sc, lo, hi, &pal);
-        p.pixmap.draw_pixmap(
-            0,
-            0,
-            a.pixmap.as_ref(),
-            &tiny_skia::PixmapPaint::default(),
-            tiny_skia::Transform::identity(),
-            None,
-        );
+        p.paste(&a.pixmap, [0, 0]);
     }
     if let Some(mut b) = Painter::new(pw, ph, ppp, pal.bg) {
         draw_ndc(&mut b, sc, ext, &pal);
-        p.pixmap.draw_pixmap(
-            offset[0] as i32,
-            offset[1] as i32,
-            b.pixmap.as_ref(),
-            &tiny_skia::PixmapPaint::default(),
-            tiny_skia::Transform::identity(),
-            None,
-        );
+        p.paste(&b.pixmap, [offset[0] as i32, offset[1] as i32]);
     }
     let (a, b) = if offset[0] > 0.0 {
         let x = offset[0] - gap / 2.0;

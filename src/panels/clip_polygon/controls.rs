@@ -4,7 +4,7 @@
 use super::{ClipKind, ClipPolygonPanel, EditTarget};
 use crate::canvas::text::subscript;
 use crate::panels::presets_ui;
-use crate::widgets::controls::{hint_button, radios, rational_row, titled_radios};
+use crate::widgets::controls::{hint_button, radios, titled_radios, window_row};
 use crate::widgets::number::rational_edit;
 use cg_core::Lang;
 use cg_core::clip::{self, ClipRegion, EdgeVertex, Orientation, Point};
@@ -70,9 +70,8 @@ impl ClipPolygonPanel {
             });
             ui.horizontal_wrapped(|ui| match self.kind {
                 ClipKind::Window => {
-                    let names = ["x_min", "y_min", "x_max", "y_max"];
                     let (id, window) = (egui::Id::unique("clip-poly-win"), &mut self.window);
-                    rational_row(ui, lang.pick("Window", "Fenster"), id, window, &names, lang);
+                    window_row(ui, id, window, &["x_min", "y_min", "x_max", "y_max"], lang);
                     ui.label(
                         egui::RichText::new(lang.pick(
                             "edges in the order L, R, B, T",

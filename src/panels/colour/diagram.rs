@@ -160,14 +160,7 @@ fn fill_colours(
         *cache = Some((key, out));
     }
     if let Some((_, out)) = cache {
-        p.pixmap.draw_pixmap(
-            0,
-            0,
-            out.as_ref(),
-            &PixmapPaint::default(),
-            Transform::identity(),
-            None,
-        );
+        p.paste(out, [0, 0]);
     }
 }
 

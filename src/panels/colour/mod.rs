@@ -675,78 +675,72 @@ impl ColourPanel {
         let mut jump = None;
         let room = ui.available_rect_before_wrap().size();
         let range = crate::panels::bottom_range(room.y, 140.0);
-        egui::Panel::bottom("colour-steps")
-            .resizable(true)
-            .default_size(270.0_f32.min(room.y * 0.36).clamp(range.min, range.max))
-            .size_range(range)
-            .show(ui, |ui| {
-                ui.add_space(4.0);
-                ui.horizontal_wrapped(|ui| player.ui(ui, len, lang));
-                ui.separator();
-                let Some(t) = trace else {
-                    return;
-                };
-                egui::Panel::right("colour-explain")
-                    .resizable(true)
-                    .default_size(240.0)
-                    .min_size(200.0)
-                    .show(ui, |ui| {
-                        egui::ScrollArea::vertical()
-                            .id_salt("colour-explain-scroll")
-                            .show(ui, |ui| {
-                                ui.label(
-                                    egui::RichText::new(lang.pick("Explanation", "Erklärung"))
-                                        .strong(),
-                                );
-                                trace_view::explanation_ui(ui, t, step, lang, env.decimals);
-                                if !t.summary.is_empty() {
-                                    ui.add_space(4.0);
-                                    ui.label(
-                                        egui::RichText::new(lang.pick("Result", "Ergebnis"))
-                                            .strong(),
-                                    );
-                                    for m in &t.summary {
-                                        ui.label(format!(
-                                            "• {}",
-                                            m.render_with(lang, env.decimals)
-                                        ));
-                                    }
-                                }
+        crate::panels::sized_panel(
+            egui::Panel::bottom("colour-steps"),
+            270.0_f32.min(room.y * 0.36),
+            range,
+        )
+        .show(ui, |ui| {
+            ui.add_space(4.0);
+            ui.horizontal_wrapped(|ui| player.ui(ui, len, lang));
+            ui.separator();
+            let Some(t) = trace else {
+                return;
+            };
+            egui::Panel::right("colour-explain")
+                .resizable(true)
+                .default_size(240.0)
+                .min_size(200.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .id_salt("colour-explain-scroll")
+                        .show(ui, |ui| {
+                            ui.label(
+                                egui::RichText::new(lang.pick("Explanation", "Erklärung")).strong(),
+                            );
+                            trace_view::explanation_ui(ui, t, step, lang, env.decimals);
+                            if !t.summary.is_empty() {
                                 ui.add_space(4.0);
                                 ui.label(
-                                    egui::RichText::new(lang.pick("Pseudocode", "Pseudocode"))
-                                        .strong(),
+                                    egui::RichText::new(lang.pick("Result", "Ergebnis")).strong(),
                                 );
-                                trace_view::pseudocode_ui(ui, t, step, lang);
-                            });
-                    });
-                egui::CentralPanel::default().show(ui, |ui| {
-                    ui.label(egui::RichText::new(text(&t.table.title, lang)).strong());
-                    let current = t.steps.get(step).and_then(|s| s.row);
-                    // Follow the current line while playing and after a step by key or button
-                    // (not after a click on a line, which is in view already).
-                    let follow = player.playing || self.followed != Some(step);
-                    self.followed = Some(step);
-                    jump = paper_ui(ui, t, current, env, follow);
+                                for m in &t.summary {
+                                    ui.label(format!("• {}", m.render_with(lang, env.decimals)));
+                                }
+                            }
+                            ui.add_space(4.0);
+                            ui.label(
+                                egui::RichText::new(lang.pick("Pseudocode", "Pseudocode")).strong(),
+                            );
+                            trace_view::pseudocode_ui(ui, t, step, lang);
+                        });
                 });
+            egui::CentralPanel::default().show(ui, |ui| {
+                ui.label(egui::RichText::new(text(&t.table.title, lang)).strong());
+                let current = t.steps.get(step).and_then(|s| s.row);
+                // Follow the current line while playing and after a step by key or button
+                // (not after a click on a line, which is in view already).
+                let follow = player.playing || self.followed != Some(step);
+                self.followed = Some(step);
+                jump = paper_ui(ui, t, current, env, follow);
             });
+        });
         if let Some(s) = jump {
             player.step = s;
             player.playing = false;
         }
         let range = crate::panels::side_range(room.x, 300.0);
-        egui::Panel::left("colour-inputs")
-            .resizable(true)
-            .default_size(350.0_f32.clamp(range.min, range.max))
-            .size_range(range)
-            .show(ui, |ui| {
+        crate::panels::sized_panel(egui::Panel::left("colour-inputs"), 350.0, range).show(
+            ui,
+            |ui| {
                 egui::ScrollArea::vertical()
                     .id_salt("colour-inputs-scroll")
                     .show(ui, |ui| {
                         ui.add_space(4.0);
                         self.inputs_ui(ui, env);
                     });
-            });
+            },
+        );
         egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui, env));
         if (self.input.from, self.input.to) != before {
             self.pending_step = Some(0);

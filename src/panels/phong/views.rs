@@ -549,14 +549,7 @@ pub(super) fn draw_tile(
 }
 
 pub(super) fn put(p: &mut Painter, local: &Painter, spot: &TileSpot) {
-    p.pixmap.draw_pixmap(
-        spot.min[0] as i32,
-        spot.min[1] as i32,
-        local.pixmap.as_ref(),
-        &tiny_skia::PixmapPaint::default(),
-        tiny_skia::Transform::identity(),
-        None,
-    );
+    p.paste(&local.pixmap, [spot.min[0] as i32, spot.min[1] as i32]);
 }
 
 /// P, n̂ and l̂, the lights and the labels on a rendered view. Seen from V, v̂ points at the eye

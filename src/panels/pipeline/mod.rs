@@ -674,17 +674,13 @@ impl Panel for PipelinePanel {
         // The minimum keeps the panel from shrinking to a short hint before the first pick;
         // the maximum keeps the view its room in a small window.
         let room = ui.available_rect_before_wrap().size();
-        let range = super::bottom_range(room.y, 230.0);
-        egui::Panel::bottom("pipeline-trace")
-            .resizable(true)
-            .default_size(250.0_f32.clamp(range.min, range.max))
-            .size_range(range)
+        let (bottom, right) = (
+            super::bottom_range(room.y, 230.0),
+            super::side_range(room.x, 260.0),
+        );
+        super::sized_panel(egui::Panel::bottom("pipeline-trace"), 250.0, bottom)
             .show(ui, |ui| self.trace_ui(ui, env));
-        let range = super::side_range(room.x, 260.0);
-        egui::Panel::right("pipeline-side")
-            .resizable(true)
-            .default_size(330.0_f32.clamp(range.min, range.max))
-            .size_range(range)
+        super::sized_panel(egui::Panel::right("pipeline-side"), 330.0, right)
             .show(ui, |ui| self.side_ui(ui, env));
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)

@@ -95,14 +95,9 @@ impl PipelinePanel {
             d,
         );
         if let Some(f) = f {
-            ui.label(
-                egui::RichText::new(format!(
-                    "V = {}   v_z = {}",
-                    vec_text(f.eye, d),
-                    vec_text(f.z, d)
-                ))
-                .monospace()
-                .small(),
+            numbers_line(
+                ui,
+                format!("V = {}   v_z = {}", vec_text(f.eye, d), vec_text(f.z, d)),
             );
         }
         ui.add_space(6.0);
@@ -122,14 +117,13 @@ impl PipelinePanel {
                     d,
                 );
                 if let Ok((b, hh)) = transform::window_from_fov(fovy, aspect, cam.near) {
-                    ui.label(
-                        egui::RichText::new(format!(
+                    numbers_line(
+                        ui,
+                        format!(
                             "h = 2n·tan(fovy/2) = {}   b = h·W/H = {}",
                             fmt(hh, d),
                             fmt(b, d)
-                        ))
-                        .monospace()
-                        .small(),
+                        ),
                     );
                     ui.label(
                         egui::RichText::new(format!(
@@ -157,8 +151,9 @@ impl PipelinePanel {
                     d,
                 );
                 let b = height * aspect;
-                ui.label(
-                    egui::RichText::new(format!(
+                numbers_line(
+                    ui,
+                    format!(
                         "x ∈ [{}, {}], y ∈ [{}, {}], z ∈ [−f, −n] = [{}, {}]",
                         fmt(-b / 2.0, d),
                         fmt(b / 2.0, d),
@@ -166,9 +161,7 @@ impl PipelinePanel {
                         fmt(height / 2.0, d),
                         fmt(-cam.far, d),
                         fmt(-cam.near, d)
-                    ))
-                    .monospace()
-                    .small(),
+                    ),
                 );
                 if let Ok(bad) = transform::orthographic_course_pitfall(
                     [-b / 2.0, b / 2.0],
@@ -204,13 +197,12 @@ impl PipelinePanel {
             &m.raster_from_ndc,
             d,
         );
-        ui.label(
-            egui::RichText::new(format!(
+        numbers_line(
+            ui,
+            format!(
                 "x_r = (x+1)/2·{w}   y_r = (1−y)/2·{h}   {} = (z+1)/2",
                 lang.pick("depth", "Tiefe")
-            ))
-            .monospace()
-            .small(),
+            ),
         );
     }
 
@@ -384,4 +376,9 @@ pub(super) fn matrix_ui(ui: &mut egui::Ui, id: &str, title: &str, m: &DMat4, dec
                     }
                 });
         });
+}
+
+/// A line of numbers under a matrix, small and in monospace.
+fn numbers_line(ui: &mut egui::Ui, text: String) {
+    ui.label(egui::RichText::new(text).monospace().small());
 }

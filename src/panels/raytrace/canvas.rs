@@ -73,7 +73,7 @@ impl RaytracePanel {
             match (mode, out) {
                 (RtMode::Tracer, out) => {
                     let tree = match out {
-                        Some((RtOut::Tree(t), _)) => Some(&**t),
+                        Some((RtOut::Tracer(t), _)) => Some(&**t),
                         _ => None,
                     };
                     draw_tracer(p, picture.as_ref(), tree, pixel, step, size, &pal, lang);
@@ -180,14 +180,7 @@ fn draw_tracer(
     let (w, h) = ((side[2] - side[0]).max(1.0), (side[3] - side[1]).max(1.0));
     if let (Some(t), Some(mut local)) = (tree, Painter::new(w as u32, h as u32, p.ppp, pal.bg)) {
         draw_side_view(&mut local, t, [0.0, 0.0, w, h], step, pal, lang);
-        p.pixmap.draw_pixmap(
-            side[0] as i32,
-            side[1] as i32,
-            local.pixmap.as_ref(),
-            &tiny_skia::PixmapPaint::default(),
-            tiny_skia::Transform::identity(),
-            None,
-        );
+        p.paste(&local.pixmap, [side[0] as i32, side[1] as i32]);
     }
 }
 

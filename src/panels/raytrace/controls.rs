@@ -1,10 +1,12 @@
 //! The controls of the ray-tracing panel: the mode, and per mode its presets and inputs.
 
 use super::scenes::{OCTREE_SCENES, PICTURE_H, PICTURE_W, RtScene};
-use super::{MODES, RaytracePanel, RtMode};
+use super::{RaytracePanel, RtMode};
 use crate::panels::preset_picker;
-use crate::widgets::controls::{Both, checkboxes, hint_button, radios, titled_radios, vector_row};
-use crate::widgets::number::{Field, FieldName, number_field, rational_edit};
+use crate::widgets::controls::{
+    Both, checkboxes, choice_combo, hint_button, radios, titled_radios, vector_row,
+};
+use crate::widgets::number::{Field, FieldName, int_edit, number_field, rational_edit};
 use cg_core::raytrace::intersect::{self, Surface};
 use cg_core::raytrace::raysum::RayNode;
 use cg_core::raytrace::{polygon, slab};
@@ -48,42 +50,20 @@ fn surface_of(kind: Kind) -> Surface {
         .unwrap_or_else(|| intersect::IntersectInput::default().surface)
 }
 
-/// An integer dragged within `range`, named by a label before it.
-fn u32_drag(
-    ui: &mut egui::Ui,
-    value: &mut u32,
-    range: std::ops::RangeInclusive<u32>,
-    label: &str,
-) -> bool {
-    let name = ui.label(label);
-    ui.add(egui::DragValue::new(value).range(range).speed(0.2))
-        .labelled_by(name.id)
-        .changed()
-}
-
-/// `name = (x, y, z)` of floating-point fields named `name x`, `name y`, `name z`.
-fn float_row(ui: &mut egui::Ui, name: &str, id: egui::Id, values: &mut [f64; 3], lang: Lang) {
-    ui.horizontal(|ui| {
-        ui.label(egui::RichText::new(format!("{name} = (")).strong());
-        ui.spacing_mut().item_spacing.x = 2.0;
-        for (i, v) in values.iter_mut().enumerate() {
-            let label = format!("{name} {}", ["x", "y", "z"][i]);
-            let field = Field::new(id.with(i), FieldName::Hidden(&label), 44.0, lang);
-            number_field(ui, v, &field);
-            ui.label(if i < 2 { "," } else { ")" });
-        }
-    });
-}
-
 /// Rows of `name = (x, y, z)` fields, as many to a row as fit (a row of fields does not wrap
-/// by itself).
-fn vector_rows(ui: &mut egui::Ui, rows: Vec<(String, egui::Id, &mut Vec<Rational>)>, lang: Lang) {
+/// by itself); a vector's fields have the ids `(salt, name)`.
+fn vector_rows<'a>(
+    ui: &mut egui::Ui,
+    salt: &str,
+    rows: impl IntoIterator<Item = (String, &'a mut Vec<Rational>)>,
+    lang: Lang,
+) {
     let per_row = ((ui.available_width() / 190.0).floor() as usize).max(1);
     let mut rows = rows.into_iter().peekable();
     while rows.peek().is_some() {
         ui.horizontal(|ui| {
-            for (name, id, v) in rows.by_ref().take(per_row) {
-                vector_row(ui, &name, id, v, lang);
+            for (name, v) in rows.by_ref().take(per_row) {
+                vector_row(ui, &name, egui::Id::unique((salt, &name)), v, lang);
                 ui.add_space(6.0);
             }
         });
@@ -125,7 +105,7 @@ impl RaytracePanel {
 
     fn controls_column(&mut self, ui: &mut egui::Ui, lang: Lang) {
         ui.horizontal_wrapped(|ui| {
-            radios(ui, &mut self.mode, &MODES, lang);
+            radios(ui, &mut self.mode, RtMode::CHOICES, lang);
         });
         match self.mode {
             RtMode::Tracer => self.tracer_ui(ui, lang),
@@ -140,19 +120,17 @@ impl RaytracePanel {
     fn tracer_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let s = &mut self.switches;
         ui.horizontal_wrapped(|ui| {
-            let current = RtScene::ALL
-                .iter()
-                .find(|(k, _)| *k == s.scene)
-                .map_or("", |(_, (en, de))| lang.pick(en, de));
-            egui::ComboBox::new("raytrace-scene", lang.pick("Scene", "Szene"))
-                .selected_text(current)
-                .show_ui(ui, |ui| {
-                    for (k, (en, de)) in RtScene::ALL {
-                        ui.selectable_value(&mut s.scene, k, lang.pick(en, de));
-                    }
-                });
+            let title = ("Scene", "Szene");
+            choice_combo(
+                ui,
+                "raytrace-scene",
+                title,
+                &mut s.scene,
+                &RtScene::ALL,
+                lang,
+            );
             ui.separator();
-            u32_drag(
+            int_edit(
                 ui,
                 &mut s.depth,
                 0..=MAX_DEPTH_SHOWN,
@@ -178,13 +156,13 @@ impl RaytracePanel {
                 "Click a pixel of the picture for its ray tree.",
                 "Ein Pixel im Bild anklicken: sein Strahlbaum.",
             ));
-            u32_drag(
+            int_edit(
                 ui,
                 &mut self.pixel[0],
                 0..=PICTURE_W - 1,
                 lang.pick("pixel x", "Pixel x"),
             );
-            u32_drag(
+            int_edit(
                 ui,
                 &mut self.pixel[1],
                 0..=PICTURE_H - 1,
@@ -218,13 +196,8 @@ impl RaytracePanel {
                 _ => {}
             }
         });
-        let rows = input
-            .polygon
-            .iter_mut()
-            .enumerate()
-            .map(|(i, p)| (format!("P{i}"), egui::Id::unique(("rt-pip-p", i)), p))
-            .collect();
-        vector_rows(ui, rows, lang);
+        let rows = input.polygon.iter_mut().enumerate();
+        vector_rows(ui, "rt-pip", rows.map(|(i, p)| (format!("P{i}"), p)), lang);
     }
 
     fn slab_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -232,28 +205,19 @@ impl RaytracePanel {
         ui.horizontal_wrapped(|ui| {
             preset_picker(ui, "raytrace-slab", &slab::presets(), input, lang);
             ui.separator();
-            checkboxes(
-                ui,
-                &mut [(
-                    &mut input.pitfall,
-                    (
-                        "pitfall: α_max ← max{…} (misprinted)",
-                        "Falle: α_max ← max{…} (Druckfehler)",
-                    ),
-                )],
-                lang,
+            let pitfall = lang.pick(
+                "pitfall: α_max ← max{…} (misprinted)",
+                "Falle: α_max ← max{…} (Druckfehler)",
             );
+            ui.checkbox(&mut input.pitfall, pitfall);
         });
         let rows = [
             ("min", &mut input.min),
             ("max", &mut input.max),
             ("V", &mut input.origin),
             ("r", &mut input.direction),
-        ]
-        .into_iter()
-        .map(|(name, v)| (name.to_string(), egui::Id::unique(("rt-slab", name)), v))
-        .collect();
-        vector_rows(ui, rows, lang);
+        ];
+        vector_rows(ui, "rt-slab", rows.map(|(n, v)| (n.to_string(), v)), lang);
     }
 
     fn intersect_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
@@ -272,38 +236,30 @@ impl RaytracePanel {
             }
         });
         let mut rows = vec![
-            (
-                "V".to_string(),
-                egui::Id::unique("rt-isect-v"),
-                &mut input.origin,
-            ),
-            (
-                "r".to_string(),
-                egui::Id::unique("rt-isect-r"),
-                &mut input.direction,
-            ),
+            ("V".to_string(), &mut input.origin),
+            ("r".to_string(), &mut input.direction),
         ];
         let mut radius = None;
         match &mut input.surface {
             Surface::Sphere { center, radius: r } => {
-                rows.push(("C".into(), egui::Id::unique("rt-isect-c"), center));
+                rows.push(("C".into(), center));
                 radius = Some(r);
             }
             Surface::Plane { point, normal } => {
-                rows.push(("P".into(), egui::Id::unique("rt-isect-p"), point));
-                rows.push(("n".into(), egui::Id::unique("rt-isect-n"), normal));
+                rows.push(("P".into(), point));
+                rows.push(("n".into(), normal));
             }
             Surface::Triangle { vertices } | Surface::Polygon { vertices } => {
                 for (i, v) in vertices.iter_mut().enumerate() {
                     let name = ["A", "B", "C"]
                         .get(i)
                         .map_or_else(|| format!("P{i}"), |s| (*s).to_string());
-                    rows.push((name, egui::Id::unique(("rt-isect-t", i)), v));
+                    rows.push((name, v));
                 }
             }
             Surface::Quadric { .. } => {}
         }
-        vector_rows(ui, rows, lang);
+        vector_rows(ui, "rt-isect", rows, lang);
         if let Some(r) = radius {
             ui.horizontal(|ui| {
                 rational_edit(ui, egui::Id::unique("rt-isect-radius"), r, "R", lang);
@@ -314,24 +270,17 @@ impl RaytracePanel {
     fn octree_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
         let input = &mut self.octree;
         ui.horizontal_wrapped(|ui| {
-            let current = OCTREE_SCENES
-                .iter()
-                .find(|(n, _)| *n == input.scene)
-                .map_or("", |(_, (en, de))| lang.pick(en, de));
-            egui::ComboBox::new("raytrace-octree-scene", lang.pick("Scene", "Szene"))
-                .selected_text(current)
-                .show_ui(ui, |ui| {
-                    for (name, (en, de)) in OCTREE_SCENES {
-                        if ui
-                            .selectable_label(input.scene == name, lang.pick(en, de))
-                            .clicked()
-                        {
-                            input.scene = name.to_string();
-                        }
-                    }
-                });
+            let title = ("Scene", "Szene");
+            choice_combo(
+                ui,
+                "raytrace-octree-scene",
+                title,
+                &mut input.scene,
+                &OCTREE_SCENES,
+                lang,
+            );
             ui.separator();
-            float_row(
+            vector_row(
                 ui,
                 "V",
                 egui::Id::unique("rt-oct-v"),
@@ -339,7 +288,7 @@ impl RaytracePanel {
                 lang,
             );
             ui.add_space(6.0);
-            float_row(
+            vector_row(
                 ui,
                 "r",
                 egui::Id::unique("rt-oct-r"),

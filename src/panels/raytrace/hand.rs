@@ -34,13 +34,13 @@ pub(super) fn draw(
     lang: Lang,
 ) {
     match (task, out) {
-        (_, RtOut::Pip(r)) => draw_pip(p, r, step, done, pal, lang),
+        (_, RtOut::PointInPolygon(r)) => draw_pip(p, r, step, done, pal, lang),
         (_, RtOut::Slab(r)) => draw_slab(p, r, step, done, pal, lang),
         (RtTask::Intersect(i), RtOut::Intersect(r)) => {
             draw_intersect(p, i, r, trace, step, done, pal, lang);
         }
         (RtTask::Octree(i), RtOut::Octree(r)) => draw_octree(p, i, r, step, pal, lang),
-        (RtTask::Sum(i), RtOut::Sum(r)) => draw_sum(p, i, r, trace, step, pal, lang),
+        (RtTask::RaySum(i), RtOut::RaySum(r)) => draw_sum(p, i, r, trace, step, pal, lang),
         _ => {}
     }
 }
@@ -590,13 +590,7 @@ fn draw_intersect(
             p.disc(c, rr, with_alpha(pal.accent, 0.12));
             p.circle(c, rr, pal.accent, 2.0);
             p.disc(c, 3.0, pal.accent);
-            p.text(
-                [c[0] + 6.0 * p.ppp, c[1] - 8.0 * p.ppp],
-                "C",
-                12.0,
-                pal.accent,
-                Align::Left,
-            );
+            name_beside(p, c, "C", pal.accent);
         }
         Surface::Plane { point, normal } => {
             let q = to2(dv(point));
@@ -608,13 +602,7 @@ fn draw_intersect(
             p.line(a, b, pal.accent, 2.5, None);
             let qp = px(q);
             p.disc(qp, 3.5, pal.accent);
-            p.text(
-                [qp[0] + 6.0 * p.ppp, qp[1] - 8.0 * p.ppp],
-                "P",
-                12.0,
-                pal.accent,
-                Align::Left,
-            );
+            name_beside(p, qp, "P", pal.accent);
         }
         Surface::Triangle { vertices } | Surface::Polygon { vertices } => {
             let q: Vec<[f32; 2]> = vertices.iter().map(|a| px(to2(dv(a)))).collect();
@@ -624,13 +612,7 @@ fn draw_intersect(
                 let name = ["A", "B", "C"]
                     .get(i)
                     .map_or_else(|| format!("P{i}"), |s| (*s).to_string());
-                p.text(
-                    [a[0] + 6.0 * p.ppp, a[1] - 8.0 * p.ppp],
-                    &name,
-                    12.0,
-                    pal.accent,
-                    Align::Left,
-                );
+                name_beside(p, *a, &name, pal.accent);
             }
         }
         Surface::Quadric { .. } => {}
@@ -1174,4 +1156,15 @@ fn draw_sum(
             pal,
         );
     }
+}
+
+/// A point's name beside it, up and to the right.
+fn name_beside(p: &mut Painter, at: [f32; 2], name: &str, colour: tiny_skia::Color) {
+    p.text(
+        [at[0] + 6.0 * p.ppp, at[1] - 8.0 * p.ppp],
+        name,
+        12.0,
+        colour,
+        Align::Left,
+    );
 }

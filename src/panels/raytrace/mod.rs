@@ -22,46 +22,26 @@ use scenes::{OctreeInput, OctreeRun, Picture, SceneError, TraceSwitches, TreeInp
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
-/// What the panel shows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-pub enum RtMode {
-    /// The traced picture and the ray tree of a clicked pixel.
-    #[default]
-    Tracer,
-    /// Point in polygon.
-    PointInPolygon,
-    /// The slab test.
-    Slab,
-    /// A ray against a sphere, plane or triangle.
-    Intersect,
-    /// The octree walk.
-    Octree,
-    /// The intensity of a ray tree given by hand.
-    RaySum,
-}
-
-/// The modes with their English and German names.
-pub const MODES: [(RtMode, (&str, &str)); 6] = [
-    (RtMode::Tracer, ("Ray tracer", "Raytracer")),
-    (
-        RtMode::PointInPolygon,
-        ("Point in polygon", "Punkt im Polygon"),
-    ),
-    (RtMode::Slab, ("Slab test", "Slab-Test")),
-    (RtMode::Intersect, ("Intersection", "Schnittpunkt")),
-    (RtMode::Octree, ("Octree", "Octree")),
-    (RtMode::RaySum, ("Ray-tree sum", "Strahlbaum-Summe")),
-];
-
 algorithms! {
     /// The ray computations of the core, one per mode.
-    RtAlgo: RtTask => RtRun(RtOut), RtError {
-        Tree(TreeInput) => Box<TreeRun>, SceneError: scenes::ray_tree;
-        Pip(PolygonInput) => PointInPolygon, RayError: polygon::point_in_polygon;
-        Slab(SlabInput) => Slab, RayError: slab::slab;
-        Intersect(IntersectInput) => Intersection, RayError: intersect::intersect;
-        Octree(OctreeInput) => Box<OctreeRun>, SceneError: scenes::octree_walk;
-        Sum(RaySumInput) => RaySum, RayError: raysum::ray_sum;
+    RtAlgo: RtTask => RtRun(RtOut), RtError, mode RtMode {
+        /// The traced picture and the ray tree of a clicked pixel.
+        Tracer ("Ray tracer", "Raytracer"),
+            (TreeInput) => Box<TreeRun>, SceneError: scenes::ray_tree;
+        /// Point in polygon.
+        PointInPolygon ("Point in polygon", "Punkt im Polygon"),
+            (PolygonInput) => PointInPolygon, RayError: polygon::point_in_polygon;
+        /// The slab test.
+        Slab ("Slab test", "Slab-Test"), (SlabInput) => Slab, RayError: slab::slab;
+        /// A ray against a sphere, plane or triangle.
+        Intersect ("Intersection", "Schnittpunkt"),
+            (IntersectInput) => Intersection, RayError: intersect::intersect;
+        /// The octree walk.
+        Octree ("Octree", "Octree"),
+            (OctreeInput) => Box<OctreeRun>, SceneError: scenes::octree_walk;
+        /// The intensity of a ray tree given by hand.
+        RaySum ("Ray-tree sum", "Strahlbaum-Summe"),
+            (RaySumInput) => RaySum, RayError: raysum::ray_sum;
     }
 }
 
@@ -120,15 +100,15 @@ impl RaytracePanel {
     /// The computation of the current mode.
     pub fn task(&self) -> RtTask {
         match self.mode {
-            RtMode::Tracer => RtTask::Tree(TreeInput {
+            RtMode::Tracer => RtTask::Tracer(TreeInput {
                 switches: self.switches,
                 pixel: self.pixel,
             }),
-            RtMode::PointInPolygon => RtTask::Pip(self.pip.clone()),
+            RtMode::PointInPolygon => RtTask::PointInPolygon(self.pip.clone()),
             RtMode::Slab => RtTask::Slab(self.slab.clone()),
             RtMode::Intersect => RtTask::Intersect(self.intersect.clone()),
             RtMode::Octree => RtTask::Octree(self.octree.clone()),
-            RtMode::RaySum => RtTask::Sum(self.sum.clone()),
+            RtMode::RaySum => RtTask::RaySum(self.sum.clone()),
         }
     }
 
@@ -300,24 +280,17 @@ impl SteppedPanel for RaytracePanel {
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         use super::practice::load_exact;
-        match self.topic() {
+        let mode = match self.topic() {
             Some(Topic::PointInPolygon) => {
-                self.mode = RtMode::PointInPolygon;
-                load_exact(&mut self.pip, input)
+                load_exact(&mut self.pip, input).then_some(RtMode::PointInPolygon)
             }
-            Some(Topic::Slab) => {
-                self.mode = RtMode::Slab;
-                load_exact(&mut self.slab, input)
-            }
+            Some(Topic::Slab) => load_exact(&mut self.slab, input).then_some(RtMode::Slab),
             Some(Topic::Intersect) => {
-                self.mode = RtMode::Intersect;
-                load_exact(&mut self.intersect, input)
+                load_exact(&mut self.intersect, input).then_some(RtMode::Intersect)
             }
-            Some(Topic::RayTree) => {
-                self.mode = RtMode::RaySum;
-                load_exact(&mut self.sum, input)
-            }
-            _ => false,
-        }
+            Some(Topic::RayTree) => load_exact(&mut self.sum, input).then_some(RtMode::RaySum),
+            _ => None,
+        };
+        mode.map(|m| self.mode = m).is_some()
     }
 }

@@ -411,12 +411,7 @@ pub fn clip_homogeneous(input: &HomogeneousInput) -> Result<HomogeneousClip, Cli
                         ex(r.p.clone()),
                         ex(r.q.clone()),
                         Value::from(r.ratio.clone().map(ex)),
-                        Value::from(match r.kind {
-                            LbKind::Entering => "p < 0: in",
-                            LbKind::Leaving => "p > 0: out",
-                            LbKind::ParallelInside => "p = 0, q ≥ 0",
-                            LbKind::ParallelOutside => "p = 0, q < 0 ⇒ ✗",
-                        }),
+                        Value::from(r.kind.cell()),
                         ex(r.alpha_in.clone()),
                         ex(r.alpha_out.clone()),
                     ],

@@ -4,6 +4,12 @@ use crate::i18n::{Entry, e};
 
 /// Texts of this module.
 pub(crate) const MESSAGES: &[Entry] = &[
+    e("clip.cell.in_in", "in → in", "innen → innen"),
+    e("clip.cell.out_in", "out → in", "außen → innen"),
+    e("clip.cell.in_out", "in → out", "innen → außen"),
+    e("clip.cell.out_out", "out → out", "außen → außen"),
+    e("clip.cell.entering", "p < 0: in", "p < 0: eintretend"),
+    e("clip.cell.leaving", "p > 0: out", "p > 0: austretend"),
     // Errors (the English text is the `Display` text of `ClipError`).
     e(
         "clip.err.degenerate_window",

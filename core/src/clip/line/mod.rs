@@ -191,10 +191,11 @@ impl LbKind {
         }
     }
 
-    fn cell(self) -> &'static str {
+    /// The case cell (entering and leaving as catalogue words in the reader's language).
+    pub(crate) fn cell(self) -> &'static str {
         match self {
-            LbKind::Entering => "p < 0: in",
-            LbKind::Leaving => "p > 0: out",
+            LbKind::Entering => "clip.cell.entering",
+            LbKind::Leaving => "clip.cell.leaving",
             LbKind::ParallelInside => "p = 0, q ≥ 0",
             LbKind::ParallelOutside => "p = 0, q < 0 ⇒ ✗",
         }

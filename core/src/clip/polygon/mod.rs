@@ -144,12 +144,13 @@ impl ShCase {
         }
     }
 
+    /// The case cell: a catalogue word, "in → out" or "innen → außen" in the reader's language.
     fn cell(self) -> &'static str {
         match self {
-            ShCase::InIn => "in → in",
-            ShCase::OutIn => "out → in",
-            ShCase::InOut => "in → out",
-            ShCase::OutOut => "out → out",
+            ShCase::InIn => "clip.cell.in_in",
+            ShCase::OutIn => "clip.cell.out_in",
+            ShCase::InOut => "clip.cell.in_out",
+            ShCase::OutOut => "clip.cell.out_out",
         }
     }
 }

@@ -1,18 +1,6 @@
 //! Command-line contract of `cg-workbench trace bresenham|wtv` and `trace --load`.
 
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
-        .args(args)
-        .output()
-        .expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use crate::common::run_cli as run;
 
 fn json(args: &[&str]) -> serde_json::Value {
     let mut all = args.to_vec();

@@ -1,20 +1,8 @@
 //! Command-line contract of `trace clip-line`, `trace clip-polygon` and `trace clip-homogeneous`.
 #![allow(clippy::unwrap_used)]
 
+use crate::common::run_cli as run;
 use serde_json::{Value, json};
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json_of(args: &[&str]) -> Value {
     let mut all = vec!["trace"];

@@ -2,39 +2,8 @@
 //! `transform`, `normal-transform` and `scene-graph` — exit status, one-line errors in the
 //! chosen language, JSON result fields and values.
 
+use crate::common::{trace_cli as run, trace_refused as refused, trace_result as result};
 use serde_json::Value;
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
-        .arg("trace")
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn result(args: &[&str]) -> Value {
-    let mut a = args.to_vec();
-    a.extend(["--format", "json"]);
-    let (code, out, err) = run(&a);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    let json: Value = serde_json::from_str(&out).expect("JSON");
-    json["result"].clone()
-}
-
-/// Refused with exit 2 and one line containing `needle` (in the language of `args`).
-fn refused(args: &[&str], needle: &str) {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 2, "{args:?}: {out}{err}");
-    assert!(out.is_empty(), "{args:?}: {out}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-    assert!(err.contains(needle), "{args:?}: {err}");
-}
 
 fn nums(v: &Value) -> Vec<f64> {
     v.as_array()

@@ -3,38 +3,8 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
+use crate::common::{run_cli as run, trace_refused as refused, trace_result as result};
 use serde_json::Value;
-use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn result(args: &[&str]) -> Value {
-    let mut a = vec!["trace"];
-    a.extend(args);
-    a.extend(["--format", "json"]);
-    let (code, out, err) = run(&a);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str::<Value>(&out).expect("JSON")["result"].clone()
-}
-
-fn refused(args: &[&str], needle: &str) {
-    let mut a = vec!["trace"];
-    a.extend(args);
-    let (code, out, err) = run(&a);
-    assert_eq!(code, 2, "{args:?}: {out}{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    assert!(err.contains(needle), "{err}");
-}
 
 #[test]
 fn point_in_polygon_contract() {

@@ -1,23 +1,12 @@
 //! The exam trainer: generators over many seeds, the check's verdicts, and the `exam` and
 //! `check` command-line contract.
 
+use crate::common::run_cli as run;
 use cg_core::trainer::{self, CellRole, Difficulty, Topic};
 use cg_core::{Lang, Trace};
 use cg_workbench::cli::trace::replay;
 use std::collections::HashSet;
 use std::process::Command;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cg-workbench"))
-        .args(args)
-        .output()
-        .expect("binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn traced(t: &trainer::Task) -> Trace {
     replay(&t.argv).unwrap_or_else(|e| panic!("{} {:?}: {}", t.id, t.argv, e.line(Lang::En)))

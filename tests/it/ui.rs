@@ -2,18 +2,10 @@
 //! language; snapshots of what was judged good in a real window.
 
 use cg_core::Lang;
-use cg_workbench::WorkbenchApp;
 use cg_workbench::panels::PanelId;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
-
-fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = panel;
-    app
-}
+use crate::common::{app, harness};
 
 #[test]
 fn bresenham_steps_with_keys_and_buttons() {

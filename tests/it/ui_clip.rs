@@ -8,24 +8,10 @@ use cg_workbench::panels::PanelId;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
-
-fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = panel;
-    app
-}
+use crate::common::{app, click_radio, harness};
 
 fn q(s: &str) -> Rational {
     Rational::parse(s).expect("a number")
-}
-
-/// The radio button labelled `label` (the lesson text may hold the same words).
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
 }
 
 fn steps(h: &Harness<'static, WorkbenchApp>) -> usize {

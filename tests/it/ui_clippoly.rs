@@ -11,14 +11,7 @@ use cg_workbench::panels::clip_polygon::ClipKind;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
-
-fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = panel;
-    app
-}
+use crate::common::{app, click_radio, harness};
 
 fn q(s: &str) -> Rational {
     Rational::parse(s).expect("a number")
@@ -33,12 +26,6 @@ fn press(h: &mut Harness<'static, WorkbenchApp>, key: egui::Key, times: usize) {
         h.key_press(key);
     }
     h.run_steps(2);
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
 }
 
 /// A drag on the canvas from model point `from` to `to`, in small moves.

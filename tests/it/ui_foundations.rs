@@ -15,30 +15,7 @@ use cg_workbench::panels::vectors::{VectorsMode, VectorsOut};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
-
-fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = panel;
-    app
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
-}
-
-fn type_into(h: &mut Harness<'static, WorkbenchApp>, name: &str, text: &str) {
-    let field = h.get_by_label(name);
-    field.focus();
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    field.type_text(text);
-    h.run_steps(2);
-    h.key_press(egui::Key::Enter);
-    h.run_steps(3);
-}
+use crate::common::{app, click_radio, harness, type_into};
 
 fn vector_value(h: &Harness<'static, WorkbenchApp>) -> Option<Vec<f64>> {
     match &h.state().panels.vectors.shell.memo.ok()?.out {

@@ -14,7 +14,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use glam::DVec3;
 
-use crate::common::harness;
+use crate::common::{click_radio, harness, type_into};
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();
@@ -43,23 +43,6 @@ fn sheet_has(h: &Harness<'static, WorkbenchApp>, number: usize, part: &str) -> b
         node.value()
             .is_some_and(|v| v.starts_with(&head) && v.contains(part))
     })
-}
-
-/// Replaces the text of the field named `name` and confirms it.
-fn type_into(h: &mut Harness<'static, WorkbenchApp>, name: &str, text: &str) {
-    let field = h.get_by_label(name);
-    field.focus();
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    field.type_text(text);
-    h.run_steps(2);
-    h.key_press(egui::Key::Enter);
-    h.run_steps(3);
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
 }
 
 // The grey exam task, worked by hand in the lesson: n̂ = (0, 0, 1), l̂ = (0.6, 0, 0.8),

@@ -15,7 +15,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::{By, NodeT as _, Queryable as _};
 use glam::{DVec3, Vec3};
 
-use crate::common::harness;
+use crate::common::{click_radio, harness};
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();
@@ -43,12 +43,6 @@ fn click_at(h: &mut Harness<'static, WorkbenchApp>, pos: egui::Pos2) {
     h.drag_at(pos);
     h.run_steps(1);
     h.drop_at(pos);
-    h.run_steps(3);
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
     h.run_steps(3);
 }
 

@@ -6,7 +6,7 @@ use cg_workbench::WorkbenchApp;
 use cg_workbench::panels::PanelId;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
+use crate::common::{app, harness};
 
 /// Switches the shown panel to practising and draws a task (the seed 0 of a new app).
 fn new_task(h: &mut egui_kittest::Harness<'_, WorkbenchApp>, lang: Lang) {
@@ -20,13 +20,6 @@ fn new_task(h: &mut egui_kittest::Harness<'_, WorkbenchApp>, lang: Lang) {
     h.get_by_role_and_label(egui::accesskit::Role::Button, new)
         .click();
     h.run_steps(3);
-}
-
-fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = panel;
-    app
 }
 
 #[test]

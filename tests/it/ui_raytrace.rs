@@ -15,30 +15,7 @@ use cg_workbench::panels::raytrace::{RtMode, RtOut};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 
-use crate::common::harness;
-
-fn app(lang: Lang) -> WorkbenchApp {
-    let mut app = WorkbenchApp::default();
-    app.settings.lang = lang;
-    app.settings.panel = PanelId::Raytrace;
-    app
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
-}
-
-fn type_into(h: &mut Harness<'static, WorkbenchApp>, name: &str, text: &str) {
-    let field = h.get_by_label(name);
-    field.focus();
-    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
-    field.type_text(text);
-    h.run_steps(2);
-    h.key_press(egui::Key::Enter);
-    h.run_steps(3);
-}
+use crate::common::{app, click_radio, harness, type_into};
 
 fn click_at(h: &mut Harness<'static, WorkbenchApp>, pos: egui::Pos2) {
     h.hover_at(pos);
@@ -79,7 +56,7 @@ fn q(n: i128, d: i128) -> f64 {
 
 #[test]
 fn clicking_a_pixel_shows_its_ray_tree() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     // The default pixel lies on the glass sphere (object 2, k_s = 0.1, k_t = 0.85): a
     // reflected ray onto the checkered plane, a transmitted ray that runs on inside the glass
     // down to the depth limit 3, and a shadow ray towards the one light.
@@ -136,7 +113,7 @@ fn nodes(
 
 #[test]
 fn point_in_polygon_counts_the_crossings() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Point in polygon");
     assert_eq!(h.state().panels.raytrace.mode, RtMode::PointInPolygon);
     // The concave pentagon and S = (1, 2, 0): P1P2 is a sure hit, the notch vertex P3 = (1, 0)
@@ -157,7 +134,7 @@ fn point_in_polygon_counts_the_crossings() {
 
 #[test]
 fn the_pitfall_switch_turns_the_slab_miss_into_a_false_hit() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Slab test");
     let slab = |h: &Harness<'static, WorkbenchApp>| match out(h) {
         Some(RtOut::Slab(s)) => (
@@ -184,7 +161,7 @@ fn the_pitfall_switch_turns_the_slab_miss_into_a_false_hit() {
 
 #[test]
 fn the_sphere_has_two_roots_and_the_plane_one() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Intersection");
     let roots = |h: &Harness<'static, WorkbenchApp>| match out(h) {
         Some(RtOut::Intersect(r)) => (
@@ -224,7 +201,7 @@ fn a_refused_input_shows_its_message_in_both_languages() {
             "der Radius der Kugel muss größer als 0 sein",
         ),
     ] {
-        let mut h = harness(app(lang));
+        let mut h = harness(app(lang, PanelId::Raytrace));
         click_radio(&mut h, sphere);
         type_into(&mut h, "R", "0");
         assert!(has(&h, text), "{lang:?}: no message");
@@ -234,7 +211,7 @@ fn a_refused_input_shows_its_message_in_both_languages() {
         assert!(has(&h, text));
     }
     // The zero direction of the octree's ray.
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Octree");
     for axis in ["r x", "r y", "r z"] {
         type_into(&mut h, axis, "0");
@@ -244,7 +221,7 @@ fn a_refused_input_shows_its_message_in_both_languages() {
 
 #[test]
 fn the_octree_tests_fewer_triangles_than_brute_force() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Octree");
     let Some(RtOut::Octree(r)) = out(&h) else {
         panic!("no octree run")
@@ -264,7 +241,7 @@ fn the_octree_tests_fewer_triangles_than_brute_force() {
 
 #[test]
 fn the_ray_tree_sum_is_seven_eighths() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Ray-tree sum");
     let Some(RtOut::RaySum(r)) = out(&h) else {
         panic!("no sum")
@@ -281,7 +258,7 @@ fn the_ray_tree_sum_is_seven_eighths() {
 
 #[test]
 fn the_inputs_survive_a_restart() {
-    let mut h = harness(app(Lang::En));
+    let mut h = harness(app(Lang::En, PanelId::Raytrace));
     click_radio(&mut h, "Slab test");
     type_into(&mut h, "r y", "4");
     h.get_by_label("pitfall: α_max ← max{…} (misprinted)")
@@ -307,7 +284,7 @@ fn raytrace_snapshots() {
         ("sum", "Ray-tree sum", "Strahlbaum-Summe"),
     ];
     for (lang, tag) in [(Lang::De, "de"), (Lang::En, "en")] {
-        let mut h = harness(app(lang));
+        let mut h = harness(app(lang, PanelId::Raytrace));
         for (name, en, de) in modes {
             click_radio(&mut h, if lang == Lang::De { de } else { en });
             last_step(&mut h);

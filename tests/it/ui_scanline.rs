@@ -9,7 +9,7 @@ use cg_workbench::panels::PanelId;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::harness;
+use crate::common::{click_radio, harness};
 
 fn app(lang: Lang) -> WorkbenchApp {
     let mut app = WorkbenchApp::default();
@@ -70,12 +70,6 @@ fn choose_preset(h: &mut Harness<'static, WorkbenchApp>, name: &str) {
     h.run_steps(2);
     h.get_by_role_and_label(egui::accesskit::Role::Button, name)
         .click();
-}
-
-fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
-    h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)
-        .click();
-    h.run_steps(3);
 }
 
 #[test]

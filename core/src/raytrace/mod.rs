@@ -83,7 +83,7 @@ pub enum RayError {
     #[error("{0} is NaN or infinite")]
     NotFinite(&'static str),
     /// An unknown scene name.
-    #[error("unknown ray-tracing scene '{0}' (known: {known})", known = tracer::SCENE_NAMES.join(", "))]
+    #[error("unknown ray-tracing scene '{0}' (known: {known})", known = tracer::scene_names())]
     UnknownScene(String),
 }
 
@@ -118,7 +118,7 @@ impl crate::Explain for RayError {
             RayError::NotFinite(name) => m("rt.err.not_finite").arg("name", *name),
             RayError::UnknownScene(name) => m("rt.err.unknown_scene")
                 .arg("name", name.as_str())
-                .arg("known", tracer::SCENE_NAMES.join(", ")),
+                .arg("known", tracer::scene_names()),
         }
     }
 }

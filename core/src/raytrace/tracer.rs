@@ -87,18 +87,14 @@ pub struct TraceScene {
     pub objects: Vec<Object>,
 }
 
-/// The names of the built-in scenes of the tracer: `spheres` and every rasteriser scene.
-pub const SCENE_NAMES: [&str; 9] = [
-    "spheres",
-    "cube",
-    "sphere",
-    "icosphere",
-    "torus",
-    "plane",
-    "table",
-    "teapot",
-    "bench",
-];
+/// The names of the built-in scenes of the tracer, comma-separated: `spheres` and every
+/// rasteriser scene (`render::scene::PRESET_NAMES`).
+pub fn scene_names() -> String {
+    std::iter::once("spheres")
+        .chain(crate::render::scene::PRESET_NAMES)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 impl TraceScene {
     /// A rasteriser scene, every surface plain.

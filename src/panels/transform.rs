@@ -146,6 +146,11 @@ impl TransformPanel {
         };
         ui.horizontal_wrapped(|ui| {
             ops_field(ui, ops, ops_hint);
+            // A row of fields does not wrap by itself: start it on a new line where it would
+            // run off the right edge (a 1000-point window).
+            if ui.available_size_before_wrap().x < 60.0 * len as f32 + 30.0 {
+                ui.end_row();
+            }
             v.resize(len, fill);
             vector_row(ui, name, egui::Id::unique(id), v, lang);
             if compose {

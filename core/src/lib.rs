@@ -16,6 +16,7 @@ pub mod rational;
 pub mod raytrace;
 pub mod render;
 pub mod scanline;
+pub mod texture;
 pub mod trace;
 pub mod trainer;
 pub mod value;
@@ -56,4 +57,6 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     raytrace::raysum::MESSAGES,
     raytrace::octree::MESSAGES,
     raytrace::tracer::MESSAGES,
+    texture::MESSAGES,
+    texture::traces::MESSAGES,
 ];

@@ -358,6 +358,27 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("input.pixel", "pixel", "Pixel"),
     e("input.depth", "depth", "Rekursionstiefe"),
     e("input.shadows", "shadows", "Schatten"),
+    e("input.texture", "texture", "Textur"),
+    e("input.s", "s", "s"),
+    e("input.t", "t", "t"),
+    e("input.filter", "filter", "Filter"),
+    e("input.wrap_s", "wrap of s", "Randbehandlung von s"),
+    e("input.wrap_t", "wrap of t", "Randbehandlung von t"),
+    e("input.texture_size", "texture size", "Texturgröße"),
+    e(
+        "input.footprint",
+        "pixels across the texture",
+        "Pixel über die Texturbreite",
+    ),
+    e("input.table", "table", "Tabelle"),
+    e("input.plane_s", "plane of s", "Ebene von s"),
+    e("input.plane_t", "plane of t", "Ebene von t"),
+    e("input.z1", "z₁", "z₁"),
+    e("input.z2", "z₂", "z₂"),
+    e("input.s1", "S₁", "S₁"),
+    e("input.s2", "S₂", "S₂"),
+    e("input.beta", "β", "β"),
+    e("input.formula", "formula", "Formel"),
 ];
 
 /// The label of the input field `key` in `lang` (the key itself where none is catalogued).

@@ -15,6 +15,7 @@ pub mod input;
 pub mod numbers;
 pub mod raytrace;
 pub mod render;
+pub mod texture;
 pub mod trace;
 
 pub use numbers::{

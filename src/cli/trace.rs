@@ -79,6 +79,16 @@ pub enum TraceCommand {
     #[allow(clippy::doc_markdown)]
     /// The intensity of a ray tree: I = I_local + k_s I_r + k_t I_t from the leaves up.
     RayTree(super::raytrace::RayTreeArgs),
+    /// A texture sampled at (s, t): nearest or bilinear, repeat or clamp per axis.
+    Texture(super::texture::TextureArgs),
+    /// The mip chain of a texture and the levels a pixel footprint uses (λ = log₂ ρ).
+    Mipmap(super::texture::MipmapArgs),
+    /// The cube-map face and (s, t) of a direction.
+    CubeMap(super::texture::CubeMapArgs),
+    /// Object-linear texture coordinates from two planes.
+    Texgen(super::texture::TexgenArgs),
+    /// Perspective-correct against affine interpolation along an edge.
+    Perspective(super::texture::PerspectiveArgs),
 }
 
 /// `trace scanline`.
@@ -589,8 +599,8 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
         }
         (None, None) => {
             return Err(Failure::refused(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) or --load FILE; see 'cg-workbench trace --help'",
-                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) oder --load DATEI; siehe 'cg-workbench trace --help'",
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, texture, mipmap, cube-map, texgen, perspective) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, texture, mipmap, cube-map, texgen, perspective) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
@@ -746,6 +756,11 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::Intersect(a) => super::raytrace::intersect_command(a),
         TraceCommand::Octree(a) => super::raytrace::octree_command(a),
         TraceCommand::RayTree(a) => super::raytrace::ray_tree_command(a),
+        TraceCommand::Texture(a) => super::texture::texture_command(a),
+        TraceCommand::Mipmap(a) => super::texture::mipmap_command(a),
+        TraceCommand::CubeMap(a) => super::texture::cube_map_command(a),
+        TraceCommand::Texgen(a) => super::texture::texgen_command(a),
+        TraceCommand::Perspective(a) => super::texture::perspective_command(a),
     }
 }
 

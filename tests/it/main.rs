@@ -15,6 +15,7 @@ mod cli_raytrace;
 mod cli_render;
 mod cli_robust;
 mod cli_scanline;
+mod cli_texture;
 mod common;
 mod lessons;
 mod samples;

@@ -1,8 +1,11 @@
 //! Renders frames of the bench scene in a loop, for profilers (`valgrind --tool=callgrind`,
-//! `perf`): `cargo run --release -p cg-core --example frame_profile -- DISTANCE FRAMES THREADS`.
+//! `perf`): `cargo run --release -p cg-core --example frame_profile -- DISTANCE FRAMES THREADS
+//! [TEXTURE]` with TEXTURE `none` (default), `bilinear`, `mip-nearest` (bilinear on the nearest
+//! mip level) or `trilinear`, on the 8×8 checkerboard of 32-texel squares.
 
 use cg_core::render::bench::BenchScene;
-use cg_core::render::{Framebuffer, Mesh, Renderer, Workers};
+use cg_core::render::{Framebuffer, Mesh, Renderer, Texturing, Workers};
+use cg_core::texture::{Filter, Image, MaterialTexture, MipMode, Sampler, Texture};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -10,6 +13,25 @@ fn main() {
     let frames: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(20);
     let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
     let mut scene = BenchScene::new(Mesh::bench_default(), distance);
+    let mip = match args.get(4).map(String::as_str) {
+        Some("bilinear") => Some(MipMode::Off),
+        Some("mip-nearest") => Some(MipMode::Nearest),
+        Some("trilinear") => Some(MipMode::Linear),
+        _ => None,
+    };
+    if let (Some(mip), Ok(img)) = (mip, Image::checker_scaled(8, 32)) {
+        scene.set_texture(
+            MaterialTexture::Image(Texture::new(img)),
+            Texturing {
+                sampler: Sampler {
+                    filter: Filter::Bilinear,
+                    mip,
+                    ..Sampler::default()
+                },
+                ..Texturing::default()
+            },
+        );
+    }
     let mut renderer = Renderer::new(Workers::new(threads));
     let Ok(mut fb) = Framebuffer::new(1024, 768) else {
         return;

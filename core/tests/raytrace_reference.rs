@@ -247,6 +247,7 @@ fn tracer_ray_tree_by_hand() {
         diffuse: Vec3::splat(d),
         specular: Vec3::splat(s),
         shininess: 32.0,
+        ..Material::default()
     };
     let scene = TraceScene {
         scene: Scene {

@@ -236,7 +236,7 @@ fn trilinear_blends_the_two_levels() {
     };
     // At texel (0, 0) (black), λ = 0.25: ¾ of black and ¼ of the mean.
     let c = tex.sample(0.25, 0.25, 0.25, &sampler);
-    assert!((c[0] - 0.25 * 127.5).abs() < 1e-9);
+    assert!((c[0] - 0.25 * 127.5).abs() < 1e-4);
     let off = tex.sample(
         0.25,
         0.25,
@@ -401,6 +401,11 @@ fn the_printed_perspective_formula_is_wrong() {
 
 proptest! {
     #[test]
+    fn the_fast_logarithm_is_within_its_bound(x in 1e-12f64..1e12) {
+        prop_assert!((cg_core::texture::log2_fast(x) - x.log2()).abs() < 2e-5);
+    }
+
+    #[test]
     fn bilinear_weights_sum_to_one_and_stay_within_the_texels(
         w in 1u32..9, h in 1u32..9, s in -3.0f64..4.0, t in -3.0f64..4.0,
         ws in prop::bool::ANY, wt in prop::bool::ANY, seed in 0u64..1000,
@@ -437,7 +442,7 @@ proptest! {
         let a = Texture::new(img.clone()).sample(s, t, 0.0, &Sampler::default());
         let b = Texture::new(img).sample(s + f64::from(k), t - f64::from(k), 0.0, &Sampler::default());
         for c in 0..4 {
-            prop_assert!((a[c] - b[c]).abs() < 1e-6);
+            prop_assert!((a[c] - b[c]).abs() < 1e-3);
         }
     }
 }

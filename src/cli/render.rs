@@ -14,6 +14,7 @@ use cg_core::render::trace::{VertexInput, trace_vertex as core_trace_vertex};
 use cg_core::render::{
     Camera, Framebuffer, Mesh, Projection, RenderSettings, Renderer, Shading, Workers, scene,
 };
+use cg_core::texture::{MaterialTexture, Texture};
 use clap::{Args, ValueEnum};
 use glam::{DMat4, DVec3, Vec3};
 use std::path::{Path, PathBuf};
@@ -185,6 +186,9 @@ pub struct RenderArgs {
     /// Ray tracing: cast shadow rays (visibility ρ per light).
     #[arg(long)]
     pub shadows: bool,
+    /// Texturing (the rasteriser).
+    #[command(flatten)]
+    pub texture: super::texture::TextureFlags,
 }
 
 /// `--method`.
@@ -270,6 +274,10 @@ pub struct BenchArgs {
     /// Ray casting: a shadow ray per hit towards the light (lit = 0.2 where blocked).
     #[arg(long)]
     pub shadows: bool,
+    /// Texturing: the bench frame with the texture, and the untextured frame measured in the
+    /// same run as its baseline.
+    #[command(flatten)]
+    pub texture: super::texture::TextureFlags,
 }
 
 /// The most frames `bench` times.
@@ -340,11 +348,51 @@ pub fn load_mesh(path: &Path) -> Result<Mesh, Failure> {
         if let Some(e) = refused {
             return Err(e);
         }
-        mesh
+        let mut mesh = mesh.map_err(|e| Failure::mesh(path, &e))?;
+        load_diffuse_maps(&mut mesh, &dir)?;
+        Ok(mesh)
     } else {
         Mesh::from_off(&String::from_utf8_lossy(&bytes))
     };
     mesh.map_err(|e| Failure::mesh(path, &e))
+}
+
+/// Loads the `map_Kd` image of every material (beside the OBJ, PNG or JPEG, at most
+/// [`super::texture::MAX_IMAGE_BYTES`]), each file once; one that is missing or unreadable is
+/// refused in one line.
+fn load_diffuse_maps(mesh: &mut Mesh, dir: &Path) -> Result<(), Failure> {
+    let mut loaded: std::collections::HashMap<String, std::sync::Arc<MaterialTexture>> =
+        std::collections::HashMap::new();
+    for m in &mut mesh.materials {
+        let Some(name) = m.diffuse_map.clone() else {
+            continue;
+        };
+        if let Some(t) = loaded.get(&name) {
+            m.texture = Some(t.clone());
+            continue;
+        }
+        let img = super::texture::load_image(&dir.join(&name))?;
+        let t = std::sync::Arc::new(MaterialTexture::Image(Texture::new(img)));
+        loaded.insert(name, t.clone());
+        m.texture = Some(t);
+    }
+    Ok(())
+}
+
+/// Puts the texture of `--texture` on every material of `scene` (replacing a `map_Kd`).
+fn apply_texture_flag(
+    scene: &mut cg_core::render::Scene,
+    flags: &super::texture::TextureFlags,
+) -> Result<(), Failure> {
+    if let Some(img) = flags.image()? {
+        let t = std::sync::Arc::new(MaterialTexture::Image(Texture::new(img)));
+        for mesh in &mut scene.meshes {
+            for m in &mut mesh.materials {
+                m.texture = Some(t.clone());
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Checks a framebuffer size of the command line: 1..=[`cg_core::render::MAX_SIZE`] each way.
@@ -426,7 +474,7 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
             .map_err(Failure::explained)?;
         return write_png(&a.out, &fb);
     }
-    let scene = match (&a.mesh, &a.scene) {
+    let mut scene = match (&a.mesh, &a.scene) {
         (Some(path), _) => {
             let mesh = load_mesh(path)?;
             let world_from_model = if a.fits_mesh() {
@@ -459,8 +507,14 @@ pub fn run_render(a: &RenderArgs) -> Result<(), Failure> {
         },
         cull_back_faces: !a.no_cull,
         background: DVec3::from_array(a.background).as_vec3(),
+        texturing: cg_core::render::Texturing {
+            sampler: a.texture.sampler(),
+            affine: a.texture.affine,
+            ..cg_core::render::Texturing::default()
+        },
         ..RenderSettings::default()
     };
+    apply_texture_flag(&mut scene, &a.texture)?;
     if a.method == MethodArg::Raytrace {
         use cg_core::raytrace::{cast, tracer};
         if settings.shading == Shading::Unlit {
@@ -619,7 +673,22 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
     if a.method == MethodArg::Raytrace {
         return run_ray_bench(a, mesh, frames, &mut fb);
     }
-    let mut bench_scene = BenchScene::new(mesh, a.distance);
+    let plain_scene = BenchScene::new(mesh, a.distance);
+    let mut bench_scene = plain_scene.clone();
+    let textured = match a.texture.image()? {
+        Some(img) => {
+            bench_scene.set_texture(
+                MaterialTexture::Image(Texture::new(img)),
+                cg_core::render::Texturing {
+                    sampler: a.texture.sampler(),
+                    affine: a.texture.affine,
+                    ..cg_core::render::Texturing::default()
+                },
+            );
+            true
+        }
+        None => false,
+    };
     let mut renderer = Renderer::new(Workers::new(a.threads));
     let background = Vec3::new(0.2, 0.2, 0.25);
     // Warm up the scratch buffers, then time.
@@ -648,10 +717,32 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         std::hint::black_box(&fb.colour);
         clear_ms.push(t.elapsed().as_secs_f64() * 1e3);
     }
+    // With a texture, the untextured frames of the same run are the baseline of its cost:
+    // interleaved with textured ones so that both see the same load on the machine.
+    let mut plain_ms = Vec::new();
+    if textured {
+        let mut plain = plain_scene;
+        let mut textured_ms = Vec::with_capacity(frames);
+        for i in 0..frames {
+            let t = std::time::Instant::now();
+            plain
+                .render(&mut renderer, i, &mut fb)
+                .map_err(Failure::explained)?;
+            plain_ms.push(t.elapsed().as_secs_f64() * 1e3);
+            let t = std::time::Instant::now();
+            bench_scene
+                .render(&mut renderer, i, &mut fb)
+                .map_err(Failure::explained)?;
+            textured_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        frame_ms.extend(textured_ms);
+        plain_ms.sort_by(f64::total_cmp);
+    }
     frame_ms.sort_by(f64::total_cmp);
     clear_ms.sort_by(f64::total_cmp);
     let p50 = percentile(&frame_ms, 0.5);
     let clear_p50 = percentile(&clear_ms, 0.5);
+    let untextured_p50 = textured.then(|| percentile(&plain_ms, 0.5));
     let triangles = bench_scene.triangles();
     let pixels = u64::from(a.width) * u64::from(a.height);
     let stats = last.map(|f| f.stats).unwrap_or_default();
@@ -682,6 +773,9 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
         "cpu_ms_per_frame": cpu_ms_per_frame,
         "load_average_1min": load,
         "lighting_kernel": cg_core::render::lighting_kernel(),
+        "textured": textured,
+        "untextured_p50_ms": untextured_p50,
+        "ratio_to_untextured": untextured_p50.map(|u| p50 / u),
     });
     let text = match a.format {
         BenchFormat::Json => serde_json::to_string_pretty(&report).unwrap_or_default(),
@@ -704,7 +798,12 @@ pub fn run_bench(a: &BenchArgs) -> Result<(), Failure> {
             cpu_ms_per_frame.map_or("unknown".to_string(), |c| format!("{c:.2}")),
             load.map_or("unknown".to_string(), |l| format!("{l:.2}")),
             cg_core::render::lighting_kernel(),
-        ),
+        ) + &untextured_p50.map_or(String::new(), |u| {
+            format!(
+                "\ntextured: untextured frame p50 {u:.2} ms in the same run; the texture costs {:.2}× the untextured frame",
+                p50 / u
+            )
+        }),
     };
     write_output(None, &text)?;
     Ok(())

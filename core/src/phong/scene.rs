@@ -146,6 +146,7 @@ pub fn material(input: &PhongInput) -> Material {
         diffuse: rgb(m.diffuse),
         specular: rgb(m.specular),
         shininess: m.shininess as f32,
+        ..Material::default()
     }
 }
 
@@ -217,6 +218,7 @@ pub fn settings(input: &PhongInput, shading: Shading, background: Vec3) -> Rende
         specular_only_when_lit: input.drop_specular_when_unlit,
         background,
         record_clipping: false,
+        texturing: crate::render::Texturing::default(),
     }
 }
 

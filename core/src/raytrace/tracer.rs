@@ -115,6 +115,7 @@ impl TraceScene {
             diffuse: d,
             specular: Vec3::splat(s),
             shininess: 32.0,
+            ..Material::default()
         };
         let light = Light::white_point(Vec3::new(3.0, 5.0, 4.0));
         let light = Light {

@@ -53,6 +53,7 @@ impl BenchScene {
             specular_only_when_lit: false,
             background: Vec3::new(0.2, 0.2, 0.25),
             record_clipping: false,
+            texturing: crate::render::Texturing::default(),
         };
         Self {
             scene,
@@ -60,6 +61,22 @@ impl BenchScene {
             camera,
             settings,
         }
+    }
+
+    /// Textures every material with `texture`, sampled as `texturing` says (the mesh's texture
+    /// coordinates; the built-in sphere has them).
+    pub fn set_texture(
+        &mut self,
+        texture: crate::texture::MaterialTexture,
+        texturing: super::pipeline::Texturing,
+    ) {
+        let t = std::sync::Arc::new(texture);
+        for mesh in &mut self.scene.meshes {
+            for m in &mut mesh.materials {
+                m.texture = Some(t.clone());
+            }
+        }
+        self.settings.texturing = texturing;
     }
 
     /// `world_from_model` of frame `i`: `R_y(0.02·(i+10)) · fit`.

@@ -18,6 +18,7 @@ fn lerp_vertex(a: &ClipVertex, b: &ClipVertex, t: f32) -> ClipVertex {
             world: a.vary.world + (b.vary.world - a.vary.world) * t,
             normal: a.vary.normal + (b.vary.normal - a.vary.normal) * t,
             colour: a.vary.colour + (b.vary.colour - a.vary.colour) * t,
+            uv: a.vary.uv + (b.vary.uv - a.vary.uv) * t,
         },
     }
 }

@@ -267,6 +267,10 @@ pub(crate) struct Batch {
     /// The planes' values per lane (`1/w`, world/w, normal/w), with `PAD` spare lanes so
     /// that runs are written in whole blocks of `PAD` lanes.
     pub(crate) lanes: Attributes<[f32; LANES]>,
+    /// For textured batches only: per lane the screen derivatives of the triangle's planes
+    /// `(s/w)_x, (s/w)_y, (t/w)_x, (t/w)_y, (1/w)_x, (1/w)_y` (constant along a run), from
+    /// which the texture's level of detail follows.
+    pub(crate) grad: [[f32; LANES]; 6],
     pub(crate) out: [[f32; BATCH]; 3],
 }
 
@@ -307,7 +311,9 @@ impl Batch {
                 inv_w: [1.0; LANES],
                 world_or_colour: [[0.0; LANES]; 3],
                 normal: [[0.0; LANES]; 3],
+                uv: [[0.0; LANES]; 2],
             },
+            grad: [[0.0; LANES]; 6],
             out: [[0.0; BATCH]; 3],
         }
     }
@@ -361,6 +367,18 @@ impl Batch {
             }
         }
         self.n += len;
+    }
+}
+
+impl Batch {
+    /// Writes the plane derivatives `g` ([`Batch::grad`]) for the `len` lanes of the run
+    /// that [`Batch::push_run`] is about to add.
+    #[inline]
+    pub(crate) fn push_gradients(&mut self, g: [f32; 6], len: usize) {
+        let n = self.n;
+        for (lane, &v) in self.grad.iter_mut().zip(&g) {
+            lane[n..n + len].fill(v);
+        }
     }
 }
 

@@ -8,7 +8,8 @@
 //! build downloads them), so the core stays free of platform calls.
 
 use crate::i18n::Message;
-use glam::{DMat4, DVec3, Vec3};
+use crate::texture::MaterialTexture;
+use glam::{DMat4, DVec3, Vec2, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// A Phong material: `k_a`, `k_d`, `k_s` per channel and the shininess exponent `n`.
@@ -24,6 +25,13 @@ pub struct Material {
     pub specular: Vec3,
     /// Shininess exponent `n` (MTL `Ns`).
     pub shininess: f32,
+    /// The diffuse map's file name as the MTL file gives it (`map_Kd`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub diffuse_map: Option<String>,
+    /// The texture applied per fragment (loaded from `diffuse_map`, or set by the caller); not
+    /// saved with the material.
+    #[serde(skip)]
+    pub texture: Option<std::sync::Arc<MaterialTexture>>,
 }
 
 impl Default for Material {
@@ -36,6 +44,8 @@ impl Default for Material {
             diffuse: Vec3::new(0.8, 0.6, 0.5),
             specular: Vec3::splat(0.5),
             shininess: 32.0,
+            diffuse_map: None,
+            texture: None,
         }
     }
 }
@@ -131,6 +141,9 @@ pub struct Mesh {
     /// Optional vertex colours in [0, 1] (empty: none), drawn by `Shading::VertexColour`.
     #[serde(default)]
     pub colours: Vec<Vec3>,
+    /// Optional texture coordinates `(s, t)`, one per position (empty: none; then `(0, 0)`).
+    #[serde(default)]
+    pub uvs: Vec<Vec2>,
 }
 
 /// The unit normal of a triangle (counter-clockwise front), or `None` when degenerate.
@@ -209,6 +222,7 @@ impl Mesh {
             vertex_material,
             materials,
             colours: Vec::new(),
+            uvs: Vec::new(),
         })
     }
 
@@ -280,12 +294,16 @@ impl Mesh {
                     diffuse: v(m.diffuse, d.diffuse),
                     specular: v(m.specular, d.specular),
                     shininess: m.shininess.filter(|s| s.is_finite()).unwrap_or(d.shininess),
+                    diffuse_map: m.diffuse_texture.filter(|t| !t.trim().is_empty()),
+                    texture: None,
                 }
             })
             .collect();
         let mut positions = Vec::new();
         let mut normals = Vec::new();
         let mut all_have_normals = true;
+        let mut uvs = Vec::new();
+        let mut all_have_uvs = true;
         let mut triangles = Vec::new();
         let mut face_material = Vec::new();
         for model in &models {
@@ -311,6 +329,11 @@ impl Mesh {
             } else {
                 all_have_normals = false;
             }
+            if m.texcoords.len() == 2 * count {
+                uvs.extend(m.texcoords.chunks_exact(2).map(|c| Vec2::new(c[0], c[1])));
+            } else {
+                all_have_uvs = false;
+            }
             let mat = m
                 .material_id
                 .filter(|&id| id < materials.len())
@@ -328,13 +351,17 @@ impl Mesh {
             }
         }
         let normals = (all_have_normals && !normals.is_empty()).then_some(normals);
-        Self::from_parts(
+        let mut mesh = Self::from_parts(
             positions,
             triangles,
             normals,
             Some(face_material),
             materials,
-        )
+        )?;
+        if all_have_uvs && uvs.len() == mesh.positions.len() && uvs.iter().all(|t| t.is_finite()) {
+            mesh.uvs = uvs;
+        }
+        Ok(mesh)
     }
 
     /// Parses an OFF file: `OFF`, then `vertices faces edges`, the vertices, and faces as
@@ -462,6 +489,7 @@ impl Mesh {
         let mut positions = Vec::with_capacity(24);
         let mut normals = Vec::with_capacity(24);
         let mut triangles = Vec::with_capacity(12);
+        let mut uvs = Vec::with_capacity(24);
         for n in [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z] {
             // u ⊥ n and v = n × u, so u × v = n: corners in (u, v) order are CCW from outside.
             let u = Vec3::new(n.y, n.z, n.x);
@@ -470,11 +498,17 @@ impl Mesh {
             for (s, t) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
                 positions.push(n + s * u + t * v);
                 normals.push(n);
+                uvs.push(Vec2::new(0.5 * (s + 1.0), 0.5 * (t + 1.0)));
             }
             triangles.push([base, base + 1, base + 2]);
             triangles.push([base, base + 2, base + 3]);
         }
-        Self::from_parts(positions, triangles, Some(normals), None, Vec::new()).unwrap_or_default()
+        let mut m = Self::from_parts(positions, triangles, Some(normals), None, Vec::new())
+            .unwrap_or_default();
+        if m.positions.len() == uvs.len() {
+            m.uvs = uvs;
+        }
+        m
     }
 
     /// The RGB colour cube: the cube `[−1,1]³` whose vertex colours are `(p + 1)/2`, so black
@@ -520,7 +554,16 @@ impl Mesh {
             }
         }
         let normals = positions.clone();
-        Self::from_parts(positions, triangles, Some(normals), None, Vec::new())
+        let uvs = (0..=rings)
+            .flat_map(|j| {
+                (0..=segments).map(move |i| {
+                    Vec2::new(i as f32 / segments as f32, 1.0 - j as f32 / rings as f32)
+                })
+            })
+            .collect();
+        let mut m = Self::from_parts(positions, triangles, Some(normals), None, Vec::new())?;
+        m.uvs = uvs;
+        Ok(m)
     }
 
     /// The unit icosphere: an icosahedron whose faces are split into four `subdivisions`
@@ -635,7 +678,19 @@ impl Mesh {
                 triangles.push([a, b + 1, a + 1]);
             }
         }
-        Self::from_parts(positions, triangles, Some(normals), None, Vec::new())
+        let uvs = (0..=major_segments)
+            .flat_map(|i| {
+                (0..=minor_segments).map(move |j| {
+                    Vec2::new(
+                        i as f32 / major_segments as f32,
+                        j as f32 / minor_segments as f32,
+                    )
+                })
+            })
+            .collect();
+        let mut m = Self::from_parts(positions, triangles, Some(normals), None, Vec::new())?;
+        m.uvs = uvs;
+        Ok(m)
     }
 
     /// The square `[−1,1]²` in the plane z = 0, facing +z, split into `n × n` cells of two
@@ -666,7 +721,13 @@ impl Mesh {
             }
         }
         let normals = vec![Vec3::Z; positions.len()];
-        Self::from_parts(positions, triangles, Some(normals), None, Vec::new())
+        let uvs = positions
+            .iter()
+            .map(|p| Vec2::new(0.5 * (p.x + 1.0), 0.5 * (p.y + 1.0)))
+            .collect();
+        let mut m = Self::from_parts(positions, triangles, Some(normals), None, Vec::new())?;
+        m.uvs = uvs;
+        Ok(m)
     }
 
     /// The built-in mesh of the bench: a UV sphere of 256 × 148, 75 264 triangles.

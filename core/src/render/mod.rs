@@ -30,6 +30,7 @@ pub mod scene;
 mod setup;
 mod shade;
 pub mod teapot;
+pub mod texturing;
 pub mod trace;
 pub mod transform;
 mod vertex;
@@ -40,8 +41,8 @@ pub use crate::colour::solids;
 pub use mesh::{Material, Mesh, MeshError};
 pub use pipeline::{
     Camera, DrawItem, Frame, FrameStats, Framebuffer, Light, LightKind, Projection, Reflection,
-    RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Workers, lighting_kernel,
-    render_mesh,
+    RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Texturing, Workers,
+    lighting_kernel, render_mesh,
 };
 
 use crate::i18n::{Entry, e};
@@ -588,6 +589,26 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "render.pixel.msg.light",
         "Light {i}: n̂·l̂ = {ndl}, specular dot = {sd}; I = I_a + I_d + I_s.",
         "Licht {i}: n̂·l̂ = {ndl}, spekulares Skalarprodukt = {sd}; I = I_a + I_d + I_s.",
+    ),
+    e(
+        "render.pixel.msg.tex",
+        "Texture: (s, t) = (s/w, t/w)/(1/w) = ({s}, {t}) perspective-correct; λ = log₂ ρ = {lambda}, mip levels {lo} and {hi} (weight {w}); I = I_B * I_T.",
+        "Textur: (s, t) = (s/w, t/w)/(1/w) = ({s}, {t}) perspektivisch korrekt; λ = log₂ ρ = {lambda}, Mip-Stufen {lo} und {hi} (Gewicht {w}); I = I_B * I_T.",
+    ),
+    e(
+        "render.pixel.msg.tex_affine",
+        "Texture: (s, t) = ({s}, {t}) interpolated affinely on the screen (wrong under perspective); λ = {lambda}, mip levels {lo} and {hi} (weight {w}).",
+        "Textur: (s, t) = ({s}, {t}) affin auf dem Bildschirm interpoliert (falsch bei Perspektive); λ = {lambda}, Mip-Stufen {lo} und {hi} (Gewicht {w}).",
+    ),
+    e(
+        "render.pixel.msg.tex_cube",
+        "Cube map: direction {d}, face {face}, (s, t) = ({s}, {t}).",
+        "Cube-Map: Richtung {d}, Seite {face}, (s, t) = ({s}, {t}).",
+    ),
+    e(
+        "render.pixel.msg.texel",
+        "Texel ({i}, {j}) with weight {w}.",
+        "Texel ({i}, {j}) mit Gewicht {w}.",
     ),
     e(
         "render.pixel.msg.write",

@@ -100,6 +100,21 @@ pub struct RenderSettings {
     pub background: Vec3,
     /// Keep the clipped triangles and their new vertices in the frame report.
     pub record_clipping: bool,
+    /// How textured materials are sampled.
+    #[serde(default)]
+    pub texturing: Texturing,
+}
+
+/// How the materials' textures are applied (SYLLABUS 6, 7.5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub struct Texturing {
+    /// Filter, wrap and mip-mapping.
+    pub sampler: crate::texture::Sampler,
+    /// Modulate (`I = I_B * I_T`) or replace.
+    pub function: crate::texture::TexFunction,
+    /// Interpolate `(s, t)` affinely on the screen instead of perspective-correctly (the
+    /// wrong way, to show beside the right one).
+    pub affine: bool,
 }
 
 impl Default for RenderSettings {
@@ -112,6 +127,7 @@ impl Default for RenderSettings {
             specular_only_when_lit: true,
             background: Vec3::new(0.2, 0.2, 0.25),
             record_clipping: false,
+            texturing: Texturing::default(),
         }
     }
 }
@@ -369,6 +385,10 @@ pub(crate) struct FrameCtx<'a> {
     /// First material of each mesh in `materials`.
     pub(crate) material_base: Vec<u32>,
     pub(crate) materials: Vec<ShadeMaterial>,
+    /// The texture of each entry of `materials`.
+    pub(crate) textures: Vec<Option<&'a crate::texture::MaterialTexture>>,
+    /// Whether any material is textured (then every shading builds the attribute planes).
+    pub(crate) textured: bool,
     pub(crate) background: [u8; 4],
 }
 
@@ -452,13 +472,17 @@ impl<'a> FrameCtx<'a> {
         vertex_base.push(nv);
         let mut material_base = Vec::with_capacity(scene.meshes.len());
         let mut materials = Vec::new();
+        let mut textures = Vec::new();
         for mesh in &scene.meshes {
             material_base.push(materials.len() as u32);
             materials.extend(mesh.materials.iter().map(ShadeMaterial::from));
+            textures.extend(mesh.materials.iter().map(|m| m.texture.as_deref()));
             if mesh.materials.is_empty() {
                 materials.push(ShadeMaterial::from(&Material::default()));
+                textures.push(None);
             }
         }
+        let textured = textures.iter().any(Option::is_some);
         Ok(Self {
             scene,
             settings: *settings,
@@ -470,6 +494,8 @@ impl<'a> FrameCtx<'a> {
             face_base,
             material_base,
             materials,
+            textures,
+            textured,
             background: to_rgba8(settings.background),
         })
     }

@@ -143,20 +143,25 @@ pub(crate) struct Attributes<T> {
     pub(crate) world_or_colour: [T; 3],
     /// `normal/w`.
     pub(crate) normal: [T; 3],
+    /// The texture coordinates: `(s, t)/w`, or `(s, t)` itself when the frame interpolates
+    /// them affinely on the screen ([`Texturing::affine`](super::pipeline::Texturing)). At a
+    /// pixel they stay as the plane gives them; [`texturing`](super::texturing) divides.
+    pub(crate) uv: [T; 2],
 }
 
 /// The number of scalar attributes (`1/w` first).
-pub(crate) const ATTRIBUTES: usize = 7;
+pub(crate) const ATTRIBUTES: usize = 9;
 
 impl<T> Attributes<T> {
     /// The attributes from the order of [`Attributes::each`].
     #[inline(always)]
     pub(crate) fn from_array(a: [T; ATTRIBUTES]) -> Self {
-        let [inv_w, p0, p1, p2, n0, n1, n2] = a;
+        let [inv_w, p0, p1, p2, n0, n1, n2, u0, u1] = a;
         Self {
             inv_w,
             world_or_colour: [p0, p1, p2],
             normal: [n0, n1, n2],
+            uv: [u0, u1],
         }
     }
 
@@ -165,7 +170,8 @@ impl<T> Attributes<T> {
     pub(crate) fn each(&self) -> [&T; ATTRIBUTES] {
         let [p0, p1, p2] = &self.world_or_colour;
         let [n0, n1, n2] = &self.normal;
-        [&self.inv_w, p0, p1, p2, n0, n1, n2]
+        let [u0, u1] = &self.uv;
+        [&self.inv_w, p0, p1, p2, n0, n1, n2, u0, u1]
     }
 
     /// Every scalar attribute, `1/w` first, to write.
@@ -173,7 +179,8 @@ impl<T> Attributes<T> {
     pub(crate) fn each_mut(&mut self) -> [&mut T; ATTRIBUTES] {
         let [p0, p1, p2] = &mut self.world_or_colour;
         let [n0, n1, n2] = &mut self.normal;
-        [&mut self.inv_w, p0, p1, p2, n0, n1, n2]
+        let [u0, u1] = &mut self.uv;
+        [&mut self.inv_w, p0, p1, p2, n0, n1, n2, u0, u1]
     }
 
     /// `f` of each attribute.
@@ -197,7 +204,8 @@ pub(crate) fn eval_plane(p: &Plane, dx: f32, dy: f32) -> f32 {
 }
 
 /// The perspective-correct values at offset `(dx, dy)`: `1/w`, and each varying as
-/// `(S/w)·(1/(1/w))`.
+/// `(S/w)·(1/(1/w))`; the texture coordinates as their planes give them (see
+/// [`Attributes::uv`]).
 #[inline(always)]
 pub(crate) fn eval_attributes(pl: &AttrPlanes, dx: f32, dy: f32) -> Attributes<f32> {
     let q = eval_plane(&pl.inv_w, dx, dy);
@@ -207,6 +215,7 @@ pub(crate) fn eval_attributes(pl: &AttrPlanes, dx: f32, dy: f32) -> Attributes<f
         inv_w: q,
         world_or_colour: pl.world_or_colour.each_ref().map(varying),
         normal: pl.normal.each_ref().map(varying),
+        uv: pl.uv.each_ref().map(|p| eval_plane(p, dx, dy)),
     }
 }
 
@@ -470,8 +479,12 @@ fn push_setup(
         back,
     };
     let index = out.tris.len() as u32;
-    match ctx.settings.shading {
-        Shading::Phong | Shading::Gouraud | Shading::VertexColour => {
+    let planes = match ctx.settings.shading {
+        Shading::Phong | Shading::Gouraud | Shading::VertexColour => true,
+        Shading::Unlit | Shading::Flat => ctx.textured,
+    };
+    if planes {
+        {
             let vs = order.map(|i| vs[i]);
             let e0 = tri.edge_values(px0, py0);
             let lam0: [f64; 3] =
@@ -494,10 +507,16 @@ fn push_setup(
                 } else {
                     vs[i].colour
                 };
+                let uw = if ctx.settings.texturing.affine {
+                    1.0
+                } else {
+                    iw
+                };
                 Attributes {
                     inv_w: iw,
                     world_or_colour: first.to_array().map(|x| f64::from(x) * iw),
                     normal: vs[i].normal.to_array().map(|x| f64::from(x) * iw),
+                    uv: vs[i].uv.to_array().map(|x| f64::from(x) * uw),
                 }
             });
             let [a0, a1, a2] = at.each_ref().map(Attributes::each);
@@ -506,7 +525,6 @@ fn push_setup(
                     plane([*a0[k], *a1[k], *a2[k]])
                 })));
         }
-        _ => {}
     }
     out.tris.push(tri);
     out.stats.rasterised += 1;

@@ -9,6 +9,8 @@ use super::light::{
 use super::pipeline::{FrameCtx, Shading};
 use super::raster::{CHUNK_SHIFT, TRI_MASK};
 use super::setup::{ChunkOut, eval_attributes};
+use super::texturing::{self, TexelTrace};
+use glam::Vec3;
 
 /// Shades one covered pixel `(px, py)` of triangle `ti` of `chunk`.
 #[inline]
@@ -20,20 +22,61 @@ pub(crate) fn shade_fragment<R: Recorder>(
     py: u32,
     rec: &mut R,
 ) -> [u8; 4] {
+    shade_fragment_traced(ctx, chunk, ti, px, py, rec, None)
+}
+
+/// [`shade_fragment`], also recording what the texture sampler did.
+#[inline]
+pub(crate) fn shade_fragment_traced<R: Recorder>(
+    ctx: &FrameCtx<'_>,
+    chunk: &ChunkOut,
+    ti: usize,
+    px: u32,
+    py: u32,
+    rec: &mut R,
+    texel: Option<&mut TexelTrace>,
+) -> [u8; 4] {
     let tri = &chunk.tris[ti];
-    match ctx.settings.shading {
-        Shading::Unlit | Shading::Flat => tri.flat,
-        Shading::Gouraud | Shading::VertexColour => {
-            let (dx, dy) = tri.offset(px, py);
-            let colour = eval_attributes(&chunk.planes[ti], dx, dy).world_or_colour();
-            to_rgba8(colour)
-        }
+    let texture = ctx.textures.get(tri.material as usize).copied().flatten();
+    let Some(tex) = texture else {
+        return match ctx.settings.shading {
+            Shading::Unlit | Shading::Flat => tri.flat,
+            Shading::Gouraud | Shading::VertexColour => {
+                let (dx, dy) = tri.offset(px, py);
+                let colour = eval_attributes(&chunk.planes[ti], dx, dy).world_or_colour();
+                to_rgba8(colour)
+            }
+            Shading::Phong => {
+                let (dx, dy) = tri.offset(px, py);
+                let at = eval_attributes(&chunk.planes[ti], dx, dy);
+                let (world, normal) = (at.world_or_colour(), at.normal());
+                let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
+                to_rgba8(light_point(
+                    world,
+                    normal,
+                    ctx.eye,
+                    mat,
+                    &ctx.scene.lights,
+                    &ctx.settings,
+                    rec,
+                ))
+            }
+        };
+    };
+    let (dx, dy) = tri.offset(px, py);
+    let pl = &chunk.planes[ti];
+    let at = eval_attributes(pl, dx, dy);
+    let (world, normal) = (at.world_or_colour(), at.normal());
+    let lit: Vec3 = match ctx.settings.shading {
+        Shading::Unlit | Shading::Flat => Vec3::from_array(
+            tri.flat.map(|c| f32::from(c) / 255.0)[..3]
+                .try_into()
+                .unwrap_or([0.0; 3]),
+        ),
+        Shading::Gouraud | Shading::VertexColour => world,
         Shading::Phong => {
-            let (dx, dy) = tri.offset(px, py);
-            let at = eval_attributes(&chunk.planes[ti], dx, dy);
-            let (world, normal) = (at.world_or_colour(), at.normal());
             let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
-            to_rgba8(light_point(
+            light_point(
                 world,
                 normal,
                 ctx.eye,
@@ -41,9 +84,25 @@ pub(crate) fn shade_fragment<R: Recorder>(
                 &ctx.scene.lights,
                 &ctx.settings,
                 rec,
-            ))
+            )
         }
-    }
+    };
+    let c = texturing::sample(
+        tex,
+        ctx.settings.texturing,
+        at.uv,
+        at.inv_w,
+        texturing::gradients(pl),
+        world,
+        normal,
+        ctx.eye,
+        texel,
+    );
+    to_rgba8(Vec3::from_array(texturing::apply(
+        lit.to_array(),
+        c,
+        ctx.settings.texturing.function,
+    )))
 }
 
 /// The shading pass of strip `s`, after [`depth_pass`](super::raster::depth_pass): every pixel
@@ -70,6 +129,9 @@ pub(crate) fn shade_pass(
         if batch.n > 0 {
             let mat = &ctx.materials[(batch.material as usize).min(ctx.materials.len() - 1)];
             light_batch(batch, ctx.eye, mat, &ctx.scene.lights, &ctx.settings);
+            if let Some(tex) = ctx.textures.get(batch.material as usize).copied().flatten() {
+                texture_batch(ctx, batch, tex);
+            }
             // Packed as RGBA8 in a loop that vectorises (each channel as `channel` gives it).
             for (k, px) in rgba[..BATCH].iter_mut().enumerate() {
                 *px = (channel32(batch.out[0][k])
@@ -136,11 +198,20 @@ pub(crate) fn shade_pass(
                 }
                 let (_, dy) = tri.offset(px32, py32);
                 let row = RowPlanes::new(&chunk.planes[ti], dy);
+                let grad = ctx
+                    .textures
+                    .get(tri.material as usize)
+                    .copied()
+                    .flatten()
+                    .map(|_| texturing::gradients(&chunk.planes[ti]));
                 #[allow(clippy::cast_possible_wrap)]
                 let dx0 = px32 as i32 - i32::from(tri.x0);
                 let mut done = 0;
                 while done < run {
                     let take = (run - done).min(batch.room());
+                    if let Some(g) = grad {
+                        batch.push_gradients(g, take);
+                    }
                     #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
                     batch.push_run((a + done) as u32, &row, dx0 + done as i32, take);
                     done += take;
@@ -160,4 +231,58 @@ pub(crate) fn shade_pass(
     }
     flush(&mut batch, s.colour);
     s.stats.covered_pixels = covered;
+}
+
+/// Textures the lit lanes of a batch of one textured material (after
+/// [`light_batch`], which left the world positions divided in `lanes.world_or_colour`): the
+/// same operations as [`shade_fragment_traced`] lane by lane.
+#[inline(never)]
+fn texture_batch(ctx: &FrameCtx<'_>, b: &mut Batch, tex: &crate::texture::MaterialTexture) {
+    let tx = ctx.settings.texturing;
+    if let crate::texture::MaterialTexture::Image(t) = tex {
+        // The image path alone, so that it stays small and inlined.
+        for i in 0..b.n {
+            let l = &b.lanes;
+            let g = std::array::from_fn(|k| b.grad[k][i]);
+            let c = texturing::image_texel(t, tx, [l.uv[0][i], l.uv[1][i]], l.inv_w[i], g);
+            let lit = [b.out[0][i], b.out[1][i], b.out[2][i]];
+            let o = texturing::apply(lit, c, tx.function);
+            for (out, v) in b.out.iter_mut().zip(o) {
+                out[i] = v;
+            }
+        }
+        return;
+    }
+    for i in 0..b.n {
+        let q = b.lanes.inv_w[i];
+        let rq = 1.0 / q;
+        let l = &b.lanes;
+        let world = Vec3::new(
+            l.world_or_colour[0][i],
+            l.world_or_colour[1][i],
+            l.world_or_colour[2][i],
+        );
+        let normal = Vec3::new(
+            l.normal[0][i] * rq,
+            l.normal[1][i] * rq,
+            l.normal[2][i] * rq,
+        );
+        let g = std::array::from_fn(|k| b.grad[k][i]);
+        let c = texturing::sample(
+            tex,
+            tx,
+            [l.uv[0][i], l.uv[1][i]],
+            q,
+            g,
+            world,
+            normal,
+            ctx.eye,
+            None,
+        );
+        let lit = [b.out[0][i], b.out[1][i], b.out[2][i]];
+        let o = texturing::apply(lit, c, tx.function);
+        for (out, v) in b.out.iter_mut().zip(o) {
+            out[i] = v;
+        }
+    }
 }

@@ -15,6 +15,7 @@ use super::pipeline::{
     Varying,
 };
 use super::setup::{self, ChunkOut, SetupFate};
+use super::texturing::TexelTrace;
 use super::transform::{self, rows};
 use super::vertex::{self, Projected};
 use super::{Projection, light, raster, shade};
@@ -357,6 +358,8 @@ pub struct PixelTrace {
     pub lights: Vec<LightTerms>,
     /// Triangles culled as back faces in the whole frame.
     pub culled: usize,
+    /// What the texture sampler did, when the winner's material is textured.
+    pub texel: Option<TexelTrace>,
 }
 
 /// Follows pixel `(x, y)` of a `width × height` frame through the pipeline.
@@ -448,6 +451,7 @@ pub fn trace_pixel(
     // Shade the front fragment exactly as the renderer does.
     let mut lights = Vec::new();
     let mut world_normal = None;
+    let mut texel = None;
     let colour = match &winner {
         None => ctx.background,
         Some((fi, keep, item)) => {
@@ -472,7 +476,12 @@ pub fn trace_pixel(
                 }
                 _ => {}
             }
-            shade::shade_fragment(&ctx, keep, 0, x, y, &mut lights)
+            let mut t = TexelTrace::default();
+            let c = shade::shade_fragment_traced(&ctx, keep, 0, x, y, &mut lights, Some(&mut t));
+            if !t.kind.is_empty() {
+                texel = Some(t);
+            }
+            c
         }
     };
     let win_index = winner.as_ref().map(|(i, _, _)| *i);
@@ -488,6 +497,10 @@ pub fn trace_pixel(
         culled,
         matches!(camera.projection, Projection::Orthographic { .. }),
     );
+    let mut trace = trace;
+    if let Some(t) = &texel {
+        texel_steps(&mut trace, t, settings);
+    }
     Ok(PixelTrace {
         trace,
         fragments,
@@ -497,7 +510,57 @@ pub fn trace_pixel(
         world_normal,
         lights,
         culled,
+        texel,
     })
+}
+
+/// The texture's steps: the coordinates, the level and the texels, inserted before the write.
+fn texel_steps(trace: &mut Trace, t: &TexelTrace, settings: &RenderSettings) {
+    let write = trace.steps.pop();
+    let pair = |a: f64, b: f64| Value::tuple([a, b]);
+    let msg = if t.kind == "image" {
+        Message::new(if settings.texturing.affine {
+            "render.pixel.msg.tex_affine"
+        } else {
+            "render.pixel.msg.tex"
+        })
+        .arg("s", t.st[0])
+        .arg("t", t.st[1])
+        .arg("lambda", t.lambda)
+        .arg("lo", t.levels.0)
+        .arg("hi", t.levels.1)
+        .arg("w", t.levels.2)
+    } else {
+        Message::new("render.pixel.msg.tex_cube")
+            .arg("d", Value::tuple(t.direction.unwrap_or_default()))
+            .arg("face", t.face.clone().unwrap_or_default())
+            .arg("s", t.st[0])
+            .arg("t", t.st[1])
+    };
+    trace.push(
+        Step::new(3, msg)
+            .var("(s, t)", pair(t.st[0], t.st[1]))
+            .var("λ", t.lambda)
+            .var("texel", Value::tuple(t.colour)),
+    );
+    for ([i, j], w) in &t.texels {
+        trace.push(Step::new(
+            3,
+            Message::new("render.pixel.msg.texel")
+                .arg("i", i64::from(*i))
+                .arg("j", i64::from(*j))
+                .arg("w", *w),
+        ));
+    }
+    if let Some(w) = write {
+        trace.push(w);
+    }
+    if let Some(obj) = trace.result.as_object_mut() {
+        obj.insert(
+            "texture".into(),
+            serde_json::to_value(t).unwrap_or_default(),
+        );
+    }
 }
 
 fn vec3(v: Vec3) -> Value {

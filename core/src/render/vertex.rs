@@ -6,7 +6,7 @@ use super::light::{NoRecord, light_point};
 use super::mesh::Mesh;
 use super::pipeline::{FrameCtx, Shading};
 use super::workers::Workers;
-use glam::{Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
 
 /// Sub-pixel precision: vertices are snapped to `1/SUBPIXEL` of a pixel.
@@ -40,6 +40,9 @@ pub struct Varying {
     pub normal: Vec3,
     /// Colour from per-vertex lighting (Gouraud) or the material's `k_d`.
     pub colour: Vec3,
+    /// Texture coordinates `(s, t)` (`(0, 0)` for a mesh without them).
+    #[serde(default)]
+    pub uv: Vec2,
 }
 
 pub(crate) const NON_FINITE: u8 = 1 << 6;
@@ -141,6 +144,7 @@ pub(crate) fn vertex_stage(
             world,
             normal,
             colour,
+            uv: mesh.uvs.get(v).copied().unwrap_or(Vec2::ZERO),
         },
     )
 }

@@ -169,7 +169,7 @@ impl Image {
         let texels = (0..side)
             .flat_map(|j| {
                 (0..side).map(move |i| {
-                    if (i / cell + j / cell) % 2 == 0 {
+                    if (i / cell + j / cell).is_multiple_of(2) {
                         [255.0; 4]
                     } else {
                         [0.0, 0.0, 0.0, 255.0]
@@ -192,6 +192,7 @@ impl Image {
     /// The next mip level: `⌊W/2⌋ × ⌊H/2⌋` (at least 1), each texel the mean of a 2×2 block
     /// (of the 2 or 1 texels left where the level below is 1 texel wide or high; an odd last
     /// column or row of the level below is not used).
+    #[must_use]
     pub fn half(&self) -> Self {
         let w = (self.width / 2).max(1);
         let h = (self.height / 2).max(1);
@@ -232,6 +233,24 @@ impl Image {
             texels,
         }
     }
+}
+
+/// `log₂ x` to within 2·10⁻⁵ for positive normal `x` (the level of detail needs no more, and
+/// the library's logarithm was a tenth of a textured frame): `x = m·2^e` with `m ∈ [1, 2)`
+/// from the bits, then `log₂ m = (2/ln 2)·artanh((m − 1)/(m + 1))` by its series to `t⁷`.
+/// Zero, subnormals, infinities and NaN take the library's path.
+#[inline]
+pub fn log2_fast(x: f64) -> f64 {
+    if !(x.is_normal() && x > 0.0) {
+        return x.log2();
+    }
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    let t = (m - 1.0) / (m + 1.0);
+    let t2 = t * t;
+    let series = t * (1.0 + t2 * (1.0 / 3.0 + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0))));
+    e as f64 + series * (2.0 / std::f64::consts::LN_2)
 }
 
 /// How a coordinate outside [0, 1] is taken back.
@@ -298,6 +317,10 @@ pub struct Sampler {
 pub fn wrap_index(i: i64, size: u32, wrap: Wrap) -> u32 {
     let n = i64::from(size.max(1));
     match wrap {
+        // After `s − ⌊s⌋` the index lies in [−1, n]: one addition or subtraction, no division.
+        Wrap::Repeat if i < 0 && i >= -n => (i + n) as u32,
+        Wrap::Repeat if i >= n && i < 2 * n => (i - n) as u32,
+        Wrap::Repeat if (0..n).contains(&i) => i as u32,
         Wrap::Repeat => i.rem_euclid(n) as u32,
         Wrap::Clamp => i.clamp(0, n - 1) as u32,
     }
@@ -307,7 +330,7 @@ pub fn wrap_index(i: i64, size: u32, wrap: Wrap) -> u32 {
 #[inline]
 pub fn wrap_coord(s: f64, wrap: Wrap) -> f64 {
     match wrap {
-        Wrap::Repeat => s - s.floor(),
+        Wrap::Repeat => fract(s),
         Wrap::Clamp => s,
     }
 }
@@ -315,8 +338,20 @@ pub fn wrap_coord(s: f64, wrap: Wrap) -> f64 {
 /// `⌊x⌋` as an integer, saturating for values beyond `i64` (they wrap or clamp the same).
 #[inline]
 fn floor_i64(x: f64) -> i64 {
-    // Coordinates are wrapped to [0, 1) or clamped before; the cast saturates.
-    x.floor() as i64
+    // The cast truncates towards zero (and saturates); one less below zero where x is not
+    // whole: ⌊x⌋ without a call to `floor` (the baseline x86-64 has no rounding instruction).
+    let i = x as i64;
+    if (i as f64) > x { i - 1 } else { i }
+}
+
+/// `x − ⌊x⌋` by [`floor_i64`] (for |x| < 2⁵³, where every f64 beyond is whole anyway).
+#[inline]
+fn fract(x: f64) -> f64 {
+    if x.abs() < 9.0e15 {
+        x - floor_i64(x) as f64
+    } else {
+        0.0
+    }
 }
 
 /// Where one sample within a level lands: up to four texels and their weights.
@@ -355,6 +390,31 @@ impl Footprint {
     }
 }
 
+/// One axis of a sample: the texel indices `(i₀, i₁)` and the weight `α` of `i₁` (nearest:
+/// `i₀ = i₁`, `α = 0`), and `u = s′·W`.
+// Inlined by measurement (the renderer's texel lookup).
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn axis(s: f64, size: u32, wrap: Wrap, filter: Filter) -> (u32, u32, f64, f64) {
+    let u = wrap_coord(s, wrap) * f64::from(size);
+    match filter {
+        Filter::Nearest => {
+            let i = wrap_index(floor_i64(u), size, wrap);
+            (i, i, 0.0, u)
+        }
+        Filter::Bilinear => {
+            let f = u - 0.5;
+            let i0 = floor_i64(f);
+            (
+                wrap_index(i0, size, wrap),
+                wrap_index(i0.saturating_add(1), size, wrap),
+                f - i0 as f64,
+                u,
+            )
+        }
+    }
+}
+
 /// Where `(s, t)` lands in `img`.
 #[inline]
 pub fn footprint(
@@ -365,40 +425,44 @@ pub fn footprint(
     wrap_s: Wrap,
     wrap_t: Wrap,
 ) -> Footprint {
-    let s = wrap_coord(s, wrap_s);
-    let t = wrap_coord(t, wrap_t);
-    let u = s * f64::from(img.width);
-    let v = t * f64::from(img.height);
-    match filter {
-        Filter::Nearest => {
-            let i = wrap_index(floor_i64(u), img.width, wrap_s);
-            let j = wrap_index(floor_i64(v), img.height, wrap_t);
-            Footprint {
-                uv: [u, v],
-                i: [i, i],
-                j: [j, j],
-                alpha: 0.0,
-                beta: 0.0,
-                filter,
-            }
-        }
+    let (i0, i1, alpha, u) = axis(s, img.width, wrap_s, filter);
+    let (j0, j1, beta, v) = axis(t, img.height, wrap_t, filter);
+    Footprint {
+        uv: [u, v],
+        i: [i0, i1],
+        j: [j0, j1],
+        alpha,
+        beta,
+        filter,
+    }
+}
+
+/// The filtered colour at `(s, t)` in one level, for the renderer: the texel indices of
+/// [`footprint`], the four texels blended as four-lane `f32` vectors (the trace's
+/// [`filtered`] computes the same sum in `f64`; they differ below 10⁻⁴ of a level).
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn level_sample(img: &Image, s: f64, t: f64, sampler: &Sampler) -> glam::Vec4 {
+    let (i0, i1, a, _) = axis(s, img.width, sampler.wrap_s, sampler.filter);
+    let (j0, j1, b, _) = axis(t, img.height, sampler.wrap_t, sampler.filter);
+    let w = img.width as usize;
+    let get = |i: u32, j: u32| {
+        glam::Vec4::from_array(
+            img.texels
+                .get(j as usize * w + i as usize)
+                .copied()
+                .unwrap_or([0.0; 4]),
+        )
+    };
+    match sampler.filter {
+        Filter::Nearest => get(i0, j0),
         Filter::Bilinear => {
-            let (fu, fv) = (u - 0.5, v - 0.5);
-            let (i0, j0) = (floor_i64(fu), floor_i64(fv));
-            Footprint {
-                uv: [u, v],
-                i: [
-                    wrap_index(i0, img.width, wrap_s),
-                    wrap_index(i0.saturating_add(1), img.width, wrap_s),
-                ],
-                j: [
-                    wrap_index(j0, img.height, wrap_t),
-                    wrap_index(j0.saturating_add(1), img.height, wrap_t),
-                ],
-                alpha: fu - fu.floor(),
-                beta: fv - fv.floor(),
-                filter,
-            }
+            let (a, b) = (a as f32, b as f32);
+            let (b00, b10, b01, b11) = (get(i0, j0), get(i1, j0), get(i0, j1), get(i1, j1));
+            b00 * ((1.0 - a) * (1.0 - b))
+                + b10 * (a * (1.0 - b))
+                + b01 * ((1.0 - a) * b)
+                + b11 * (a * b)
         }
     }
 }
@@ -487,27 +551,38 @@ impl Texture {
     /// `ρ = max(|(∂u/∂x, ∂v/∂x)|, |(∂u/∂y, ∂v/∂y)|)` with `u = s·W`, `v = t·H`.
     pub fn lambda(&self, ds_dx: f64, dt_dx: f64, ds_dy: f64, dt_dy: f64) -> f64 {
         let (w, h) = (f64::from(self.base().width), f64::from(self.base().height));
-        let rx = (ds_dx * w).hypot(dt_dx * h);
-        let ry = (ds_dy * w).hypot(dt_dy * h);
-        rx.max(ry).log2()
+        let (a, b, c, d) = (ds_dx * w, dt_dx * h, ds_dy * w, dt_dy * h);
+        // log₂ ρ = ½ log₂ ρ², without the square roots.
+        let rho2 = (a * a + b * b).max(c * c + d * d);
+        0.5 * log2_fast(rho2)
     }
 
     /// The sampled colour (0–255 per channel) at `(s, t)` and level-of-detail `λ`.
     #[inline]
     pub fn sample(&self, s: f64, t: f64, lambda: f64, sampler: &Sampler) -> [f64; 4] {
         let (lo, hi, w) = levels_for(lambda, self.levels.len(), sampler.mip);
-        let at = |l: usize| {
-            let img = &self.levels[l];
-            let f = footprint(img, s, t, sampler.filter, sampler.wrap_s, sampler.wrap_t);
-            filtered(img, &f)
-        };
+        let at = |l: usize| level_sample(&self.levels[l], s, t, sampler);
         let a = at(lo);
         if hi == lo || w == 0.0 {
-            return a;
+            return a.to_array().map(f64::from);
         }
         let b = at(hi);
-        std::array::from_fn(|c| (1.0 - w) * a[c] + w * b[c])
+        let w = w as f32;
+        (a * (1.0 - w) + b * w).to_array().map(f64::from)
     }
+}
+
+/// A texture as a material carries it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MaterialTexture {
+    /// An image addressed by the mesh's texture coordinates.
+    Image(Texture),
+    /// A cube map addressed by the fragment's world position as a direction (an object at the
+    /// origin, such as the cube of the textures panel).
+    Cube(cube::CubeMap),
+    /// An environment: the cube map addressed by the reflected view vector
+    /// `r = 2(n̂·v̂)n̂ − v̂` (a mirror; the environment is infinitely far).
+    Environment(cube::CubeMap),
 }
 
 /// The texts of the textures chapter.

@@ -67,6 +67,7 @@ fn polygon_mesh() -> Result<Mesh, MeshError> {
         diffuse: Vec3::new(0.95, 0.6, 0.1),
         specular: Vec3::splat(0.3),
         shininess: 16.0,
+        ..Material::default()
     };
     Mesh::from_parts(
         positions,

@@ -33,6 +33,8 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("shading", Lang::De) => include_str!("../lessons/shading/de.md"),
         ("raytracing", Lang::En) => include_str!("../lessons/raytracing/en.md"),
         ("raytracing", Lang::De) => include_str!("../lessons/raytracing/de.md"),
+        ("textures", Lang::En) => include_str!("../lessons/textures/en.md"),
+        ("textures", Lang::De) => include_str!("../lessons/textures/de.md"),
         ("practice", Lang::En) => include_str!("../lessons/practice/en.md"),
         ("practice", Lang::De) => include_str!("../lessons/practice/de.md"),
         _ => return None,
@@ -55,7 +57,7 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 15] = [
+pub const LESSONS: [&str; 16] = [
     "vectors",
     "optics",
     "bresenham",
@@ -70,6 +72,7 @@ pub const LESSONS: [&str; 15] = [
     "viewing",
     "shading",
     "raytracing",
+    "textures",
     "practice",
 ];
 

@@ -43,6 +43,7 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     trainer::MESSAGES,
     trainer::FOUNDATIONS_MESSAGES,
     trainer::RAYTRACE_MESSAGES,
+    trainer::TEXTURE_MESSAGES,
     foundations::MESSAGES,
     foundations::vector::MESSAGES,
     foundations::plane::MESSAGES,

@@ -14,6 +14,7 @@ pub mod practice;
 pub mod raytrace;
 pub mod scanline;
 pub mod shell;
+pub mod textures;
 pub mod transform;
 pub mod vectors;
 pub mod wtv;
@@ -138,6 +139,7 @@ registry! {
         "transformations";
     Pipeline => pipeline: pipeline::PipelinePanel, 4, "4.1", ("3D pipeline", "3D-Pipeline"),
         "pipeline" ["transformations", "viewing", "pipeline", "shading"];
+    Textures => textures: textures::TexturesPanel, 6, "6", ("Textures", "Texturen"), "textures";
     ClipLine => clip_line: clip_line::ClipLinePanel, 7, "7.1",
         ("Line clipping", "Linien-Clipping"), "clipping-lines";
     ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel, 7, "7.1",
@@ -165,6 +167,7 @@ pub const CHAPTERS: &[(u32, &str, &str)] = &[
         "Transformations, viewing, hierarchies",
         "Transformationen, Betrachtung, Hierarchien",
     ),
+    (6, "Textures", "Texturen"),
     (7, "Raster algorithms", "Rasteralgorithmen"),
     (8, "Ray tracing", "Raytracing"),
 ];

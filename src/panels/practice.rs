@@ -664,6 +664,7 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Optics => Topic::Snell,
         PanelId::Transform => Topic::Transform,
         PanelId::Raytrace => Topic::RayTree,
+        PanelId::Textures => Topic::Texture,
     })
 }
 

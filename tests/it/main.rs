@@ -32,3 +32,4 @@ mod ui_practice;
 mod ui_raytrace;
 mod ui_scanline;
 mod ui_small;
+mod ui_textures;

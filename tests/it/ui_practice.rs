@@ -181,6 +181,18 @@ fn every_practice_panel_takes_its_tasks() {
                         assert_eq!(run, Ok(Some(trace.table.clone())), "{:?}", t.argv);
                         taken
                     }
+                    Topic::Texture | Topic::CubeMap | Topic::Mipmap | Topic::Perspective => {
+                        panels.textures.shell.practice.argv.clone_from(&t.argv);
+                        let taken = panels.textures.load_task(&trace.input);
+                        // The panel then runs exactly the task's trace.
+                        let run = panels.textures.input(Lang::En).map(|task| {
+                            <cg_workbench::panels::textures::TexAlgo as cg_workbench::panels::shell::Algorithm>::run(&task)
+                                .map(|r| r.trace.table)
+                                .ok()
+                        });
+                        assert_eq!(run, Ok(Some(trace.table.clone())), "{:?}", t.argv);
+                        taken
+                    }
                     // The colour and pipeline panels take their tasks in their own `ui`
                     // (tested below).
                     Topic::Color | Topic::Vertex => true,

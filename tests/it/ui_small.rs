@@ -48,6 +48,7 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Optics => "optics",
         PanelId::Transform => "transform",
         PanelId::Raytrace => "raytrace",
+        PanelId::Textures => "textures",
     }
 }
 
@@ -104,6 +105,7 @@ keeps_canvas_tests! {
     optics_keeps_its_canvas: Optics,
     transform_keeps_its_canvas: Transform,
     raytrace_keeps_its_canvas: Raytrace,
+    textures_keeps_its_canvas: Textures,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

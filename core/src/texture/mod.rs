@@ -254,7 +254,7 @@ pub fn log2_fast(x: f64) -> f64 {
 }
 
 /// How a coordinate outside [0, 1] is taken back.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Wrap {
     /// `s − ⌊s⌋`: the texture repeats (`GL_REPEAT`).
@@ -265,7 +265,7 @@ pub enum Wrap {
 }
 
 /// Magnification and minification within one level.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Filter {
     /// The texel the sample point falls in.
@@ -276,7 +276,7 @@ pub enum Filter {
 }
 
 /// Which mip levels a sample uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MipMode {
     /// Level 0 only (moiré when the texture is minified).
@@ -289,7 +289,7 @@ pub enum MipMode {
 }
 
 /// How a texel is combined with the lit colour.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TexFunction {
     /// `I = I_B * I_T`, per channel.

@@ -225,6 +225,17 @@ pub fn sample(input: &SampleInput, img: &Image) -> Result<Sampled, TextureError>
     })
 }
 
+/// [`sample`] of a texture the core builds itself (a checkerboard); a file needs its bytes
+/// read by the caller, so it is refused here.
+pub fn sample_builtin(input: &SampleInput) -> Result<Sampled, TextureError> {
+    match &input.texture {
+        TextureSource::Checker(n) => sample(input, &Image::checker(*n)?),
+        TextureSource::File(_) => Err(TextureError::Unreadable(
+            "a texture file is read by the caller".into(),
+        )),
+    }
+}
+
 /// The input of [`mipmap`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MipInput {
@@ -847,7 +858,7 @@ pub fn perspective(input: &PerspectiveInput) -> Result<Perspective, TextureError
             Message::new("tex.persp.msg.via_w").arg("s", x(&s_via_w)),
         ),
         (
-            "S_affin",
+            "S_affine",
             format!("(1−β)·S₁ + β·S₂ = {ob}·{} + {b}·{}", paren(s1), paren(s2)),
             x(&s_affine),
             Message::new("tex.persp.msg.affine").arg("s", x(&s_affine)),

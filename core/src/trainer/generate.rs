@@ -38,6 +38,10 @@ pub fn generate(topic: Topic, rng: &mut Rng, difficulty: Difficulty) -> Generate
         Topic::Slab => super::generate_raytrace::slab(rng, difficulty),
         Topic::Intersect => super::generate_raytrace::intersect(rng, difficulty),
         Topic::RayTree => super::generate_raytrace::ray_tree(rng, difficulty),
+        Topic::Texture => super::generate_texture::texture(rng, difficulty),
+        Topic::CubeMap => super::generate_texture::cube_map(rng, difficulty),
+        Topic::Mipmap => super::generate_texture::mipmap(rng, difficulty),
+        Topic::Perspective => super::generate_texture::perspective(rng, difficulty),
     }
 }
 

@@ -12,6 +12,7 @@ pub mod check;
 mod generate;
 mod generate_foundations;
 mod generate_raytrace;
+mod generate_texture;
 mod messages;
 pub mod rng;
 pub mod sheet;
@@ -20,6 +21,7 @@ pub use check::{CellVerdict, FirstWrong, TaskReport, check_table, check_task};
 pub use generate::Generated;
 pub(crate) use generate_foundations::MESSAGES as FOUNDATIONS_MESSAGES;
 pub(crate) use generate_raytrace::MESSAGES as RAYTRACE_MESSAGES;
+pub(crate) use generate_texture::MESSAGES as TEXTURE_MESSAGES;
 pub(crate) use messages::MESSAGES;
 pub use rng::Rng;
 
@@ -74,11 +76,19 @@ pub enum Topic {
     Intersect,
     /// The intensity of a ray tree.
     RayTree,
+    /// A texture sampled bilinearly.
+    Texture,
+    /// The face and (s, t) of a cube-map direction.
+    CubeMap,
+    /// The mip level of a footprint.
+    Mipmap,
+    /// Perspective-correct interpolation.
+    Perspective,
 }
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 20] = [
+    pub const ALL: [Topic; 24] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -99,6 +109,10 @@ impl Topic {
         Topic::Slab,
         Topic::Intersect,
         Topic::RayTree,
+        Topic::Texture,
+        Topic::CubeMap,
+        Topic::Mipmap,
+        Topic::Perspective,
     ];
 
     /// The `trace` algorithm's name.
@@ -124,6 +138,10 @@ impl Topic {
             Topic::Slab => "slab",
             Topic::Intersect => "intersect",
             Topic::RayTree => "ray-tree",
+            Topic::Texture => "texture",
+            Topic::CubeMap => "cube-map",
+            Topic::Mipmap => "mipmap",
+            Topic::Perspective => "perspective",
         }
     }
 
@@ -158,8 +176,16 @@ impl Topic {
             | Topic::SceneGraph
             | Topic::PointInPolygon
             | Topic::Slab
-            | Topic::Intersect => 2,
-            Topic::Color | Topic::Phong | Topic::Vertex | Topic::Plane | Topic::RayTree => 3,
+            | Topic::Intersect
+            | Topic::CubeMap
+            | Topic::Mipmap
+            | Topic::Perspective => 2,
+            Topic::Color
+            | Topic::Phong
+            | Topic::Vertex
+            | Topic::Plane
+            | Topic::RayTree
+            | Topic::Texture => 3,
         }
     }
 }
@@ -285,7 +311,8 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
             | Topic::Snell
             | Topic::Lens
             | Topic::Transform
-            | Topic::Intersect,
+            | Topic::Intersect
+            | Topic::Perspective,
             0,
         ) => &["quantity", "formula"],
         (Topic::PointInPolygon, 0) => &["edge"],
@@ -293,6 +320,9 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::RayTree, 0) => &["node", "local", "ks", "kt"],
         // The walk's order is given; the matrices are the task.
         (Topic::SceneGraph, 0) => &["op", "node", "depth"],
+        (Topic::Texture, 0) => &["tap"],
+        (Topic::CubeMap, 0) => &["coord"],
+        (Topic::Mipmap, 0) => &["level"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -315,6 +345,9 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::PointInPolygon, 0) => &["case"],
         // The CTM of every operation is working towards the stack asked for.
         (Topic::SceneGraph, 0) => &["ctm"],
+        (Topic::Texture, 0) => &["part"],
+        (Topic::CubeMap, 0) => &["divided"],
+        (Topic::Mipmap, 0) => &["texels_per_pixel"],
         _ => &[],
     };
     table

@@ -92,7 +92,27 @@ pub(crate) fn image_texel(
     } else {
         t.lambda(d[0], d[1], d[2], d[3])
     };
-    t.sample(st[0], st[1], lambda, &tx.sampler)
+    (crate::texture::Texture::sampler_fn(&tx.sampler))(t, st[0], st[1], lambda, tx.sampler.mip)
+}
+
+/// [`image_texel`] with the sampling function chosen once (for a batch).
+#[allow(clippy::inline_always)]
+#[inline(always)]
+pub(crate) fn image_texel_with(
+    t: &crate::texture::Texture,
+    f: crate::texture::SampleFn,
+    tx: Texturing,
+    uv: [f32; 2],
+    q: f32,
+    g: [f32; 6],
+) -> [f64; 4] {
+    let (st, d) = coords(uv, q, g, tx.affine);
+    let lambda = if tx.sampler.mip == crate::texture::MipMode::Off {
+        0.0
+    } else {
+        t.lambda(d[0], d[1], d[2], d[3])
+    };
+    f(t, st[0], st[1], lambda, tx.sampler.mip)
 }
 
 /// The texel colour (0–255) at a fragment; `record` receives the details.

@@ -560,8 +560,47 @@ impl Texture {
     /// The sampled colour (0–255 per channel) at `(s, t)` and level-of-detail `λ`.
     #[inline]
     pub fn sample(&self, s: f64, t: f64, lambda: f64, sampler: &Sampler) -> [f64; 4] {
-        let (lo, hi, w) = levels_for(lambda, self.levels.len(), sampler.mip);
-        let at = |l: usize| level_sample(&self.levels[l], s, t, sampler);
+        (Self::sampler_fn(sampler))(self, s, t, lambda, sampler.mip)
+    }
+
+    /// [`Texture::sample`] compiled for one filter and wrap: chosen once per batch of
+    /// fragments, so that the per-texel work has no branches on the sampler (the same
+    /// operations, so the same bits).
+    pub fn sampler_fn(sampler: &Sampler) -> SampleFn {
+        use Filter::{Bilinear, Nearest};
+        use Wrap::{Clamp, Repeat};
+        match (sampler.filter, sampler.wrap_s, sampler.wrap_t) {
+            (Bilinear, Repeat, Repeat) => Self::sample_as::<true, true, true>,
+            (Bilinear, Repeat, Clamp) => Self::sample_as::<true, true, false>,
+            (Bilinear, Clamp, Repeat) => Self::sample_as::<true, false, true>,
+            (Bilinear, Clamp, Clamp) => Self::sample_as::<true, false, false>,
+            (Nearest, Repeat, Repeat) => Self::sample_as::<false, true, true>,
+            (Nearest, Repeat, Clamp) => Self::sample_as::<false, true, false>,
+            (Nearest, Clamp, Repeat) => Self::sample_as::<false, false, true>,
+            (Nearest, Clamp, Clamp) => Self::sample_as::<false, false, false>,
+        }
+    }
+
+    fn sample_as<const BILINEAR: bool, const REPEAT_S: bool, const REPEAT_T: bool>(
+        &self,
+        s: f64,
+        t: f64,
+        lambda: f64,
+        mip: MipMode,
+    ) -> [f64; 4] {
+        let wrap = |repeat: bool| if repeat { Wrap::Repeat } else { Wrap::Clamp };
+        let sampler = Sampler {
+            filter: if BILINEAR {
+                Filter::Bilinear
+            } else {
+                Filter::Nearest
+            },
+            wrap_s: wrap(REPEAT_S),
+            wrap_t: wrap(REPEAT_T),
+            mip,
+        };
+        let (lo, hi, w) = levels_for(lambda, self.levels.len(), mip);
+        let at = |l: usize| level_sample(&self.levels[l], s, t, &sampler);
         let a = at(lo);
         if hi == lo || w == 0.0 {
             return a.to_array().map(f64::from);
@@ -571,6 +610,9 @@ impl Texture {
         (a * (1.0 - w) + b * w).to_array().map(f64::from)
     }
 }
+
+/// A sampling function of [`Texture::sampler_fn`]: `(texture, s, t, λ, mip-mapping)`.
+pub type SampleFn = fn(&Texture, f64, f64, f64, MipMode) -> [f64; 4];
 
 /// A texture as a material carries it.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,6 +5,7 @@
 //! traces; nothing here knows about a GUI.
 
 pub mod approx;
+pub mod blend;
 pub mod bresenham;
 pub mod clip;
 pub mod colour;
@@ -16,6 +17,7 @@ pub mod rational;
 pub mod raytrace;
 pub mod render;
 pub mod scanline;
+pub mod storage;
 pub mod trace;
 pub mod trainer;
 pub mod value;
@@ -42,6 +44,7 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     trainer::MESSAGES,
     trainer::FOUNDATIONS_MESSAGES,
     trainer::RAYTRACE_MESSAGES,
+    trainer::STORAGE_MESSAGES,
     foundations::MESSAGES,
     foundations::vector::MESSAGES,
     foundations::plane::MESSAGES,
@@ -56,4 +59,12 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     raytrace::raysum::MESSAGES,
     raytrace::octree::MESSAGES,
     raytrace::tracer::MESSAGES,
+    storage::MESSAGES,
+    storage::rle::MESSAGES,
+    storage::huffman::MESSAGES,
+    storage::diff::MESSAGES,
+    storage::quantize::MESSAGES,
+    storage::dct::MESSAGES,
+    blend::equation::MESSAGES,
+    blend::primitives::MESSAGES,
 ];

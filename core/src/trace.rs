@@ -358,6 +358,20 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("input.pixel", "pixel", "Pixel"),
     e("input.depth", "depth", "Rekursionstiefe"),
     e("input.shadows", "shadows", "Schatten"),
+    e("input.text", "text", "Text"),
+    e("input.decode", "decode", "dekodieren"),
+    e("input.values", "values", "Werte"),
+    e("input.rgb", "rgb", "RGB"),
+    e("input.block", "block", "Block"),
+    e("input.quality", "quality", "Qualität"),
+    e("input.src", "src", "Quelle"),
+    e("input.dst", "dst", "Ziel"),
+    e("input.sfactor", "sfactor", "Quellfaktor"),
+    e("input.dfactor", "dfactor", "Zielfaktor"),
+    e("input.kind", "kind", "Art"),
+    e("input.triangles", "triangles", "Dreiecke"),
+    e("input.vertex_bytes", "vertex_bytes", "Byte je Ecke"),
+    e("input.index_bytes", "index_bytes", "Byte je Index"),
 ];
 
 /// The label of the input field `key` in `lang` (the key itself where none is catalogued).

@@ -73,9 +73,22 @@ struct Kind {
     undefined_ok: bool,
     /// A set written as a list: any order (the edges taken in or removed at a scanline).
     unordered: bool,
+    /// A code or a symbol: exactly as written, case and leading zeros included (`4A` is not
+    /// `4a`, the Huffman code `010` is not `10`).
+    verbatim: bool,
 }
 
 fn cell_kind(topic: Topic, table: &Table, row: usize, column: usize) -> Kind {
+    if matches!(topic, Topic::Rle | Topic::Huffman) {
+        let key = table.columns.get(column).map_or("", |c| c.key.as_str());
+        return Kind {
+            verbatim: matches!(
+                key,
+                "symbol" | "written" | "left" | "right" | "node" | "code"
+            ),
+            ..Kind::default()
+        };
+    }
     if topic == Topic::Scanline {
         let key = table.columns.get(column).map_or("", |c| c.key.as_str());
         return Kind {
@@ -101,7 +114,7 @@ fn cell_kind(topic: Topic, table: &Table, row: usize, column: usize) -> Kind {
     Kind {
         angle,
         undefined_ok: angle && (formula.contains("S = 0") || formula.contains("max = min")),
-        unordered: false,
+        ..Kind::default()
     }
 }
 
@@ -267,6 +280,11 @@ fn same(expected: &Value, got: &str, places: u32, kind: Kind) -> bool {
     let got = normalise_minus(got.trim());
     if kind.undefined_ok && is_undefined(&got) {
         return true;
+    }
+    if kind.verbatim
+        && let Value::Text(t) = expected
+    {
+        return t.trim() == got.trim();
     }
     if kind.unordered
         && let Value::Text(t) = expected
@@ -567,6 +585,20 @@ mod tests {
     }
 
     #[test]
+    fn codes_are_compared_verbatim() {
+        let code = Kind {
+            verbatim: true,
+            ..Kind::default()
+        };
+        assert!(same(&Value::Text("010".into()), " 010 ", 0, code));
+        assert!(!same(&Value::Text("010".into()), "10", 0, code));
+        assert!(!same(&Value::Text("4A".into()), "4a", 0, code));
+        assert!(same(&Value::Text("4\\5".into()), "4\\5", 0, code));
+        // Without the kind a leading zero would be dropped as a number's.
+        assert!(same(&Value::Text("10".into()), "010", 0, Kind::default()));
+    }
+
+    #[test]
     fn angles_and_undefined_hue() {
         let angle = Kind {
             angle: true,
@@ -578,7 +610,7 @@ mod tests {
         let grey = Kind {
             angle: true,
             undefined_ok: true,
-            unordered: false,
+            ..Kind::default()
         };
         let set = Kind {
             unordered: true,

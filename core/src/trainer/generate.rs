@@ -38,6 +38,10 @@ pub fn generate(topic: Topic, rng: &mut Rng, difficulty: Difficulty) -> Generate
         Topic::Slab => super::generate_raytrace::slab(rng, difficulty),
         Topic::Intersect => super::generate_raytrace::intersect(rng, difficulty),
         Topic::RayTree => super::generate_raytrace::ray_tree(rng, difficulty),
+        Topic::Rle => super::generate_storage::rle(rng, difficulty),
+        Topic::Huffman => super::generate_storage::huffman(rng, difficulty),
+        Topic::Blend => super::generate_storage::blend(rng, difficulty),
+        Topic::Primitives => super::generate_storage::primitives(rng, difficulty),
     }
 }
 

@@ -12,6 +12,7 @@ pub mod check;
 mod generate;
 mod generate_foundations;
 mod generate_raytrace;
+mod generate_storage;
 mod messages;
 pub mod rng;
 pub mod sheet;
@@ -20,6 +21,7 @@ pub use check::{CellVerdict, FirstWrong, TaskReport, check_table, check_task};
 pub use generate::Generated;
 pub(crate) use generate_foundations::MESSAGES as FOUNDATIONS_MESSAGES;
 pub(crate) use generate_raytrace::MESSAGES as RAYTRACE_MESSAGES;
+pub(crate) use generate_storage::MESSAGES as STORAGE_MESSAGES;
 pub(crate) use messages::MESSAGES;
 pub use rng::Rng;
 
@@ -74,11 +76,19 @@ pub enum Topic {
     Intersect,
     /// The intensity of a ray tree.
     RayTree,
+    /// Run-length encoding of a text.
+    Rle,
+    /// A Huffman code built by hand.
+    Huffman,
+    /// Two colours blended with given factors.
+    Blend,
+    /// The vertices of a triangle strip, fan, list or indexed buffer.
+    Primitives,
 }
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 20] = [
+    pub const ALL: [Topic; 24] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -99,6 +109,10 @@ impl Topic {
         Topic::Slab,
         Topic::Intersect,
         Topic::RayTree,
+        Topic::Rle,
+        Topic::Huffman,
+        Topic::Blend,
+        Topic::Primitives,
     ];
 
     /// The `trace` algorithm's name.
@@ -124,6 +138,10 @@ impl Topic {
             Topic::Slab => "slab",
             Topic::Intersect => "intersect",
             Topic::RayTree => "ray-tree",
+            Topic::Rle => "rle",
+            Topic::Huffman => "huffman",
+            Topic::Blend => "blend",
+            Topic::Primitives => "primitives",
         }
     }
 
@@ -145,7 +163,12 @@ impl Topic {
     /// fractions).
     pub fn places(self) -> u32 {
         match self {
-            Topic::Bresenham | Topic::Scanline => 0,
+            Topic::Bresenham
+            | Topic::Scanline
+            | Topic::Rle
+            | Topic::Huffman
+            | Topic::Blend
+            | Topic::Primitives => 0,
             Topic::ClipLine
             | Topic::ClipPolygon
             | Topic::ClipHomogeneous
@@ -257,6 +280,7 @@ pub fn task_tables(topic: Topic, trace: &Trace) -> Vec<&Table> {
         Topic::Wtv | Topic::Transform => &["matrix"],
         Topic::Basis => &["matrix", "inverse"],
         Topic::SceneGraph => &["stack_at"],
+        Topic::Huffman => &["codes"],
         _ => &[],
     };
     tables.extend(trace.tables.iter().filter(|t| {
@@ -293,6 +317,10 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::RayTree, 0) => &["node", "local", "ks", "kt"],
         // The walk's order is given; the matrices are the task.
         (Topic::SceneGraph, 0) => &["op", "node", "depth"],
+        (Topic::Rle | Topic::Huffman, 0) => &["k"],
+        (Topic::Huffman, _) => &["symbol", "count"],
+        (Topic::Blend, 0) => &["channel"],
+        (Topic::Primitives, 0) => &["t"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -315,6 +343,10 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::PointInPolygon, 0) => &["case"],
         // The CTM of every operation is working towards the stack asked for.
         (Topic::SceneGraph, 0) => &["ctm"],
+        // What a run saves follows from its count and code; the triangle's vertex names are
+        // a convention of the strip's order.
+        (Topic::Rle, 0) => &["saved"],
+        (Topic::Primitives, 0) => &["vertices"],
         _ => &[],
     };
     table

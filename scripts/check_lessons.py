@@ -1294,6 +1294,98 @@ DECIMAL_COMMA_ALLOWED = ["`0,4.25`", "`(0; 4,25)`", "`0,5`"]
 SUBSCRIPT_ALLOWED = ["P₀", "P₁", "d₀"]
 
 
+
+# ---------------------------------------------------------------------------------------------
+# Image storage (lessons/storage) and blending (lessons/blending)
+# ---------------------------------------------------------------------------------------------
+
+def rle_encode(text):
+    """Runs of 3 or more as count + symbol; digits and backslashes escaped with a backslash."""
+    out, i = [], 0
+    while i < len(text):
+        j = i
+        while j < len(text) and text[j] == text[i]:
+            j += 1
+        n, c = j - i, text[i]
+        sym = "\\" + c if c.isdigit() or c == "\\" else c
+        out.append(f"{n}{sym}" if n >= 3 else sym * n)
+        i = j
+    return "".join(out)
+
+
+def huffman_codes(text):
+    """The tie rule of the lesson: (weight, order), leaves by symbol, inner nodes as made."""
+    import heapq
+    freq = {c: text.count(c) for c in set(text)}
+    heap = [(w, k, c) for k, (c, w) in enumerate(sorted(freq.items()))]
+    heapq.heapify(heap)
+    order, kids, merges = len(heap), {}, []
+    while len(heap) > 1:
+        a, b = heapq.heappop(heap), heapq.heappop(heap)
+        name = a[2] + b[2]
+        kids[name] = (a[2], b[2])
+        merges.append((a[2], a[0], b[2], b[0], name, a[0] + b[0]))
+        heapq.heappush(heap, (a[0] + b[0], order, name))
+        order += 1
+    codes = {}
+
+    def walk(n, prefix):
+        if n in kids:
+            walk(kids[n][0], prefix + "0")
+            walk(kids[n][1], prefix + "1")
+        else:
+            codes[n] = prefix or "0"
+
+    walk(heap[0][2], "")
+    return merges, codes, sum(freq[c] * len(codes[c]) for c in freq)
+
+
+def rgb565(r, g, b):
+    f = (r >> 3, g >> 2, b >> 3)
+    back = ((f[0] << 3) | (f[0] >> 2), (f[1] << 2) | (f[1] >> 4), (f[2] << 3) | (f[2] >> 2))
+    return f, (f[0] << 11) | (f[1] << 5) | f[2], back
+
+
+def ijg(q, t):
+    s = 5000 // q if q < 50 else 200 - 2 * q
+    return min(255, max(1, (s * t + 50) // 100))
+
+
+def check_storage():
+    check("storage HAAAALLO", rle_encode("HAAAALLO"), "H4ALLO")
+    check("storage digits", rle_encode("A5555B11C"), "A4\\5B\\1\\1C")
+    check("storage row", (rle_encode("W" * 12 + "B" + "W" * 12 + "BBB"), 12 + 1 + 12 + 3),
+          ("12WB12W3B", 28))
+    merges, codes, bits = huffman_codes("ABRACADABRA")
+    check("storage huffman merges", [m[4] for m in merges], ["CD", "BR", "CDBR", "ACDBR"])
+    check("storage huffman codes", [codes[c] for c in "ACDBR"], ["0", "100", "101", "110", "111"])
+    check("storage huffman bits, fixed, ascii", (bits, 3 * 11, 8 * 11), (23, 33, 88))
+    v = [100, 102, 103, 103, 101, 98, 98, 99]
+    check("storage differences", [v[0]] + [b - a for a, b in zip(v, v[1:])],
+          [100, 2, 1, 0, -2, -3, 0, 1])
+    f, word, back = rgb565(200, 100, 50)
+    check("storage rgb565", (f, word, hex(word), back), ((25, 25, 6), 52006, "0xcb26", (206, 101, 49)))
+    check("storage white by zeros", (31 << 3, 63 << 2), (248, 252))
+    check("storage ijg", (ijg(10, 16), ijg(90, 16), ijg(50, 16), ijg(100, 99)), (80, 3, 16, 1))
+    check("storage 1920x1080", round(1920 * 1080 * 3 / 1e6, 1), 6.2)
+
+
+def check_blending():
+    s, d = [q("1"), q("0.5"), q("0"), q("0.75")], [q("0"), q("0.25"), q("1"), q("1")]
+    over = [min(1, s[3] * s[i] + (1 - s[3]) * d[i]) for i in range(4)]
+    check("blending over", over, [q("0.75"), q("0.4375"), q("0.25"), q("0.8125")])
+    a, b = [q("0.75"), q("0.5"), q("0.25"), q("1")], [q("0.5"), q("0.5"), q("0.5"), q("1")]
+    check("blending additive sums", [a[i] + b[i] for i in range(4)],
+          [q("1.25"), q("1"), q("0.75"), q("2")])
+    check("blending additive", [min(1, a[i] + b[i]) for i in range(4)], [1, 1, q("0.75"), 1])
+    red, blue = [1, 0, 0, q("0.5")], [0, 0, 1, 1]
+    check("blending red over blue", [red[3] * red[i] + (1 - red[3]) * blue[i] for i in range(3)],
+          [q("0.5"), 0, q("0.5")])
+    n = 6
+    check("blending counts", (3 * n, n + 2, 3 * n - (n + 2), (n + 2) * 32 + 3 * n * 4, 3 * n * 32),
+          (18, 8, 10, 328, 576))
+
+
 def test_labels():
     """Labels the UI tests look up exactly (a second node with the same text panics there)."""
     labels = set()
@@ -1394,7 +1486,8 @@ def check_form():
 def main():
     for fn in (check_bresenham, check_wtv, check_clip_lines, check_clip_polygons, check_scanline,
                check_phong, check_colour, check_pipeline, check_transformations, check_viewing,
-               check_shading, check_vectors, check_optics, check_raytrace):
+               check_shading, check_vectors, check_optics, check_raytrace, check_storage,
+               check_blending):
         fn()
     numbers_failed = len(FAILURES)
     check_form()

@@ -33,6 +33,10 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("shading", Lang::De) => include_str!("../lessons/shading/de.md"),
         ("raytracing", Lang::En) => include_str!("../lessons/raytracing/en.md"),
         ("raytracing", Lang::De) => include_str!("../lessons/raytracing/de.md"),
+        ("storage", Lang::En) => include_str!("../lessons/storage/en.md"),
+        ("storage", Lang::De) => include_str!("../lessons/storage/de.md"),
+        ("blending", Lang::En) => include_str!("../lessons/blending/en.md"),
+        ("blending", Lang::De) => include_str!("../lessons/blending/de.md"),
         ("practice", Lang::En) => include_str!("../lessons/practice/en.md"),
         ("practice", Lang::De) => include_str!("../lessons/practice/de.md"),
         _ => return None,
@@ -55,7 +59,7 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 15] = [
+pub const LESSONS: [&str; 17] = [
     "vectors",
     "optics",
     "bresenham",
@@ -70,6 +74,8 @@ pub const LESSONS: [&str; 15] = [
     "viewing",
     "shading",
     "raytracing",
+    "storage",
+    "blending",
     "practice",
 ];
 

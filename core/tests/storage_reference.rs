@@ -6,6 +6,9 @@
 //! scipy's DCT, the OpenGL blend equation with fractions); its output is checked in as
 //! `core/tests/data/storage_reference.json`.
 
+// Helpers and strategies of a test: a missing field or a refused input is a failed test.
+#![allow(clippy::unwrap_used)]
+
 use cg_core::Rational;
 use cg_core::blend::{BlendInput, Factor, PrimitiveKind, PrimitivesInput, blend, primitives};
 use cg_core::storage::dct::{DctInput, ZIGZAG, dct};
@@ -107,10 +110,9 @@ fn dct_matches_scipy() {
         };
         let out = dct(&input).unwrap();
         let coef = c["coefficients"].as_array().unwrap();
-        for u in 0..8 {
-            for v in 0..8 {
-                let want = coef[u][v].as_f64().unwrap();
-                let got = out.coefficients[u][v];
+        for (u, (row, want_row)) in out.coefficients.iter().zip(coef).enumerate() {
+            for (v, got) in row.iter().enumerate() {
+                let want = want_row[v].as_f64().unwrap();
                 assert!((got - want).abs() < 1e-9, "F({u},{v}) {got} vs {want}");
             }
         }

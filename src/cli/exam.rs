@@ -22,7 +22,8 @@ pub const MAX_COUNT: u32 = 50;
 pub struct ExamArgs {
     /// The topics, comma-separated trace algorithm names: bresenham, scanline, clip-line,
     /// clip-polygon, clip-homogeneous, wtv, color, phong, vertex, vector, plane, basis, snell,
-    /// lens, transform, point-in-polygon, slab, intersect (a ray and a sphere), ray-tree.
+    /// lens, transform, point-in-polygon, slab, intersect (a ray and a sphere), ray-tree, rle,
+    /// huffman, blend, primitives.
     #[arg(long, value_name = "T1,T2,...")]
     pub topics: String,
     /// The sheet's seed (a non-negative integer). The same arguments give the same sheet, byte

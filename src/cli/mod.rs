@@ -15,6 +15,7 @@ pub mod input;
 pub mod numbers;
 pub mod raytrace;
 pub mod render;
+pub mod storage;
 pub mod trace;
 
 pub use numbers::{
@@ -85,9 +86,10 @@ pub enum Command {
 /// Options shared by every trace.
 #[derive(Debug, Args, Clone)]
 pub struct OutputArgs {
-    /// Output format.
-    #[arg(long, value_enum, default_value = "text", global = true)]
-    pub format: FormatArg,
+    /// Output format: text, json, md, csv or tex. `trace quantize` also takes its pixel
+    /// format here (rgb565); both may be given (the flag repeated).
+    #[arg(long = "format", value_enum, global = true, action = clap::ArgAction::Append)]
+    pub formats: Vec<FormatArg>,
     /// Language of headers and explanations.
     #[arg(long, value_enum, default_value = "en", global = true)]
     pub lang: LangArg,
@@ -99,8 +101,25 @@ pub struct OutputArgs {
     pub out: Option<PathBuf>,
 }
 
+impl OutputArgs {
+    /// The output format: the last one given, text by default.
+    pub fn format(&self) -> FormatArg {
+        self.formats
+            .iter()
+            .rev()
+            .copied()
+            .find(|f| *f != FormatArg::Rgb565)
+            .unwrap_or(FormatArg::Text)
+    }
+
+    /// Whether a pixel format (rgb565) was given.
+    pub fn pixel_format(&self) -> bool {
+        self.formats.contains(&FormatArg::Rgb565)
+    }
+}
+
 /// `--format`.
-#[derive(Debug, Clone, Copy, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum FormatArg {
     /// Aligned plain text.
     Text,
@@ -112,12 +131,15 @@ pub enum FormatArg {
     Csv,
     /// LaTeX booktabs.
     Tex,
+    /// Not an output format: the pixel format of `trace quantize` (16-bit high colour).
+    Rgb565,
 }
 
 impl From<FormatArg> for Format {
     fn from(f: FormatArg) -> Self {
         match f {
-            FormatArg::Text => Format::Text,
+            // `OutputArgs::format` never gives Rgb565; a trace prints as text by default.
+            FormatArg::Text | FormatArg::Rgb565 => Format::Text,
             FormatArg::Json => Format::Json,
             FormatArg::Md => Format::Md,
             FormatArg::Csv => Format::Csv,

@@ -29,7 +29,8 @@ pub struct NumberError {
 }
 
 impl NumberError {
-    fn new(en: impl Into<String>, de: impl Into<String>) -> Self {
+    /// An error in English and German.
+    pub(crate) fn new(en: impl Into<String>, de: impl Into<String>) -> Self {
         Self {
             en: en.into(),
             de: de.into(),
@@ -286,6 +287,20 @@ pub fn parse_u64(s: &str) -> Result<u64, NumberError> {
 /// A whole number in `0..=usize::MAX` (a value parser).
 pub fn parse_usize(s: &str) -> Result<usize, NumberError> {
     integer(s, 0, usize::MAX as i128).map(|n| n as usize)
+}
+
+/// Integers separated by spaces or commas (`"100 102 103"`, `"1,2,3"`), any count; each in
+/// `lo..=hi`. An empty list is an empty vector (the core says why it cannot use it).
+pub fn int_list(s: &str, lo: i128, hi: i128) -> Result<Vec<i64>, NumberError> {
+    s.split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty())
+        .enumerate()
+        .map(|(i, t)| {
+            integer(t, lo, hi)
+                .map(|n| n as i64)
+                .map_err(|e| e.prefixed(&format!("value {}", i + 1), &format!("Wert {}", i + 1)))
+        })
+        .collect()
 }
 
 /// `X,Y` as two exact numbers.

@@ -79,6 +79,22 @@ pub enum TraceCommand {
     #[allow(clippy::doc_markdown)]
     /// The intensity of a ray tree: I = I_local + k_s I_r + k_t I_t from the leaves up.
     RayTree(super::raytrace::RayTreeArgs),
+    /// Run-length encoding (runs of 3 or more as count and symbol, digits escaped), or
+    /// decoding with --decode.
+    Rle(super::storage::RleArgs),
+    /// Huffman coding: the tree merge by merge, the codes and the encoded length.
+    Huffman(super::storage::HuffmanArgs),
+    /// Difference coding of a sequence: the first value, then the differences.
+    DiffCoding(super::storage::DiffArgs),
+    /// True colour to high colour (RGB565) and back by bit replication.
+    Quantize(super::storage::QuantizeArgs),
+    /// The DCT of an 8×8 block, quantised by the JPEG luminance table, in zig-zag order.
+    Dct(super::storage::DctArgs),
+    /// Alpha blending dst ← k_src·src + k_dst·dst with the OpenGL factors, per channel.
+    #[allow(clippy::doc_markdown)]
+    Blend(super::storage::BlendArgs),
+    /// The vertices a triangle list, strip, fan or indexed buffer sends for N triangles.
+    Primitives(super::storage::PrimitivesArgs),
 }
 
 /// `trace scanline`.
@@ -552,6 +568,12 @@ impl PhongArgs {
 /// Runs a parsed `trace` command.
 pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
     let lang: Lang = args.output.lang.into();
+    if args.output.pixel_format() && !matches!(args.algorithm, Some(TraceCommand::Quantize(_))) {
+        return Err(Failure::refused(
+            "--format rgb565 is the pixel format of 'trace quantize'; a trace prints as text, json, md, csv or tex",
+            "--format rgb565 ist das Pixelformat von 'trace quantize'; eine Trace wird als text, json, md, csv oder tex ausgegeben",
+        ));
+    }
     let trace = match (&args.algorithm, &args.load) {
         (Some(cmd), _) => {
             let trace = trace_command(cmd)?;
@@ -589,15 +611,15 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
         }
         (None, None) => {
             return Err(Failure::refused(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) or --load FILE; see 'cg-workbench trace --help'",
-                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree) oder --load DATEI; siehe 'cg-workbench trace --help'",
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, blend, primitives) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, blend, primitives) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
     let o = &args.output;
     let text = cg_core::export::render(
         &trace,
-        o.format.into(),
+        o.format().into(),
         o.lang.into(),
         usize::from(o.decimals),
     );
@@ -746,6 +768,13 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::Intersect(a) => super::raytrace::intersect_command(a),
         TraceCommand::Octree(a) => super::raytrace::octree_command(a),
         TraceCommand::RayTree(a) => super::raytrace::ray_tree_command(a),
+        TraceCommand::Rle(a) => super::storage::rle_command(a),
+        TraceCommand::Huffman(a) => super::storage::huffman_command(a),
+        TraceCommand::DiffCoding(a) => super::storage::diff_command(a),
+        TraceCommand::Quantize(a) => super::storage::quantize_command(a),
+        TraceCommand::Dct(a) => super::storage::dct_command(a),
+        TraceCommand::Blend(a) => super::storage::blend_command(a),
+        TraceCommand::Primitives(a) => super::storage::primitives_command(a),
     }
 }
 

@@ -2,6 +2,7 @@
 //! when the inputs change) and the current step; the shared layout puts the canvas, the
 //! pseudocode, the variables, the explanation, the player and the trace table in their places.
 
+pub mod blending;
 pub mod bresenham;
 pub mod clip_homogeneous;
 pub mod clip_line;
@@ -14,6 +15,7 @@ pub mod practice;
 pub mod raytrace;
 pub mod scanline;
 pub mod shell;
+pub mod storage;
 pub mod transform;
 pub mod vectors;
 pub mod wtv;
@@ -138,6 +140,8 @@ registry! {
         "transformations";
     Pipeline => pipeline: pipeline::PipelinePanel, 4, "4.1", ("3D pipeline", "3D-Pipeline"),
         "pipeline" ["transformations", "viewing", "pipeline", "shading"];
+    Storage => storage: storage::StoragePanel, 5, "5", ("Image storage", "Bildspeicherung"),
+        "storage";
     ClipLine => clip_line: clip_line::ClipLinePanel, 7, "7.1",
         ("Line clipping", "Linien-Clipping"), "clipping-lines";
     ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel, 7, "7.1",
@@ -153,6 +157,8 @@ registry! {
         ("Scanline polygon fill", "Scanline-Polygonfüllung"), "scanline";
     Raytrace => raytrace: raytrace::RaytracePanel, 8, "8", ("Ray tracing", "Raytracing"),
         "raytracing";
+    Blending => blending: blending::BlendingPanel, 9, "9",
+        ("Blending and buffers", "Blending und Puffer"), "blending";
 }
 
 /// The chapters of the course the panels belong to: number, English and German title.
@@ -165,8 +171,14 @@ pub const CHAPTERS: &[(u32, &str, &str)] = &[
         "Transformations, viewing, hierarchies",
         "Transformationen, Betrachtung, Hierarchien",
     ),
+    (5, "Image storage", "Bildspeicherung"),
     (7, "Raster algorithms", "Rasteralgorithmen"),
     (8, "Ray tracing", "Raytracing"),
+    (
+        9,
+        "Advanced raster graphics",
+        "Fortgeschrittene Rastergrafik",
+    ),
 ];
 
 impl PanelId {
@@ -672,7 +684,8 @@ mod tests {
         assert_eq!(
             sections,
             [
-                "1.1", "1.2", "2", "3", "4", "4.1", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4", "8"
+                "1.1", "1.2", "2", "3", "4", "4.1", "5", "7.1", "7.1", "7.1", "7.2", "7.3", "7.4",
+                "8", "9"
             ]
         );
         assert_eq!(PanelId::Pipeline.lessons().len(), 4);

@@ -664,6 +664,8 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Optics => Topic::Snell,
         PanelId::Transform => Topic::Transform,
         PanelId::Raytrace => Topic::RayTree,
+        PanelId::Storage => Topic::Rle,
+        PanelId::Blending => Topic::Blend,
     })
 }
 

@@ -238,4 +238,43 @@ pub const SAMPLES: &[(&str, &[&str])] = &[
             "0.1",
         ],
     ),
+    ("rle", &["rle", "--text", "HAAAALLO 555\\"]),
+    ("rle decode", &["rle", "--text", "H4ALLO3\\5", "--decode"]),
+    ("huffman", &["huffman", "--text", "ABRACADABRA ÄÖ"]),
+    (
+        "diff-coding",
+        &["diff-coding", "--values", "100 102 103 101 -4"],
+    ),
+    (
+        "quantize",
+        &["quantize", "--rgb", "200,100,50", "--format", "rgb565"],
+    ),
+    (
+        "dct",
+        &[
+            "dct",
+            "--block",
+            "52 55 61 66 70 61 64 73 63 59 55 90 109 85 69 72 62 59 68 113 144 104 66 73 63 58 71 122 154 106 70 69 67 61 68 104 126 88 68 70 79 65 60 70 77 68 58 75 85 71 64 59 55 61 65 83 87 79 69 68 65 76 78 94",
+            "--quality",
+            "25",
+        ],
+    ),
+    (
+        "blend",
+        &[
+            "blend",
+            "--src",
+            "1,0.5,0,0.75",
+            "--dst",
+            "0,1/4,1,1",
+            "--sfactor",
+            "SRC_ALPHA",
+            "--dfactor",
+            "one-minus-src-alpha",
+        ],
+    ),
+    (
+        "primitives",
+        &["primitives", "--kind", "indexed", "--triangles", "4"],
+    ),
 ];

@@ -181,6 +181,14 @@ fn every_practice_panel_takes_its_tasks() {
                         assert_eq!(run, Ok(Some(trace.table.clone())), "{:?}", t.argv);
                         taken
                     }
+                    Topic::Rle | Topic::Huffman => {
+                        panels.storage.shell.practice.argv.clone_from(&t.argv);
+                        panels.storage.load_task(&trace.input)
+                    }
+                    Topic::Blend | Topic::Primitives => {
+                        panels.blending.shell.practice.argv.clone_from(&t.argv);
+                        panels.blending.load_task(&trace.input)
+                    }
                     // The colour and pipeline panels take their tasks in their own `ui`
                     // (tested below).
                     Topic::Color | Topic::Vertex => true,

@@ -48,6 +48,8 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Optics => "optics",
         PanelId::Transform => "transform",
         PanelId::Raytrace => "raytrace",
+        PanelId::Storage => "storage",
+        PanelId::Blending => "blending",
     }
 }
 
@@ -104,6 +106,8 @@ keeps_canvas_tests! {
     optics_keeps_its_canvas: Optics,
     transform_keeps_its_canvas: Transform,
     raytrace_keeps_its_canvas: Raytrace,
+    storage_keeps_its_canvas: Storage,
+    blending_keeps_its_canvas: Blending,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

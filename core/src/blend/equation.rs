@@ -13,25 +13,25 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "SCREAMING_SNAKE_CASE")]
 pub enum Factor {
-    /// (0, 0, 0, 0).
+    /// `(0, 0, 0, 0)`.
     Zero,
-    /// (1, 1, 1, 1).
+    /// `(1, 1, 1, 1)`.
     One,
-    /// (R_s, G_s, B_s, A_s).
+    /// `(R_s, G_s, B_s, A_s)`.
     SrcColor,
-    /// (1, 1, 1, 1) − (R_s, G_s, B_s, A_s).
+    /// `(1, 1, 1, 1) − (R_s, G_s, B_s, A_s)`.
     OneMinusSrcColor,
-    /// (R_d, G_d, B_d, A_d).
+    /// `(R_d, G_d, B_d, A_d)`.
     DstColor,
-    /// (1, 1, 1, 1) − (R_d, G_d, B_d, A_d).
+    /// `(1, 1, 1, 1) − (R_d, G_d, B_d, A_d)`.
     OneMinusDstColor,
-    /// (A_s, A_s, A_s, A_s).
+    /// `(A_s, A_s, A_s, A_s)`.
     SrcAlpha,
-    /// (1, 1, 1, 1) − (A_s, A_s, A_s, A_s).
+    /// `(1, 1, 1, 1) − (A_s, A_s, A_s, A_s)`.
     OneMinusSrcAlpha,
-    /// (A_d, A_d, A_d, A_d).
+    /// `(A_d, A_d, A_d, A_d)`.
     DstAlpha,
-    /// (1, 1, 1, 1) − (A_d, A_d, A_d, A_d).
+    /// `(1, 1, 1, 1) − (A_d, A_d, A_d, A_d)`.
     OneMinusDstAlpha,
 }
 
@@ -169,13 +169,13 @@ impl crate::Explain for BlendError {
 /// One channel's computation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelBlend {
-    /// k_src.
+    /// `k_src`.
     pub k_src: Rational,
-    /// k_dst.
+    /// `k_dst`.
     pub k_dst: Rational,
-    /// k_src·src.
+    /// `k_src·src`.
     pub src_term: Rational,
-    /// k_dst·dst.
+    /// `k_dst·dst`.
     pub dst_term: Rational,
     /// The sum before clamping.
     pub sum: Rational,
@@ -209,7 +209,7 @@ const CHANNELS: [&str; 4] = ["R", "G", "B", "A"];
 pub fn blend(input: &BlendInput) -> Result<Blended, BlendError> {
     for (which, colour) in [("src", &input.src), ("dst", &input.dst)] {
         for (i, x) in colour.iter().enumerate() {
-            if x.signum() < 0 || x > &Rational::ONE {
+            if x.signum() < 0 || *x > Rational::ONE {
                 return Err(BlendError::Component {
                     which,
                     channel: CHANNELS[i],

@@ -129,7 +129,7 @@ pub struct Primitives {
 
 /// The vertices of triangle `i` of a band (strip and indexed), orientation kept.
 pub fn band_triangle(i: u32) -> [u32; 3] {
-    if i % 2 == 0 {
+    if i.is_multiple_of(2) {
         [i, i + 1, i + 2]
     } else {
         [i + 1, i, i + 2]

@@ -723,6 +723,6 @@ mod tests {
         assert_eq!(d.reconstructed, [[200; 8]; 8]);
         assert_eq!(round_half_away(2.5), 3);
         assert_eq!(round_half_away(-2.5), -3);
-        assert_eq!(round_half_away(2.4999999999999), 3);
+        assert_eq!(round_half_away(2.499_999_999_999_9), 3);
     }
 }

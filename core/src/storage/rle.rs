@@ -191,7 +191,7 @@ pub fn rle(input: &RleInput) -> Result<Rle, RleError> {
     if input.decode {
         decode(input)
     } else {
-        encode(input)
+        Ok(encode(input))
     }
 }
 
@@ -223,7 +223,7 @@ fn table(decode: bool) -> Table {
     }
 }
 
-fn encode(input: &RleInput) -> Result<Rle, RleError> {
+fn encode(input: &RleInput) -> Rle {
     let chars: Vec<char> = input.text.chars().collect();
     let input_json = serde_json::to_value(input).unwrap_or_default();
     let mut trace = Trace::new("rle", "rle.title.encode", input_json, table(false));
@@ -287,7 +287,7 @@ fn encode(input: &RleInput) -> Result<Rle, RleError> {
         code,
         decode: false,
     };
-    Ok(finish(out))
+    finish(out)
 }
 
 fn finish(mut out: Rle) -> Rle {

@@ -65,6 +65,7 @@ pub struct TaskReport {
 }
 
 /// How a cell's value is compared.
+#[allow(clippy::struct_excessive_bools)] // four independent ways of comparing
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 struct Kind {
     /// An angle in degrees: equal modulo 360°.

@@ -109,7 +109,8 @@ a decimal comma in a single number); a decimal within half a unit of the task's 
 where the value is not exact in decimals; integers exactly; hues modulo 360° and \"undefined\" \
 where the hue is undefined; tuples with or without spaces and brackets (commas, or semicolons \
 with decimal commas); labels (E/NE, in → out, innen → außen, ✓/ja/yes) case-insensitively; the edges taken in or \
-removed at a scanline in any order. \
+removed at a scanline in any order; run-length and Huffman codes and symbols exactly as \
+written (4A is not 4a, 010 is not 10). \
 An empty cell the student must compute counts as wrong; an empty working cell (a formula with \
 the numbers put in) does not count.";
 

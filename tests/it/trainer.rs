@@ -773,3 +773,55 @@ fn table_words_follow_the_sheet_language_and_check_in_both() {
     let w = r.first_wrong.unwrap();
     assert_eq!((w.row, w.column, w.expected.as_str()), (0, case, "Ecke"));
 }
+
+#[test]
+fn run_length_and_huffman_codes_are_checked_as_written() {
+    // An RLE task: the written code of a run in lower case is wrong, as written it is right.
+    let t = trainer::Task {
+        id: "rle-1".into(),
+        topic: Topic::Rle,
+        seed: 0,
+        difficulty: Difficulty::Exam,
+        argv: ["trace", "rle", "--text", "HAAAALLO"]
+            .map(String::from)
+            .to_vec(),
+        question: cg_core::Message::new("trainer.q.rle"),
+    };
+    let trace = traced(&t);
+    let written = trace
+        .table
+        .columns
+        .iter()
+        .position(|c| c.key == "written")
+        .unwrap();
+    let mut grids = solution_grids(&t, &trace);
+    assert_eq!(grids[0][1][written], "4A");
+    assert!(trainer::check_task(&t.id, t.topic, &trace, &grids, Lang::En).correct);
+    grids[0][1][written] = "4a".into();
+    let r = trainer::check_task(&t.id, t.topic, &trace, &grids, Lang::En);
+    let w = r.first_wrong.expect("4a is wrong");
+    assert_eq!((w.row, w.column), (1, written));
+    // A Huffman task (ABRACADABRA: A = 0, B = 110): A's code written 00 is wrong, although
+    // it reads as the same number.
+    let t = trainer::Task {
+        id: "huffman-1".into(),
+        topic: Topic::Huffman,
+        seed: 0,
+        difficulty: Difficulty::Exam,
+        argv: ["trace", "huffman", "--text", "ABRACADABRA"]
+            .map(String::from)
+            .to_vec(),
+        question: cg_core::Message::new("trainer.q.huffman"),
+    };
+    let trace = traced(&t);
+    let mut grids = solution_grids(&t, &trace);
+    let codes = &trainer::task_tables(Topic::Huffman, &trace)[1];
+    assert_eq!(codes.id, "codes");
+    let col = codes.columns.iter().position(|c| c.key == "code").unwrap();
+    assert_eq!(grids[1][0][col], "0");
+    assert_eq!(grids[1][1][col], "110");
+    grids[1][0][col] = "00".into();
+    let r = trainer::check_task(&t.id, t.topic, &trace, &grids, Lang::De);
+    let w = r.first_wrong.expect("00 is not 0");
+    assert_eq!((w.table, w.row, w.column), (1, 0, col));
+}

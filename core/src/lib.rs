@@ -67,4 +67,5 @@ pub(crate) const CATALOGUES: &[&[i18n::Entry]] = &[
     storage::dct::MESSAGES,
     blend::equation::MESSAGES,
     blend::primitives::MESSAGES,
+    blend::passes::MESSAGES,
 ];

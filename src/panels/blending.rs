@@ -8,23 +8,24 @@ use crate::canvas::{Align, Painter, Palette, with_alpha};
 use crate::widgets::controls::{any_changed, radios};
 use crate::widgets::number::{int_edit, rational_edit};
 use cg_core::blend::{
-    self, BlendError, BlendInput, Blended, Factor, PrimitiveKind, Primitives, PrimitivesError,
-    PrimitivesInput,
+    self, BlendError, BlendInput, Blended, Factor, PassScene, Passes, PassesError, PassesInput,
+    PrimitiveKind, Primitives, PrimitivesError, PrimitivesInput,
 };
 use cg_core::trainer::Topic;
 use cg_core::{Lang, Rational};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Color;
 
-// A run holds one of the two results; they differ in size, and a run is made once per input.
+// A run holds one of the three results; they differ in size, and a run is made once per input.
 #[allow(clippy::large_enum_variant)]
 mod algo {
     use super::{
-        BlendError, BlendInput, Blended, Primitives, PrimitivesError, PrimitivesInput, blend,
+        BlendError, BlendInput, Blended, Passes, PassesError, PassesInput, Primitives,
+        PrimitivesError, PrimitivesInput, blend,
     };
     use crate::panels::shell::algorithms;
     algorithms! {
-        /// The blend equation and the vertex counts of the core.
+        /// The blend equation, the vertex counts and the framebuffer passes of the core.
         BlendingAlgo: BlendingTask => BlendingRun(BlendingOut), BlendingError, mode BlendingMode {
             /// Two colours blended.
             Blend ("Blend equation", "Blending-Gleichung"),
@@ -32,6 +33,9 @@ mod algo {
             /// Strips, fans and indexed buffers.
             Primitives ("Strips and fans", "Streifen und Fächer"),
                 (PrimitivesInput) => Primitives, PrimitivesError: blend::primitives;
+            /// Framebuffer passes: transparency order, stencil mirror, motion blur, accumulation.
+            Passes ("Framebuffer passes", "Framebuffer-Durchgänge"),
+                (PassesInput) => Passes, PassesError: blend::passes;
         }
     }
 }
@@ -47,6 +51,8 @@ pub struct BlendingPanel {
     pub blend: BlendInput,
     /// The primitive and its triangles.
     pub primitives: PrimitivesInput,
+    /// The scene of the framebuffer passes.
+    pub passes: PassesInput,
     /// Player, run, canvas.
     #[serde(flatten)]
     pub shell: Shell<BlendingAlgo>,
@@ -58,10 +64,27 @@ impl Default for BlendingPanel {
             mode: BlendingMode::Blend,
             blend: BlendInput::default(),
             primitives: PrimitivesInput::default(),
+            passes: PassesInput::default(),
             shell: Shell::default(),
         }
     }
 }
+
+const SCENES: [(PassScene, (&str, &str)); 4] = [
+    (
+        PassScene::Transparency,
+        ("transparency order", "Transparenz-Reihenfolge"),
+    ),
+    (
+        PassScene::StencilMirror,
+        ("stencil mirror", "Stencil-Spiegel"),
+    ),
+    (PassScene::MotionBlur, ("motion blur", "Bewegungsunschärfe")),
+    (
+        PassScene::Accumulation,
+        ("accumulation AA", "Akkumulations-AA"),
+    ),
+];
 
 const KINDS: [(PrimitiveKind, (&str, &str)); 4] = [
     (PrimitiveKind::List, ("list", "Liste")),
@@ -99,6 +122,11 @@ impl BlendingPanel {
             });
             match self.mode {
                 BlendingMode::Blend => self.blend_ui(ui, lang),
+                BlendingMode::Passes => {
+                    ui.horizontal_wrapped(|ui| {
+                        radios(ui, &mut self.passes.scene, &SCENES, lang);
+                    });
+                }
                 BlendingMode::Primitives => {
                     ui.horizontal_wrapped(|ui| {
                         let p = &mut self.primitives;
@@ -155,6 +183,7 @@ impl BlendingPanel {
         match self.mode {
             BlendingMode::Blend => BlendingTask::Blend(self.blend.clone()),
             BlendingMode::Primitives => BlendingTask::Primitives(self.primitives),
+            BlendingMode::Passes => BlendingTask::Passes(self.passes),
         }
     }
 
@@ -172,6 +201,7 @@ impl BlendingPanel {
             match run.as_deref().map(|r| &r.out) {
                 Some(BlendingOut::Blend(b)) => draw_blend(p, b, step, &pal, lang),
                 Some(BlendingOut::Primitives(t)) => draw_primitives(p, t, step, &pal, lang),
+                Some(BlendingOut::Passes(x)) => draw_passes(p, x, step, &pal, lang),
                 None => {}
             }
         });
@@ -193,6 +223,7 @@ impl BlendingPanel {
         super::bounds::int(&mut p.triangles, 1, 40, "primitives", &mut changed);
         super::bounds::int(&mut p.vertex_bytes, 1, 256, "primitives", &mut changed);
         super::bounds::int(&mut p.index_bytes, 1, 8, "primitives", &mut changed);
+        super::bounds::int(&mut self.passes.size, 16, 512, "passes", &mut changed);
         changed.dedup();
         changed
     }
@@ -211,7 +242,7 @@ impl SteppedPanel for BlendingPanel {
             return Some(t);
         }
         Some(match self.mode {
-            BlendingMode::Blend => Topic::Blend,
+            BlendingMode::Blend | BlendingMode::Passes => Topic::Blend,
             BlendingMode::Primitives => Topic::Primitives,
         })
     }
@@ -520,4 +551,66 @@ fn draw_primitives(p: &mut Painter, t: &Primitives, step: usize, pal: &Palette, 
         ),
     };
     p.text([m, y], &text, 13.0, pal.text, Align::Left);
+}
+
+/// The passes side by side, up to the step's (the later ones as empty frames), each scaled
+/// to the largest square that fits (nearest neighbour, so that its pixels stay sharp).
+fn draw_passes(p: &mut Painter, x: &Passes, step: usize, pal: &Palette, lang: Lang) {
+    let m = 16.0 * p.ppp;
+    let gap = 14.0 * p.ppp;
+    let head = 20.0 * p.ppp;
+    let count = x.passes.len().max(1);
+    // The number of columns that gives the largest images.
+    let side_for = |cols: usize| {
+        let rows = count.div_ceil(cols);
+        let w = (p.width() - 2.0 * m - (cols as f32 - 1.0) * gap) / cols as f32;
+        let h = (p.height() - 2.0 * m - rows as f32 * (head + gap)) / rows as f32;
+        w.min(h).floor()
+    };
+    let cols = (1..=count)
+        .max_by(|&a, &b| side_for(a).total_cmp(&side_for(b)))
+        .unwrap_or(1);
+    let side = side_for(cols).max(8.0);
+    for (k, pass) in x.passes.iter().enumerate() {
+        let (c, r) = ((k % cols) as f32, (k / cols) as f32);
+        let x0 = m + c * (side + gap);
+        let y0 = m + r * (side + head + gap) + head;
+        let title = format!("{}. {}", k + 1, cg_core::i18n::text(pass.title, lang));
+        let current = k == step;
+        p.text(
+            [x0, y0 - 10.0 * p.ppp],
+            &title,
+            12.0,
+            if current { pal.accent } else { pal.text },
+            Align::Left,
+        );
+        if k > step {
+            p.rect_outline([x0, y0], [x0 + side, y0 + side], pal.grid, 1.0);
+            continue;
+        }
+        if let Some(pixmap) = scaled_pixmap(&pass.image, side as u32) {
+            p.paste(&pixmap, [x0.round() as i32, y0.round() as i32]);
+        }
+        let frame = if current { pal.accent } else { pal.grid };
+        let width = if current { 2.0 } else { 1.0 };
+        p.rect_outline([x0, y0], [x0 + side, y0 + side], frame, width);
+    }
+}
+
+/// An image of the core as a pixmap of `side × side` pixels, by nearest neighbour.
+fn scaled_pixmap(img: &blend::passes::Image, side: u32) -> Option<tiny_skia::Pixmap> {
+    let n = u64::from(img.size);
+    let mut pm = tiny_skia::Pixmap::new(side, side)?;
+    let data = pm.data_mut();
+    let side64 = u64::from(side);
+    for y in 0..side64 {
+        for x in 0..side64 {
+            let (sx, sy) = (x * n / side64, y * n / side64);
+            let src = usize::try_from((sy * n + sx) * 4).ok()?;
+            let dst = usize::try_from((y * side64 + x) * 4).ok()?;
+            // Opaque pixels: premultiplied equals straight.
+            data[dst..dst + 4].copy_from_slice(img.rgba.get(src..src + 4)?);
+        }
+    }
+    Some(pm)
 }

@@ -103,6 +103,23 @@ fn blending_preset_and_strip_count() {
         panic!("no primitives run")
     };
     assert_eq!(p.vertices, 18);
+    // The framebuffer passes: the transparency scene has three, the motion blur six.
+    click_radio(&mut h, "Framebuffer passes");
+    let passes = |h: &Harness<'static, WorkbenchApp>| match h
+        .state()
+        .panels
+        .blending
+        .shell
+        .memo
+        .ok()
+        .map(|r| &r.out)
+    {
+        Some(BlendingOut::Passes(x)) => x.passes.len(),
+        _ => 0,
+    };
+    assert_eq!(passes(&h), 3);
+    click_radio(&mut h, "motion blur");
+    assert_eq!(passes(&h), 6);
 }
 
 #[test]
@@ -147,5 +164,16 @@ fn storage_and_blending_snapshots() {
             h.run_steps(2);
         }
         results.add(h.try_snapshot(format!("blending_strip_{tag}")));
+        let (passes, mirror) = if lang == Lang::De {
+            ("Framebuffer-Durchgänge", "Stencil-Spiegel")
+        } else {
+            ("Framebuffer passes", "stencil mirror")
+        };
+        click_radio(&mut h, passes);
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("blending_transparency_{tag}")));
+        click_radio(&mut h, mirror);
+        last_step(&mut h);
+        results.add(h.try_snapshot(format!("blending_mirror_{tag}")));
     }
 }

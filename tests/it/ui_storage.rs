@@ -141,6 +141,12 @@ fn storage_and_blending_snapshots() {
             h.run_steps(2);
         }
         results.add(h.try_snapshot(format!("storage_huffman_{tag}")));
+        // Step 10: the third symbol decoded (R, bits 111).
+        for _ in 0..6 {
+            h.key_press(egui::Key::ArrowRight);
+            h.run_steps(2);
+        }
+        results.add(h.try_snapshot(format!("storage_huffman_decode_{tag}")));
         click_radio(&mut h, "DCT (JPEG)");
         last_step(&mut h);
         results.add(h.try_snapshot(format!("storage_dct_{tag}")));

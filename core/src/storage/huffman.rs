@@ -16,6 +16,9 @@ use crate::trace::{Step, Table, Trace, Value};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
+/// How many decoded symbols get a step of their own (the rest is in the last step's table).
+pub const DECODE_STEPS: usize = 24;
+
 /// What to code.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default)]
@@ -357,14 +360,34 @@ pub fn huffman(input: &HuffmanInput) -> Result<Huffman, HuffmanError> {
             break;
         };
         k += 1;
+        let read = &encoded[pos..pos + len];
         decode_table.push(
             None,
             vec![
                 int(k),
-                Value::Text(encoded[pos..pos + len].to_string()),
+                Value::Text(read.to_string()),
                 Value::Text(show_symbol(c)),
             ],
         );
+        // The first symbols one step each, as a student decodes them.
+        if k <= DECODE_STEPS {
+            let path: String = read
+                .chars()
+                .map(|b| if b == '0' { 'L' } else { 'R' })
+                .collect();
+            let mut step = Step::new(
+                5,
+                Message::new("huffman.msg.decode_symbol")
+                    .arg("k", int(k))
+                    .arg("bits", read)
+                    .arg("path", path.as_str())
+                    .arg("symbol", show_symbol(c)),
+            )
+            .var("bits", read)
+            .var("symbol", show_symbol(c));
+            step.tables.push(decode_table.clone());
+            trace.push(step);
+        }
         pos += len;
     }
     let mut step = Step::new(5, Message::new("huffman.msg.decode").arg("n", int(k)));
@@ -504,6 +527,11 @@ pub(crate) const MESSAGES: &[Entry] = &[
         "Beim Dekodieren wird der Baum von der Wurzel aus Bit für Bit durchlaufen; an jedem Blatt wird ein Symbol geschrieben: {n} Symbole.",
     ),
     e(
+        "huffman.msg.decode_symbol",
+        "Decoding symbol {k}: from the root the bits {bits} lead {path} (L = 0, R = 1) to the leaf {symbol}; write {symbol} and start again at the root.",
+        "Dekodieren von Symbol {k}: von der Wurzel führen die Bits {bits} über {path} (L = 0, R = 1) zum Blatt {symbol}; {symbol} schreiben und wieder bei der Wurzel beginnen.",
+    ),
+    e(
         "huffman.sum",
         "{bits} bits (fixed length: {fixed_bits})",
         "{bits} Bits (feste Länge: {fixed_bits})",
@@ -545,6 +573,11 @@ mod tests {
         assert_eq!(h.fixed_bits, 33);
         assert_eq!(h.trace.table.rows[0].cells[5], Value::Text("CD".into()));
         assert_eq!(h.trace.table.rows[1].cells[5], Value::Text("BR".into()));
+        // Frequencies, 4 merges, the codes, the encoded text, 11 symbols decoded, the table.
+        assert_eq!(h.trace.steps.len(), 1 + 4 + 1 + 1 + 11 + 1);
+        let third = &h.trace.steps[7 + 2];
+        assert_eq!(third.get("bits"), Some(&Value::Text("111".into())));
+        assert_eq!(third.get("symbol"), Some(&Value::Text("R".into())));
     }
 
     #[test]

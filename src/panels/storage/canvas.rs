@@ -239,6 +239,33 @@ pub fn draw_huffman(p: &mut Painter, h: &Huffman, step: usize, pal: &Palette, la
     let current = merges
         .checked_sub(1)
         .filter(|_| step <= h.merges.len() && step > 0);
+    // While decoding: the edges from the root to the leaf of the step's symbol.
+    let decode_from = h.merges.len() + 3;
+    let mut path: Vec<(usize, usize)> = Vec::new();
+    let decoding = step
+        .checked_sub(decode_from)
+        .filter(|&j| j < cg_core::storage::huffman::DECODE_STEPS);
+    if let Some(j) = decoding
+        && let Some(bits) = h
+            .trace
+            .steps
+            .get(decode_from + j)
+            .and_then(|s| s.get("bits"))
+            .and_then(|v| match v {
+                cg_core::Value::Text(t) => Some(t.clone()),
+                _ => None,
+            })
+    {
+        let mut node = h.root;
+        for b in bits.chars() {
+            let Some((l, r)) = h.nodes[node].children else {
+                break;
+            };
+            let next = if b == '0' { l } else { r };
+            path.push((node, next));
+            node = next;
+        }
+    }
     for (k, &(l, r, n)) in made.iter().enumerate() {
         let colour = if Some(k) == current {
             pal.current
@@ -247,7 +274,11 @@ pub fn draw_huffman(p: &mut Painter, h: &Huffman, step: usize, pal: &Palette, la
         };
         for (child, bit) in [(l, "0"), (r, "1")] {
             let (a, b) = (pos(n), pos(child));
-            p.line(a, b, colour, 2.0, None);
+            if path.contains(&(n, child)) {
+                p.line(a, b, pal.current, 4.0, None);
+            } else {
+                p.line(a, b, colour, 2.0, None);
+            }
             let mid = [f32::midpoint(a[0], b[0]), f32::midpoint(a[1], b[1])];
             let off = if bit == "0" { -10.0 } else { 10.0 } * p.ppp;
             p.text(
@@ -317,6 +348,33 @@ pub fn draw_huffman(p: &mut Painter, h: &Huffman, step: usize, pal: &Palette, la
     }
     let y = p.height() - m;
     let bits = h.bits();
+    // Steps after the encoded text decode one symbol each.
+    if step >= decode_from {
+        let symbols: Vec<char> = h
+            .trace
+            .input
+            .get("text")
+            .and_then(serde_json::Value::as_str)
+            .unwrap_or("")
+            .chars()
+            .collect();
+        let stepped = symbols.len().min(cg_core::storage::huffman::DECODE_STEPS);
+        // The last step holds the whole decoding.
+        let n = if step - decode_from >= stepped {
+            symbols.len()
+        } else {
+            step + 1 - decode_from
+        };
+        let done: String = symbols[..n].iter().map(|&c| show_symbol(c)).collect();
+        let rest = if n < symbols.len() { " …" } else { "" };
+        p.text(
+            [m, y - 18.0 * p.ppp],
+            &format!("{} {done}{rest}", lang.pick("decoded:", "dekodiert:")),
+            12.0,
+            pal.chosen,
+            Align::Left,
+        );
+    }
     let text = if step > h.merges.len() + 1 {
         let shown: String = h.encoded.chars().take(64).collect();
         let more = if bits > 64 { "…" } else { "" };

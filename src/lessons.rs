@@ -35,6 +35,10 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("raytracing", Lang::De) => include_str!("../lessons/raytracing/de.md"),
         ("textures", Lang::En) => include_str!("../lessons/textures/en.md"),
         ("textures", Lang::De) => include_str!("../lessons/textures/de.md"),
+        ("storage", Lang::En) => include_str!("../lessons/storage/en.md"),
+        ("storage", Lang::De) => include_str!("../lessons/storage/de.md"),
+        ("blending", Lang::En) => include_str!("../lessons/blending/en.md"),
+        ("blending", Lang::De) => include_str!("../lessons/blending/de.md"),
         ("practice", Lang::En) => include_str!("../lessons/practice/en.md"),
         ("practice", Lang::De) => include_str!("../lessons/practice/de.md"),
         _ => return None,
@@ -57,7 +61,7 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 16] = [
+pub const LESSONS: [&str; 18] = [
     "vectors",
     "optics",
     "bresenham",
@@ -73,6 +77,8 @@ pub const LESSONS: [&str; 16] = [
     "shading",
     "raytracing",
     "textures",
+    "storage",
+    "blending",
     "practice",
 ];
 

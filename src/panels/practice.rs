@@ -665,6 +665,8 @@ pub fn topic_of(id: super::PanelId) -> Option<Topic> {
         PanelId::Transform => Topic::Transform,
         PanelId::Raytrace => Topic::RayTree,
         PanelId::Textures => Topic::Texture,
+        PanelId::Storage => Topic::Rle,
+        PanelId::Blending => Topic::Blend,
     })
 }
 

@@ -49,6 +49,8 @@ fn name(p: PanelId) -> &'static str {
         PanelId::Transform => "transform",
         PanelId::Raytrace => "raytrace",
         PanelId::Textures => "textures",
+        PanelId::Storage => "storage",
+        PanelId::Blending => "blending",
     }
 }
 
@@ -106,6 +108,8 @@ keeps_canvas_tests! {
     transform_keeps_its_canvas: Transform,
     raytrace_keeps_its_canvas: Raytrace,
     textures_keeps_its_canvas: Textures,
+    storage_keeps_its_canvas: Storage,
+    blending_keeps_its_canvas: Blending,
 }
 
 /// The crash of the scanline panel: 11 vertices in a 1000 × 650 window (and the panel's most,

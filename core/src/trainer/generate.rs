@@ -42,6 +42,10 @@ pub fn generate(topic: Topic, rng: &mut Rng, difficulty: Difficulty) -> Generate
         Topic::CubeMap => super::generate_texture::cube_map(rng, difficulty),
         Topic::Mipmap => super::generate_texture::mipmap(rng, difficulty),
         Topic::Perspective => super::generate_texture::perspective(rng, difficulty),
+        Topic::Rle => super::generate_storage::rle(rng, difficulty),
+        Topic::Huffman => super::generate_storage::huffman(rng, difficulty),
+        Topic::Blend => super::generate_storage::blend(rng, difficulty),
+        Topic::Primitives => super::generate_storage::primitives(rng, difficulty),
     }
 }
 

@@ -12,6 +12,7 @@ pub mod check;
 mod generate;
 mod generate_foundations;
 mod generate_raytrace;
+mod generate_storage;
 mod generate_texture;
 mod messages;
 pub mod rng;
@@ -21,6 +22,7 @@ pub use check::{CellVerdict, FirstWrong, TaskReport, check_table, check_task};
 pub use generate::Generated;
 pub(crate) use generate_foundations::MESSAGES as FOUNDATIONS_MESSAGES;
 pub(crate) use generate_raytrace::MESSAGES as RAYTRACE_MESSAGES;
+pub(crate) use generate_storage::MESSAGES as STORAGE_MESSAGES;
 pub(crate) use generate_texture::MESSAGES as TEXTURE_MESSAGES;
 pub(crate) use messages::MESSAGES;
 pub use rng::Rng;
@@ -84,11 +86,19 @@ pub enum Topic {
     Mipmap,
     /// Perspective-correct interpolation.
     Perspective,
+    /// Run-length encoding of a text.
+    Rle,
+    /// A Huffman code built by hand.
+    Huffman,
+    /// Two colours blended with given factors.
+    Blend,
+    /// The vertices of a triangle strip, fan, list or indexed buffer.
+    Primitives,
 }
 
 impl Topic {
     /// Every topic, in the order of the course.
-    pub const ALL: [Topic; 24] = [
+    pub const ALL: [Topic; 28] = [
         Topic::Bresenham,
         Topic::Scanline,
         Topic::ClipLine,
@@ -113,6 +123,10 @@ impl Topic {
         Topic::CubeMap,
         Topic::Mipmap,
         Topic::Perspective,
+        Topic::Rle,
+        Topic::Huffman,
+        Topic::Blend,
+        Topic::Primitives,
     ];
 
     /// The `trace` algorithm's name.
@@ -142,6 +156,10 @@ impl Topic {
             Topic::CubeMap => "cube-map",
             Topic::Mipmap => "mipmap",
             Topic::Perspective => "perspective",
+            Topic::Rle => "rle",
+            Topic::Huffman => "huffman",
+            Topic::Blend => "blend",
+            Topic::Primitives => "primitives",
         }
     }
 
@@ -163,7 +181,12 @@ impl Topic {
     /// fractions).
     pub fn places(self) -> u32 {
         match self {
-            Topic::Bresenham | Topic::Scanline => 0,
+            Topic::Bresenham
+            | Topic::Scanline
+            | Topic::Rle
+            | Topic::Huffman
+            | Topic::Blend
+            | Topic::Primitives => 0,
             Topic::ClipLine
             | Topic::ClipPolygon
             | Topic::ClipHomogeneous
@@ -283,6 +306,7 @@ pub fn task_tables(topic: Topic, trace: &Trace) -> Vec<&Table> {
         Topic::Wtv | Topic::Transform => &["matrix"],
         Topic::Basis => &["matrix", "inverse"],
         Topic::SceneGraph => &["stack_at"],
+        Topic::Huffman => &["codes"],
         _ => &[],
     };
     tables.extend(trace.tables.iter().filter(|t| {
@@ -323,6 +347,10 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::Texture, 0) => &["tap"],
         (Topic::CubeMap, 0) => &["coord"],
         (Topic::Mipmap, 0) => &["level"],
+        (Topic::Rle | Topic::Huffman, 0) => &["k"],
+        (Topic::Huffman, _) => &["symbol", "count"],
+        (Topic::Blend, 0) => &["channel"],
+        (Topic::Primitives, 0) => &["t"],
         _ => &[],
     };
     let working_cols: &[&str] = match (topic, index) {
@@ -348,6 +376,10 @@ pub fn roles(topic: Topic, index: usize, table: &Table) -> Vec<Vec<CellRole>> {
         (Topic::Texture, 0) => &["part"],
         (Topic::CubeMap, 0) => &["divided"],
         (Topic::Mipmap, 0) => &["texels_per_pixel"],
+        // What a run saves follows from its count and code; the triangle's vertex names are
+        // a convention of the strip's order.
+        (Topic::Rle, 0) => &["saved"],
+        (Topic::Primitives, 0) => &["vertices"],
         _ => &[],
     };
     table

@@ -207,9 +207,16 @@ fn draw_scene(
                 ),
             ] {
                 paste_fb(p, fb, r, pal);
+                // The caption as long as it fits over the picture, else its first words.
+                let full = lang.pick(en, de);
+                let caption = if p.text_width(full, 11.0) <= r[2] - r[0] {
+                    full
+                } else {
+                    full.split(':').next().unwrap_or(full)
+                };
                 p.text(
                     [r[0], r[1] - 5.0 * ppp],
-                    lang.pick(en, de),
+                    caption,
                     11.0,
                     pal.text,
                     Align::Left,
@@ -308,18 +315,10 @@ fn draw_scene(
         pal.text,
     );
     let d = tx.derivatives;
-    line(
-        p,
-        &mut y,
-        &format!(
-            "∂(s,t)/∂x = ({}, {}), ∂(s,t)/∂y = ({}, {})",
-            f(d[0], 4),
-            f(d[1], 4),
-            f(d[2], 4),
-            f(d[3], 4)
-        ),
-        pal.muted,
-    );
+    for (axis, a, b) in [("x", d[0], d[1]), ("y", d[2], d[3])] {
+        let t = format!("∂(s, t)/∂{axis} = ({}, {})", f(a, 4), f(b, 4));
+        line(p, &mut y, &t, pal.muted);
+    }
     let (lo, hi, w) = tx.levels;
     let lv = if lo == hi {
         format!(

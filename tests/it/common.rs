@@ -26,6 +26,28 @@ pub fn app(lang: Lang, panel: PanelId) -> WorkbenchApp {
     app
 }
 
+/// Goes to the last step of the player (the End key).
+pub fn last_step(h: &mut Harness<'static, WorkbenchApp>) {
+    h.key_press(egui::Key::End);
+    h.run_steps(3);
+}
+
+/// A primary click at `pos` on a canvas (hover, press, release), then three frames.
+pub fn click_at(h: &mut Harness<'static, WorkbenchApp>, pos: egui::Pos2) {
+    h.hover_at(pos);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run_steps(1);
+    }
+    h.run_steps(3);
+}
+
 /// Clicks the radio button labelled `label`.
 pub fn click_radio(h: &mut Harness<'static, WorkbenchApp>, label: &str) {
     h.get_by_role_and_label(egui::accesskit::Role::RadioButton, label)

@@ -15,7 +15,7 @@ use cg_workbench::panels::vectors::{VectorsMode, VectorsOut};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::{app, click_radio, harness, type_into};
+use crate::common::{app, click_radio, harness, last_step, type_into};
 
 fn vector_value(h: &Harness<'static, WorkbenchApp>) -> Option<Vec<f64>> {
     match &h.state().panels.vectors.shell.memo.ok()?.out {
@@ -28,11 +28,6 @@ fn vector_value(h: &Harness<'static, WorkbenchApp>) -> Option<Vec<f64>> {
         },
         _ => None,
     }
-}
-
-fn last_step(h: &mut Harness<'static, WorkbenchApp>) {
-    h.key_press(egui::Key::End);
-    h.run_steps(3);
 }
 
 #[test]

@@ -15,27 +15,7 @@ use cg_workbench::panels::raytrace::{RtMode, RtOut};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 
-use crate::common::{app, click_radio, harness, type_into};
-
-fn click_at(h: &mut Harness<'static, WorkbenchApp>, pos: egui::Pos2) {
-    h.hover_at(pos);
-    h.run_steps(1);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        h.run_steps(1);
-    }
-    h.run_steps(3);
-}
-
-fn last_step(h: &mut Harness<'static, WorkbenchApp>) {
-    h.key_press(egui::Key::End);
-    h.run_steps(3);
-}
+use crate::common::{app, click_at, click_radio, harness, last_step, type_into};
 
 fn out<'a>(h: &'a Harness<'static, WorkbenchApp>) -> Option<&'a RtOut> {
     h.state().panels.raytrace.shell.memo.ok().map(|r| &r.out)

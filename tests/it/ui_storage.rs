@@ -11,15 +11,10 @@ use cg_workbench::panels::storage::{StorageMode, StorageOut};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
-use crate::common::{app, click_radio, harness, type_into};
+use crate::common::{app, click_radio, harness, last_step, type_into};
 
 fn storage_out<'a>(h: &'a Harness<'static, WorkbenchApp>) -> Option<&'a StorageOut> {
     h.state().panels.storage.shell.memo.ok().map(|r| &r.out)
-}
-
-fn last_step(h: &mut Harness<'static, WorkbenchApp>) {
-    h.key_press(egui::Key::End);
-    h.run_steps(3);
 }
 
 #[test]

@@ -86,13 +86,14 @@ pub(crate) fn image_texel(
     q: f32,
     g: [f32; 6],
 ) -> [f64; 4] {
-    let (st, d) = coords(uv, q, g, tx.affine);
-    let lambda = if tx.sampler.mip == crate::texture::MipMode::Off {
-        0.0
-    } else {
-        t.lambda(d[0], d[1], d[2], d[3])
-    };
-    (crate::texture::Texture::sampler_fn(&tx.sampler))(t, st[0], st[1], lambda, tx.sampler.mip)
+    image_texel_with(
+        t,
+        crate::texture::Texture::sampler_fn(&tx.sampler),
+        tx,
+        uv,
+        q,
+        g,
+    )
 }
 
 /// [`image_texel`] with the sampling function chosen once (for a batch).

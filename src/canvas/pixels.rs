@@ -96,3 +96,71 @@ impl PixelRange {
         }
     }
 }
+
+/// A rendered picture of `size` pixels as last shown on screen in `rect` (points): which
+/// picture pixel lies under a screen point, and where a picture pixel's centre is on screen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShownPicture {
+    /// Where the picture was drawn, in points.
+    pub rect: egui::Rect,
+    /// The picture's width and height in pixels.
+    pub size: [u32; 2],
+}
+
+impl ShownPicture {
+    /// The picture drawn at `px` (canvas pixels `[x0, y0, x1, y1]`) on a canvas shown at
+    /// `canvas` (points) with `ppp` pixels per point.
+    pub fn on_canvas(canvas: egui::Rect, px: [f32; 4], ppp: f32, size: [u32; 2]) -> Self {
+        Self {
+            rect: egui::Rect::from_min_max(
+                canvas.min + egui::vec2(px[0], px[1]) / ppp,
+                canvas.min + egui::vec2(px[2], px[3]) / ppp,
+            ),
+            size,
+        }
+    }
+
+    /// The picture pixel under the screen point `pos`, if it lies on the picture.
+    pub fn pixel_at(&self, pos: egui::Pos2) -> Option<[u32; 2]> {
+        let r = self.rect;
+        r.contains(pos).then(|| {
+            let f = [
+                (pos.x - r.min.x) / r.width(),
+                (pos.y - r.min.y) / r.height(),
+            ];
+            std::array::from_fn(|k| ((f[k] * self.size[k] as f32) as u32).min(self.size[k] - 1))
+        })
+    }
+
+    /// The screen position of the centre of picture pixel `(x, y)`.
+    pub fn centre_of(&self, x: u32, y: u32) -> egui::Pos2 {
+        let r = self.rect;
+        egui::pos2(
+            r.min.x + (x as f32 + 0.5) / self.size[0] as f32 * r.width(),
+            r.min.y + (y as f32 + 0.5) / self.size[1] as f32 * r.height(),
+        )
+    }
+
+    /// The pixel of any of `pictures` that the pointer presses (a click, or a drag when
+    /// `drag`), with a crosshair cursor over them.
+    pub fn pick(
+        ui: &egui::Ui,
+        response: &egui::Response,
+        pictures: &[ShownPicture],
+        drag: bool,
+    ) -> Option<[u32; 2]> {
+        let over = |p: egui::Pos2| pictures.iter().find_map(|s| s.pixel_at(p));
+        if response.hovered() && ui.ctx().pointer_hover_pos().and_then(over).is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
+        }
+        let pressed = response.clicked() || (drag && response.dragged());
+        let pixel = response
+            .interact_pointer_pos()
+            .filter(|_| pressed)
+            .and_then(over);
+        if pixel.is_some() {
+            ui.ctx().request_repaint();
+        }
+        pixel
+    }
+}

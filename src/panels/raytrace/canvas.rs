@@ -5,6 +5,7 @@
 use super::scenes::{PICTURE_H, PICTURE_W, Picture, TreeRun};
 use super::{RaytracePanel, RtMode, RtOut, hand};
 use crate::canvas::labels::{Labels, label_inside};
+use crate::canvas::pixels::ShownPicture;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::panels::shell::CanvasView;
 use cg_core::Lang;
@@ -86,43 +87,17 @@ impl RaytracePanel {
         });
         if self.mode == RtMode::Tracer {
             let (pic, _) = tracer_layout(size, ppp);
-            let pic_ui = egui::Rect::from_min_max(
-                rect.min + egui::vec2(pic[0], pic[1]) / ppp,
-                rect.min + egui::vec2(pic[2], pic[3]) / ppp,
-            );
-            self.picture_rect = Some(pic_ui);
-            if let Some(pos) = response.interact_pointer_pos()
-                && response.clicked()
-                && pic_ui.contains(pos)
-            {
-                let fx = (pos.x - pic_ui.min.x) / pic_ui.width();
-                let fy = (pos.y - pic_ui.min.y) / pic_ui.height();
-                self.pixel = [
-                    ((fx * PICTURE_W as f32) as u32).min(PICTURE_W - 1),
-                    ((fy * PICTURE_H as f32) as u32).min(PICTURE_H - 1),
-                ];
-                ui.ctx().request_repaint();
-            }
-            if response.hovered() {
-                let over = ui
-                    .ctx()
-                    .pointer_hover_pos()
-                    .is_some_and(|p| pic_ui.contains(p));
-                if over {
-                    ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
-                }
+            let shown = ShownPicture::on_canvas(rect, pic, ppp, [PICTURE_W, PICTURE_H]);
+            self.picture_shown = Some(shown);
+            if let Some(pixel) = ShownPicture::pick(ui, &response, &[shown], false) {
+                self.pixel = pixel;
             }
         }
     }
 
     /// The screen position of the centre of picture pixel `(x, y)` as last shown (for tests).
     pub fn screen_of_pixel(&self, x: u32, y: u32) -> Option<egui::Pos2> {
-        self.picture_rect.map(|r| {
-            egui::pos2(
-                r.min.x + (x as f32 + 0.5) / PICTURE_W as f32 * r.width(),
-                r.min.y + (y as f32 + 0.5) / PICTURE_H as f32 * r.height(),
-            )
-        })
+        self.picture_shown.map(|p| p.centre_of(x, y))
     }
 }
 

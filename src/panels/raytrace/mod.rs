@@ -9,7 +9,7 @@ mod controls;
 mod hand;
 pub mod scenes;
 
-use super::shell::{Shell, SteppedPanel, algorithms, shell_regions};
+use super::shell::{Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use cg_core::Explain;
 use cg_core::raytrace::RayError;
 use cg_core::raytrace::intersect::{self, IntersectInput, Intersection};
@@ -73,7 +73,7 @@ pub struct RaytracePanel {
     pub picture: Option<Result<Arc<Picture>, String>>,
     /// Where the picture was last shown on screen (points), for clicks.
     #[serde(skip)]
-    pub picture_rect: Option<egui::Rect>,
+    pub picture_shown: Option<crate::canvas::pixels::ShownPicture>,
 }
 
 impl Default for RaytracePanel {
@@ -91,7 +91,7 @@ impl Default for RaytracePanel {
             sum: RaySumInput::default(),
             shell: Shell::default(),
             picture: None,
-            picture_rect: None,
+            picture_shown: None,
         }
     }
 }
@@ -249,34 +249,16 @@ impl RaytracePanel {
 impl SteppedPanel for RaytracePanel {
     shell_regions!(RaytracePanel, RtAlgo, Raytrace, "raytrace");
 
-    fn input(&self, _lang: Lang) -> Result<RtTask, String> {
-        Ok(self.task())
-    }
-
-    fn topic(&self) -> Option<Topic> {
-        let ours = [
-            Topic::PointInPolygon,
-            Topic::Slab,
-            Topic::Intersect,
-            Topic::RayTree,
-        ];
-        if let Some(t) = self
-            .shell
-            .practice
-            .task_topic()
-            .filter(|t| ours.contains(t))
-        {
-            return Some(t);
-        }
-        match self.mode {
-            RtMode::PointInPolygon => Some(Topic::PointInPolygon),
-            RtMode::Slab => Some(Topic::Slab),
-            RtMode::Intersect => Some(Topic::Intersect),
-            // The tracer and the octree have no hand task of their own: the practice bar
-            // offers the ray-tree sum there.
-            RtMode::RaySum | RtMode::Tracer | RtMode::Octree => Some(Topic::RayTree),
-        }
-    }
+    // The tracer and the octree have no hand task of their own: the practice bar offers the
+    // ray-tree sum there.
+    mode_topics!(
+        RtMode::PointInPolygon => Topic::PointInPolygon,
+        RtMode::Slab => Topic::Slab,
+        RtMode::Intersect => Topic::Intersect,
+        RtMode::RaySum => Topic::RayTree,
+        RtMode::Tracer => Topic::RayTree,
+        RtMode::Octree => Topic::RayTree,
+    );
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         use super::practice::load_exact;

@@ -4,6 +4,7 @@
 
 use super::scene::{PICTURE_H, PICTURE_W, Pictures, ScenePixel};
 use super::{TexMode, TexOut, TexTask, TexturesPanel};
+use crate::canvas::pixels::ShownPicture;
 use crate::canvas::{Align, Painter, Palette, View, hash_of, with_alpha};
 use crate::panels::shell::CanvasView;
 use cg_core::Lang;
@@ -100,34 +101,12 @@ impl TexturesPanel {
         });
         if self.mode == TexMode::Scene {
             let (pics, _) = scene_layout(size, ppp);
-            self.picture_rects = pics
+            self.pictures_shown = pics
                 .iter()
-                .map(|r| {
-                    egui::Rect::from_min_max(
-                        rect.min + egui::vec2(r[0], r[1]) / ppp,
-                        rect.min + egui::vec2(r[2], r[3]) / ppp,
-                    )
-                })
+                .map(|r| ShownPicture::on_canvas(rect, *r, ppp, [PICTURE_W, PICTURE_H]))
                 .collect();
-            if let Some(pos) = response.interact_pointer_pos()
-                && (response.clicked() || response.dragged())
-                && let Some(r) = self.picture_rects.iter().find(|r| r.contains(pos))
-            {
-                let fx = (pos.x - r.min.x) / r.width();
-                let fy = (pos.y - r.min.y) / r.height();
-                self.scene.pixel = [
-                    ((fx * PICTURE_W as f32) as u32).min(PICTURE_W - 1),
-                    ((fy * PICTURE_H as f32) as u32).min(PICTURE_H - 1),
-                ];
-                ui.ctx().request_repaint();
-            }
-            if response.hovered()
-                && ui
-                    .ctx()
-                    .pointer_hover_pos()
-                    .is_some_and(|p| self.picture_rects.iter().any(|r| r.contains(p)))
-            {
-                ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
+            if let Some(pixel) = ShownPicture::pick(ui, &response, &self.pictures_shown, true) {
+                self.scene.pixel = pixel;
             }
         }
     }
@@ -135,12 +114,7 @@ impl TexturesPanel {
     /// The screen position of the centre of picture pixel `(x, y)` in the perspective-correct
     /// picture as last shown (for tests).
     pub fn screen_of_pixel(&self, x: u32, y: u32) -> Option<egui::Pos2> {
-        self.picture_rects.first().map(|r| {
-            egui::pos2(
-                r.min.x + (x as f32 + 0.5) / PICTURE_W as f32 * r.width(),
-                r.min.y + (y as f32 + 0.5) / PICTURE_H as f32 * r.height(),
-            )
-        })
+        self.pictures_shown.first().map(|p| p.centre_of(x, y))
     }
 }
 

@@ -8,7 +8,7 @@
 mod canvas;
 pub mod scene;
 
-use super::shell::{Shell, SteppedPanel, algorithms, shell_regions};
+use super::shell::{Shell, SteppedPanel, algorithms, mode_topics, shell_regions};
 use crate::widgets::controls::{checkboxes, choice_combo, radios, rational_row};
 use crate::widgets::number::{labelled_edit, rational_edit};
 use cg_core::render::RenderError;
@@ -88,9 +88,9 @@ pub struct TexturesPanel {
     /// The two pictures of the current switches.
     #[serde(skip)]
     pub pictures: Option<Result<Arc<scene::Pictures>, String>>,
-    /// Where the pictures were last shown on screen (points), for clicks.
+    /// Where the pictures were last shown on screen, for clicks.
     #[serde(skip)]
-    pub picture_rects: Vec<egui::Rect>,
+    pub pictures_shown: Vec<crate::canvas::pixels::ShownPicture>,
 }
 
 impl Default for TexturesPanel {
@@ -105,7 +105,7 @@ impl Default for TexturesPanel {
             persp: PerspectiveInput::default(),
             shell: Shell::default(),
             pictures: None,
-            picture_rects: Vec::new(),
+            pictures_shown: Vec::new(),
         }
     }
 }
@@ -417,34 +417,16 @@ impl TexturesPanel {
 impl SteppedPanel for TexturesPanel {
     shell_regions!(TexturesPanel, TexAlgo, Textures, "textures");
 
-    fn input(&self, _lang: Lang) -> Result<TexTask, String> {
-        Ok(self.task())
-    }
-
-    fn topic(&self) -> Option<Topic> {
-        let ours = [
-            Topic::Texture,
-            Topic::CubeMap,
-            Topic::Mipmap,
-            Topic::Perspective,
-        ];
-        if let Some(t) = self
-            .shell
-            .practice
-            .task_topic()
-            .filter(|t| ours.contains(t))
-        {
-            return Some(t);
-        }
-        match self.mode {
-            TexMode::Mip => Some(Topic::Mipmap),
-            TexMode::Cube => Some(Topic::CubeMap),
-            TexMode::Perspective => Some(Topic::Perspective),
-            // The 3D view and object-linear coordinates have no task of their own: the
-            // practice bar offers bilinear sampling there.
-            TexMode::Scene | TexMode::Sample | TexMode::Texgen => Some(Topic::Texture),
-        }
-    }
+    // The 3D view and object-linear coordinates have no task of their own: the practice bar
+    // offers bilinear sampling there.
+    mode_topics!(
+        TexMode::Scene => Topic::Texture,
+        TexMode::Sample => Topic::Texture,
+        TexMode::Mip => Topic::Mipmap,
+        TexMode::Cube => Topic::CubeMap,
+        TexMode::Texgen => Topic::Texture,
+        TexMode::Perspective => Topic::Perspective,
+    );
 
     fn load_task(&mut self, input: &serde_json::Value) -> bool {
         use super::practice::{load_exact, load_plain};

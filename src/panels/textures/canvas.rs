@@ -426,6 +426,10 @@ fn draw_pyramid(
 ) {
     let ppp = p.ppp;
     let top = r[1] + 14.0 * ppp;
+    // Too little room below the texels (a small window): no pyramid rather than a smudge.
+    if r[3] - top < 40.0 * ppp {
+        return;
+    }
     p.text(
         [r[0], r[1] + 6.0 * ppp],
         lang.pick("mip pyramid", "Mip-Pyramide"),

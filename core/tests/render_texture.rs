@@ -278,3 +278,145 @@ fn procedural_meshes_carry_texture_coordinates() {
     let s = Mesh::uv_sphere(8, 4).unwrap();
     assert_eq!((s.positions[0].y, s.uvs[0].y), (1.0, 1.0));
 }
+
+/// The scene of `scripts/mesa_texture_reference.py`, rendered by the workbench, and Mesa's
+/// picture of it (top row first).
+fn mesa_floor(filter: Filter) -> (Framebuffer, Vec<u8>) {
+    let d: serde_json::Value = serde_json::from_str(include_str!("data/mesa_floor.json")).unwrap();
+    let v3 = |v: &serde_json::Value| {
+        let a: Vec<f64> = serde_json::from_value(v.clone()).unwrap();
+        DVec3::new(a[0], a[1], a[2])
+    };
+    let positions: Vec<[f32; 3]> = serde_json::from_value(d["positions"].clone()).unwrap();
+    let uvs: Vec<[f32; 2]> = serde_json::from_value(d["uvs"].clone()).unwrap();
+    let triangles: Vec<[u32; 3]> = serde_json::from_value(d["triangles"].clone()).unwrap();
+    let texels: Vec<[f32; 4]> =
+        serde_json::from_value(d["texels_bottom_row_first"].clone()).unwrap();
+    let n = d["texture_size"].as_u64().unwrap() as u32;
+    let mut mesh = Mesh::from_parts(
+        positions.iter().map(|p| Vec3::from_array(*p)).collect(),
+        triangles,
+        None,
+        None,
+        Vec::new(),
+    )
+    .unwrap();
+    mesh.uvs = uvs.iter().map(|t| glam::Vec2::from_array(*t)).collect();
+    let tex = MaterialTexture::Image(Texture::new(Image::new(n, n, texels).unwrap()));
+    let scene = Scene::single(textured(mesh, tex), DMat4::IDENTITY, light());
+    let camera = Camera {
+        eye: v3(&d["eye"]),
+        target: v3(&d["target"]),
+        up: v3(&d["up"]),
+        projection: cg_core::render::Projection::Perspective {
+            fovy: d["fovy"].as_f64().unwrap(),
+        },
+        near: d["near"].as_f64().unwrap(),
+        far: d["far"].as_f64().unwrap(),
+    };
+    let clear = v3(&d["clear"]).as_vec3();
+    let s = RenderSettings {
+        background: clear,
+        ..settings(filter, MipMode::Off, false, TexFunction::Replace)
+    };
+    let (w, h) = (
+        d["width"].as_u64().unwrap() as u32,
+        d["height"].as_u64().unwrap() as u32,
+    );
+    let fb = draw(&scene, &camera, &s, w, h);
+    let name = match filter {
+        Filter::Nearest => "mesa_floor_nearest",
+        Filter::Bilinear => "mesa_floor_linear",
+    };
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/images")
+        .join(format!("{name}.png"));
+    let mut reader = png::Decoder::new(std::fs::File::open(path).unwrap())
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (w, h));
+    assert_eq!(info.color_type, png::ColorType::Rgba);
+    buf.truncate(info.buffer_size());
+    (fb, buf)
+}
+
+/// Nearest filtering against real OpenGL: every pixel is one texel (the texture function is
+/// replace and the 256 texels are distinct), so a pixel that differs has picked a neighbouring
+/// texel across a texel boundary, or lies on the floor's outline (coverage).
+#[test]
+fn matches_mesa_with_nearest_filtering() {
+    let (fb, mesa) = mesa_floor(Filter::Nearest);
+    let (w, h) = (fb.width() as usize, fb.height() as usize);
+    let bg = fb.colour[..4].to_vec();
+    assert_eq!(&mesa[..4], &bg[..], "the clear colour");
+    let (mut covered, mut same, mut coverage_differs, mut neighbour) = (0, 0, 0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let k = 4 * (y * w + x);
+            let (ours, theirs) = (&fb.colour[k..k + 4], &mesa[k..k + 4]);
+            if theirs != &bg[..] {
+                covered += 1;
+            }
+            if ours == theirs {
+                same += 1;
+                continue;
+            }
+            if ours == &bg[..] || theirs == &bg[..] {
+                coverage_differs += 1;
+                continue;
+            }
+            // Mesa's texel is within one pixel of this one in our picture.
+            let near = (y.saturating_sub(1)..(y + 2).min(h)).any(|yy| {
+                (x.saturating_sub(1)..(x + 2).min(w)).any(|xx| {
+                    let kk = 4 * (yy * w + xx);
+                    &fb.colour[kk..kk + 4] == theirs
+                })
+            });
+            assert!(near, "({x}, {y}): ours {ours:?}, Mesa {theirs:?}");
+            neighbour += 1;
+        }
+    }
+    eprintln!(
+        "nearest: {covered} covered by Mesa, {same} of {} pixels equal, {neighbour} a neighbouring texel, {coverage_differs} coverage",
+        w * h
+    );
+    assert!(covered > w * h / 3, "{covered}");
+    // Measured when the reference was made: all 76 800 pixels equal. A texel boundary or an
+    // outline pixel may move with a change of rounding, but not more than one in a thousand.
+    assert!(
+        coverage_differs * 1000 <= covered,
+        "{coverage_differs} of {covered}"
+    );
+    assert!(neighbour * 1000 <= covered, "{neighbour} of {covered}");
+}
+
+/// Bilinear filtering against real OpenGL: llvmpipe blends with weights of 8 bits, so the
+/// channels agree to within a few steps of 255 (measured: at most 2 on every pixel).
+#[test]
+fn matches_mesa_with_linear_filtering() {
+    let (fb, mesa) = mesa_floor(Filter::Bilinear);
+    let bg = fb.colour[..4].to_vec();
+    let (mut covered, mut worst, mut off) = (0, 0, 0);
+    for (ours, theirs) in fb.colour.chunks(4).zip(mesa.chunks(4)) {
+        if theirs == &bg[..] || ours == &bg[..] {
+            continue;
+        }
+        covered += 1;
+        let d = ours
+            .iter()
+            .zip(theirs)
+            .map(|(a, b)| a.abs_diff(*b))
+            .max()
+            .unwrap();
+        worst = worst.max(d);
+        if d > 2 {
+            off += 1;
+        }
+    }
+    eprintln!("linear: {covered} covered, {off} differ by more than 2, worst {worst}");
+    assert!(covered > 20_000, "{covered}");
+    assert!(off * 1000 <= covered, "{off} of {covered}");
+    assert!(worst <= 4, "{worst}");
+}

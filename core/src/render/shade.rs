@@ -240,18 +240,7 @@ pub(crate) fn shade_pass(
 fn texture_batch(ctx: &FrameCtx<'_>, b: &mut Batch, tex: &crate::texture::MaterialTexture) {
     let tx = ctx.settings.texturing;
     if let crate::texture::MaterialTexture::Image(t) = tex {
-        // The image path alone, so that it stays small and inlined, its sampler chosen once.
-        let f = crate::texture::Texture::sampler_fn(&tx.sampler);
-        for i in 0..b.n {
-            let l = &b.lanes;
-            let g = std::array::from_fn(|k| b.grad[k][i]);
-            let c = texturing::image_texel_with(t, f, tx, [l.uv[0][i], l.uv[1][i]], l.inv_w[i], g);
-            let lit = [b.out[0][i], b.out[1][i], b.out[2][i]];
-            let o = texturing::apply(lit, c, tx.function);
-            for (out, v) in b.out.iter_mut().zip(o) {
-                out[i] = v;
-            }
-        }
+        texturing::image_batch(t, tx, b);
         return;
     }
     for i in 0..b.n {

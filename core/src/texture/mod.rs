@@ -244,13 +244,23 @@ pub fn log2_fast(x: f64) -> f64 {
     if !(x.is_normal() && x > 0.0) {
         return x.log2();
     }
+    log2_series(x)
+}
+
+/// [`log2_fast`] without its test, for positive normal `x` (other values give a number that
+/// means nothing): branch-free, so that a loop over lanes vectorises. The exponent goes to
+/// `f64` through the bits of `2⁵² + e` (exact; AVX2 has no 64-bit integer conversion).
+#[allow(clippy::inline_always)]
+#[inline(always)]
+pub(crate) fn log2_series(x: f64) -> f64 {
+    const TWO_52: f64 = 4_503_599_627_370_496.0;
     let bits = x.to_bits();
-    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let e = f64::from_bits(0x4330_0000_0000_0000 | ((bits >> 52) & 0x7ff)) - TWO_52 - 1023.0;
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
     let t = (m - 1.0) / (m + 1.0);
     let t2 = t * t;
     let series = t * (1.0 + t2 * (1.0 / 3.0 + t2 * (1.0 / 5.0 + t2 * (1.0 / 7.0))));
-    e as f64 + series * (2.0 / std::f64::consts::LN_2)
+    e + series * (2.0 / std::f64::consts::LN_2)
 }
 
 /// How a coordinate outside [0, 1] is taken back.
@@ -318,9 +328,9 @@ pub fn wrap_index(i: i64, size: u32, wrap: Wrap) -> u32 {
     let n = i64::from(size.max(1));
     match wrap {
         // After `s − ⌊s⌋` the index lies in [−1, n]: one addition or subtraction, no division.
+        Wrap::Repeat if (0..n).contains(&i) => i as u32,
         Wrap::Repeat if i < 0 && i >= -n => (i + n) as u32,
         Wrap::Repeat if i >= n && i < 2 * n => (i - n) as u32,
-        Wrap::Repeat if (0..n).contains(&i) => i as u32,
         Wrap::Repeat => i.rem_euclid(n) as u32,
         Wrap::Clamp => i.clamp(0, n - 1) as u32,
     }
@@ -335,23 +345,11 @@ pub fn wrap_coord(s: f64, wrap: Wrap) -> f64 {
     }
 }
 
-/// `⌊x⌋` as an integer, saturating for values beyond `i64` (they wrap or clamp the same).
-#[inline]
-fn floor_i64(x: f64) -> i64 {
-    // The cast truncates towards zero (and saturates); one less below zero where x is not
-    // whole: ⌊x⌋ without a call to `floor` (the baseline x86-64 has no rounding instruction).
-    let i = x as i64;
-    if (i as f64) > x { i - 1 } else { i }
-}
-
-/// `x − ⌊x⌋` by [`floor_i64`] (for |x| < 2⁵³, where every f64 beyond is whole anyway).
+/// `x − ⌊x⌋` (for |x| < 2⁵³, where every f64 beyond is whole anyway; NaN and infinities
+/// give 0). The result lies in [0, 1]: it is 1 for a tiny negative `x`.
 #[inline]
 fn fract(x: f64) -> f64 {
-    if x.abs() < 9.0e15 {
-        x - floor_i64(x) as f64
-    } else {
-        0.0
-    }
+    if x.abs() < 9.0e15 { x - x.floor() } else { 0.0 }
 }
 
 /// Where one sample within a level lands: up to four texels and their weights.
@@ -397,20 +395,48 @@ impl Footprint {
 #[inline(always)]
 fn axis(s: f64, size: u32, wrap: Wrap, filter: Filter) -> (u32, u32, f64, f64) {
     let u = wrap_coord(s, wrap) * f64::from(size);
+    let (i0, i1, alpha) = axis_wrapped(u, size, wrap, filter);
+    (i0, i1, alpha, u)
+}
+
+/// [`axis`] after the repeat rule, from `u = s′·W`: the integer part of [`wrap_index`] for the
+/// values that can reach it. After the repeat rule `u` lies in [0, W], so `⌊u − ½⌋` lies in
+/// [−1, W − 1] and `⌊u⌋` in [0, W]: one texel beyond either edge, taken back by one addition.
+/// For clamp-to-edge, `⌊u⌋` is clamped in `f64` first (to the same texel); NaN gives texel 0.
+/// In `i32`, without saturating arithmetic: the same texels as [`wrap_index`], in fewer
+/// instructions (the renderer's texel lookup).
+#[allow(clippy::inline_always, clippy::cast_possible_truncation)]
+#[inline(always)]
+fn axis_wrapped(u: f64, size: u32, wrap: Wrap, filter: Filter) -> (u32, u32, f64) {
+    let n = size.max(1) as i32;
+    let last = f64::from(n - 1);
+    let take = |i: i32| -> u32 {
+        match wrap {
+            Wrap::Repeat => {
+                let i = if i < 0 { i + n } else { i };
+                (if i >= n { i - n } else { i }) as u32
+            }
+            Wrap::Clamp => i.clamp(0, n - 1) as u32,
+        }
+    };
     match filter {
         Filter::Nearest => {
-            let i = wrap_index(floor_i64(u), size, wrap);
-            (i, i, 0.0, u)
+            let fl = u.floor();
+            let i = match wrap {
+                Wrap::Repeat => fl as i32,
+                Wrap::Clamp => fl.clamp(0.0, last) as i32,
+            };
+            let i = take(i);
+            (i, i, 0.0)
         }
         Filter::Bilinear => {
             let f = u - 0.5;
-            let i0 = floor_i64(f);
-            (
-                wrap_index(i0, size, wrap),
-                wrap_index(i0.saturating_add(1), size, wrap),
-                f - i0 as f64,
-                u,
-            )
+            let fl = f.floor();
+            let i0 = match wrap {
+                Wrap::Repeat => fl as i32,
+                Wrap::Clamp => fl.clamp(-1.0, last + 1.0) as i32,
+            };
+            (take(i0), take(i0 + 1), f - fl)
         }
     }
 }
@@ -437,14 +463,16 @@ pub fn footprint(
     }
 }
 
-/// The filtered colour at `(s, t)` in one level, for the renderer: the texel indices of
-/// [`footprint`], the four texels blended as four-lane `f32` vectors (the trace's
-/// [`filtered`] computes the same sum in `f64`; they differ below 10⁻⁴ of a level).
+/// The filtered colour at `(s′, t′)` (after the repeat rule) in one level, for the renderer:
+/// the texel indices of [`footprint`], the four texels blended as four-lane `f32` vectors (the
+/// trace's [`filtered`] computes the same sum in `f64`; they differ below 10⁻⁴ of a level).
 #[allow(clippy::inline_always)]
 #[inline(always)]
 fn level_sample(img: &Image, s: f64, t: f64, sampler: &Sampler) -> glam::Vec4 {
-    let (i0, i1, a, _) = axis(s, img.width, sampler.wrap_s, sampler.filter);
-    let (j0, j1, b, _) = axis(t, img.height, sampler.wrap_t, sampler.filter);
+    let u = s * f64::from(img.width);
+    let v = t * f64::from(img.height);
+    let (i0, i1, a) = axis_wrapped(u, img.width, sampler.wrap_s, sampler.filter);
+    let (j0, j1, b) = axis_wrapped(v, img.height, sampler.wrap_t, sampler.filter);
     let w = img.width as usize;
     let get = |i: u32, j: u32| {
         glam::Vec4::from_array(
@@ -588,6 +616,26 @@ impl Texture {
         lambda: f64,
         mip: MipMode,
     ) -> [f64; 4] {
+        self.sample_levels::<BILINEAR, REPEAT_S, REPEAT_T>(s, t, lambda, mip)
+            .to_array()
+            .map(f64::from)
+    }
+
+    /// The body of [`Texture::sample`] for one filter and wrap pair, in `f32` (the renderer's
+    /// batch and the trace both end here).
+    #[allow(clippy::inline_always)]
+    #[inline(always)]
+    pub(crate) fn sample_levels<
+        const BILINEAR: bool,
+        const REPEAT_S: bool,
+        const REPEAT_T: bool,
+    >(
+        &self,
+        s: f64,
+        t: f64,
+        lambda: f64,
+        mip: MipMode,
+    ) -> glam::Vec4 {
         let wrap = |repeat: bool| if repeat { Wrap::Repeat } else { Wrap::Clamp };
         let sampler = Sampler {
             filter: if BILINEAR {
@@ -600,14 +648,16 @@ impl Texture {
             mip,
         };
         let (lo, hi, w) = levels_for(lambda, self.levels.len(), mip);
+        // The repeat rule once for both levels.
+        let (s, t) = (wrap_coord(s, sampler.wrap_s), wrap_coord(t, sampler.wrap_t));
         let at = |l: usize| level_sample(&self.levels[l], s, t, &sampler);
         let a = at(lo);
         if hi == lo || w == 0.0 {
-            return a.to_array().map(f64::from);
+            return a;
         }
         let b = at(hi);
         let w = w as f32;
-        (a * (1.0 - w) + b * w).to_array().map(f64::from)
+        a * (1.0 - w) + b * w
     }
 }
 

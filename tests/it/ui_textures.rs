@@ -168,3 +168,27 @@ fn textures_snapshots() {
         }
     }
 }
+
+/// The teapot carries the checkerboard on its patches: a pixel on its body samples the image
+/// texture (four texels, bilinear), and the view is kept as a snapshot.
+#[test]
+fn the_teapot_is_textured_patch_by_patch() {
+    let mut h = harness(app(Lang::En, PanelId::Textures));
+    let p = &mut h.state_mut().panels.textures;
+    p.scene.scene = cg_workbench::panels::textures::scene::TexScene::Teapot;
+    p.scene.pixel = [100, 80];
+    h.run_steps(3);
+    let Some(TexOut::Scene(s)) = out(&h) else {
+        panic!("no pixel trace")
+    };
+    let tx = s
+        .pixel
+        .texel
+        .as_ref()
+        .unwrap_or_else(|| panic!("the pixel misses the teapot"));
+    assert_eq!(tx.kind, "image");
+    assert_eq!(tx.texels.len(), 4);
+    assert!(tx.st.iter().all(|c| (0.0..=1.0).contains(c)), "{:?}", tx.st);
+    h.try_snapshot("textures_teapot_en")
+        .unwrap_or_else(|e| panic!("{e}"));
+}

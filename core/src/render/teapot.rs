@@ -14,7 +14,7 @@
 //! handle and spout are tubes pushed into the body.
 
 use super::mesh::{Mesh, MeshError};
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec2, Vec3};
 use std::collections::HashMap;
 
 /// The data file, compiled in.
@@ -221,6 +221,75 @@ impl Mesh {
         Self::from_parts(positions, triangles, None, None, Vec::new())
     }
 
+    /// [`Mesh::from_bezier_patches`] with texture coordinates: every patch carries the whole
+    /// texture, `(s, t) = (v, 1 − u)` of its parameters (the patch's rows run down the
+    /// teapot, so `t` grows upwards). Where patches meet, a point has a different `(s, t)` on
+    /// each side, so the vertices are not welded there; each copy keeps the normal of the
+    /// welded mesh, so the shading is the welded mesh's (no seams of light), and the
+    /// positions and triangles are the same, patch by patch.
+    pub fn from_bezier_patches_textured(
+        patches: &BezierPatches,
+        subdivisions: u32,
+    ) -> Result<Self, MeshError> {
+        let welded = Self::from_bezier_patches(patches, subdivisions)?;
+        let n = subdivisions as usize;
+        let key = |p: Vec3| p.to_array().map(|c| (f64::from(c) * 1e6).round() as i64);
+        let id_of: HashMap<[i64; 3], u32> = welded
+            .positions
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (key(*p), i as u32))
+            .collect();
+        let mut positions = Vec::new();
+        let mut normals = Vec::new();
+        let mut uvs = Vec::new();
+        let mut triangles = Vec::with_capacity(welded.triangles.len());
+        let mut grid = vec![(0u32, 0u32); (n + 1) * (n + 1)];
+        for k in 0..patches.patches.len() {
+            let Some(control) = patches.control_points(k) else {
+                continue;
+            };
+            for i in 0..=n {
+                for j in 0..=n {
+                    let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+                    let p = y_up(patch_point(&control, u, v));
+                    let Some(&w) = id_of.get(&key(p)) else {
+                        return Err(MeshError::Empty);
+                    };
+                    positions.push(welded.positions[w as usize]);
+                    normals.push(welded.normals[w as usize]);
+                    uvs.push(Vec2::new(v as f32, (1.0 - u) as f32));
+                    grid[i * (n + 1) + j] = ((positions.len() - 1) as u32, w);
+                }
+            }
+            for i in 0..n {
+                for j in 0..n {
+                    let a = grid[i * (n + 1) + j];
+                    let b = grid[(i + 1) * (n + 1) + j];
+                    let c = grid[(i + 1) * (n + 1) + j + 1];
+                    let d = grid[i * (n + 1) + j + 1];
+                    for t in [[a, d, c], [a, c, b]] {
+                        // Collapsed as in the welded mesh: by the welded ids.
+                        if t[0].1 != t[1].1 && t[1].1 != t[2].1 && t[0].1 != t[2].1 {
+                            triangles.push(t.map(|v| v.0));
+                        }
+                    }
+                }
+            }
+        }
+        let mut mesh = Self::from_parts(positions, triangles, None, None, Vec::new())?;
+        // The welded normals, as they are (not normalised again: the same bits).
+        mesh.normals = normals;
+        mesh.uvs = uvs;
+        Ok(mesh)
+    }
+
+    /// [`Mesh::teapot`] with texture coordinates per patch
+    /// ([`Mesh::from_bezier_patches_textured`]).
+    pub fn teapot_textured(subdivisions: u32) -> Result<Self, MeshError> {
+        Self::from_bezier_patches_textured(&BezierPatches::newell_teapot()?, subdivisions)
+    }
+
     /// Newell's teapot with `subdivisions` (1–64) grid cells per patch side:
     /// `32·2n² − 8n` triangles (the eight patches of the lid's knob and of the bottom meet
     /// in a pole, where `n` triangles each collapse). Y up, spout along +x, the bottom at
@@ -334,6 +403,57 @@ mod tests {
         assert!(m.normals[top].abs_diff_eq(Vec3::Y, 1e-3));
         let bottom = m.positions.iter().position(|p| *p == Vec3::ZERO).unwrap();
         assert!(m.normals[bottom].abs_diff_eq(-Vec3::Y, 1e-3));
+    }
+
+    /// The textured teapot is the welded one triangle by triangle (positions and normals),
+    /// with each patch's (s, t) spanning [0, 1]² and no triangle stretched across a seam; an
+    /// untextured picture of it has the welded teapot's exact bits.
+    #[test]
+    fn textured_teapot_is_the_welded_one_with_patch_coordinates() {
+        use crate::render::{Camera, Framebuffer, Light, RenderSettings, Renderer, Scene, Workers};
+        let n = 6;
+        let welded = Mesh::teapot(n).unwrap();
+        let tex = Mesh::teapot_textured(n).unwrap();
+        assert_eq!(tex.triangles.len(), welded.triangles.len());
+        assert_eq!(tex.uvs.len(), tex.positions.len());
+        assert_eq!(tex.positions.len(), 32 * (n as usize + 1).pow(2));
+        for (a, b) in tex.triangles.iter().zip(&welded.triangles) {
+            for k in 0..3 {
+                let (ta, wb) = (a[k] as usize, b[k] as usize);
+                assert_eq!(tex.positions[ta], welded.positions[wb]);
+                assert_eq!(tex.normals[ta].to_array(), welded.normals[wb].to_array());
+            }
+            let uv = a.map(|i| tex.uvs[i as usize]);
+            for (p, q) in [(0, 1), (1, 2), (0, 2)] {
+                let d = (uv[p] - uv[q]).abs();
+                assert!(d.max_element() <= 1.0 / n as f32 + 1e-6, "{uv:?}");
+            }
+        }
+        assert!(
+            tex.uvs
+                .iter()
+                .all(|t| (0.0..=1.0).contains(&t.x) && (0.0..=1.0).contains(&t.y))
+        );
+        let camera = Camera {
+            eye: glam::DVec3::new(4.0, 5.0, 7.0),
+            target: glam::DVec3::new(0.0, 1.4, 0.0),
+            ..Camera::default()
+        };
+        let draw = |m: &Mesh| {
+            let mut fb = Framebuffer::new(64, 48).unwrap();
+            let scene = Scene::single(
+                m.clone(),
+                glam::DMat4::IDENTITY,
+                Light::white_point(Vec3::new(3.0, 6.0, 4.0)),
+            );
+            Renderer::new(Workers::new(1))
+                .render(&scene, &camera, &RenderSettings::default(), &mut fb)
+                .unwrap();
+            fb.colour
+        };
+        let (a, b) = (draw(&welded), draw(&tex));
+        assert!(a.chunks(4).filter(|p| p[0] != a[0]).count() > 500);
+        assert_eq!(a, b);
     }
 
     #[test]

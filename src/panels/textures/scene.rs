@@ -32,6 +32,8 @@ pub enum TexScene {
     CubeMap,
     /// A mirror sphere in a sky: environment mapping.
     Mirror,
+    /// Newell's teapot, the checkerboard once on each of its 32 Bézier patches.
+    Teapot,
 }
 
 impl TexScene {
@@ -39,6 +41,7 @@ impl TexScene {
     pub const CHOICES: &'static [(TexScene, (&'static str, &'static str))] = &[
         (TexScene::Floor, ("Floor", "Boden")),
         (TexScene::Sphere, ("Sphere", "Kugel")),
+        (TexScene::Teapot, ("Utah teapot", "Utah-Teapot")),
         (TexScene::CubeMap, ("Cube map", "Cube-Map")),
         (TexScene::Mirror, ("Mirror sphere", "Spiegelkugel")),
     ];
@@ -165,6 +168,22 @@ pub fn scene_of(which: TexScene) -> (Scene, Camera, Option<Arc<Texture>>) {
             };
             (
                 Scene::single(sphere, DMat4::IDENTITY, light),
+                camera,
+                Some(checker),
+            )
+        }
+        TexScene::Teapot => {
+            let teapot = Mesh::teapot_textured(8).unwrap_or_else(|_| Mesh::cube());
+            let teapot = with_texture(teapot, MaterialTexture::Image((*checker).clone()));
+            // Scaled to the height of the sphere, centred on the origin.
+            let world_from_model = DMat4::from_scale(DVec3::splat(0.42))
+                * DMat4::from_translation(DVec3::new(-0.2, -1.5, 0.0));
+            let camera = Camera {
+                eye: DVec3::new(1.2, 1.3, 3.0),
+                ..Camera::default()
+            };
+            (
+                Scene::single(teapot, world_from_model, light),
                 camera,
                 Some(checker),
             )

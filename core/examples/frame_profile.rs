@@ -1,7 +1,8 @@
 //! Renders frames of the bench scene in a loop, for profilers (`valgrind --tool=callgrind`,
 //! `perf`): `cargo run --release -p cg-core --example frame_profile -- DISTANCE FRAMES THREADS
-//! [TEXTURE]` with TEXTURE `none` (default), `bilinear`, `mip-nearest` (bilinear on the nearest
-//! mip level) or `trilinear`, on the 8×8 checkerboard of 32-texel squares.
+//! [TEXTURE [CELL]]` with TEXTURE `none` (default), `bilinear`, `mip-nearest` (bilinear on the
+//! nearest mip level) or `trilinear`, on the 8×8 checkerboard of CELL-texel squares (default 32,
+//! the bench's texture).
 
 use cg_core::render::bench::BenchScene;
 use cg_core::render::{Framebuffer, Mesh, Renderer, Texturing, Workers};
@@ -19,7 +20,8 @@ fn main() {
         Some("trilinear") => Some(MipMode::Linear),
         _ => None,
     };
-    if let (Some(mip), Ok(img)) = (mip, Image::checker_scaled(8, 32)) {
+    let cell: u32 = args.get(5).and_then(|s| s.parse().ok()).unwrap_or(32);
+    if let (Some(mip), Ok(img)) = (mip, Image::checker_scaled(8, cell)) {
         scene.set_texture(
             MaterialTexture::Image(Texture::new(img)),
             Texturing {

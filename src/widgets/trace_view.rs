@@ -17,7 +17,12 @@ fn highlight(ui: &egui::Ui) -> egui::Color32 {
 
 /// The pseudocode, with the line of `step` highlighted.
 pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) {
-    let current = trace.steps.get(step).and_then(|s| s.line);
+    // A step without a line of its own (a result) keeps the last line reached highlighted.
+    let current = trace
+        .steps
+        .get(..=step.min(trace.steps.len().saturating_sub(1)))
+        .and_then(|done| done.iter().rev().find_map(|s| s.line));
+    count_current(ui, None, false);
     let hl = highlight(ui);
     egui::Frame::group(ui.style()).show(ui, |ui| {
         ui.set_min_width(ui.available_width());
@@ -51,10 +56,66 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
                 });
             });
             // The current line comes into view whenever it changes (not only while playing).
-            if is_current && changed(ui, ("pseudocode-line", &trace.algorithm), Some(i)) {
-                shown.response.scroll_to_me(Some(egui::Align::Center));
+            if is_current {
+                count_current(
+                    ui,
+                    Some(true),
+                    in_view(ui).contains_rect(shown.response.rect),
+                );
+                if changed(ui, ("pseudocode-line", &trace.algorithm), Some(i)) {
+                    shown.response.scroll_to_me(Some(egui::Align::Center));
+                }
             }
         }
+    });
+}
+
+/// What the trace views of the last pass showed of the current step: how many current
+/// pseudocode lines and table rows there were, and how many of them lay wholly inside their
+/// view (not scrolled out, not clipped). For tests of "where am I".
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct CurrentShown {
+    /// The pass these counts belong to.
+    pub pass: u64,
+    /// Current pseudocode lines drawn, and how many of them were in view.
+    pub lines: (usize, usize),
+    /// Tables with a current row, and how many showed it in view.
+    pub rows: (usize, usize),
+}
+
+fn current_shown_id() -> egui::Id {
+    egui::Id::unique("trace-view-current-shown")
+}
+
+/// The counts of [`CurrentShown`] of the last pass that drew a trace view.
+pub fn current_shown(ctx: &egui::Context) -> Option<CurrentShown> {
+    ctx.data(|d| d.get_temp(current_shown_id()))
+}
+
+/// What of `ui` can be seen: its clip rect within the window.
+fn in_view(ui: &egui::Ui) -> egui::Rect {
+    ui.clip_rect().intersect(ui.ctx().content_rect())
+}
+
+/// Counts one current line (`Some(true)`) or row (`Some(false)`) of this pass, in view or not;
+/// `None` only marks that a trace view was drawn in this pass (so a pass without a current
+/// line does not leave the counts of an earlier one).
+fn count_current(ui: &egui::Ui, line: Option<bool>, in_view: bool) {
+    let pass = ui.ctx().cumulative_pass_nr();
+    ui.ctx().data_mut(|d| {
+        let c: &mut CurrentShown = d.get_temp_mut_or_default(current_shown_id());
+        if c.pass != pass {
+            *c = CurrentShown {
+                pass,
+                ..CurrentShown::default()
+            };
+        }
+        let Some(line) = line else {
+            return;
+        };
+        let slot = if line { &mut c.lines } else { &mut c.rows };
+        slot.0 += 1;
+        slot.1 += usize::from(in_view);
     });
 }
 
@@ -145,6 +206,8 @@ pub fn table_ui(
     let mut clicked = None;
     let hl = highlight(ui);
     let row_height = ui.text_style_height(&egui::TextStyle::Monospace) + 6.0;
+    count_current(ui, None, false);
+    let current_row_drawn = std::cell::Cell::new(None);
     ui.push_id(&table.id, |ui| {
         let moved = changed(ui, ("table-row", &table.id, &table.title), current_row);
         // Right-aligned columns need a wider gap than egui's 8 px, or a list of edges and the
@@ -199,12 +262,25 @@ pub fn table_ui(
                             );
                         });
                     }
-                    row.col(|_| {});
+                    row.col(|ui| {
+                        if is_current {
+                            // The row is laid out only when it is near the view: counted as
+                            // in view when its rect lies inside the body's clip rect.
+                            let r = ui.max_rect();
+                            let clip = in_view(ui);
+                            let in_view =
+                                r.top() >= clip.top() - 0.5 && r.bottom() <= clip.bottom() + 0.5;
+                            current_row_drawn.set(Some(in_view));
+                        }
+                    });
                     if row.response().clicked() {
                         clicked = table.rows[i].step;
                     }
                 });
             });
+        if current_row.is_some_and(|r| r < table.rows.len()) {
+            count_current(ui, Some(false), current_row_drawn.get() == Some(true));
+        }
     });
     clicked
 }

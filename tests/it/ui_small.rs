@@ -57,8 +57,7 @@ fn name(p: PanelId) -> &'static str {
 /// The canvas of `panel` keeps at least [`MIN_CANVAS`] at both laptop sizes, with the lesson
 /// pane open; what it looks like is kept as snapshots (German at 1000 × 650, English at
 /// 1366 × 768).
-fn keeps_its_canvas(panel: PanelId) {
-    let mut results = egui_kittest::SnapshotResults::new();
+fn keeps_its_canvas(panel: PanelId, results: &mut egui_kittest::SnapshotResults) {
     for (size, lang, tag) in [
         ([1000.0, 650.0], Lang::De, "1000x650_de"),
         ([1366.0, 768.0], Lang::En, "1366x768_en"),
@@ -68,6 +67,12 @@ fn keeps_its_canvas(panel: PanelId) {
             app(lang, panel),
         );
         h.run_steps(4);
+        if size[0] > 1000.0 {
+            // At 1366 × 768 the snapshot shows the last step (see `where_am_i`).
+            h.key_press(egui::Key::End);
+            h.run_steps(4);
+            current_is_in_view(&h, panel, size);
+        }
         let png = h
             .state()
             .shown_canvas_png()
@@ -82,12 +87,50 @@ fn keeps_its_canvas(panel: PanelId) {
     }
 }
 
+/// Every current pseudocode line and every table's current row of the last frame lies in its
+/// view (scrolled there, not cut off); a panel with a trace shows its current line.
+fn current_is_in_view(h: &Harness<'static, WorkbenchApp>, panel: PanelId, size: [f32; 2]) {
+    let shown = cg_workbench::widgets::trace_view::current_shown(&h.ctx);
+    let Some(c) = shown else {
+        assert!(
+            matches!(panel, PanelId::Pipeline),
+            "{panel:?} at {size:?} drew no trace view"
+        );
+        return;
+    };
+    assert!(
+        c.lines.0 >= 1,
+        "{panel:?} at {size:?}: no current line ({c:?})"
+    );
+    assert_eq!(
+        c.lines.0, c.lines.1,
+        "{panel:?} at {size:?}: current line out of view ({c:?})"
+    );
+    assert_eq!(
+        c.rows.0, c.rows.1,
+        "{panel:?} at {size:?}: current row out of view ({c:?})"
+    );
+}
+
+/// Where am I: at 1500 × 940, in German, at the last step, the current pseudocode line and
+/// the current row of every trace table are in view; kept as a snapshot.
+fn where_am_i(panel: PanelId, results: &mut egui_kittest::SnapshotResults) {
+    let mut h = crate::common::harness(app(Lang::De, panel));
+    crate::common::last_step(&mut h);
+    h.run_steps(2);
+    current_is_in_view(&h, panel, [1500.0, 940.0]);
+    h.snapshot(format!("last_{}_1500x940_de", name(panel)));
+    results.extend_harness(&mut h);
+}
+
 macro_rules! keeps_canvas_tests {
     ($($test:ident: $panel:ident),* $(,)?) => {
         $(
             #[test]
             fn $test() {
-                keeps_its_canvas(PanelId::$panel);
+                let mut results = egui_kittest::SnapshotResults::new();
+                keeps_its_canvas(PanelId::$panel, &mut results);
+                where_am_i(PanelId::$panel, &mut results);
             }
         )*
     };

@@ -201,6 +201,22 @@ pub struct Painter {
     /// Physical pixels per logical point (text and line widths scale with it).
     pub ppp: f32,
     font: Option<FontRef<'static>>,
+    /// The boxes of the labels drawn so far ([`Painter::label`] keeps new ones clear of them).
+    placed: Vec<[f32; 4]>,
+    /// Boxes reserved before the labels they belong to are drawn ([`Painter::reserve_label`]).
+    reserved: Vec<[f32; 4]>,
+}
+
+thread_local! {
+    /// The labels that found no free place on the canvases painted on this thread since the
+    /// last [`take_label_collisions`] (for the tests of the label placer).
+    static COLLISIONS: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// The texts of the labels that had to overlap an earlier label (no free place near their
+/// anchor) on canvases painted on this thread, since the last call.
+pub fn take_label_collisions() -> Vec<String> {
+    COLLISIONS.with_borrow_mut(std::mem::take)
 }
 
 fn paint(color: Color) -> Paint<'static> {
@@ -216,7 +232,13 @@ impl Painter {
         let mut pixmap = Pixmap::new(w, h)?;
         pixmap.fill(bg);
         let font = FontRef::try_from_slice(crate::fonts::DEJAVU_SANS).ok();
-        Some(Self { pixmap, ppp, font })
+        Some(Self {
+            pixmap,
+            ppp,
+            font,
+            placed: Vec::new(),
+            reserved: Vec::new(),
+        })
     }
 
     /// Width in pixels.
@@ -445,18 +467,125 @@ impl Painter {
         let Tag { size, fg, bg } = tag;
         let w = self.text_width(text, size);
         let h = size * self.ppp * 1.35;
+        let wanted = self.label_rect(pos, text, size, align);
+        // The same arguments give the same box, bit for bit.
+        #[allow(clippy::float_cmp)]
+        let reserved = self.reserved.iter().position(|r| *r == wanted);
+        if let Some(i) = reserved {
+            // Its place was kept for it (it is in `placed` already).
+            self.reserved.swap_remove(i);
+            self.rect([wanted[0], wanted[1]], [wanted[2], wanted[3]], bg);
+            self.text(pos, text, size, fg, align);
+            return;
+        }
+        let (dx, dy, slid) = self.free_place(wanted, text);
+        let b = [
+            wanted[0] + dx,
+            wanted[1] + dy,
+            wanted[2] + dx,
+            wanted[3] + dy,
+        ];
+        if !slid && (dx.abs() > w.min(2.0 * h) * 0.5 || dy.abs() > 0.75 * h) {
+            // Moved well away from where it was asked for: a leader line from the anchor to
+            // the nearest point of the box.
+            let near = [pos[0].clamp(b[0], b[2]), pos[1].clamp(b[1], b[3])];
+            let lead = Color::from_rgba(fg.red(), fg.green(), fg.blue(), 0.55).unwrap_or(fg);
+            self.line(pos, near, lead, 0.8, None);
+        }
+        self.placed.push(b);
+        self.rect([b[0], b[1]], [b[2], b[3]], bg);
+        self.text([pos[0] + dx, pos[1] + dy], text, size, fg, align);
+    }
+
+    /// The box of a label as [`Painter::label`] draws it where it is asked for.
+    fn label_rect(&self, pos: [f32; 2], text: &str, size: f32, align: Align) -> [f32; 4] {
+        let w = self.text_width(text, size);
+        let h = size * self.ppp * 1.35;
         let pad = 3.0 * self.ppp;
         let x = match align {
             Align::Left => pos[0],
             Align::Center => pos[0] - w / 2.0,
             Align::Right => pos[0] - w,
         };
-        self.rect(
-            [x - pad, pos[1] - h / 2.0],
-            [x + w + pad, pos[1] + h / 2.0],
-            bg,
+        [x - pad, pos[1] - h / 2.0, x + w + pad, pos[1] + h / 2.0]
+    }
+
+    /// Keeps the place of a label drawn later with the same arguments (a title or caption
+    /// drawn over the picture at the end): the labels drawn before it keep clear of it.
+    pub fn reserve_label(&mut self, pos: [f32; 2], text: &str, size: f32, align: Align) {
+        let b = self.label_rect(pos, text, size, align);
+        self.placed.push(b);
+        self.reserved.push(b);
+    }
+
+    /// The shift that puts the label box `b` inside the canvas and clear of the labels drawn
+    /// before: the box where it is asked for, else the first free of 32 places around it
+    /// (one, two, three and four box heights away in eight directions); when all are taken,
+    /// where it was asked for (recorded for [`take_label_collisions`]). A title or caption at
+    /// the canvas's edge first slides along that edge. The flag says whether the label stayed
+    /// where it was asked for or slid (no leader line).
+    fn free_place(&self, b: [f32; 4], text: &str) -> (f32, f32, bool) {
+        let (w, h) = (b[2] - b[0], b[3] - b[1]);
+        let (cw, ch) = (self.width(), self.height());
+        // Inside the canvas where it fits.
+        let inside = |x0: f32, y0: f32| -> (f32, f32) {
+            let x = if w < cw { x0.clamp(0.0, cw - w) } else { x0 };
+            let y = if h < ch { y0.clamp(0.0, ch - h) } else { y0 };
+            (x, y)
+        };
+        // Boxes that only touch (the lines of a paragraph, a label on a border) are clear.
+        let e = 2.0 * self.ppp;
+        let free = |x: f32, y: f32| {
+            let r = [x + e, y + e, x + w - e, y + h - e];
+            !self.placed.iter().any(|t| labels::overlaps(*t, r))
+        };
+        let (x0, y0) = inside(b[0], b[1]);
+        if free(x0, y0) {
+            return (x0 - b[0], y0 - b[1], true);
+        }
+        let step_x = (w * 0.5).min(3.0 * h) + 2.0 * self.ppp;
+        let step_y = h + 2.0 * self.ppp;
+        // A title or caption at the canvas's edge slides along its edge first.
+        let edge = 10.0 * self.ppp;
+        let (top_or_bottom, side) = (
+            y0 < edge || y0 + h > ch - edge,
+            x0 < edge || x0 + w > cw - edge,
         );
-        self.text(pos, text, size, fg, align);
+        if top_or_bottom || side {
+            for k in 1..=8 {
+                let k = k as f32;
+                for u in [1.0, -1.0] {
+                    let (x, y) = if top_or_bottom {
+                        inside(x0 + u * k * step_x, y0)
+                    } else {
+                        inside(x0, y0 + u * k * step_y)
+                    };
+                    if free(x, y) {
+                        return (x - b[0], y - b[1], true);
+                    }
+                }
+            }
+        }
+        for k in 1..=4 {
+            let k = k as f32;
+            for (ux, uy) in [
+                (0.0, -1.0),
+                (0.0, 1.0),
+                (1.0, 0.0),
+                (-1.0, 0.0),
+                (1.0, -1.0),
+                (-1.0, -1.0),
+                (1.0, 1.0),
+                (-1.0, 1.0),
+            ] {
+                let (x, y) = inside(b[0] + ux * k * step_x, b[1] + uy * k * step_y);
+                if free(x, y) {
+                    return (x - b[0], y - b[1], false);
+                }
+            }
+        }
+        COLLISIONS.with_borrow_mut(|c| c.push(text.to_string()));
+        (x0 - b[0], y0 - b[1], true)
     }
 
     /// The pixmap as an egui image.

@@ -539,7 +539,12 @@ pub fn presets_ui(
     current: Option<usize>,
     lang: Lang,
 ) -> Option<usize> {
-    let mut chosen = None;
+    let mut chosen = ui
+        .data_mut(|d| {
+            d.insert_temp(preset_count_id(), names.len());
+            d.remove_temp::<usize>(preset_request_id())
+        })
+        .filter(|i| *i < names.len());
     let shown = current
         .and_then(|i| names.get(i))
         .map_or(lang.pick("own input", "eigene Eingabe"), String::as_str);
@@ -555,6 +560,25 @@ pub fn presets_ui(
             }
         });
     chosen
+}
+
+fn preset_request_id() -> egui::Id {
+    egui::Id::unique("presets-request")
+}
+
+fn preset_count_id() -> egui::Id {
+    egui::Id::unique("presets-count")
+}
+
+/// Loads preset `i` of the presets picker drawn next, as if chosen in its menu (for tests and
+/// scripted tours of every preset).
+pub fn request_preset(ctx: &egui::Context, i: usize) {
+    ctx.data_mut(|d| d.insert_temp(preset_request_id(), i));
+}
+
+/// How many presets the picker drawn last offered.
+pub fn preset_count(ctx: &egui::Context) -> Option<usize> {
+    ctx.data(|d| d.get_temp(preset_count_id()))
 }
 
 /// Bounds for a saved state: each records the field's name in `changed` when it had to change

@@ -372,3 +372,64 @@ fn mutated_saved_states_load_and_draw() {
         }
     }
 }
+
+/// The label placer on every preset of every panel, in both languages at 1500 × 940, at the
+/// first and the last step: no label had to overlap another (each found a free place near its
+/// anchor, or its reserved place).
+fn labels_never_overlap(panel: PanelId) {
+    let mut found = Vec::new();
+    for lang in [Lang::De, Lang::En] {
+        let mut h = logic_harness(app(lang, panel), [1500.0, 940.0]);
+        let _ = cg_workbench::canvas::take_label_collisions();
+        let count = cg_workbench::panels::preset_count(&h.ctx).unwrap_or(0);
+        for i in 0..count.max(1) {
+            if count > 0 {
+                cg_workbench::panels::request_preset(&h.ctx, i);
+            }
+            h.run_steps(3);
+            let first = cg_workbench::canvas::take_label_collisions();
+            h.key_press(egui::Key::End);
+            h.run_steps(3);
+            let last = cg_workbench::canvas::take_label_collisions();
+            for (at, texts) in [("first", first), ("last", last)] {
+                let mut texts = texts;
+                texts.sort();
+                texts.dedup();
+                if !texts.is_empty() {
+                    found.push(format!("{lang:?} preset {i} {at} step: {texts:?}"));
+                }
+            }
+        }
+    }
+    assert!(found.is_empty(), "{panel:?}:\n{}", found.join("\n"));
+}
+
+macro_rules! label_tests {
+    ($($test:ident: $panel:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $test() {
+                labels_never_overlap(PanelId::$panel);
+            }
+        )*
+    };
+}
+
+label_tests! {
+    colour_labels_never_overlap: Colour,
+    phong_labels_never_overlap: Phong,
+    pipeline_labels_never_overlap: Pipeline,
+    clip_line_labels_never_overlap: ClipLine,
+    clip_polygon_labels_never_overlap: ClipPolygon,
+    clip_homogeneous_labels_never_overlap: ClipHomogeneous,
+    wtv_labels_never_overlap: Wtv,
+    bresenham_labels_never_overlap: Bresenham,
+    scanline_labels_never_overlap: Scanline,
+    vectors_labels_never_overlap: Vectors,
+    optics_labels_never_overlap: Optics,
+    transform_labels_never_overlap: Transform,
+    raytrace_labels_never_overlap: Raytrace,
+    textures_labels_never_overlap: Textures,
+    storage_labels_never_overlap: Storage,
+    blending_labels_never_overlap: Blending,
+}

@@ -405,6 +405,7 @@ pub(super) fn draw(p: &mut Painter, view: &View, sc: &Scene<'_>, dark: bool) {
         labels
             .taken
             .push([0.0, 0.0, w + 24.0 * p.ppp, 28.0 * p.ppp]);
+        p.reserve_label([10.0 * p.ppp, 16.0 * p.ppp], b, 13.0, Align::Left);
     }
     let target = match (sc.kind, sc.edit) {
         (ClipKind::Convex, EditTarget::Clip) => format!("Q{}", sc.clip_polygon.len() + 1),

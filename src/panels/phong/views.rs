@@ -565,6 +565,32 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
     let main = tile.shading == Shading::Phong;
     let mut labels = Labels(Vec::new());
     let visible = run.n_dot_v > 0.0;
+    // The title and the value at P's pixel are drawn last, over everything; their places are
+    // kept from the start, so the other labels keep clear of them.
+    let title = if size > 150.0 * pp {
+        shading_name(tile.shading, lang)
+    } else {
+        match tile.shading {
+            Shading::Flat => "Flat",
+            Shading::Gouraud => "Gouraud",
+            _ => "Phong",
+        }
+    };
+    let title_size = if main { 12.5 } else { 11.0 };
+    p.reserve_label([6.0 * pp, 11.0 * pp], title, title_size, Align::Left);
+    let caption = if visible && let Some(px) = pixel_at(tile, run.point) {
+        // The triple with fewer decimals on a small view, or nothing when even that is too wide.
+        let fits = |s: &String| p.text_width(s, 11.0) <= size - 12.0 * pp;
+        [3, 2]
+            .into_iter()
+            .map(|d| format!("P: {}", pixel_text(px, sc.input, d)))
+            .find(fits)
+    } else {
+        None
+    };
+    if let Some(s) = &caption {
+        p.reserve_label([6.0 * pp, size - 10.0 * pp], s, 11.0, Align::Left);
+    }
 
     if main {
         // Lights with a position, and a spot's axis.
@@ -666,44 +692,30 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
         lang.pick("P (far side, n̂·v̂ < 0)", "P (Rückseite, n̂·v̂ < 0)")
             .to_string()
     };
-    p.label(
-        [p_at[0] + 9.0 * pp, p_at[1] - 10.0 * pp],
-        &name,
-        Tag::new(12.0, white, label_bg()),
-        Align::Left,
-    );
+    // A thumbnail has no room for the name beside its title and value: its disc is P.
+    if main || size > 150.0 * pp {
+        p.label(
+            [p_at[0] + 9.0 * pp, p_at[1] - 10.0 * pp],
+            &name,
+            Tag::new(12.0, white, label_bg()),
+            Align::Left,
+        );
+    }
 
     // The title and the value at P's pixel.
-    let title = if size > 150.0 * pp {
-        shading_name(tile.shading, lang)
-    } else {
-        match tile.shading {
-            Shading::Flat => "Flat",
-            Shading::Gouraud => "Gouraud",
-            _ => "Phong",
-        }
-    };
     p.label(
         [6.0 * pp, 11.0 * pp],
         title,
-        Tag::new(if main { 12.5 } else { 11.0 }, white, label_bg()),
+        Tag::new(title_size, white, label_bg()),
         Align::Left,
     );
-    if visible && let Some(px) = pixel_at(tile, run.point) {
-        // The triple with fewer decimals on a small view, or nothing when even that is too wide.
-        let fits = |s: &String| p.text_width(s, 11.0) <= size - 12.0 * pp;
-        if let Some(s) = [3, 2]
-            .into_iter()
-            .map(|d| format!("P: {}", pixel_text(px, sc.input, d)))
-            .find(fits)
-        {
-            p.label(
-                [6.0 * pp, size - 10.0 * pp],
-                &s,
-                Tag::new(11.0, white, label_bg()),
-                Align::Left,
-            );
-        }
+    if let Some(s) = &caption {
+        p.label(
+            [6.0 * pp, size - 10.0 * pp],
+            s,
+            Tag::new(11.0, white, label_bg()),
+            Align::Left,
+        );
     }
     if main {
         p.text(

@@ -275,6 +275,17 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
     };
     let row = s.run.and_then(|r| r.rows.get(s.step));
     let current_y = row.map(|r| r.y);
+    // The legend is drawn last, over the grid; its places are kept from the start, so the
+    // vertex labels keep clear of it.
+    let legend = legend_lines(s, &pal, current_y, row);
+    for (k, (t, _)) in legend.iter().enumerate() {
+        p.reserve_label(
+            [band_left + 4.0 * p.ppp, legend_y(p, k)],
+            t,
+            11.0,
+            Align::Left,
+        );
+    }
 
     // The pixels set so far: the rows below the current one, then the current one.
     if let Some(r) = s.run {
@@ -543,10 +554,29 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
         pal.tag_in(pal.muted, 10.5, 0.85),
         Align::Right,
     );
-    let Some(r) = s.run else {
-        return;
-    };
+    for (k, (t, colour)) in legend.iter().enumerate() {
+        p.label(
+            [band_left + 4.0 * p.ppp, legend_y(p, k)],
+            t,
+            pal.tag_in(*colour, 11.0, 0.88),
+            Align::Left,
+        );
+    }
+}
+
+/// The legend's lines above the grid: the current scanline's count, the teaching mode, the
+/// Gouraud note.
+fn legend_lines(
+    s: &Scene,
+    pal: &Palette,
+    current_y: Option<i64>,
+    row: Option<&ScanlineRow>,
+) -> Vec<(String, tiny_skia::Color)> {
+    let lang = s.lang;
     let mut legend: Vec<(String, tiny_skia::Color)> = Vec::new();
+    let Some(r) = s.run else {
+        return legend;
+    };
     if let Some(y) = current_y {
         legend.push((
             format!(
@@ -586,14 +616,10 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
             pal.muted,
         ));
     }
-    let mut y = 10.0 * p.ppp;
-    for (t, colour) in legend {
-        p.label(
-            [band_left + 4.0 * p.ppp, y + 16.0 * p.ppp],
-            &t,
-            pal.tag_in(colour, 11.0, 0.88),
-            Align::Left,
-        );
-        y += 17.0 * p.ppp;
-    }
+    legend
+}
+
+/// The height of legend line `k`.
+fn legend_y(p: &Painter, k: usize) -> f32 {
+    (26.0 + 17.0 * k as f32) * p.ppp
 }

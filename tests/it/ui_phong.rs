@@ -211,13 +211,14 @@ fn phong_click_on_the_sphere_sets_p_and_n() {
     let input = h.state().panels.phong.input.clone();
     assert!((input.point - q).length() < 0.02, "{}", input.point);
     assert!((input.normal - u).length() < 0.02, "{}", input.normal);
-    // Rounded for the sheet: two decimals.
-    for x in input
-        .point
-        .to_array()
-        .into_iter()
-        .chain(input.normal.to_array())
-    {
+    // P rounded for the sheet (two decimals); n the unit normal there, not rounded (rounded
+    // components gave |n| = 1.0015).
+    assert!(
+        (input.normal.length() - 1.0).abs() < 1e-5,
+        "{}",
+        input.normal
+    );
+    for x in input.point.to_array() {
         assert!(
             cg_core::approx::close(x * 100.0, (x * 100.0).round(), 1e-9),
             "{x}"

@@ -98,10 +98,12 @@ impl LitSphere {
     /// [`Self::pick_decimals`], n the unit normal `(hit − C)/r` rounded to two decimals.
     pub fn picked(&self, input: &PhongInput, hit: DVec3) -> PhongInput {
         let digits = self.pick_decimals();
-        let n = (hit - self.centre) / self.radius;
+        // The unit normal of the sphere at the hit, not rounded: rounded components would
+        // give |n| ≠ 1 ((0.58, 0.58, 0.58) has length 1.0046), and the lighting assumes a unit n.
+        let n = (hit - self.centre).normalize_or_zero();
         PhongInput {
             point: DVec3::from_array(hit.to_array().map(|x| round_to(x, digits))),
-            normal: DVec3::from_array(n.to_array().map(|x| round_to(x, 2))),
+            normal: if n == DVec3::ZERO { input.normal } else { n },
             ..input.clone()
         }
     }
@@ -434,11 +436,16 @@ mod tests {
         let hit = pick(&s, &proj, c.x + 30.0, c.y - 20.0).expect("hit");
         assert!(((hit - s.centre).length() - 2.0).abs() < 1e-9);
         let picked = s.picked(&input, hit);
-        // Two decimals for r = 2; n is the rounded unit normal.
+        // Two decimals for r = 2; n is the unit normal at the hit, not rounded.
         for x in picked.point.to_array() {
             assert!((x * 100.0 - (x * 100.0).round()).abs() < 1e-9, "{x}");
         }
-        assert!((picked.normal.length() - 1.0).abs() < 0.01);
+        assert!(
+            (picked.normal.length() - 1.0).abs() < 1e-12,
+            "{}",
+            picked.normal.length()
+        );
+        assert!((picked.normal - (hit - s.centre) / 2.0).length() < 1e-12);
         assert!(s.holds(&picked), "{picked:?}");
         assert_eq!(picked.viewer, input.viewer);
         assert_eq!(picked.lights, input.lights);

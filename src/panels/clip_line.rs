@@ -423,6 +423,8 @@ fn draw(
     if let Some([ai, ao]) = frame.and_then(|fr| fr.alpha_range.clone())
         && status != LineStatus::Accepted
     {
+        // The labels exact, as the table gives them (1/6, not 0.1667).
+        let exact = [display(&ai), display(&ao)];
         let (ai, ao) = (f(&ai), f(&ao));
         if ai <= ao {
             p.line(
@@ -433,13 +435,16 @@ fn draw(
                 None,
             );
         }
-        for (name, t, dy) in [("α_in", ai, 14.0), ("α_out", ao, -14.0)] {
+        for ((name, t, dy), shown) in [("α_in", ai, 14.0), ("α_out", ao, -14.0)]
+            .into_iter()
+            .zip(exact)
+        {
             let at = view.to_px(lerp(p1, p2, t));
             p.disc(at, 3.5, pal.current);
             label_inside(
                 p,
                 [at[0], at[1] + dy * p.ppp],
-                &format!("{name} = {}", fmt_f(t)),
+                &format!("{name} = {shown}"),
                 pal.tag(11.0, 0.85),
                 Align::Center,
             );
@@ -543,13 +548,6 @@ fn draw(
         pal.muted,
         Align::Right,
     );
-}
-
-/// A parameter for a label: up to four decimals, trailing zeros dropped.
-fn fmt_f(t: f64) -> String {
-    let s = format!("{t:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.to_string() }
 }
 
 impl SteppedPanel for ClipLinePanel {

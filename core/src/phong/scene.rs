@@ -219,6 +219,7 @@ pub fn settings(input: &PhongInput, shading: Shading, background: Vec3) -> Rende
         background,
         record_clipping: false,
         texturing: crate::render::Texturing::default(),
+        transparent_order: crate::render::TransparentOrder::BackToFront,
     }
 }
 

@@ -54,6 +54,7 @@ impl BenchScene {
             background: Vec3::new(0.2, 0.2, 0.25),
             record_clipping: false,
             texturing: crate::render::Texturing::default(),
+            transparent_order: crate::render::TransparentOrder::BackToFront,
         };
         Self {
             scene,

@@ -1,4 +1,5 @@
-//! The framebuffer: colour (RGBA8), depth and the face seen at each pixel; double buffering;
+//! The framebuffer: colour (RGBA8), depth, stencil and the face seen at each pixel; double
+//! buffering;
 //! the conversion of colours to RGBA8; the strips the workers draw.
 
 // The channel conversion is forced inline so the packing loop of the shading pass vectorises.
@@ -22,6 +23,10 @@ pub struct Framebuffer {
     pub depth: Vec<f32>,
     /// The scene face (see [`Frame::face_origin`]) seen at each pixel, or [`NO_FACE`].
     pub face: Vec<u32>,
+    /// The stencil (8 bits per pixel, 0 after [`Framebuffer::new`] and
+    /// [`Framebuffer::clear`]). [`Renderer::render`](super::Renderer::render) neither tests
+    /// nor writes it; [`Renderer::draw`](super::Renderer::draw) does as its state says.
+    pub stencil: Vec<u8>,
 }
 
 impl Framebuffer {
@@ -36,7 +41,7 @@ impl Framebuffer {
         }
         let n = width as usize * height as usize;
         // Allocated fallibly: a large image where memory is short is an error, not an abort.
-        let bytes = (n as u64) * (4 + 4 + 4);
+        let bytes = (n as u64) * (4 + 4 + 4 + 1);
         let oom = |_| RenderError::OutOfMemory { bytes };
         let mut colour = Vec::new();
         colour.try_reserve_exact(4 * n).map_err(oom)?;
@@ -47,13 +52,29 @@ impl Framebuffer {
         let mut face = Vec::new();
         face.try_reserve_exact(n).map_err(oom)?;
         face.resize(n, NO_FACE);
+        let mut stencil = Vec::new();
+        stencil.try_reserve_exact(n).map_err(oom)?;
+        stencil.resize(n, 0);
         Ok(Self {
             width,
             height,
             colour,
             depth,
             face,
+            stencil,
         })
+    }
+
+    /// `glClear` of every buffer: colour to `background` (opaque), depth to 1, stencil to 0,
+    /// no face.
+    pub fn clear(&mut self, background: Vec3) {
+        let c = to_rgba8(background);
+        for px in self.colour.chunks_exact_mut(4) {
+            px.copy_from_slice(&c);
+        }
+        self.depth.fill(1.0);
+        self.stencil.fill(0);
+        self.face.fill(NO_FACE);
     }
 
     /// Width in pixels.
@@ -150,6 +171,7 @@ pub(crate) struct Strip<'a> {
     pub(crate) colour: &'a mut [u8],
     pub(crate) depth: &'a mut [f32],
     pub(crate) face: &'a mut [u32],
+    pub(crate) stencil: &'a mut [u8],
     pub(crate) stats: FrameStats,
 }
 
@@ -164,14 +186,16 @@ impl<'a> Strip<'a> {
             .chunks_mut(4 * row * n)
             .zip(target.depth.chunks_mut(row * n))
             .zip(target.face.chunks_mut(row * n))
+            .zip(target.stencil.chunks_mut(row * n))
             .enumerate()
-            .map(|(i, ((colour, depth), face))| {
+            .map(|(i, (((colour, depth), face), stencil))| {
                 let y0 = i as u32 * rows;
                 Strip {
                     rows: y0..(y0 + rows).min(height),
                     colour,
                     depth,
                     face,
+                    stencil,
                     stats: FrameStats::default(),
                 }
             })

@@ -32,6 +32,16 @@ pub struct Material {
     /// saved with the material.
     #[serde(skip)]
     pub texture: Option<std::sync::Arc<MaterialTexture>>,
+    /// Opacity `α` in [0, 1] (OpenGL's source alpha; MTL's `d`, which the OBJ loader does not
+    /// read, so loaded meshes stay opaque). Below 1 the draw items of the mesh are drawn in the
+    /// transparent pass, blended with `SRC_ALPHA, ONE_MINUS_SRC_ALPHA` (see
+    /// [`Renderer::render`](super::Renderer::render)). Saved states without it load as 1.
+    #[serde(default = "opaque")]
+    pub opacity: f32,
+}
+
+fn opaque() -> f32 {
+    1.0
 }
 
 impl Default for Material {
@@ -46,6 +56,7 @@ impl Default for Material {
             shininess: 32.0,
             diffuse_map: None,
             texture: None,
+            opacity: 1.0,
         }
     }
 }
@@ -296,6 +307,7 @@ impl Mesh {
                     shininess: m.shininess.filter(|s| s.is_finite()).unwrap_or(d.shininess),
                     diffuse_map: m.diffuse_texture.filter(|t| !t.trim().is_empty()),
                     texture: None,
+                    opacity: 1.0,
                 }
             })
             .collect();

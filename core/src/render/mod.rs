@@ -13,6 +13,9 @@
 //!   (rasterisation, z-buffer), `shade` (the fragment stage) and `framebuffer`.
 //! - [`trace`]: one vertex through every space; one pixel through every test.
 //! - [`overlay`]: wireframe, near-plane cuts and the view volume, for panels to draw.
+//! - [`multipass`]: billboards, the mirror reflection, accumulation antialiasing and motion
+//!   blur with ping-pong buffers, built from several frames; `forward` draws transparent
+//!   items and the passes of the stencil mirror fragment by fragment with OpenGL's switches.
 //!
 //! The small entry point for panels is [`render_mesh`]: a mesh, a model matrix, a light and a
 //! camera give an RGBA8 [`Framebuffer`].
@@ -20,9 +23,11 @@
 pub mod bench;
 mod camera;
 mod clip;
+mod forward;
 mod framebuffer;
 mod light;
 pub mod mesh;
+pub mod multipass;
 pub mod overlay;
 pub mod pipeline;
 mod raster;
@@ -40,9 +45,9 @@ mod workers;
 pub use crate::colour::solids;
 pub use mesh::{Material, Mesh, MeshError};
 pub use pipeline::{
-    Camera, DrawItem, Frame, FrameStats, Framebuffer, Light, LightKind, Projection, Reflection,
-    RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Texturing, Workers,
-    lighting_kernel, render_mesh,
+    Camera, DrawItem, DrawState, Frame, FrameStats, Framebuffer, Light, LightKind, Projection,
+    Reflection, RenderError, RenderSettings, Renderer, Scene, Shading, SwapChain, Texturing,
+    TransparentOrder, Workers, blend_rgba8, lighting_kernel, render_mesh,
 };
 
 use crate::i18n::{Entry, e};
@@ -251,6 +256,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("render.what.point", "the point", "der Punkt"),
     e("render.what.width", "width", "die Breite"),
     e("render.what.height", "height", "die Höhe"),
+    e("render.what.jitter", "the jitter", "der Jitter-Versatz"),
     e("render.what.depth", "depth", "die Tiefe"),
     e("render.what.aspect", "aspect ratio", "das Seitenverhältnis"),
     e("render.err.camera", "camera: {@inner}", "Kamera: {@inner}"),

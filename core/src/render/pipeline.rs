@@ -25,6 +25,7 @@
 //! keeping the one that passes the last depth test, because shading is deterministic.
 
 pub use super::camera::{Camera, Projection};
+pub use super::forward::{DrawState, TransparentOrder, blend_rgba8};
 pub use super::framebuffer::{Framebuffer, NO_FACE, SwapChain, to_rgba8};
 pub use super::light::{Light, LightKind, LightTerms, lighting_kernel};
 pub use super::vertex::{PLANE_NAMES, SUBPIXEL, Varying};
@@ -36,7 +37,7 @@ use super::mesh::{Material, Mesh};
 use super::setup::ChunkOut;
 use super::transform::{self, TransformError};
 use super::vertex::Projected;
-use super::{raster, setup, shade, vertex};
+use super::{forward, raster, setup, shade, vertex};
 use crate::Explain;
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
@@ -103,6 +104,10 @@ pub struct RenderSettings {
     /// How textured materials are sampled.
     #[serde(default)]
     pub texturing: Texturing,
+    /// The order of the transparent items (materials with opacity below 1), drawn after the
+    /// opaque ones.
+    #[serde(default)]
+    pub transparent_order: TransparentOrder,
 }
 
 /// How the materials' textures are applied (SYLLABUS 6, 7.5).
@@ -128,6 +133,7 @@ impl Default for RenderSettings {
             background: Vec3::new(0.2, 0.2, 0.25),
             record_clipping: false,
             texturing: Texturing::default(),
+            transparent_order: TransparentOrder::BackToFront,
         }
     }
 }
@@ -390,6 +396,12 @@ pub(crate) struct FrameCtx<'a> {
     /// Whether any material is textured (then every shading builds the attribute planes).
     pub(crate) textured: bool,
     pub(crate) background: [u8; 4],
+    /// The opacity of each entry of `materials`.
+    pub(crate) opacity: Vec<f32>,
+    /// Front faces are clockwise ([`DrawState::front_clockwise`]).
+    pub(crate) front_clockwise: bool,
+    /// `view_from_world`, for the depth order of transparent items.
+    pub(crate) view_from_world: DMat4,
 }
 
 impl<'a> FrameCtx<'a> {
@@ -399,6 +411,20 @@ impl<'a> FrameCtx<'a> {
         settings: &RenderSettings,
         width: u32,
         height: u32,
+    ) -> Result<Self, RenderError> {
+        Self::jittered(scene, camera, settings, width, height, [0.0; 2])
+    }
+
+    /// [`FrameCtx::new`] with the image moved by `jitter` pixels (x to the right, y down):
+    /// `clip_from_view` is multiplied from the left by the translation of NDC by
+    /// `(2·j_x/W, −2·j_y/H)`, which moves a clip point by that times `w`.
+    pub(crate) fn jittered(
+        scene: &'a Scene,
+        camera: &Camera,
+        settings: &RenderSettings,
+        width: u32,
+        height: u32,
+        jitter: [f64; 2],
     ) -> Result<Self, RenderError> {
         if width == 0 || height == 0 {
             return Err(RenderError::EmptyViewport { width, height });
@@ -430,7 +456,18 @@ impl<'a> FrameCtx<'a> {
             }
         }
         let view_from_world = camera.view_from_world()?;
-        let clip_from_view = camera.clip_from_view(f64::from(width) / f64::from(height))?;
+        let mut clip_from_view = camera.clip_from_view(f64::from(width) / f64::from(height))?;
+        if !jitter.iter().all(|j| j.is_finite()) {
+            return Err(RenderError::Camera(TransformError::NotFinite("the jitter")));
+        }
+        if jitter.iter().any(|&j| j != 0.0) {
+            let ndc = glam::DVec3::new(
+                2.0 * jitter[0] / f64::from(width),
+                -2.0 * jitter[1] / f64::from(height),
+                0.0,
+            );
+            clip_from_view = DMat4::from_translation(ndc) * clip_from_view;
+        }
         let clip_from_world = clip_from_view * view_from_world;
         let mut items = Vec::with_capacity(scene.items.len());
         let mut vertex_base = Vec::with_capacity(scene.items.len() + 1);
@@ -483,6 +520,15 @@ impl<'a> FrameCtx<'a> {
             }
         }
         let textured = textures.iter().any(Option::is_some);
+        let opacity = scene
+            .meshes
+            .iter()
+            .flat_map(|mesh| {
+                let own = mesh.materials.iter().map(|m| m.opacity);
+                let fallback = mesh.materials.is_empty().then_some(1.0);
+                own.chain(fallback)
+            })
+            .collect();
         Ok(Self {
             scene,
             settings: *settings,
@@ -497,7 +543,43 @@ impl<'a> FrameCtx<'a> {
             textures,
             textured,
             background: to_rgba8(settings.background),
+            opacity,
+            front_clockwise: false,
+            view_from_world,
         })
+    }
+
+    /// Whether draw item `i` is transparent: some material of its mesh has an opacity below 1
+    /// (NaN counts as opaque).
+    pub(crate) fn transparent(&self, i: usize) -> bool {
+        let mesh = self.scene.items[i].mesh;
+        let n = self.scene.meshes[mesh].materials.len().max(1);
+        let base = self.material_base[mesh] as usize;
+        self.opacity[base..base + n].iter().any(|&a| a < 1.0)
+    }
+
+    /// The draw order of the frame: the opaque items in submission order, then the
+    /// transparent ones in `settings.transparent_order`; and the number of opaque ones.
+    pub(crate) fn draw_order(&self) -> (Vec<usize>, usize) {
+        let n = self.scene.items.len();
+        let (mut order, mut transparent): (Vec<usize>, Vec<usize>) =
+            (0..n).partition(|&i| !self.transparent(i));
+        let opaque = order.len();
+        if self.settings.transparent_order == TransparentOrder::BackToFront {
+            // Farthest first: the most negative view z. The sort is stable.
+            let depth = |i: usize| {
+                let item = &self.scene.items[i];
+                let (lo, hi) = self.scene.meshes[item.mesh].bounds();
+                let centre = ((lo + hi) * 0.5).as_dvec3();
+                let world = item.world_from_model.transform_point3(centre);
+                self.view_from_world.transform_point3(world).z
+            };
+            let mut keyed: Vec<(f64, usize)> = transparent.iter().map(|&i| (depth(i), i)).collect();
+            keyed.sort_by(|a, b| a.0.total_cmp(&b.0));
+            transparent = keyed.into_iter().map(|(_, i)| i).collect();
+        }
+        order.extend(transparent);
+        (order, opaque)
     }
 
     pub(crate) fn material(&self, mesh: usize, local: u32) -> &ShadeMaterial {
@@ -555,6 +637,12 @@ impl Renderer {
     /// setup of the triangles in chunks (rejection, clipping, divide, culling, edge functions,
     /// attribute planes, binning into strips), then strip by strip the raster pass (z-buffer)
     /// and the shading pass (each pixel once) into the framebuffer.
+    ///
+    /// Transparent items (a material with opacity below 1) are drawn after the opaque ones in
+    /// a forward pass ([`DrawState::TRANSPARENT`]: depth test on, depth write off, blended with
+    /// `SRC_ALPHA, ONE_MINUS_SRC_ALPHA`), in the order of
+    /// [`RenderSettings::transparent_order`]. Without them the frame is the opaque pass alone.
+    /// The stencil is left as it is.
     pub fn render(
         &mut self,
         scene: &Scene,
@@ -562,13 +650,81 @@ impl Renderer {
         settings: &RenderSettings,
         target: &mut Framebuffer,
     ) -> Result<Frame, RenderError> {
-        let ctx = FrameCtx::new(scene, camera, settings, target.width(), target.height())?;
+        self.render_jittered(scene, camera, settings, [0.0; 2], target)
+    }
+
+    /// [`Renderer::render`] with the image moved by `jitter` pixels (x to the right, y down)
+    /// by a translation after the projection (the jittered frames of accumulation
+    /// antialiasing). A jitter that is not finite is an error.
+    pub fn render_jittered(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        settings: &RenderSettings,
+        jitter: [f64; 2],
+        target: &mut Framebuffer,
+    ) -> Result<Frame, RenderError> {
+        let (w, h) = (target.width(), target.height());
+        let ctx = FrameCtx::jittered(scene, camera, settings, w, h, jitter)?;
+        let (order, opaque) = ctx.draw_order();
         vertex::run(&ctx, self.workers, &mut self.proj, &mut self.vary);
-        setup::run(&ctx, self.workers, &self.proj, &self.vary, &mut self.chunks)?;
+        let split = setup::run(
+            &ctx,
+            self.workers,
+            &self.proj,
+            &self.vary,
+            &order,
+            opaque,
+            &mut self.chunks,
+        )?;
         let mut strips = Strip::split(target, STRIP_ROWS);
         let (ctx, chunks) = (&ctx, &self.chunks);
-        self.workers
-            .for_each(&mut strips, |s| draw_strip(ctx, chunks, s));
+        let (solid, blended) = chunks.split_at(split.min(chunks.len()));
+        if blended.is_empty() {
+            self.workers
+                .for_each(&mut strips, |s| draw_strip(ctx, chunks, s));
+        } else {
+            self.workers.for_each(&mut strips, |s| {
+                draw_strip(ctx, solid, s);
+                forward::forward_pass(ctx, blended, s, &DrawState::TRANSPARENT);
+            });
+        }
+        Ok(frame_report(ctx, chunks, &strips))
+    }
+
+    /// Draws `scene` into `target` without clearing it, every item in submission order in
+    /// one forward pass with the per-fragment switches of `state` (stencil test and write,
+    /// depth test and write, colour write, blending, the front-face winding), fragment by
+    /// fragment as OpenGL does. `settings` gives the shading; its depth test, its culling and
+    /// its transparent order are not used (`state` and the submission order decide), except
+    /// that culling is on when `settings.cull_back_faces` is. Errors leave `target` untouched.
+    pub fn draw(
+        &mut self,
+        scene: &Scene,
+        camera: &Camera,
+        settings: &RenderSettings,
+        state: &DrawState,
+        target: &mut Framebuffer,
+    ) -> Result<Frame, RenderError> {
+        let (w, h) = (target.width(), target.height());
+        let mut ctx = FrameCtx::new(scene, camera, settings, w, h)?;
+        ctx.front_clockwise = state.front_clockwise;
+        let order: Vec<usize> = (0..scene.items.len()).collect();
+        vertex::run(&ctx, self.workers, &mut self.proj, &mut self.vary);
+        setup::run(
+            &ctx,
+            self.workers,
+            &self.proj,
+            &self.vary,
+            &order,
+            order.len(),
+            &mut self.chunks,
+        )?;
+        let mut strips = Strip::split(target, STRIP_ROWS);
+        let (ctx, chunks) = (&ctx, &self.chunks);
+        self.workers.for_each(&mut strips, |s| {
+            forward::forward_pass(ctx, chunks, s, state);
+        });
         Ok(frame_report(ctx, chunks, &strips))
     }
 }

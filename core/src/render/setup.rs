@@ -425,7 +425,8 @@ fn push_setup(
         out.stats.degenerate += 1;
         return SetupFate::Degenerate;
     }
-    let back = area > 0;
+    // Clockwise front faces (a mirrored model matrix) swap front and back.
+    let back = (area > 0) != ctx.front_clockwise;
     if back && ctx.settings.cull_back_faces {
         out.stats.culled += 1;
         return SetupFate::Culled;
@@ -537,16 +538,21 @@ fn push_setup(
     SetupFate::Drawn
 }
 
-/// The setup of the frame: the triangles of every draw item in chunks of about 2048 (more for
-/// very large scenes, at most 2^12 chunks), each chunk set up by one worker into `chunks`
-/// (kept from frame to frame for their buffers).
+/// The setup of the frame: the triangles of the draw items in `order` in chunks of about 2048
+/// (more for very large scenes, at most 2^12 chunks), each chunk set up by one worker into
+/// `chunks` (kept from frame to frame for their buffers). Returns the number of chunks of the
+/// first `split` items of `order` (the opaque ones; the chunks after them are the transparent
+/// items').
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn run(
     ctx: &FrameCtx<'_>,
     workers: Workers,
     proj: &[Projected],
     vary: &[Varying],
+    order: &[usize],
+    split: usize,
     chunks: &mut Vec<ChunkOut>,
-) -> Result<(), RenderError> {
+) -> Result<usize, RenderError> {
     let scene = ctx.scene;
     let strips = ctx.height.div_ceil(STRIP_ROWS) as usize;
     let total: usize = scene
@@ -556,8 +562,12 @@ pub(crate) fn run(
         .sum();
     let chunk_size = (total / 2048 + 1).max(2048);
     let mut n_chunks = 0;
-    for (item, it) in scene.items.iter().enumerate() {
-        let count = scene.meshes[it.mesh].triangles.len();
+    let mut split_chunks = 0;
+    for (k, &item) in order.iter().enumerate() {
+        if k == split {
+            split_chunks = n_chunks;
+        }
+        let count = scene.meshes[scene.items[item].mesh].triangles.len();
         let mut start = 0;
         while start < count {
             let end = (start + chunk_size).min(count);
@@ -571,6 +581,9 @@ pub(crate) fn run(
             start = end;
         }
     }
+    if split >= order.len() {
+        split_chunks = n_chunks;
+    }
     if n_chunks >= (1 << (32 - CHUNK_SHIFT)) {
         return Err(RenderError::TooLarge);
     }
@@ -583,5 +596,5 @@ pub(crate) fn run(
             setup_triangle(ctx, c.item, t, proj, vary, c, STRIP_ROWS);
         }
     });
-    Ok(())
+    Ok(split_chunks)
 }

@@ -37,55 +37,93 @@ pub(crate) fn shade_fragment_traced<R: Recorder>(
     texel: Option<&mut TexelTrace>,
 ) -> [u8; 4] {
     let tri = &chunk.tris[ti];
+    let textured = ctx
+        .textures
+        .get(tri.material as usize)
+        .copied()
+        .flatten()
+        .is_some();
+    if !textured && matches!(ctx.settings.shading, Shading::Unlit | Shading::Flat) {
+        return tri.flat;
+    }
+    to_rgba8(fragment_colour_traced(ctx, chunk, ti, px, py, rec, texel).0)
+}
+
+/// The colour of a covered pixel before it is clamped and rounded to RGBA8, and the texel's
+/// alpha (1 without a texture): the source colour of the forward pass. Unlit it is `k_d`,
+/// flat the triangle's RGBA8 colour read back as `k/255`.
+#[inline]
+pub(crate) fn fragment_colour(
+    ctx: &FrameCtx<'_>,
+    chunk: &ChunkOut,
+    ti: usize,
+    px: u32,
+    py: u32,
+) -> (Vec3, f32) {
+    fragment_colour_traced(ctx, chunk, ti, px, py, &mut NoRecord, None)
+}
+
+#[inline]
+fn fragment_colour_traced<R: Recorder>(
+    ctx: &FrameCtx<'_>,
+    chunk: &ChunkOut,
+    ti: usize,
+    px: u32,
+    py: u32,
+    rec: &mut R,
+    texel: Option<&mut TexelTrace>,
+) -> (Vec3, f32) {
+    let tri = &chunk.tris[ti];
     let texture = ctx.textures.get(tri.material as usize).copied().flatten();
+    let mat = || &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
+    let flat = || {
+        Vec3::from_array(
+            tri.flat.map(|c| f32::from(c) / 255.0)[..3]
+                .try_into()
+                .unwrap_or([0.0; 3]),
+        )
+    };
     let Some(tex) = texture else {
-        return match ctx.settings.shading {
-            Shading::Unlit | Shading::Flat => tri.flat,
+        let c = match ctx.settings.shading {
+            Shading::Unlit => mat().diffuse,
+            Shading::Flat => flat(),
             Shading::Gouraud | Shading::VertexColour => {
                 let (dx, dy) = tri.offset(px, py);
-                let colour = eval_attributes(&chunk.planes[ti], dx, dy).world_or_colour();
-                to_rgba8(colour)
+                eval_attributes(&chunk.planes[ti], dx, dy).world_or_colour()
             }
             Shading::Phong => {
                 let (dx, dy) = tri.offset(px, py);
                 let at = eval_attributes(&chunk.planes[ti], dx, dy);
                 let (world, normal) = (at.world_or_colour(), at.normal());
-                let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
-                to_rgba8(light_point(
+                light_point(
                     world,
                     normal,
                     ctx.eye,
-                    mat,
+                    mat(),
                     &ctx.scene.lights,
                     &ctx.settings,
                     rec,
-                ))
+                )
             }
         };
+        return (c, 1.0);
     };
     let (dx, dy) = tri.offset(px, py);
     let pl = &chunk.planes[ti];
     let at = eval_attributes(pl, dx, dy);
     let (world, normal) = (at.world_or_colour(), at.normal());
     let lit: Vec3 = match ctx.settings.shading {
-        Shading::Unlit | Shading::Flat => Vec3::from_array(
-            tri.flat.map(|c| f32::from(c) / 255.0)[..3]
-                .try_into()
-                .unwrap_or([0.0; 3]),
-        ),
+        Shading::Unlit | Shading::Flat => flat(),
         Shading::Gouraud | Shading::VertexColour => world,
-        Shading::Phong => {
-            let mat = &ctx.materials[(tri.material as usize).min(ctx.materials.len() - 1)];
-            light_point(
-                world,
-                normal,
-                ctx.eye,
-                mat,
-                &ctx.scene.lights,
-                &ctx.settings,
-                rec,
-            )
-        }
+        Shading::Phong => light_point(
+            world,
+            normal,
+            ctx.eye,
+            mat(),
+            &ctx.scene.lights,
+            &ctx.settings,
+            rec,
+        ),
     };
     let c = texturing::sample(
         tex,
@@ -98,11 +136,13 @@ pub(crate) fn shade_fragment_traced<R: Recorder>(
         ctx.eye,
         texel,
     );
-    to_rgba8(Vec3::from_array(texturing::apply(
+    let rgb = Vec3::from_array(texturing::apply(
         lit.to_array(),
         c,
         ctx.settings.texturing.function,
-    )))
+    ));
+    #[allow(clippy::cast_possible_truncation)]
+    (rgb, (c[3] / 255.0) as f32)
 }
 
 /// The shading pass of strip `s`, after [`depth_pass`](super::raster::depth_pass): every pixel

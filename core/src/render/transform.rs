@@ -98,6 +98,7 @@ fn what_key(what: &'static str) -> &'static str {
         "the point" => "render.what.point",
         "width" => "render.what.width",
         "height" => "render.what.height",
+        "the jitter" => "render.what.jitter",
         "depth" => "render.what.depth",
         "aspect ratio" => "render.what.aspect",
         other => other,

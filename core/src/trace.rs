@@ -391,6 +391,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("input.dfactor", "dfactor", "Zielfaktor"),
     e("input.kind", "kind", "Art"),
     e("input.triangles", "triangles", "Dreiecke"),
+    e("input.size", "image size", "Bildgröße"),
     e("input.vertex_bytes", "vertex_bytes", "Byte je Ecke"),
     e("input.index_bytes", "index_bytes", "Byte je Index"),
 ];

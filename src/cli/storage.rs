@@ -108,6 +108,30 @@ pub struct PrimitivesArgs {
     pub index_bytes: u32,
 }
 
+/// `--scene` of `trace passes`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum PassSceneArg {
+    /// Opaque first, transparent back to front, beside the wrong order; a billboard.
+    Transparency,
+    /// The mirror: stencil mask, reflected scene inside it, the mirror and the scene.
+    StencilMirror,
+    /// Motion blur with two ping-pong buffers.
+    MotionBlur,
+    /// Antialiasing by jittered rendering and accumulation.
+    Accumulation,
+}
+
+/// `trace passes`.
+#[derive(Debug, Args)]
+pub struct PassesArgs {
+    /// The scene.
+    #[arg(long, value_enum, default_value = "transparency")]
+    pub scene: PassSceneArg,
+    /// Width and height of each image in pixels (16–512).
+    #[arg(long, value_name = "N", default_value = "96", value_parser = parse_count)]
+    pub size: u32,
+}
+
 /// Integers of a list flag.
 #[derive(Debug, Clone)]
 pub struct Ints(pub Vec<i64>);
@@ -228,6 +252,20 @@ pub fn blend_command(a: &BlendArgs) -> Result<Trace, Failure> {
         dfactor: a.dfactor,
     };
     Ok(blend::blend(&input).map_err(Failure::explained)?.trace)
+}
+
+/// Runs `trace passes`: the 3D renderer's passes of a scene, one step each.
+pub fn passes_command(a: &PassesArgs) -> Result<Trace, Failure> {
+    let input = blend::PassesInput {
+        scene: match a.scene {
+            PassSceneArg::Transparency => blend::PassScene::Transparency,
+            PassSceneArg::StencilMirror => blend::PassScene::StencilMirror,
+            PassSceneArg::MotionBlur => blend::PassScene::MotionBlur,
+            PassSceneArg::Accumulation => blend::PassScene::Accumulation,
+        },
+        size: a.size,
+    };
+    Ok(blend::passes(&input).map_err(Failure::explained)?.trace)
 }
 
 /// Runs `trace primitives`.

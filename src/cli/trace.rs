@@ -105,6 +105,8 @@ pub enum TraceCommand {
     Blend(super::storage::BlendArgs),
     /// The vertices a triangle list, strip, fan or indexed buffer sends for N triangles.
     Primitives(super::storage::PrimitivesArgs),
+    /// Framebuffer passes rendered in 3D: transparency, stencil mirror, motion blur, accumulation.
+    Passes(super::storage::PassesArgs),
 }
 
 /// `trace scanline`.
@@ -621,8 +623,8 @@ pub fn run_trace(args: &TraceArgs) -> Result<(), Failure> {
         }
         (None, None) => {
             return Err(Failure::refused(
-                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, texture, mipmap, cube-map, texgen, perspective, blend, primitives) or --load FILE; see 'cg-workbench trace --help'",
-                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, texture, mipmap, cube-map, texgen, perspective, blend, primitives) oder --load DATEI; siehe 'cg-workbench trace --help'",
+                "name an algorithm (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, texture, mipmap, cube-map, texgen, perspective, blend, primitives, passes) or --load FILE; see 'cg-workbench trace --help'",
+                "einen Algorithmus nennen (bresenham, wtv, scanline, clip-line, clip-polygon, clip-homogeneous, color, phong, vertex, vector, plane, basis, snell, lens, transform, normal-transform, scene-graph, point-in-polygon, slab, intersect, octree, ray-tree, rle, huffman, diff-coding, quantize, dct, texture, mipmap, cube-map, texgen, perspective, blend, primitives, passes) oder --load DATEI; siehe 'cg-workbench trace --help'",
             ));
         }
     };
@@ -790,6 +792,7 @@ fn trace_command(cmd: &TraceCommand) -> Result<Trace, Failure> {
         TraceCommand::Dct(a) => super::storage::dct_command(a),
         TraceCommand::Blend(a) => super::storage::blend_command(a),
         TraceCommand::Primitives(a) => super::storage::primitives_command(a),
+        TraceCommand::Passes(a) => super::storage::passes_command(a),
     }
 }
 

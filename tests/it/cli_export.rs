@@ -38,7 +38,7 @@ fn samples_cover_every_algorithm_of_the_help() {
         .filter_map(|l| l.split_whitespace().next())
         .filter(|c| *c != "help")
         .collect();
-    assert_eq!(commands.len(), 34, "{help}");
+    assert_eq!(commands.len(), 35, "{help}");
     for c in commands {
         assert!(SAMPLES.iter().any(|(_, a)| a[0] == c), "no sample for {c}");
     }

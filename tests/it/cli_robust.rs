@@ -317,7 +317,8 @@ fn a_large_render_where_memory_is_short_is_one_line() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("o.png");
     let png = png.to_str().unwrap();
-    // 16384² pixels need 3 GiB of framebuffer; give the process 2 GiB of address space.
+    // 16384² pixels need 3.25 GiB of framebuffer (colour, depth, face and stencil: 13 bytes
+    // a pixel); give the process 2 GiB of address space.
     let Some((code, err)) = run_limited(
         2 << 20,
         &[
@@ -330,7 +331,7 @@ fn a_large_render_where_memory_is_short_is_one_line() {
     assert_eq!(code, 2, "{err}");
     assert_eq!(err.lines().count(), 1, "{err:?}");
     assert!(
-        err.contains("not enough memory for a 16384×16384 image (3072 MiB)"),
+        err.contains("not enough memory for a 16384×16384 image (3328 MiB)"),
         "{err}"
     );
     assert!(!Path::new(png).exists());

@@ -327,4 +327,8 @@ pub const SAMPLES: &[(&str, &[&str])] = &[
         "primitives",
         &["primitives", "--kind", "indexed", "--triangles", "4"],
     ),
+    (
+        "passes",
+        &["passes", "--scene", "stencil-mirror", "--size", "32"],
+    ),
 ];

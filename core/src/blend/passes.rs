@@ -1,15 +1,24 @@
-//! Framebuffer passes drawn by a small 2D compositor (SYLLABUS 9): transparency in the right
-//! and the wrong order, the stencil mask of a mirror in three passes, motion blur with two
-//! ping-pong buffers, and antialiasing by jittered rendering and accumulation.
+//! Framebuffer passes rendered by the core's 3D renderer (SYLLABUS 9): transparency in the
+//! right and the wrong order with a billboard sprite, the stencil mask of a mirror in three
+//! passes, motion blur with two ping-pong buffers, and antialiasing by jittered rendering and
+//! accumulation.
 //!
-//! The primitives are axis-aligned quads and triangles in unit coordinates ([0, 1]², y down)
-//! with a depth; each pixel is sampled at its centre (or at jittered points), tested against a
-//! depth buffer (`GL_LESS`) and a stencil buffer, and blended with `SRC_ALPHA,
-//! ONE_MINUS_SRC_ALPHA`. Colours are kept in `f64` and rounded to 8 bits once per image, so the
-//! images are the same on every machine (the golden images of `core/tests/passes_golden.rs`).
+//! Every image is a frame of [`Renderer`] (Phong shading, one point light): the transparent
+//! items in its blended pass ([`Renderer::render`]), the mirror's passes with
+//! [`Renderer::draw`] and its [`DrawState`] (stencil, depth and colour switches), the jittered
+//! and the moving frames by [`multipass`]. The renderer is deterministic, so the images are the
+//! same on every machine and for any number of workers (the golden images of
+//! `core/tests/passes_golden.rs`). An image shows the framebuffer's RGB (alpha 255).
 
 use crate::i18n::{Entry, Message, e};
+use crate::render::mesh::{Material, Mesh};
+use crate::render::{
+    Camera, DrawItem, DrawState, Framebuffer, Light, LightKind, RenderError, RenderSettings,
+    Renderer, Scene, Shading, TransparentOrder, Workers, multipass, transform,
+};
+use crate::texture::MaterialTexture;
 use crate::trace::{Step, Table, Trace, Value};
+use glam::{DMat4, DVec3, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// Which scene.
@@ -47,7 +56,7 @@ impl Default for PassesInput {
 }
 
 /// Why the passes cannot be drawn.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PassesError {
     /// A size outside 16–512.
     #[error("the image size {value} lies outside 16–512")]
@@ -55,6 +64,9 @@ pub enum PassesError {
         /// The value given.
         value: u32,
     },
+    /// The renderer refused a pass (not expected for the built-in scenes).
+    #[error("{0}")]
+    Render(RenderError),
 }
 
 impl crate::Explain for PassesError {
@@ -63,6 +75,7 @@ impl crate::Explain for PassesError {
             PassesError::Size { value } => {
                 Message::new("passes.err.size").arg("value", i64::from(*value))
             }
+            PassesError::Render(e) => e.message(),
         }
     }
 }
@@ -94,389 +107,426 @@ pub struct Passes {
     pub passes: Vec<Pass>,
 }
 
-type Rgba = [f64; 4];
+/// One drawn pass before it is traced: its title key, message, image and table cells.
+type Drawn = (&'static str, Message, Image, [&'static str; 3]);
 
-/// A framebuffer: colour, depth and stencil per pixel.
-struct Fb {
-    n: usize,
-    colour: Vec<Rgba>,
-    depth: Vec<f64>,
-    stencil: Vec<u8>,
+/// The image shown for a framebuffer's colour: its RGB with alpha 255 (the alpha channel the
+/// blending wrote is not part of the picture).
+fn image_of(n: u32, rgba: &[u8]) -> Image {
+    let rgba = rgba
+        .chunks_exact(4)
+        .flat_map(|c| [c[0], c[1], c[2], 255])
+        .collect();
+    Image { size: n, rgba }
 }
 
-/// How a primitive is drawn: the switches of the fixed-function pipeline, one bool each.
-#[allow(clippy::struct_excessive_bools)]
-#[derive(Clone, Copy)]
-struct State {
-    depth_test: bool,
-    depth_write: bool,
-    colour_write: bool,
-    blend: bool,
-    /// Draw only where the stencil equals this.
-    stencil_equal: Option<u8>,
-    /// Write this into the stencil where drawn.
-    stencil_write: Option<u8>,
+/// The stencil as an image: white where it is set, black elsewhere.
+fn stencil_image(n: u32, fb: &Framebuffer) -> Image {
+    let rgba = fb
+        .stencil
+        .iter()
+        .flat_map(|&s| if s > 0 { [255; 4] } else { [0, 0, 0, 255] })
+        .collect();
+    Image { size: n, rgba }
 }
 
-const OPAQUE: State = State {
-    depth_test: true,
-    depth_write: true,
-    colour_write: true,
-    blend: false,
-    stencil_equal: None,
-    stencil_write: None,
-};
+const BACK: Vec3 = Vec3::new(0.92, 0.92, 0.9);
 
-#[derive(Clone, Copy)]
-enum Shape {
-    Quad([f64; 4]),
-    Triangle([[f64; 2]; 3]),
-}
-
-#[derive(Clone, Copy)]
-struct Prim {
-    shape: Shape,
-    depth: f64,
-    colour: Rgba,
-}
-
-fn quad(x0: f64, y0: f64, x1: f64, y1: f64, depth: f64, colour: Rgba) -> Prim {
-    Prim {
-        shape: Shape::Quad([x0, y0, x1, y1]),
-        depth,
-        colour,
+/// A lit material of colour `diffuse` and opacity `opacity`.
+fn material(diffuse: Vec3, opacity: f32) -> Material {
+    Material {
+        name: String::new(),
+        ambient: diffuse * 0.35,
+        diffuse,
+        specular: Vec3::splat(0.25),
+        shininess: 24.0,
+        opacity,
+        ..Material::default()
     }
 }
 
-fn covers(shape: &Shape, x: f64, y: f64) -> bool {
-    match shape {
-        Shape::Quad([x0, y0, x1, y1]) => x >= *x0 && x < *x1 && y >= *y0 && y < *y1,
-        Shape::Triangle([a, b, c]) => {
-            let edge = |p: &[f64; 2], q: &[f64; 2]| {
-                (q[0] - p[0]) * (y - p[1]) - (q[1] - p[1]) * (x - p[0])
-            };
-            let (e0, e1, e2) = (edge(a, b), edge(b, c), edge(c, a));
-            (e0 >= 0.0 && e1 >= 0.0 && e2 >= 0.0) || (e0 <= 0.0 && e1 <= 0.0 && e2 <= 0.0)
-        }
+/// `mesh` in one material.
+fn painted(mut mesh: Mesh, m: Material) -> Mesh {
+    mesh.face_material = vec![0; mesh.triangles.len()];
+    mesh.vertex_material = vec![0; mesh.positions.len()];
+    mesh.materials = vec![m];
+    mesh
+}
+
+/// The unit square `[-1, 1]²` of the xy plane facing +z.
+fn square(m: Material) -> Mesh {
+    painted(Mesh::plane(1).unwrap_or_else(|_| Mesh::cube()), m)
+}
+
+/// `T(t) · S(s)`.
+fn placed(t: DVec3, s: DVec3) -> DMat4 {
+    DMat4::from_translation(t) * DMat4::from_scale(s)
+}
+
+/// The xy square turned into the floor y = `y` (its normal +z turned to +y).
+fn floor_at(y: f64, half: f64) -> DMat4 {
+    DMat4::from_translation(DVec3::new(0.0, y, 0.0))
+        * transform::rotation_x(-std::f64::consts::FRAC_PI_2)
+        * DMat4::from_scale(DVec3::splat(half))
+}
+
+fn light() -> Light {
+    Light {
+        ambient: Vec3::splat(0.6),
+        ..Light::white_point(Vec3::new(2.5, 5.0, 4.5))
     }
 }
 
-impl Fb {
-    fn new(n: usize, clear: Rgba) -> Self {
-        Self {
-            n,
-            colour: vec![clear; n * n],
-            depth: vec![1.0; n * n],
-            stencil: vec![0; n * n],
-        }
-    }
-
-    /// Draws `p` sampled at the pixel centres offset by `jitter` (in pixels).
-    fn draw(&mut self, p: &Prim, s: State, jitter: [f64; 2]) {
-        let n = self.n as f64;
-        for i in 0..self.n * self.n {
-            let (px, py) = ((i % self.n) as f64, (i / self.n) as f64);
-            let (x, y) = ((px + 0.5 + jitter[0]) / n, (py + 0.5 + jitter[1]) / n);
-            if !covers(&p.shape, x, y) {
-                continue;
-            }
-            if s.stencil_equal.is_some_and(|r| self.stencil[i] != r) {
-                continue;
-            }
-            if s.depth_test && p.depth >= self.depth[i] {
-                continue;
-            }
-            if let Some(v) = s.stencil_write {
-                self.stencil[i] = v;
-            }
-            if s.depth_write {
-                self.depth[i] = p.depth;
-            }
-            if s.colour_write {
-                self.colour[i] = if s.blend {
-                    let a = p.colour[3];
-                    let d = self.colour[i];
-                    std::array::from_fn(|c| {
-                        let src = if c == 3 { a } else { p.colour[c] };
-                        (a * src + (1.0 - a) * d[c]).clamp(0.0, 1.0)
-                    })
-                } else {
-                    p.colour
-                };
-            }
-        }
-    }
-
-    fn image(&self) -> Image {
-        image_of(self.n, &self.colour)
-    }
-
-    fn stencil_image(&self) -> Image {
-        let c: Vec<Rgba> = self
-            .stencil
-            .iter()
-            .map(|&s| {
-                if s > 0 {
-                    [1.0; 4]
-                } else {
-                    [0.0, 0.0, 0.0, 1.0]
-                }
-            })
-            .collect();
-        image_of(self.n, &c)
+fn settings() -> RenderSettings {
+    RenderSettings {
+        shading: Shading::Phong,
+        background: BACK,
+        ..RenderSettings::default()
     }
 }
 
-fn to8(x: f64) -> u8 {
-    // Exact for the values in [0, 1]: round half up of x·255.
-    let v = (x.clamp(0.0, 1.0) * 255.0 + 0.5).floor();
-    u8::try_from(v as i64).unwrap_or(u8::MAX)
+fn push(scene: &mut Scene, mesh: Mesh, world_from_model: DMat4) {
+    scene.meshes.push(mesh);
+    scene.items.push(DrawItem {
+        mesh: scene.meshes.len() - 1,
+        world_from_model,
+    });
 }
 
-fn image_of(n: usize, colour: &[Rgba]) -> Image {
-    let mut rgba = Vec::with_capacity(n * n * 4);
-    for c in colour {
-        rgba.extend([to8(c[0]), to8(c[1]), to8(c[2]), 255]);
-    }
-    Image {
-        size: u32::try_from(n).unwrap_or(0),
-        rgba,
+/// A soft round sprite: white, alpha `1 − r²` inside the disc of radius 1 (0 outside).
+fn sprite_texture() -> Option<MaterialTexture> {
+    const N: u32 = 32;
+    let texels = (0..N * N)
+        .map(|k| {
+            let (i, j) = (f64::from(k % N), f64::from(k / N));
+            let (x, y) = (
+                (i + 0.5) / f64::from(N) * 2.0 - 1.0,
+                (j + 0.5) / f64::from(N) * 2.0 - 1.0,
+            );
+            #[allow(clippy::cast_possible_truncation)]
+            let a = (255.0 * (1.0 - (x * x + y * y)).max(0.0)) as f32;
+            [255.0, 255.0, 255.0, a]
+        })
+        .collect();
+    let image = crate::texture::Image::new(N, N, texels).ok()?;
+    Some(MaterialTexture::Image(crate::texture::Texture::new(image)))
+}
+
+/// The camera of the transparency scene.
+fn transparency_camera() -> Camera {
+    Camera {
+        eye: DVec3::new(0.0, 1.4, 4.6),
+        target: DVec3::new(0.0, 0.7, 0.0),
+        ..Camera::default()
     }
 }
 
-const BACK: Rgba = [0.92, 0.92, 0.9, 1.0];
-const WALL: Rgba = [0.55, 0.57, 0.62, 1.0];
-const BOX: Rgba = [0.2, 0.22, 0.28, 1.0];
-const RED: Rgba = [0.9, 0.15, 0.15, 0.5];
-const GREEN: Rgba = [0.15, 0.75, 0.25, 0.5];
-const BLUE: Rgba = [0.15, 0.3, 0.9, 0.5];
-
-fn transparency(n: usize) -> Vec<(&'static str, Message, Image, [&'static str; 3])> {
-    let opaque = [
-        quad(0.0, 0.6, 1.0, 1.0, 0.95, WALL),
-        quad(0.55, 0.2, 0.85, 0.8, 0.5, BOX),
-    ];
-    // Depths: red in front (0.3), green (0.4), blue behind the box (0.7).
-    let red = quad(0.1, 0.15, 0.5, 0.55, 0.3, RED);
-    let green = quad(0.3, 0.35, 0.7, 0.75, 0.4, GREEN);
-    let blue = quad(0.45, 0.05, 0.95, 0.45, 0.7, BLUE);
-    let see_through = State {
-        depth_write: false,
-        blend: true,
-        ..OPAQUE
+/// The transparency scene: a floor, a back wall and a box (opaque); then, submitted front to
+/// back, a red, a green and a blue square at 50 % and a billboard sprite, a round yellow
+/// particle (a textured square facing the camera, its alpha from the texture).
+fn transparency_scene(with_transparent: bool) -> Scene {
+    let mut s = Scene {
+        lights: vec![light()],
+        ..Scene::default()
     };
-    let mut out = Vec::new();
-    let mut fb = Fb::new(n, BACK);
-    for p in &opaque {
-        fb.draw(p, OPAQUE, [0.0; 2]);
+    let grey = material(Vec3::new(0.6, 0.62, 0.66), 1.0);
+    push(&mut s, square(grey), floor_at(0.0, 4.0));
+    let wall = material(Vec3::new(0.5, 0.52, 0.6), 1.0);
+    push(
+        &mut s,
+        square(wall),
+        placed(DVec3::new(0.0, 1.5, -1.6), DVec3::new(4.0, 1.5, 1.0)),
+    );
+    let dark = material(Vec3::new(0.25, 0.27, 0.34), 1.0);
+    push(
+        &mut s,
+        painted(Mesh::cube(), dark),
+        placed(DVec3::new(0.75, 0.4, -0.35), DVec3::splat(0.4)) * transform::rotation_y(0.4),
+    );
+    if with_transparent {
+        for (colour, centre) in [
+            (Vec3::new(0.95, 0.1, 0.1), DVec3::new(-0.45, 0.85, 1.0)),
+            (Vec3::new(0.1, 0.85, 0.2), DVec3::new(0.0, 0.65, 0.3)),
+            (Vec3::new(0.1, 0.25, 0.95), DVec3::new(0.5, 0.95, -0.8)),
+        ] {
+            push(
+                &mut s,
+                square(material(colour, 0.5)),
+                placed(centre, DVec3::splat(0.55)),
+            );
+        }
+        let view = transparency_camera().view_from_world().unwrap_or_default();
+        let mut sprite = material(Vec3::new(1.0, 0.85, 0.25), 0.95);
+        sprite.texture = sprite_texture().map(std::sync::Arc::new);
+        push(
+            &mut s,
+            square(sprite),
+            multipass::billboard(&view, DVec3::new(-1.2, 1.55, -0.2), 0.35),
+        );
     }
+    s
+}
+
+fn transparency(n: u32) -> Result<Vec<Drawn>, RenderError> {
+    let mut r = Renderer::new(Workers::new(0));
+    let camera = transparency_camera();
+    let mut fb = Framebuffer::new(n, n)?;
+    let mut out = Vec::new();
+    r.render(&transparency_scene(false), &camera, &settings(), &mut fb)?;
     out.push((
         "passes.t.opaque",
         Message::new("passes.msg.t.opaque"),
-        fb.image(),
+        image_of(n, &fb.colour),
         [
             "passes.cell.opaque",
             "passes.cell.on",
             "passes.cell.write_on",
         ],
     ));
-    for p in [blue, green, red] {
-        fb.draw(&p, see_through, [0.0; 2]);
-    }
+    let scene = transparency_scene(true);
+    r.render(&scene, &camera, &settings(), &mut fb)?;
     out.push((
         "passes.t.right",
         Message::new("passes.msg.t.right"),
-        fb.image(),
+        image_of(n, &fb.colour),
         [
             "passes.cell.back_to_front",
             "passes.cell.on",
             "passes.cell.off",
         ],
     ));
-    let mut wrong = Fb::new(n, BACK);
-    let careless = State {
-        blend: true,
-        ..OPAQUE
+    let wrong = RenderSettings {
+        transparent_order: TransparentOrder::Submission,
+        ..settings()
     };
-    for p in [red, green, blue] {
-        wrong.draw(&p, careless, [0.0; 2]);
-    }
-    for p in &opaque {
-        wrong.draw(p, OPAQUE, [0.0; 2]);
-    }
+    r.render(&scene, &camera, &wrong, &mut fb)?;
     out.push((
         "passes.t.wrong",
         Message::new("passes.msg.t.wrong"),
-        wrong.image(),
+        image_of(n, &fb.colour),
         [
             "passes.cell.front_to_back",
             "passes.cell.on",
-            "passes.cell.write_on",
+            "passes.cell.off",
         ],
     ));
-    out
+    Ok(out)
 }
 
-fn mirror(n: usize) -> Vec<(&'static str, Message, Image, [&'static str; 3])> {
-    // The scene stands on the floor line y = 0.55; the mirror lies on the floor below it and
-    // shows the scene flipped about that line.
-    let scene = [
-        quad(0.15, 0.2, 0.35, 0.55, 0.5, [0.85, 0.35, 0.2, 1.0]),
-        quad(0.45, 0.35, 0.6, 0.55, 0.5, [0.2, 0.55, 0.85, 1.0]),
-        Prim {
-            shape: Shape::Triangle([[0.65, 0.55], [0.9, 0.55], [0.775, 0.1]]),
-            depth: 0.5,
-            colour: [0.3, 0.7, 0.3, 1.0],
-        },
-    ];
-    let line = 0.55;
-    let flip = |p: &Prim| -> Prim {
-        let shape = match p.shape {
-            Shape::Quad([x0, y0, x1, y1]) => {
-                Shape::Quad([x0, 2.0 * line - y1, x1, 2.0 * line - y0])
-            }
-            Shape::Triangle(t) => Shape::Triangle(t.map(|[x, y]| [x, 2.0 * line - y])),
-        };
-        Prim { shape, ..*p }
+/// The camera of the mirror scene.
+fn mirror_camera() -> Camera {
+    Camera {
+        eye: DVec3::new(0.0, 2.3, 3.4),
+        target: DVec3::new(0.0, 0.2, 0.0),
+        ..Camera::default()
+    }
+}
+
+/// The objects standing on the mirror (a red box and a blue ball, near its edges so that
+/// their reflections would reach past it).
+fn mirror_objects(world_from_world: DMat4) -> Scene {
+    let mut s = Scene {
+        lights: vec![light()],
+        ..Scene::default()
     };
-    let mirror = quad(0.1, 0.58, 0.9, 0.95, 0.6, [0.7, 0.85, 1.0, 0.35]);
+    let red = material(Vec3::new(0.85, 0.3, 0.2), 1.0);
+    push(
+        &mut s,
+        painted(Mesh::cube(), red),
+        world_from_world
+            * placed(DVec3::new(-0.6, 0.45, 0.5), DVec3::splat(0.45))
+            * transform::rotation_y(0.5),
+    );
+    let blue = material(Vec3::new(0.2, 0.45, 0.85), 1.0);
+    let ball = Mesh::uv_sphere(32, 16).unwrap_or_else(|_| Mesh::cube());
+    push(
+        &mut s,
+        painted(ball, blue),
+        world_from_world * placed(DVec3::new(0.8, 0.75, -0.5), DVec3::splat(0.5)),
+    );
+    // The light is reflected with the objects, so the reflection is lit as seen in the mirror.
+    if let LightKind::Point { position } = &mut s.lights[0].kind {
+        *position = world_from_world
+            .transform_point3(position.as_dvec3())
+            .as_vec3();
+    }
+    s
+}
+
+/// The mirror: the floor square y = 0, light blue glass at 35 %.
+fn mirror_glass() -> Scene {
+    let mut s = Scene {
+        lights: vec![light()],
+        ..Scene::default()
+    };
+    push(
+        &mut s,
+        square(material(Vec3::new(0.7, 0.85, 1.0), 0.35)),
+        floor_at(0.0, 1.2),
+    );
+    s
+}
+
+fn mirror(n: u32) -> Result<Vec<Drawn>, RenderError> {
+    let mut r = Renderer::new(Workers::new(0));
+    let camera = mirror_camera();
+    let settings = settings();
+    let mut fb = Framebuffer::new(n, n)?;
+    fb.clear(BACK);
     let mut out = Vec::new();
-    let mut fb = Fb::new(n, BACK);
-    let mask = State {
+    let mask = DrawState {
         colour_write: false,
         depth_write: false,
-        depth_test: false,
         stencil_write: Some(1),
-        ..OPAQUE
+        ..DrawState::OPAQUE
     };
-    fb.draw(&mirror, mask, [0.0; 2]);
+    r.draw(&mirror_glass(), &camera, &settings, &mask, &mut fb)?;
     out.push((
         "passes.m.stencil",
         Message::new("passes.msg.m.stencil"),
-        fb.stencil_image(),
+        stencil_image(n, &fb),
         [
             "passes.cell.mirror",
             "passes.cell.off",
             "passes.cell.write1",
         ],
     ));
-    let inside = State {
+    let inside = DrawState {
         stencil_equal: Some(1),
-        ..OPAQUE
+        front_clockwise: true,
+        ..DrawState::OPAQUE
     };
-    for p in &scene {
-        fb.draw(&flip(p), inside, [0.0; 2]);
-    }
+    let flip = multipass::reflection(DVec3::ZERO, DVec3::Y);
+    r.draw(&mirror_objects(flip), &camera, &settings, &inside, &mut fb)?;
     out.push((
         "passes.m.reflected",
         Message::new("passes.msg.m.reflected"),
-        fb.image(),
+        image_of(n, &fb.colour),
         [
             "passes.cell.reflected",
             "passes.cell.on",
             "passes.cell.equal1",
         ],
     ));
-    // The mirror's glass over the reflection, then the scene itself; the depth of the
-    // reflection is cleared first so that the glass is not hidden by it.
-    fb.depth.iter_mut().for_each(|d| *d = 1.0);
-    fb.draw(
-        &mirror,
-        State {
-            blend: true,
-            depth_write: false,
-            ..OPAQUE
-        },
-        [0.0; 2],
-    );
-    for p in &scene {
-        fb.draw(p, OPAQUE, [0.0; 2]);
-    }
+    // The glass lies in front of the reflection (which is below the floor), so the depth
+    // test keeps it; like every transparent surface it does not write its depth. The objects
+    // above the floor are nearer than their reflections, so they pass the test after it.
+    r.draw(
+        &mirror_glass(),
+        &camera,
+        &settings,
+        &DrawState::TRANSPARENT,
+        &mut fb,
+    )?;
+    let objects = mirror_objects(DMat4::IDENTITY);
+    r.draw(&objects, &camera, &settings, &DrawState::OPAQUE, &mut fb)?;
     out.push((
         "passes.m.final",
         Message::new("passes.msg.m.final"),
-        fb.image(),
+        image_of(n, &fb.colour),
         [
             "passes.cell.glass_scene",
             "passes.cell.on",
             "passes.cell.off",
         ],
     ));
-    out
+    Ok(out)
 }
 
-fn motion_blur(n: usize) -> Vec<(&'static str, Message, Image, [&'static str; 3])> {
-    const FRAMES: usize = 6;
-    let mut out = Vec::new();
-    // B holds the previous result; A receives the new frame blended over it; then they swap.
-    let mut b = Fb::new(n, BACK);
-    for k in 0..FRAMES {
-        let x = 0.08 + 0.12 * k as f64;
-        let mut frame = Fb::new(n, BACK);
-        frame.draw(
-            &quad(x, 0.35, x + 0.25, 0.65, 0.5, [0.85, 0.3, 0.2, 1.0]),
-            OPAQUE,
-            [0.0; 2],
-        );
-        let mut a = Fb::new(n, BACK);
-        for i in 0..n * n {
-            let (f, old) = (frame.colour[i], b.colour[i]);
-            a.colour[i] = std::array::from_fn(|c| 0.5 * f[c] + 0.5 * old[c]);
-        }
-        std::mem::swap(&mut a, &mut b);
-        out.push((
-            "passes.b.frame",
-            Message::new("passes.msg.b.frame")
-                .arg("k", i64::try_from(k + 1).unwrap_or(0))
-                .arg("into", if k % 2 == 0 { "A" } else { "B" })
-                .arg("from", if k % 2 == 0 { "B" } else { "A" }),
-            b.image(),
-            ["passes.cell.frame", "passes.cell.half", "passes.cell.swap"],
-        ));
-    }
-    out
-}
+/// The weight of the new frame in motion blur.
+const BLUR_WEIGHT: f32 = 0.5;
 
-fn accumulation(n: usize) -> Vec<(&'static str, Message, Image, [&'static str; 3])> {
-    let tri = Prim {
-        shape: Shape::Triangle([[0.1, 0.85], [0.9, 0.7], [0.35, 0.12]]),
-        depth: 0.5,
-        colour: [0.15, 0.25, 0.6, 1.0],
+fn motion_blur(n: u32) -> Result<Vec<Drawn>, RenderError> {
+    const FRAMES: u32 = 6;
+    let camera = Camera {
+        eye: DVec3::new(0.0, 1.2, 4.2),
+        target: DVec3::new(0.0, 0.3, 0.0),
+        ..Camera::default()
     };
-    let mut out = Vec::new();
-    for (k, key) in [
-        (1usize, "passes.cell.k1"),
-        (4, "passes.cell.k4"),
-        (16, "passes.cell.k16"),
-    ] {
-        let side = (k as f64).sqrt().round() as usize;
-        let mut acc = vec![[0.0f64; 4]; n * n];
-        for j in 0..k {
-            // A regular grid of offsets inside the pixel, centred on its middle.
-            let jitter = if k == 1 {
-                [0.0, 0.0]
-            } else {
-                [
-                    ((j % side) as f64 + 0.5) / side as f64 - 0.5,
-                    ((j / side) as f64 + 0.5) / side as f64 - 0.5,
-                ]
+    let scenes: Vec<Scene> = (0..FRAMES)
+        .map(|k| {
+            let t = f64::from(k);
+            let mut s = Scene {
+                lights: vec![light()],
+                ..Scene::default()
             };
-            let mut fb = Fb::new(n, BACK);
-            fb.draw(&tri, OPAQUE, jitter);
-            for (a, c) in acc.iter_mut().zip(&fb.colour) {
-                for ch in 0..4 {
-                    a[ch] += c[ch] / k as f64;
-                }
-            }
-        }
+            push(
+                &mut s,
+                square(material(Vec3::new(0.6, 0.62, 0.66), 1.0)),
+                floor_at(-0.4, 5.0),
+            );
+            let cube = painted(Mesh::cube(), material(Vec3::new(0.85, 0.3, 0.2), 1.0));
+            push(
+                &mut s,
+                cube,
+                placed(DVec3::new(-1.25 + 0.5 * t, 0.3, 0.0), DVec3::splat(0.35))
+                    * transform::rotation_y(0.35 * t),
+            );
+            s
+        })
+        .collect();
+    let mut r = Renderer::new(Workers::new(0));
+    let steps = multipass::motion_blur(&mut r, &scenes, &camera, &settings(), (n, n), BLUR_WEIGHT)?;
+    Ok(steps
+        .iter()
+        .enumerate()
+        .map(|(k, st)| {
+            let (into, from) = if st.written == 0 {
+                ("A", "B")
+            } else {
+                ("B", "A")
+            };
+            (
+                "passes.b.frame",
+                Message::new(if k == 0 {
+                    "passes.msg.b.first"
+                } else {
+                    "passes.msg.b.frame"
+                })
+                .arg("k", i64::try_from(k + 1).unwrap_or(0))
+                .arg("into", into)
+                .arg("from", from),
+                image_of(n, &st.accumulated),
+                ["passes.cell.frame", "passes.cell.half", "passes.cell.swap"],
+            )
+        })
+        .collect())
+}
+
+fn accumulation(n: u32) -> Result<Vec<Drawn>, RenderError> {
+    let camera = Camera {
+        eye: DVec3::new(0.0, 0.0, 4.0),
+        ..Camera::default()
+    };
+    let mut s = Scene {
+        lights: vec![light()],
+        ..Scene::default()
+    };
+    push(
+        &mut s,
+        painted(Mesh::cube(), material(Vec3::new(0.2, 0.35, 0.8), 1.0)),
+        transform::rotation_z(0.35)
+            * transform::rotation_x(0.5)
+            * DMat4::from_scale(DVec3::splat(0.7)),
+    );
+    let mut r = Renderer::new(Workers::new(0));
+    let mut out = Vec::new();
+    for (side, key) in [
+        (1u32, "passes.cell.k1"),
+        (2, "passes.cell.k4"),
+        (4, "passes.cell.k16"),
+    ] {
+        let jitters = multipass::jitter_grid(side);
+        let steps = multipass::accumulate(&mut r, &s, &camera, &settings(), (n, n), &jitters)?;
+        let last = steps.last().map_or(&[][..], |st| st.accumulated.as_slice());
         out.push((
             "passes.a.k",
-            Message::new("passes.msg.a.k").arg("k", i64::try_from(k).unwrap_or(0)),
-            image_of(n, &acc),
+            Message::new("passes.msg.a.k").arg("k", i64::from(side * side)),
+            image_of(n, last),
             [key, "passes.cell.jitter", "passes.cell.weight"],
         ));
     }
-    out
+    Ok(out)
 }
 
 /// Draws the passes of `input.scene` and traces each one.
@@ -484,13 +534,14 @@ pub fn passes(input: &PassesInput) -> Result<Passes, PassesError> {
     if !(16..=512).contains(&input.size) {
         return Err(PassesError::Size { value: input.size });
     }
-    let n = input.size as usize;
+    let n = input.size;
     let (title, drawn) = match input.scene {
         PassScene::Transparency => ("passes.title.transparency", transparency(n)),
         PassScene::StencilMirror => ("passes.title.mirror", mirror(n)),
         PassScene::MotionBlur => ("passes.title.blur", motion_blur(n)),
         PassScene::Accumulation => ("passes.title.accumulation", accumulation(n)),
     };
+    let drawn = drawn.map_err(PassesError::Render)?;
     let input_json = serde_json::to_value(input).unwrap_or_default();
     let table = Table::new(
         "trace",
@@ -574,8 +625,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("passes.a.k", "samples", "Abtastwerte"),
     e(
         "passes.cell.opaque",
-        "wall and box (opaque)",
-        "Wand und Kiste (deckend)",
+        "floor, wall and box (opaque)",
+        "Boden, Wand und Kiste (deckend)",
     ),
     e("passes.cell.write_on", "depth writes on", "Tiefe schreiben"),
     e("passes.cell.on", "depth test on", "Tiefentest an"),
@@ -591,8 +642,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "passes.cell.front_to_back",
-        "transparent first, front to back, then opaque",
-        "zuerst transparent, von vorn nach hinten, dann deckend",
+        "transparent in submission order, front to back",
+        "transparent in Abgabereihenfolge, von vorn nach hinten",
     ),
     e(
         "passes.cell.mirror",
@@ -643,8 +694,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "passes.cell.jitter",
-        "camera moved < 1 pixel",
-        "Kamera um < 1 Pixel verschoben",
+        "projection moved < 1 pixel",
+        "Projektion um < 1 Pixel verschoben",
     ),
     e(
         "passes.cell.weight",
@@ -658,13 +709,13 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "passes.msg.t.right",
-        "Pass 2: the transparent quads sorted back to front (blue, green, red), blended with SRC_ALPHA, ONE_MINUS_SRC_ALPHA; the depth test on (the box hides the blue one's lower part), depth writes off. Every quad shows through the one in front.",
-        "Durchgang 2: die transparenten Vierecke von hinten nach vorn sortiert (blau, grün, rot), gemischt mit SRC_ALPHA, ONE_MINUS_SRC_ALPHA; Tiefentest an (die Kiste verdeckt den unteren Teil des blauen), Tiefe nicht schreiben. Jedes Viereck scheint durch das vordere hindurch.",
+        "Pass 2: the transparent squares (50 %) and the billboard sprite, sorted back to front by the view depth of their centres (blue, green, red), blended with SRC_ALPHA, ONE_MINUS_SRC_ALPHA; the depth test on (the box hides the blue one's lower part), depth writes off. Every square shows through the one in front. The sprite is a square that always faces the camera, its alpha from a round texture.",
+        "Durchgang 2: die transparenten Quadrate (50 %) und das Billboard-Sprite, von hinten nach vorn nach der Sichttiefe ihrer Mittelpunkte sortiert (blau, grün, rot), gemischt mit SRC_ALPHA, ONE_MINUS_SRC_ALPHA; Tiefentest an (die Kiste verdeckt den unteren Teil des blauen), Tiefe nicht schreiben. Jedes Quadrat scheint durch das vordere hindurch. Das Sprite ist ein Quadrat, das immer zur Kamera zeigt, sein Alpha aus einer runden Textur.",
     ),
     e(
         "passes.msg.t.wrong",
-        "The wrong order: the transparent quads first, front to back, writing their depth, then the opaque ones. Green fails the depth test behind red and vanishes there, and the box and wall behind the quads are never drawn: the quads are blended over the empty background.",
-        "Die falsche Reihenfolge: zuerst die transparenten Vierecke, von vorn nach hinten, mit Schreiben der Tiefe, dann die deckenden. Grün scheitert hinter Rot am Tiefentest und verschwindet dort, und Kiste und Wand hinter den Vierecken werden nie gezeichnet: die Vierecke sind über den leeren Hintergrund gemischt.",
+        "The wrong order: the same pass with the transparent squares in submission order, front to back (red, green, blue). Where they overlap the farther one is blended last and looks as if it were in front: the blending operator is not commutative.",
+        "Die falsche Reihenfolge: derselbe Durchgang mit den transparenten Quadraten in Abgabereihenfolge, von vorn nach hinten (rot, grün, blau). Wo sie sich überlappen, wird das hintere zuletzt gemischt und wirkt, als läge es vorn: der Mischoperator ist nicht kommutativ.",
     ),
     e(
         "passes.msg.m.stencil",
@@ -673,66 +724,109 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "passes.msg.m.reflected",
-        "Pass 2: the scene reflected at the floor line, drawn only where the stencil is 1: the reflection does not spill out of the mirror.",
-        "Durchgang 2: die an der Bodenlinie gespiegelte Szene, nur gezeichnet, wo der Stencil 1 ist: das Spiegelbild reicht nicht über den Spiegel hinaus.",
+        "Pass 2: the scene reflected at the mirror's plane y = 0 (model matrices times the reflection, the light reflected too, front faces clockwise because the reflection turns every triangle over), drawn only where the stencil is 1: the reflection does not spill out of the mirror.",
+        "Durchgang 2: die an der Spiegelebene y = 0 gespiegelte Szene (Modellmatrizen mal Spiegelung, das Licht mitgespiegelt, Vorderseiten im Uhrzeigersinn, weil die Spiegelung jedes Dreieck umdreht), nur gezeichnet, wo der Stencil 1 ist: das Spiegelbild reicht nicht über den Spiegel hinaus.",
     ),
     e(
         "passes.msg.m.final",
-        "Pass 3: the mirror's glass blended over the reflection, then the scene itself.",
-        "Durchgang 3: das Glas des Spiegels über das Spiegelbild gemischt, dann die Szene selbst.",
+        "Pass 3: the mirror's glass (35 %) blended over the reflection, then the scene itself, opaque.",
+        "Durchgang 3: das Glas des Spiegels (35 %) über das Spiegelbild gemischt, dann die Szene selbst, deckend.",
+    ),
+    e(
+        "passes.msg.b.first",
+        "Frame 1: the moving cube rendered at its time and copied into {into}; both buffers start as this frame.",
+        "Bild 1: der bewegte Würfel zu seiner Zeit gerendert und nach {into} kopiert; beide Puffer beginnen mit diesem Bild.",
     ),
     e(
         "passes.msg.b.frame",
-        "Frame {k}: the moving square drawn at its time, blended into {into} as ½ frame + ½ of {from} (the result so far); then A and B swap. Older frames fade by half each time.",
-        "Bild {k}: das bewegte Quadrat zu seiner Zeit gezeichnet und in {into} als ½ Bild + ½ von {from} (dem bisherigen Ergebnis) gemischt; dann tauschen A und B. Ältere Bilder verblassen jedes Mal um die Hälfte.",
+        "Frame {k}: the moving cube rendered at its time, blended into {into} as ½ frame + ½ of {from} (the result so far); then A and B swap. Older frames fade by half each time.",
+        "Bild {k}: der bewegte Würfel zu seiner Zeit gerendert und in {into} als ½ Bild + ½ von {from} (dem bisherigen Ergebnis) gemischt; dann tauschen A und B. Ältere Bilder verblassen jedes Mal um die Hälfte.",
     ),
     e(
         "passes.msg.a.k",
-        "{k} sample(s) per pixel: the triangle rendered {k} times with the camera moved by less than a pixel, the images added with weight 1/{k}. Edge pixels get in-between colours; with one sample they are all or nothing (jagged).",
-        "{k} Abtastwert(e) je Pixel: das Dreieck {k}-mal mit um weniger als ein Pixel verschobener Kamera gerendert, die Bilder mit Gewicht 1/{k} addiert. Kantenpixel bekommen Zwischenfarben; mit einem Abtastwert sind sie ganz oder gar nicht (treppig).",
+        "{k} sample(s) per pixel: the cube rendered {k} times with the projection moved by less than a pixel (a regular grid of offsets inside the pixel), the images added with weight 1/{k}. Edge pixels get in-between colours; with one sample they are all or nothing (jagged).",
+        "{k} Abtastwert(e) je Pixel: der Würfel {k}-mal mit um weniger als ein Pixel verschobener Projektion gerendert (ein regelmäßiges Gitter von Versätzen im Pixel), die Bilder mit Gewicht 1/{k} addiert. Kantenpixel bekommen Zwischenfarben; mit einem Abtastwert sind sie ganz oder gar nicht (treppig).",
     ),
 ];
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Explain;
+    use crate::render::pipeline::to_rgba8;
 
-    fn pixel(img: &Image, x: f64, y: f64) -> [u8; 3] {
-        let n = img.size as usize;
-        let (i, j) = ((x * n as f64) as usize, (y * n as f64) as usize);
-        let k = (j * n + i) * 4;
+    fn pixel(img: &Image, x: u32, y: u32) -> [u8; 3] {
+        let k = ((y * img.size + x) * 4) as usize;
         [img.rgba[k], img.rgba[k + 1], img.rgba[k + 2]]
     }
 
     #[test]
-    fn transparency_in_the_right_and_the_wrong_order() {
-        let p = passes(&PassesInput::default()).unwrap();
-        let (right, wrong) = (&p.passes[1].image, &p.passes[2].image);
-        // Where red lies over green (0.35..0.5 × 0.4..0.55): right, green shows through red:
-        // 0.5·red + 0.5·(0.5·green + 0.5·back).
-        let want = |c: usize| 0.5 * RED[c] + 0.5 * (0.5 * GREEN[c] + 0.5 * BACK[c]);
-        let got = pixel(right, 0.42, 0.48);
-        assert_eq!(got, [to8(want(0)), to8(want(1)), to8(want(2))]);
-        // Wrong: green failed the depth test there, only red over the background.
-        let w = pixel(wrong, 0.42, 0.48);
-        let over_back = |c: usize| to8(0.5 * RED[c] + 0.5 * BACK[c]);
-        assert_eq!(w, [over_back(0), over_back(1), over_back(2)]);
-        // The box hides the blue quad's part behind it in the right order.
-        assert_eq!(
-            pixel(right, 0.7, 0.3),
-            [to8(BOX[0]), to8(BOX[1]), to8(BOX[2])]
-        );
+    fn every_scene_has_its_passes_and_bad_sizes_are_refused() {
+        for (scene, count) in [
+            (PassScene::Transparency, 3),
+            (PassScene::StencilMirror, 3),
+            (PassScene::MotionBlur, 6),
+            (PassScene::Accumulation, 3),
+        ] {
+            let p = passes(&PassesInput { scene, size: 32 }).unwrap();
+            assert_eq!(p.passes.len(), count, "{scene:?}");
+            assert_eq!(p.trace.steps.len(), count, "{scene:?}");
+            for pass in &p.passes {
+                assert_eq!(pass.image.rgba.len(), 32 * 32 * 4);
+                assert!(pass.image.rgba.chunks(4).all(|c| c[3] == 255));
+            }
+        }
+        for size in [8, 600] {
+            let e = passes(&PassesInput {
+                size,
+                ..PassesInput::default()
+            })
+            .unwrap_err();
+            assert_eq!(e.message().key, "passes.err.size");
+        }
     }
 
     #[test]
-    fn mirror_stays_inside_its_stencil_and_accumulation_softens_edges() {
+    fn the_orders_differ_only_where_transparent_squares_overlap() {
+        let p = passes(&PassesInput::default()).unwrap();
+        let (opaque, right, wrong) = (&p.passes[0].image, &p.passes[1].image, &p.passes[2].image);
+        let differ = |a: &Image, b: &Image| {
+            a.rgba
+                .chunks(4)
+                .zip(b.rgba.chunks(4))
+                .filter(|(x, y)| x != y)
+                .count()
+        };
+        assert!(differ(opaque, right) > 500);
+        let d = differ(right, wrong);
+        assert!(d > 20 && d < 2000, "{d}");
+    }
+
+    #[test]
+    fn the_reflection_stays_inside_the_stencil() {
         let p = passes(&PassesInput {
             scene: PassScene::StencilMirror,
             size: 64,
         })
         .unwrap();
-        assert_eq!(pixel(&p.passes[0].image, 0.5, 0.7), [255, 255, 255]);
-        assert_eq!(pixel(&p.passes[0].image, 0.05, 0.7), [0, 0, 0]);
+        let (stencil, reflected) = (&p.passes[0].image, &p.passes[1].image);
+        let back = to_rgba8(BACK);
+        let mut inside_drawn = 0;
+        for y in 0..64 {
+            for x in 0..64 {
+                let c = pixel(reflected, x, y);
+                if pixel(stencil, x, y) == [0, 0, 0] {
+                    assert_eq!(c, [back[0], back[1], back[2]], "({x}, {y})");
+                } else if c != [back[0], back[1], back[2]] {
+                    inside_drawn += 1;
+                }
+            }
+        }
+        assert!(inside_drawn > 100, "{inside_drawn}");
+    }
+
+    #[test]
+    fn accumulation_softens_edges() {
         let a = passes(&PassesInput {
             scene: PassScene::Accumulation,
             size: 64,
@@ -748,14 +842,6 @@ mod tests {
             v.dedup();
             v.len()
         };
-        assert_eq!(distinct(&a.passes[0].image), 2);
-        assert!(distinct(&a.passes[2].image) > 10);
-        assert!(
-            passes(&PassesInput {
-                size: 8,
-                ..PassesInput::default()
-            })
-            .is_err()
-        );
+        assert!(distinct(&a.passes[2].image) > distinct(&a.passes[0].image));
     }
 }

@@ -32,10 +32,11 @@ pub struct Material {
     /// saved with the material.
     #[serde(skip)]
     pub texture: Option<std::sync::Arc<MaterialTexture>>,
-    /// Opacity `α` in [0, 1] (OpenGL's source alpha; MTL's `d`, which the OBJ loader does not
-    /// read, so loaded meshes stay opaque). Below 1 the draw items of the mesh are drawn in the
-    /// transparent pass, blended with `SRC_ALPHA, ONE_MINUS_SRC_ALPHA` (see
-    /// [`Renderer::render`](super::Renderer::render)). Saved states without it load as 1.
+    /// Opacity `α` in [0, 1] (MTL's `d`, which the OBJ loader does not read, so loaded meshes
+    /// stay opaque). Below 1 the draw items of the mesh are drawn in the transparent pass,
+    /// blended with `SRC_ALPHA, ONE_MINUS_SRC_ALPHA` (see
+    /// [`Renderer::render`](super::Renderer::render)); the source alpha is `α` times the
+    /// texel's alpha (1 without a texture). Saved states without it load as 1.
     #[serde(default = "opaque")]
     pub opacity: f32,
 }

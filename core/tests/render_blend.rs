@@ -298,3 +298,28 @@ proptest! {
         prop_assert_eq!(&one.depth, &two.depth);
     }
 }
+
+#[test]
+fn a_saved_material_without_opacity_loads_opaque() {
+    let mut json = serde_json::to_value(Material {
+        opacity: 0.25,
+        ..Material::default()
+    })
+    .unwrap();
+    assert_eq!(json["opacity"], 0.25);
+    json.as_object_mut().unwrap().remove("opacity");
+    let m: Material = serde_json::from_value(json).unwrap();
+    assert_eq!(m.opacity, 1.0);
+    assert_eq!(m, Material::default());
+}
+
+#[test]
+fn a_nan_opacity_counts_as_opaque() {
+    // NaN < 1 is false: the item stays in the opaque pass and is drawn as opaque red.
+    let s = scene(vec![(
+        coloured(Vec3::X, f32::NAN),
+        quad(0.0, 0.0, 0.0, 1.0),
+    )]);
+    let fb = render(&s, &unlit(), 2);
+    assert_eq!(fb.pixel(32, 32), Some([255, 0, 0, 255]));
+}

@@ -421,7 +421,10 @@ mod tests {
             for k in 0..3 {
                 let (ta, wb) = (a[k] as usize, b[k] as usize);
                 assert_eq!(tex.positions[ta], welded.positions[wb]);
-                assert_eq!(tex.normals[ta].to_array(), welded.normals[wb].to_array());
+                assert_eq!(
+                    tex.normals[ta].to_array().map(f32::to_bits),
+                    welded.normals[wb].to_array().map(f32::to_bits)
+                );
             }
             let uv = a.map(|i| tex.uvs[i as usize]);
             for (p, q) in [(0, 1), (1, 2), (0, 2)] {

@@ -15,7 +15,7 @@ use crate::canvas::{
 use crate::widgets::controls::{rational_row, window_row};
 use crate::widgets::number::display;
 use cg_core::clip::{
-    self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineMethod, LineStatus,
+    self, BitOrder, ClipError, Edge, LineClip, LineClipInput, LineFrame, LineMethod, LineStatus,
 };
 use cg_core::i18n::text;
 use cg_core::{Lang, Rational};
@@ -350,8 +350,8 @@ fn draw(
         -12.0,
     );
 
-    // The tested edge.
-    if let Some(edge) = frame.and_then(|fr| fr.edge) {
+    // The tested edge (at a trivial reject, the edges that reject).
+    for edge in highlighted_edges(frame) {
         let (a, b) = match edge {
             Edge::L => ([w[0], vlo[1]], [w[0], vhi[1]]),
             Edge::R => ([w[2], vlo[1]], [w[2], vhi[1]]),
@@ -550,6 +550,26 @@ fn draw(
     );
 }
 
+/// The edges the canvas highlights at a step: the edge tested, or at a trivial reject the
+/// edges both ends lie outside of (the common bits of the outcodes: a reject by the T bit
+/// highlights T, not the edge L the test was made at).
+fn highlighted_edges(frame: Option<&LineFrame>) -> Vec<Edge> {
+    let common: Vec<Edge> = frame
+        .filter(|fr| fr.status == LineStatus::Rejected)
+        .map(|fr| {
+            Edge::WINDOW
+                .into_iter()
+                .filter(|e| fr.oc_from.has(*e) && fr.oc_to.has(*e))
+                .collect()
+        })
+        .unwrap_or_default();
+    if common.is_empty() {
+        frame.and_then(|fr| fr.edge).into_iter().collect()
+    } else {
+        common
+    }
+}
+
 impl SteppedPanel for ClipLinePanel {
     shell_regions!(ClipLinePanel, ClipLineAlgo, ClipLine, "clip-line");
 
@@ -571,5 +591,46 @@ impl ClipLinePanel {
             &mut changed,
         );
         changed
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::highlighted_edges;
+    use cg_core::Rational;
+    use cg_core::clip::line::{LineClipInput, LineStatus, clip_line};
+    use cg_core::clip::{Edge, Window};
+
+    /// A line above the window is rejected at the first edge visited (L) by its T bits: the
+    /// canvas highlights T there; an accepted or open step keeps its tested edge.
+    #[test]
+    fn a_trivial_reject_highlights_the_rejecting_edge() {
+        let q = |s: &str| Rational::parse(s).unwrap_or_else(|e| panic!("{e:?}"));
+        let input = LineClipInput {
+            window: Window::NDC.rect(),
+            from: [q("-0.5"), q("2")],
+            to: [q("0.5"), q("3")],
+            ..LineClipInput::default()
+        };
+        let run = clip_line(&input).unwrap_or_else(|e| panic!("{e:?}"));
+        let reject = run
+            .frames
+            .iter()
+            .find(|f| f.status == LineStatus::Rejected)
+            .unwrap_or_else(|| panic!("no reject"));
+        assert_eq!(reject.edge, Some(Edge::L));
+        assert_eq!(highlighted_edges(Some(reject)), vec![Edge::T]);
+        let open = LineClipInput::default();
+        let run = clip_line(&open).unwrap_or_else(|e| panic!("{e:?}"));
+        for f in run
+            .frames
+            .iter()
+            .filter(|f| f.status != LineStatus::Rejected)
+        {
+            assert_eq!(
+                highlighted_edges(Some(f)),
+                f.edge.into_iter().collect::<Vec<_>>()
+            );
+        }
     }
 }

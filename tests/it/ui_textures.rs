@@ -17,18 +17,22 @@ fn out<'a>(h: &'a Harness<'static, WorkbenchApp>) -> Option<&'a TexOut> {
     h.state().panels.textures.shell.memo.ok().map(|r| &r.out)
 }
 
+/// What the sampler did at the followed pixel of the 3D view.
+fn texel(h: &Harness<'static, WorkbenchApp>) -> cg_core::render::texturing::TexelTrace {
+    let Some(TexOut::Scene(s)) = out(h) else {
+        panic!("no pixel trace")
+    };
+    s.pixel
+        .texel
+        .clone()
+        .unwrap_or_else(|| panic!("the pixel has no texel trace"))
+}
+
 #[test]
 fn clicking_the_floor_follows_a_pixel_to_its_texels() {
     let mut h = harness(app(Lang::En, PanelId::Textures));
     // The default pixel lies on the far floor: minified, λ above 3, level 0 without mip-maps.
-    let Some(TexOut::Scene(s)) = out(&h) else {
-        panic!("no pixel trace")
-    };
-    let tx = s
-        .pixel
-        .texel
-        .as_ref()
-        .unwrap_or_else(|| panic!("no texel trace"));
+    let tx = texel(&h);
     assert_eq!(tx.kind, "image");
     assert!(tx.lambda > 3.0, "λ = {}", tx.lambda);
     assert_eq!(tx.levels.0, 0);
@@ -42,28 +46,14 @@ fn clicking_the_floor_follows_a_pixel_to_its_texels() {
         .unwrap_or_else(|| panic!("no picture on screen"));
     click_at(&mut h, at);
     assert_eq!(h.state().panels.textures.scene.pixel, [100, 145]);
-    let Some(TexOut::Scene(s)) = out(&h) else {
-        panic!("no pixel trace")
-    };
-    let near = s
-        .pixel
-        .texel
-        .as_ref()
-        .unwrap_or_else(|| panic!("no texel trace"));
+    let near = texel(&h);
     assert!(near.lambda < 0.0, "λ = {}", near.lambda);
     // With mip-maps between levels the far pixel uses two levels.
     let p = &mut h.state_mut().panels.textures;
     p.scene.pixel = [100, 73];
     p.scene.mip = cg_core::texture::MipMode::Linear;
     h.run_steps(3);
-    let Some(TexOut::Scene(s)) = out(&h) else {
-        panic!("no pixel trace")
-    };
-    let far = s
-        .pixel
-        .texel
-        .as_ref()
-        .unwrap_or_else(|| panic!("no texel trace"));
+    let far = texel(&h);
     assert_eq!(far.levels.1, far.levels.0 + 1, "{:?}", far.levels);
     assert!(far.levels.0 >= 3);
 }
@@ -178,14 +168,7 @@ fn the_teapot_is_textured_patch_by_patch() {
     p.scene.scene = cg_workbench::panels::textures::scene::TexScene::Teapot;
     p.scene.pixel = [100, 80];
     h.run_steps(3);
-    let Some(TexOut::Scene(s)) = out(&h) else {
-        panic!("no pixel trace")
-    };
-    let tx = s
-        .pixel
-        .texel
-        .as_ref()
-        .unwrap_or_else(|| panic!("the pixel misses the teapot"));
+    let tx = texel(&h);
     assert_eq!(tx.kind, "image");
     assert_eq!(tx.texels.len(), 4);
     assert!(tx.st.iter().all(|c| (0.0..=1.0).contains(c)), "{:?}", tx.st);

@@ -161,6 +161,61 @@ fn y_up(p: DVec3) -> Vec3 {
     Vec3::new(p.x as f32, p.z as f32, -p.y as f32)
 }
 
+/// The patches' grid points and triangles before any mesh is built: the welded positions,
+/// per grid point (patch by patch, rows `u`, columns `v`) its welded vertex and `(u, v)`, and
+/// the triangles as indices into the grid points, collapsed ones (two corners welded into one
+/// vertex) dropped.
+struct Tessellation {
+    positions: Vec<Vec3>,
+    points: Vec<(u32, f64, f64)>,
+    triangles: Vec<[usize; 3]>,
+}
+
+/// Tessellates every patch into `n × n` grid cells of two triangles each.
+fn tessellate(patches: &BezierPatches, n: usize) -> Tessellation {
+    let mut positions: Vec<Vec3> = Vec::new();
+    let mut weld: HashMap<[i64; 3], u32> = HashMap::new();
+    let mut points = Vec::with_capacity(patches.patches.len() * (n + 1) * (n + 1));
+    let mut triangles = Vec::with_capacity(patches.patches.len() * 2 * n * n);
+    for k in 0..patches.patches.len() {
+        let Some(control) = patches.control_points(k) else {
+            continue;
+        };
+        let first = points.len();
+        for i in 0..=n {
+            for j in 0..=n {
+                let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+                let p = y_up(patch_point(&control, u, v));
+                // Points on a shared border are computed from the same control points with
+                // the same weights; the key only absorbs a last-bit difference.
+                let key = p.to_array().map(|c| (f64::from(c) * 1e6).round() as i64);
+                let id = *weld.entry(key).or_insert_with(|| {
+                    positions.push(p);
+                    (positions.len() - 1) as u32
+                });
+                points.push((id, u, v));
+            }
+        }
+        let at = |i: usize, j: usize| first + i * (n + 1) + j;
+        for i in 0..n {
+            for j in 0..n {
+                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                for t in [[a, d, c], [a, c, b]] {
+                    let w = t.map(|q| points[q].0);
+                    if w[0] != w[1] && w[1] != w[2] && w[0] != w[2] {
+                        triangles.push(t);
+                    }
+                }
+            }
+        }
+    }
+    Tessellation {
+        positions,
+        points,
+        triangles,
+    }
+}
+
 impl Mesh {
     /// Tessellates bicubic Bézier patches into a mesh with `subdivisions` (1–64) grid cells per
     /// patch side: shared border vertices are welded, collapsed triangles dropped, normals
@@ -178,47 +233,13 @@ impl Mesh {
                     .arg("n", i64::from(subdivisions)),
             ));
         }
-        let n = subdivisions as usize;
-        let mut positions: Vec<Vec3> = Vec::new();
-        let mut weld: HashMap<[i64; 3], u32> = HashMap::new();
-        let mut triangles = Vec::with_capacity(patches.patches.len() * 2 * n * n);
-        let mut grid = vec![0u32; (n + 1) * (n + 1)];
-        for k in 0..patches.patches.len() {
-            let Some(control) = patches.control_points(k) else {
-                continue;
-            };
-            for i in 0..=n {
-                for j in 0..=n {
-                    let p = y_up(patch_point(
-                        &control,
-                        i as f64 / n as f64,
-                        j as f64 / n as f64,
-                    ));
-                    // Points on a shared border are computed from the same control points
-                    // with the same weights; the key only absorbs a last-bit difference.
-                    let key = p.to_array().map(|c| (f64::from(c) * 1e6).round() as i64);
-                    let id = *weld.entry(key).or_insert_with(|| {
-                        positions.push(p);
-                        (positions.len() - 1) as u32
-                    });
-                    grid[i * (n + 1) + j] = id;
-                }
-            }
-            for i in 0..n {
-                for j in 0..n {
-                    let a = grid[i * (n + 1) + j];
-                    let b = grid[(i + 1) * (n + 1) + j];
-                    let c = grid[(i + 1) * (n + 1) + j + 1];
-                    let d = grid[i * (n + 1) + j + 1];
-                    for t in [[a, d, c], [a, c, b]] {
-                        if t[0] != t[1] && t[1] != t[2] && t[0] != t[2] {
-                            triangles.push(t);
-                        }
-                    }
-                }
-            }
-        }
-        Self::from_parts(positions, triangles, None, None, Vec::new())
+        let t = tessellate(patches, subdivisions as usize);
+        let triangles = t
+            .triangles
+            .iter()
+            .map(|tri| tri.map(|k| t.points[k].0))
+            .collect();
+        Self::from_parts(t.positions, triangles, None, None, Vec::new())
     }
 
     /// [`Mesh::from_bezier_patches`] with texture coordinates: every patch carries the whole
@@ -232,51 +253,28 @@ impl Mesh {
         subdivisions: u32,
     ) -> Result<Self, MeshError> {
         let welded = Self::from_bezier_patches(patches, subdivisions)?;
-        let n = subdivisions as usize;
-        let key = |p: Vec3| p.to_array().map(|c| (f64::from(c) * 1e6).round() as i64);
-        let id_of: HashMap<[i64; 3], u32> = welded
-            .positions
+        // The same tessellation, its points not welded: one vertex per patch grid point.
+        let t = tessellate(patches, subdivisions as usize);
+        let positions = t
+            .points
             .iter()
-            .enumerate()
-            .map(|(i, p)| (key(*p), i as u32))
+            .map(|p| welded.positions[p.0 as usize])
             .collect();
-        let mut positions = Vec::new();
-        let mut normals = Vec::new();
-        let mut uvs = Vec::new();
-        let mut triangles = Vec::with_capacity(welded.triangles.len());
-        let mut grid = vec![(0u32, 0u32); (n + 1) * (n + 1)];
-        for k in 0..patches.patches.len() {
-            let Some(control) = patches.control_points(k) else {
-                continue;
-            };
-            for i in 0..=n {
-                for j in 0..=n {
-                    let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
-                    let p = y_up(patch_point(&control, u, v));
-                    let Some(&w) = id_of.get(&key(p)) else {
-                        return Err(MeshError::Empty);
-                    };
-                    positions.push(welded.positions[w as usize]);
-                    normals.push(welded.normals[w as usize]);
-                    uvs.push(Vec2::new(v as f32, (1.0 - u) as f32));
-                    grid[i * (n + 1) + j] = ((positions.len() - 1) as u32, w);
-                }
-            }
-            for i in 0..n {
-                for j in 0..n {
-                    let a = grid[i * (n + 1) + j];
-                    let b = grid[(i + 1) * (n + 1) + j];
-                    let c = grid[(i + 1) * (n + 1) + j + 1];
-                    let d = grid[i * (n + 1) + j + 1];
-                    for t in [[a, d, c], [a, c, b]] {
-                        // Collapsed as in the welded mesh: by the welded ids.
-                        if t[0].1 != t[1].1 && t[1].1 != t[2].1 && t[0].1 != t[2].1 {
-                            triangles.push(t.map(|v| v.0));
-                        }
-                    }
-                }
-            }
-        }
+        let normals = t
+            .points
+            .iter()
+            .map(|p| welded.normals[p.0 as usize])
+            .collect();
+        let uvs = t
+            .points
+            .iter()
+            .map(|p| Vec2::new(p.2 as f32, (1.0 - p.1) as f32))
+            .collect();
+        let triangles = t
+            .triangles
+            .iter()
+            .map(|tri| tri.map(|k| k as u32))
+            .collect();
         let mut mesh = Self::from_parts(positions, triangles, None, None, Vec::new())?;
         // The welded normals, as they are (not normalised again: the same bits).
         mesh.normals = normals;

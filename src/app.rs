@@ -363,6 +363,16 @@ impl WorkbenchApp {
         ui.heading("cg-workbench");
         ui.label(egui::RichText::new(lang.pick("Computer Graphics I", "Computergrafik I")).weak());
         ui.separator();
+        // The chapters scroll when the window is too low for all of them (at 1000 × 650 the
+        // last chapter lay below the window's edge, out of reach).
+        egui::ScrollArea::vertical()
+            .id_salt("nav-scroll")
+            .show(ui, |ui| self.chapters_ui(ui));
+    }
+
+    /// The chapters and their panels, the one shown selected.
+    fn chapters_ui(&mut self, ui: &mut egui::Ui) {
+        let lang = self.settings.lang;
         let mut chapter = None;
         for id in PanelId::ALL {
             let (n, en, de) = id.chapter();

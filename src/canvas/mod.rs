@@ -787,6 +787,21 @@ pub fn upload(
     }
 }
 
+/// `rect` moved to the nearest whole pixel and sized `size` pixels, when `size` is its size in
+/// pixels give or take one; any other `rect` (a texture shown scaled) unchanged.
+pub fn on_whole_pixels(rect: egui::Rect, size: [usize; 2], ppp: f32) -> egui::Rect {
+    let [w, h] = size.map(|n| n as f32);
+    let fits = (rect.width() * ppp - w).abs() <= 1.0 && (rect.height() * ppp - h).abs() <= 1.0;
+    if !fits || !(ppp > 0.0) {
+        return rect;
+    }
+    let min = egui::pos2(
+        (rect.min.x * ppp).round() / ppp,
+        (rect.min.y * ppp).round() / ppp,
+    );
+    egui::Rect::from_min_size(min, egui::vec2(w / ppp, h / ppp))
+}
+
 /// A path builder that has moved to the first point and drawn lines to the others.
 pub fn path_through(pts: &[[f32; 2]]) -> PathBuilder {
     let mut pb = PathBuilder::new();
@@ -800,11 +815,16 @@ pub fn path_through(pts: &[[f32; 2]]) -> PathBuilder {
     pb
 }
 
-/// Paints a whole texture over `rect`.
+/// Paints a whole texture over `rect`. A texture of `rect`'s size in pixels (give or take the
+/// rounding of a fractional size) is placed on whole pixels, one texel on one pixel: the texel
+/// centres meet the pixel centres, so that nearest sampling picks each texel exactly once and
+/// the picture is crisp and the same on every rasterizer. At a fractional position a texel
+/// centre can lie on a pixel's edge, where rasterizers differ by their rounding (llvmpipe on
+/// another CPU picked the neighbouring texel along whole grid lines).
 pub fn paint_texture(ui: &egui::Ui, texture: &egui::TextureHandle, rect: egui::Rect) {
     ui.painter().image(
         texture.id(),
-        rect,
+        on_whole_pixels(rect, texture.size(), ui.ctx().pixels_per_point()),
         egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
         egui::Color32::WHITE,
     );
@@ -813,6 +833,28 @@ pub fn paint_texture(ui: &egui::Ui, texture: &egui::TextureHandle, rect: egui::R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn textures_of_their_rects_size_land_on_whole_pixels() {
+        let r = |x0: f32, y0: f32, x1: f32, y1: f32| {
+            egui::Rect::from_min_max(egui::pos2(x0, y0), egui::pos2(x1, y1))
+        };
+        // 1.5 pixels per point: x = 100.3 pt is pixel 150.45, moved to pixel 150; y = 20.9 pt
+        // is pixel 31.35, moved to pixel 31.
+        let shown = on_whole_pixels(r(100.3, 20.9, 300.3, 120.9), [300, 150], 1.5);
+        let px = |v: f32| v * 1.5;
+        assert!((px(shown.min.x) - 150.0).abs() < 1e-4, "{shown:?}");
+        assert!((px(shown.min.y) - 31.0).abs() < 1e-4, "{shown:?}");
+        assert!((px(shown.width()) - 300.0).abs() < 1e-4, "{shown:?}");
+        assert!((px(shown.height()) - 150.0).abs() < 1e-4, "{shown:?}");
+        // A size rounded from 200.4 pixels keeps its 200 texels on 200 pixels.
+        let shown = on_whole_pixels(r(10.5, 0.0, 210.9, 50.0), [200, 50], 1.0);
+        assert_eq!(shown, r(11.0, 0.0, 211.0, 50.0));
+        // A texture shown scaled (a 16 × 16 texture over 160 points) keeps its rectangle.
+        let scaled = r(10.25, 10.25, 170.25, 170.25);
+        assert_eq!(on_whole_pixels(scaled, [16, 16], 1.0), scaled);
+        assert_eq!(on_whole_pixels(scaled, [160, 160], 0.0), scaled);
+    }
 
     #[test]
     fn fit_within_never_panics_and_clamps() {

@@ -792,7 +792,7 @@ pub fn upload(
 pub fn on_whole_pixels(rect: egui::Rect, size: [usize; 2], ppp: f32) -> egui::Rect {
     let [w, h] = size.map(|n| n as f32);
     let fits = (rect.width() * ppp - w).abs() <= 1.0 && (rect.height() * ppp - h).abs() <= 1.0;
-    if !fits || !(ppp > 0.0) {
+    if !fits || ppp <= 0.0 {
         return rect;
     }
     let min = egui::pos2(

@@ -129,6 +129,8 @@ pub struct WorkbenchApp {
     fonts_installed: bool,
     /// The lesson shown as a window (when the window is too narrow for the pane).
     lesson_window: bool,
+    /// Frames run in the window (counted to two: the first-frame report).
+    frames_run: u8,
 }
 
 impl Default for WorkbenchApp {
@@ -154,6 +156,7 @@ impl WorkbenchApp {
             show_shortcuts: false,
             lesson_cache: egui_commonmark::CommonMarkCache::default(),
             applied_theme: None,
+            frames_run: 0,
             fonts_installed: false,
             lesson_window: false,
         }
@@ -807,11 +810,37 @@ fn write_file(path: &str, bytes: &[u8], lang: Lang) -> (String, bool) {
 
 impl eframe::App for WorkbenchApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.first_frames(ui.ctx());
         self.frame_ui(ui);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(STATE_KEY, self.state_text());
+    }
+}
+
+/// Set (to anything) on the desktop, the window closes once its first frame is painted: a cold
+/// start measured from the command line (`hyperfine`).
+pub const QUIT_AFTER_FIRST_FRAME: &str = "CG_WORKBENCH_QUIT_AFTER_FIRST_FRAME";
+
+impl WorkbenchApp {
+    /// The first frame is painted when the second begins: then the line
+    /// `cg-workbench: first frame after N ms` is reported (standard error, or the browser's
+    /// console) and, when [`QUIT_AFTER_FIRST_FRAME`] is set, the window closes.
+    fn first_frames(&mut self, ctx: &egui::Context) {
+        match self.frames_run {
+            0 => ctx.request_repaint(),
+            1 => {
+                let ms = crate::platform::since_start().as_secs_f64() * 1e3;
+                crate::platform::report(&format!("cg-workbench: first frame after {ms:.0} ms"));
+                #[cfg(not(target_arch = "wasm32"))]
+                if std::env::var_os(QUIT_AFTER_FIRST_FRAME).is_some() {
+                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            }
+            _ => return,
+        }
+        self.frames_run += 1;
     }
 }
 

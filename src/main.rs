@@ -4,6 +4,7 @@ use cg_workbench::{app, cli};
 use clap::Parser as _;
 
 fn main() -> std::process::ExitCode {
+    cg_workbench::platform::mark_start();
     let cli = match cli::Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -6,6 +6,29 @@
 /// A monotonic instant that also works in the browser (`std::time::Instant` panics there).
 pub use web_time::Instant;
 
+/// When the program started (set by [`mark_start`] first thing in `main` or the web start).
+static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+
+/// Notes the program's start, for [`since_start`]; later calls change nothing.
+pub fn mark_start() {
+    START.get_or_init(Instant::now);
+}
+
+/// The time since [`mark_start`] (zero when it was never called).
+pub fn since_start() -> std::time::Duration {
+    START.get().map(Instant::elapsed).unwrap_or_default()
+}
+
+/// A line for whoever watches the program start: the standard error on the desktop, the
+/// console in the browser (eframe's web logger). The first-frame line is read by the start-up
+/// measurement and by the browser test.
+pub fn report(line: &str) {
+    #[cfg(not(target_arch = "wasm32"))]
+    eprintln!("{line}");
+    #[cfg(target_arch = "wasm32")]
+    log::info!("{line}");
+}
+
 /// The user's home folder, or `.` where there is none.
 pub fn home_dir() -> String {
     std::env::var("HOME").unwrap_or_else(|_| ".".into())

@@ -805,6 +805,17 @@ fn write_file(path: &str, bytes: &[u8], lang: Lang) -> (String, bool) {
             ),
             true,
         ),
+        Err(SaveError::Browser(e)) => (
+            format!(
+                "{} {}: {e}",
+                lang.pick(
+                    "The browser refused the download of",
+                    "Der Browser hat den Download abgelehnt:"
+                ),
+                crate::platform::file_name(path)
+            ),
+            true,
+        ),
     }
 }
 
@@ -852,6 +863,7 @@ pub fn saved_file_unreadable(file: &std::path::Path) -> bool {
 }
 
 /// Opens the window, painted by `painter`.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run(painter: crate::Painter) -> anyhow::Result<()> {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -868,24 +880,26 @@ pub fn run(painter: crate::Painter) -> anyhow::Result<()> {
         crate::Painter::Glow => "wgpu",
         crate::Painter::Wgpu => "glow",
     };
-    eframe::run_native(
-        APP_ID,
-        options,
-        Box::new(|cc| {
-            let text = cc.storage.and_then(|s| s.get_string(STATE_KEY));
-            let mut app = WorkbenchApp::from_state_text(text.as_deref());
-            // eframe hands over nothing when it cannot read its file at all (truncated, empty,
-            // garbage): say so instead of starting silently with the defaults.
-            if text.is_none()
-                && let Some(file) = eframe::storage_dir(APP_ID).map(|d| d.join("app.ron"))
-                && saved_file_unreadable(&file)
-            {
-                app.note_unreadable_file(&file);
-            }
-            Ok(Box::new(app))
-        }),
-    )
-    .map_err(|e| anyhow::anyhow!("cannot open the window: {e} (try --painter {other})"))
+    eframe::run_native(APP_ID, options, Box::new(|cc| Ok(Box::new(create(cc)))))
+        .map_err(|e| anyhow::anyhow!("cannot open the window: {e} (try --painter {other})"))
+}
+
+/// The workbench with the state eframe kept (a file on the desktop, the local storage in the
+/// browser), or the defaults with a notice when the saved state was unreadable.
+pub fn create(cc: &eframe::CreationContext<'_>) -> WorkbenchApp {
+    let text = cc.storage.and_then(|s| s.get_string(STATE_KEY));
+    #[allow(unused_mut)] // the browser has no state file to name
+    let mut app = WorkbenchApp::from_state_text(text.as_deref());
+    // eframe hands over nothing when it cannot read its file at all (truncated, empty,
+    // garbage): say so instead of starting silently with the defaults.
+    #[cfg(not(target_arch = "wasm32"))]
+    if text.is_none()
+        && let Some(file) = eframe::storage_dir(APP_ID).map(|d| d.join("app.ron"))
+        && saved_file_unreadable(&file)
+    {
+        app.note_unreadable_file(&file);
+    }
+    app
 }
 
 #[cfg(test)]

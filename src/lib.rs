@@ -9,6 +9,8 @@ pub mod fonts;
 pub mod lessons;
 pub mod panels;
 pub mod platform;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 pub mod widgets;
 
 pub use app::WorkbenchApp;

@@ -1,8 +1,17 @@
 //! cg-workbench: the window, or the command line when a subcommand is given.
 
+#[cfg(not(target_arch = "wasm32"))]
 use cg_workbench::{app, cli};
+#[cfg(not(target_arch = "wasm32"))]
 use clap::Parser as _;
 
+/// In the browser: the workbench in the page (the command line is the desktop's).
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    cg_workbench::web::start();
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
     cg_workbench::platform::mark_start();
     let cli = match cli::Cli::try_parse() {
@@ -68,6 +77,7 @@ fn main() -> std::process::ExitCode {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// One German line for the usage errors clap reports (the names and values it found inserted),
 /// or `None` for a kind without a German text (then clap's English line is printed).
 fn clap_error_in_german(e: &clap::Error) -> Option<String> {

@@ -429,6 +429,8 @@ macro_rules! algorithms {
         }
     ) => {
         /// One computation of the panel: the core function of its mode, with its input.
+        // One task exists at a time; on wasm32 (4-byte pointers) the inputs' sizes differ more.
+        #[allow(clippy::large_enum_variant)]
         #[derive(Debug, Clone, PartialEq)]
         pub enum $task {
             $(

@@ -828,6 +828,18 @@ impl eframe::App for WorkbenchApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(STATE_KEY, self.state_text());
     }
+
+    /// In the browser the state is saved every 2 s of use (eframe's default is 30 s) and when
+    /// the page is hidden or left (`web::start`): a closed tab loses nothing.
+    #[cfg(target_arch = "wasm32")]
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(2)
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        Some(&mut *self)
+    }
 }
 
 /// Set (to anything) on the desktop, the window closes once its first frame is painted: a cold

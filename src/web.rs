@@ -8,7 +8,8 @@ use wasm_bindgen::JsCast as _;
 pub const CANVAS_ID: &str = "cg_workbench_canvas";
 
 /// Starts the workbench in the page; a failure is logged and shown in the page's loading text.
-/// With `?bench` in the address, the desktop's `bench` scene is timed first (see [`bench`]).
+/// `#panel` in the address opens that panel (see [`crate::panels::PanelId::from_field_name`]);
+/// with `?bench` the desktop's `bench` scene is timed first (see [`bench`]).
 pub fn start() {
     crate::platform::mark_start();
     // A second logger (a reload of the module) is refused; the first one stays.
@@ -31,11 +32,19 @@ pub fn start() {
             log::error!("cg-workbench: the page has no canvas #{CANVAS_ID}");
             return;
         };
-        let started = eframe::WebRunner::new()
+        let runner = eframe::WebRunner::new();
+        let started = runner
+            .clone()
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(crate::app::create(cc)))),
+                Box::new(|cc| {
+                    let mut app = crate::app::create(cc);
+                    if let Some(panel) = panel_of_address() {
+                        app.settings.panel = panel;
+                    }
+                    Ok(Box::new(app))
+                }),
             )
             .await;
         let loading = document.get_element_by_id("loading");
@@ -44,6 +53,7 @@ pub fn start() {
                 if let Some(l) = loading {
                     l.remove();
                 }
+                save_when_hidden(runner);
             }
             Err(e) => {
                 log::error!("cg-workbench: cannot start: {e:?}");
@@ -56,6 +66,42 @@ pub fn start() {
             }
         }
     });
+}
+
+/// The panel the address names after `#` (`index.html#scanline`: a course page links to a
+/// chapter's panel), if any.
+fn panel_of_address() -> Option<crate::panels::PanelId> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    crate::panels::PanelId::from_field_name(hash.trim_start_matches('#'))
+}
+
+/// Saves the workbench's state into the local storage when the page is hidden (another tab, a
+/// minimised window) or left (`pagehide`: closed, reloaded, navigated away); the browser may
+/// end a hidden page without another event.
+fn save_when_hidden(runner: eframe::WebRunner) {
+    use wasm_bindgen::closure::Closure;
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    // Saved on every change of visibility (also when the page shows again: harmless).
+    let save = Closure::<dyn FnMut()>::new(move || {
+        let Some(text) = runner
+            .app_mut::<crate::WorkbenchApp>()
+            .map(|app| app.state_text())
+        else {
+            return;
+        };
+        if let Ok(Some(storage)) = web_sys::window().map_or(Ok(None), |w| w.local_storage()) {
+            let _ = storage.set_item(crate::app::STATE_KEY, &text);
+        }
+    });
+    let f = save.as_ref().unchecked_ref();
+    let _ = window.add_event_listener_with_callback("pagehide", f);
+    if let Some(document) = window.document() {
+        let _ = document.add_event_listener_with_callback("visibilitychange", f);
+    }
+    // The listeners live as long as the page.
+    save.forget();
 }
 
 /// The renderer in the browser against the desktop: the scene of `cg-workbench bench` (the

@@ -62,6 +62,22 @@ macro_rules! registry {
             )*
         }
 
+        impl PanelId {
+            /// The panel's name in saved states and addresses (`clip_line`; the web build opens
+            /// `index.html#clip_line` on that panel).
+            pub fn field_name(self) -> &'static str {
+                match self {
+                    $(PanelId::$id => stringify!($field),)*
+                }
+            }
+
+            /// The panel named `name` (as [`PanelId::field_name`], `-` read as `_`, any case).
+            pub fn from_field_name(name: &str) -> Option<PanelId> {
+                let name = name.trim().to_ascii_lowercase().replace('-', "_");
+                PanelId::ALL.iter().copied().find(|p| p.field_name() == name)
+            }
+        }
+
         /// The registry: every panel in course order.
         pub const REGISTRY: &[PanelInfo] = &[$(
             PanelInfo {
@@ -694,6 +710,28 @@ pub mod bounds {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_address_names_a_panel_by_its_saved_name() {
+        assert_eq!(PanelId::ClipLine.field_name(), "clip_line");
+        assert_eq!(
+            PanelId::from_field_name("clip-line"),
+            Some(PanelId::ClipLine)
+        );
+        assert_eq!(
+            PanelId::from_field_name("Scanline"),
+            Some(PanelId::Scanline)
+        );
+        assert_eq!(PanelId::from_field_name("wtv"), Some(PanelId::Wtv));
+        assert_eq!(PanelId::from_field_name(""), None);
+        assert_eq!(PanelId::from_field_name("bresenhams"), None);
+        // Every panel's name leads back to it; the saved state uses the same names.
+        let saved = serde_json::to_value(Panels::default()).unwrap();
+        for p in PanelId::ALL {
+            assert_eq!(PanelId::from_field_name(p.field_name()), Some(p));
+            assert!(saved.get(p.field_name()).is_some(), "{p:?}");
+        }
+    }
 
     #[test]
     fn the_registry_is_complete_and_in_course_order() {

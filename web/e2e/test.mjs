@@ -1,7 +1,9 @@
 // End-to-end test of the web build: serves target/web on 127.0.0.1, opens it in Debian's
 // headless Chromium (playwright-core drives /usr/bin/chromium), and fails unless the
 // workbench painted its first frame within 5 s of the page's load, the picture shows the
-// navigation and a canvas, a key press changes the picture, and the console shows no error.
+// navigation and a canvas, a key press changes the picture, a reload keeps it (the state in
+// the local storage), every panel opens by its address (`#scanline`) and paints, and the
+// console shows no error.
 // Usage: node test.mjs [WEB_DIR] (default ../../target/web); CHROMIUM overrides the browser.
 import { chromium } from "playwright-core";
 import http from "node:http";
@@ -156,6 +158,7 @@ try {
   // The navigation (left, 200 px wide) holds text; the panel beside it a canvas with a grid.
   const nav = region(shot, 0, 40, 200, 600);
   const panel = region(shot, 210, 120, 1000, 800);
+  const firstLoadMs = firstFrameMs;
   await page.keyboard.press("End");
   await page.waitForTimeout(1000);
   const after = decodePng(await page.screenshot());
@@ -164,8 +167,27 @@ try {
     if (shot.rgba[i] !== after.rgba[i] || shot.rgba[i + 1] !== after.rgba[i + 1] ||
         shot.rgba[i + 2] !== after.rgba[i + 2]) changed++;
   }
+  // Nothing entered is lost: the step reached is saved when the page goes (pagehide) and
+  // shown again after a reload.
+  firstFrameMs = null;
+  const again = new Promise((resolve) => { resolveFirst = resolve; });
+  await page.reload();
+  await Promise.race([again, new Promise((r) => setTimeout(r, 30000))]);
+  if (firstFrameMs === null) fail("no first frame after the reload");
+  await page.waitForTimeout(1000);
+  const saved = await page.evaluate(() => localStorage.getItem("cg-workbench-state"));
+  if (!saved || !saved.includes("bresenham")) fail(`no saved state in the local storage: ${saved}`);
+  const reloaded = decodePng(await page.screenshot());
+  let kept = 0;
+  for (let i = 0; i < after.rgba.length; i += 4) {
+    if (after.rgba[i] === reloaded.rgba[i] && after.rgba[i + 1] === reloaded.rgba[i + 1] &&
+        after.rgba[i + 2] === reloaded.rgba[i + 2]) kept++;
+  }
+  const keptShare = kept / (after.rgba.length / 4);
   const report = {
-    first_frame_ms: firstFrameMs,
+    first_frame_ms: firstLoadMs,
+    first_frame_after_reload_ms: firstFrameMs,
+    picture_kept_after_reload: Number(keptShare.toFixed(4)),
     wall_to_first_frame_ms: wallToFirstFrameMs,
     nav_ink: Number(nav.ink.toFixed(4)),
     panel_colours: panel.colours,
@@ -175,10 +197,38 @@ try {
   console.log(`web-e2e: ${JSON.stringify(report)}`);
   if (process.env.WEB_E2E_SHOT) fs.writeFileSync(process.env.WEB_E2E_SHOT, await page.screenshot());
   if (errors.length) fail(errors.join("; "));
-  if (firstFrameMs > FIRST_FRAME_LIMIT_MS) fail(`first frame after ${firstFrameMs} ms (limit ${FIRST_FRAME_LIMIT_MS})`);
+  if (firstLoadMs > FIRST_FRAME_LIMIT_MS) fail(`first frame after ${firstLoadMs} ms (limit ${FIRST_FRAME_LIMIT_MS})`);
+  if (keptShare < 0.99) fail(`after a reload only ${keptShare} of the picture is as it was (the step was not kept)`);
   if (nav.ink < 0.01) fail(`the navigation looks empty (ink ${nav.ink})`);
   if (panel.colours < 40) fail(`the panel looks blank (${panel.colours} colours)`);
   if (changed < 200) fail(`the End key changed only ${changed} pixels`);
+  // Every panel runs in the browser: `#name` in the address opens it (a reload each, through
+  // a changed query); each paints its canvas and differs from the Bresenham panel's picture.
+  const panels = ["vectors", "colour", "optics", "phong", "transform", "pipeline", "storage",
+    "textures", "clip_line", "clip_polygon", "clip_homogeneous", "wtv", "bresenham", "scanline",
+    "raytrace", "blending"];
+  const tour = {};
+  for (const [i, name] of panels.entries()) {
+    firstFrameMs = null;
+    const shown = new Promise((resolve) => { resolveFirst = resolve; });
+    await page.goto(`${base}?panel=${i}#${name}`);
+    await Promise.race([shown, new Promise((r) => setTimeout(r, 30000))]);
+    if (firstFrameMs === null) fail(`panel ${name}: no first frame`);
+    await page.waitForTimeout(1500);
+    const img = decodePng(await page.screenshot());
+    const painted = region(img, 210, 120, 1000, 800);
+    let differs = 0;
+    for (let k = 0; k < img.rgba.length; k += 4) {
+      if (img.rgba[k] !== shot.rgba[k] || img.rgba[k + 1] !== shot.rgba[k + 1]) differs++;
+    }
+    tour[name] = { first_frame_ms: firstFrameMs, colours: painted.colours, differs };
+    if (painted.colours < 40) fail(`panel ${name} looks blank (${painted.colours} colours)`);
+    if (name !== "bresenham" && differs < 5000) fail(`panel ${name} was not opened (${differs} pixels differ)`);
+    if (process.env.WEB_E2E_SHOT) fs.writeFileSync(`${process.env.WEB_E2E_SHOT}.${name}.png`, await page.screenshot());
+  }
+  console.log(`web-e2e: panels ${JSON.stringify(tour)}`);
+  if (errors.length) fail(errors.join("; "));
+
   if (process.env.WEB_E2E_BENCH) {
     // The renderer's bench scene in the browser (one thread), for comparing with the
     // desktop's `cg-workbench bench --threads 1 --frames 20`.

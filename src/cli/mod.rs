@@ -7,11 +7,12 @@
 //! Modules: [`trace`] (the `trace` command and its algorithms), [`render`] (`render`,
 //! `bench`, `trace vertex`), [`input`] (reading untrusted files), [`numbers`] (the one
 //! number grammar of every flag). `trace` uses `render` for `trace vertex`; `render` does not
-//! use `trace`.
+//! use `trace`. [`install`] has `completions` and `man`, generated from this definition.
 
 pub mod exam;
 pub mod foundations;
 pub mod input;
+pub mod install;
 pub mod numbers;
 pub mod raytrace;
 pub mod render;
@@ -82,6 +83,10 @@ pub enum Command {
     Exam(exam::ExamArgs),
     /// Check a student's answers (the exam's JSON with the cells filled in) cell by cell.
     Check(exam::CheckArgs),
+    /// Print a shell completion script (bash, zsh, fish or powershell) to stdout.
+    Completions(install::CompletionsArgs),
+    /// Print the man page (roff) to stdout, or write one page per subcommand with --dir.
+    Man(install::ManArgs),
 }
 
 /// Options shared by every trace.
@@ -277,6 +282,7 @@ impl Command {
             Command::Bench(a) => a.lang.into(),
             Command::Exam(a) => a.lang.into(),
             Command::Check(a) => a.lang.into(),
+            Command::Completions(_) | Command::Man(_) => Lang::En,
         }
     }
 }
@@ -289,6 +295,8 @@ pub fn run(command: &Command) -> Result<(), Failure> {
         Command::Bench(args) => render::run_bench(args),
         Command::Exam(args) => exam::run_exam(args),
         Command::Check(args) => exam::run_check(args),
+        Command::Completions(args) => install::run_completions(args),
+        Command::Man(args) => install::run_man(args),
     }
 }
 

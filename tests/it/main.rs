@@ -8,6 +8,7 @@ mod cli_clip;
 mod cli_colour;
 mod cli_export;
 mod cli_foundations;
+mod cli_install;
 mod cli_lang;
 mod cli_phong;
 mod cli_props;

@@ -857,7 +857,14 @@ pub fn run(painter: crate::Painter) -> anyhow::Result<()> {
         viewport: egui::ViewportBuilder::default()
             .with_title("cg-workbench")
             .with_inner_size([1500.0, 940.0])
-            .with_min_inner_size([1000.0, 640.0]),
+            .with_min_inner_size([1000.0, 640.0])
+            // An unreadable PNG gives the empty icon, which eframe treats as none.
+            .with_icon(
+                eframe::icon_data::from_png_bytes(include_bytes!(
+                    "../assets/icon/cg-workbench-256.png"
+                ))
+                .unwrap_or_default(),
+            ),
         renderer: match painter {
             crate::Painter::Glow => eframe::Renderer::Glow,
             crate::Painter::Wgpu => eframe::Renderer::Wgpu,

@@ -1,6 +1,7 @@
 //! The app's integration tests in one binary (each test file used to link eframe and wgpu on
 //! its own): command-line contracts (`cli*`), UI tests with snapshots (`ui*`), and what they
-//! share (`common`: the UI harness; `samples`: one trace command per algorithm).
+//! share (`common`: the UI harness; `samples`: one trace command per algorithm), and the files a
+//! desktop install ships (`desktop`).
 
 mod canvas_golden;
 mod cli;
@@ -19,6 +20,7 @@ mod cli_scanline;
 mod cli_storage;
 mod cli_texture;
 mod common;
+mod desktop;
 mod lessons;
 mod samples;
 mod trainer;

@@ -12,7 +12,9 @@ version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); pr
 have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
 if [ "$have" != "$version" ]; then
   echo "build-web: installing wasm-bindgen-cli $version (found: ${have:-none})" >&2
-  cargo install wasm-bindgen-cli --version "$version"
+  # --debug: it builds in 2 min instead of 4 (measured here) and binds this module in 7 s
+  # instead of 5, byte for byte the same output.
+  cargo install wasm-bindgen-cli --version "$version" --debug
 fi
 
 target_dir=${CARGO_TARGET_DIR:-target}

@@ -564,7 +564,7 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e(
         "render.pixel.msg.clear",
         "Pixel ({x}, {y}), sampled at its centre ({cx}, {cy}); the z-buffer starts at 1.0.",
-        "Pixel ({x}, {y}), abgetastet in seinem Zentrum ({cx}, {cy}); der z-Buffer beginnt bei 1,0.",
+        "Pixel ({x}, {y}), abgetastet in seinem Zentrum ({cx}, {cy}); der z-Buffer beginnt bei 1.0.",
     ),
     e(
         "render.pixel.msg.pass",

@@ -120,7 +120,7 @@ pub fn bench() {
     let mut renderer = Renderer::new(Workers::new(1));
     let mut ms = Vec::with_capacity(frames);
     for i in 0..=frames {
-        let t = web_time::Instant::now();
+        let t = crate::platform::Instant::now();
         if let Err(e) = scene.render(&mut renderer, i, &mut fb) {
             log::error!("cg-workbench: bench: {e:?}");
             return;

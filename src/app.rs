@@ -11,7 +11,7 @@ use std::fmt::Write as _;
 pub const APP_ID: &str = "cg-workbench";
 
 /// The narrowest the panel beside the lesson pane gets (points).
-pub const MIN_PANEL_WIDTH: f32 = 540.0;
+pub const MIN_PANEL_WIDTH: f32 = 600.0;
 
 /// The narrowest lesson pane (points).
 const LESSON_MIN_WIDTH: f32 = 260.0;

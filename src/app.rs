@@ -431,13 +431,9 @@ impl WorkbenchApp {
             .id_salt(("lesson-scroll", name))
             .show(ui, |ui| {
                 ui.add_space(6.0);
-                match crate::lessons::lesson(name, lang) {
+                match crate::lessons::shown(name, lang) {
                     Some(md) => {
-                        egui_commonmark::CommonMarkViewer::new().show(
-                            ui,
-                            &mut self.lesson_cache,
-                            md,
-                        );
+                        crate::lessons::view(ui, &mut self.lesson_cache, md);
                     }
                     None => {
                         ui.label(lang.pick(
@@ -614,6 +610,13 @@ impl WorkbenchApp {
         let ctx = ui.ctx().clone();
         if !self.fonts_installed {
             crate::fonts::install(&ctx);
+            // Small text (captions under matrices, the RGB toggles, hints) one step below the
+            // body size of 12.5, not egui's 9: readable in both themes.
+            ctx.all_styles_mut(|style| {
+                if let Some(small) = style.text_styles.get_mut(&egui::TextStyle::Small) {
+                    small.size = 11.0;
+                }
+            });
             self.fonts_installed = true;
         }
         if self.applied_theme != Some(self.settings.dark) {

@@ -13,6 +13,8 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
         ("clipping-lines", Lang::De) => include_str!("../lessons/clipping-lines/de.md"),
         ("clipping-polygons", Lang::En) => include_str!("../lessons/clipping-polygons/en.md"),
         ("clipping-polygons", Lang::De) => include_str!("../lessons/clipping-polygons/de.md"),
+        ("clipping-homogeneous", Lang::En) => include_str!("../lessons/clipping-homogeneous/en.md"),
+        ("clipping-homogeneous", Lang::De) => include_str!("../lessons/clipping-homogeneous/de.md"),
         ("phong", Lang::En) => include_str!("../lessons/phong/en.md"),
         ("phong", Lang::De) => include_str!("../lessons/phong/de.md"),
         ("scanline", Lang::En) => include_str!("../lessons/scanline/en.md"),
@@ -46,6 +48,34 @@ pub fn lesson(name: &str, lang: Lang) -> Option<&'static str> {
     Some(text)
 }
 
+/// The Markdown of lesson `name` in `lang` as the pane shows it: its code spans and formula
+/// blocks with the course's scripts as math that `notation::render_math` draws with real sub-
+/// and superscripts (`x_min^W`). Worked out once per lesson and kept.
+pub fn shown(name: &str, lang: Lang) -> Option<&'static str> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    type Shown = Mutex<HashMap<(String, Lang), &'static str>>;
+    static SHOWN: OnceLock<Shown> = OnceLock::new();
+    let md = lesson(name, lang)?;
+    let mut map = SHOWN
+        .get_or_init(|| Mutex::new(HashMap::new()))
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let text = map
+        .entry((name.to_string(), lang))
+        // One string per lesson and language, for the whole run: a bounded leak.
+        .or_insert_with(|| Box::leak(crate::notation::markdown_scripts(md).into_boxed_str()));
+    Some(*text)
+}
+
+/// Shows lesson Markdown as the pane does (the course's scripts drawn by
+/// `notation::render_math`); the app and the lesson tests share it.
+pub fn view(ui: &mut egui::Ui, cache: &mut egui_commonmark::CommonMarkCache, md: &str) {
+    egui_commonmark::CommonMarkViewer::new()
+        .render_math_fn(Some(&crate::notation::render_math))
+        .show(ui, cache, md);
+}
+
 /// The lesson pane's style: thin scroll bars that stay visible (a table wider than the pane
 /// shows at once that it scrolls sideways), and the weak text of the boxes (conventions,
 /// pitfalls, what the exam expects) dark enough to read: at least 4.5:1 against the pane in
@@ -61,13 +91,14 @@ pub fn style_pane(ui: &mut egui::Ui) {
 }
 
 /// Every lesson name the app knows.
-pub const LESSONS: [&str; 18] = [
+pub const LESSONS: [&str; 19] = [
     "vectors",
     "optics",
     "bresenham",
     "window-viewport",
     "clipping-lines",
     "clipping-polygons",
+    "clipping-homogeneous",
     "phong",
     "scanline",
     "colour",

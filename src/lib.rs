@@ -7,6 +7,7 @@ pub mod cli;
 pub mod commands;
 pub mod fonts;
 pub mod lessons;
+pub mod notation;
 pub mod panels;
 pub mod platform;
 #[cfg(target_arch = "wasm32")]

@@ -261,8 +261,8 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
         .var("x↔y", tick(swap_xy))
         .var("P₀↔P₁", tick(reversed))
         .var("y↦−y", tick(mirror))
-        .var("(u0, v0)", Value::tuple([u0, v0]))
-        .var("(u1, v1)", Value::tuple([u1, v1])),
+        .var("(u_0, v_0)", Value::tuple([u0, v0]))
+        .var("(u_1, v_1)", Value::tuple([u1, v1])),
     );
     frames.push(Frame {
         plotted: 0,
@@ -318,8 +318,8 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
             line::START,
             Message::new("bresenham.msg.start").arg("p", Value::tuple(red.to_original_int(u, v))),
         )
-        .var("x", u)
-        .var("y", v)
+        .var("u", u)
+        .var("v", v)
         .var("d", d)
         .row(0),
     );
@@ -357,8 +357,8 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
                     .arg("d", d)
                     .arg("m", m_reduced.clone()),
             )
-            .var("x", u)
-            .var("y", v)
+            .var("u", u)
+            .var("v", v)
             .var("M", m_reduced.clone())
             .var("d", d)
             .row(i),
@@ -389,8 +389,8 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
                     .arg("d_next", d)
                     .arg("move", mv),
             )
-            .var("x", next_u)
-            .var("y", next_v)
+            .var("u", next_u)
+            .var("v", next_v)
             .var("d", d)
             .row(i),
         );
@@ -424,8 +424,8 @@ pub fn bresenham(input: &BresenhamInput) -> Result<Bresenham, BresenhamError> {
                 line::PLOT,
                 Message::new("bresenham.msg.plot").arg("p", Value::tuple(there)),
             )
-            .var("x", u)
-            .var("y", v)
+            .var("u", u)
+            .var("v", v)
             .var("d", d)
             .row(i),
         );
@@ -649,17 +649,27 @@ pub(crate) const MESSAGES: &[Entry] = &[
     e("bresenham.col.m", "M", "M"),
     e("bresenham.col.d", "d", "d"),
     e("bresenham.col.decision", "choice", "Wahl"),
+    e(
+        "bresenham.col.decision.hint",
+        "The next pixel of the reduced line, chosen by the sign of d: E = (u + 1, v) or NE = (u + 1, v + 1).",
+        "Das nächste Pixel der reduzierten Linie, nach dem Vorzeichen von d gewählt: E = (u + 1, v) oder NE = (u + 1, v + 1).",
+    ),
     e("bresenham.col.move", "step", "Schritt"),
+    e(
+        "bresenham.col.move.hint",
+        "The same step in the original coordinates (x, y), as a compass direction: the reduction (swap, reversal, mirror) undone.",
+        "Derselbe Schritt in den ursprünglichen Koordinaten (x, y) als Himmelsrichtung: die Reduktion (Tausch, Umkehr, Spiegelung) rückgängig gemacht.",
+    ),
     e("bresenham.col.d_next", "d new", "d neu"),
     e(
         "bresenham.code.0",
-        "reduce to 0 ≤ Dy ≤ Dx (swap x/y, swap ends, mirror y)",
-        "auf 0 ≤ Dy ≤ Dx zurückführen (x/y tauschen, Enden tauschen, y spiegeln)",
+        "reduce (x, y) to (u, v) with 0 ≤ Dy ≤ Dx (swap x/y, swap ends, mirror y)",
+        "(x, y) auf (u, v) mit 0 ≤ Dy ≤ Dx zurückführen (x/y tauschen, Enden tauschen, y spiegeln)",
     ),
     e(
         "bresenham.code.1",
-        "Dx ← x1 − x0;  Dy ← y1 − y0",
-        "Dx ← x1 − x0;  Dy ← y1 − y0",
+        "Dx ← u_1 − u_0;  Dy ← v_1 − v_0",
+        "Dx ← u_1 − u_0;  Dy ← v_1 − v_0",
     ),
     e(
         "bresenham.code.2",
@@ -668,30 +678,30 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "bresenham.code.3",
-        "x ← x0;  y ← y0;  plot(x, y)",
-        "x ← x0;  y ← y0;  setze(x, y)",
+        "u ← u_0;  v ← v_0;  plot(u, v)",
+        "u ← u_0;  v ← v_0;  setze(u, v)",
     ),
-    e("bresenham.code.4", "while x < x1:", "solange x < x1:"),
+    e("bresenham.code.4", "while u < u_1:", "solange u < u_1:"),
     e(
         "bresenham.code.5",
-        "    if d < 0:    // M = (x+1, y+½) above the line",
-        "    falls d < 0:    // M = (x+1, y+½) über der Linie",
+        "    if d < 0:    // M = (u+1, v+½) above the line",
+        "    falls d < 0:    // M = (u+1, v+½) über der Linie",
     ),
     e(
         "bresenham.code.6",
-        "        d ← d + inc_E;  x ← x + 1                (E)",
-        "        d ← d + inc_E;  x ← x + 1                (E)",
+        "        d ← d + inc_E;  u ← u + 1                (E)",
+        "        d ← d + inc_E;  u ← u + 1                (E)",
     ),
     e("bresenham.code.7", "    else:", "    sonst:"),
     e(
         "bresenham.code.8",
-        "        d ← d + inc_NE;  x ← x + 1;  y ← y + 1   (NE)",
-        "        d ← d + inc_NE;  x ← x + 1;  y ← y + 1   (NE)",
+        "        d ← d + inc_NE;  u ← u + 1;  v ← v + 1   (NE)",
+        "        d ← d + inc_NE;  u ← u + 1;  v ← v + 1   (NE)",
     ),
     e(
         "bresenham.code.9",
-        "    plot(x, y)    // mapped back to the original octant",
-        "    setze(x, y)    // zurück in den ursprünglichen Oktanten",
+        "    plot(u, v)    // as (x, y), mapped back to the original octant",
+        "    setze(u, v)    // als (x, y), zurück in den ursprünglichen Oktanten",
     ),
     e(
         "bresenham.msg.no_reduction",

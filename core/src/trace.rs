@@ -435,7 +435,8 @@ mod tests {
     fn formats_values() {
         assert_eq!(Value::Num(2.50).format(4), "2.5");
         assert_eq!(Value::Num(-0.00001).format(3), "0");
-        assert_eq!(Value::Num(1.0 / 3.0).format(3), "0.333");
+        assert_eq!(Value::Num(1.0 / 3.0).format(3), "1/3");
+        assert_eq!(Value::Num(0.3334).format(3), "0.333");
         assert_eq!(Value::from(Rational::new(-4, 6).unwrap()).format(2), "-2/3");
         assert_eq!(Value::tuple([1i64, 2]).format(2), "(1, 2)");
         assert_eq!(Value::from(f64::NAN), Value::Text("NaN".into()));

@@ -77,7 +77,8 @@ impl Formula {
 
     /// A number for a formula or a table: at least six places for matrix entries (operands
     /// named `m11` … `m99`, so the course's 0.17697 shows in full), at least four significant
-    /// digits for small numbers (0.004919, not 0.0049), else `decimals` places.
+    /// digits for small numbers (0.004919, not 0.0049), else `decimals` places; a small
+    /// fraction whose decimal does not end there as the fraction ([`small_fraction`]: `−1/3`).
     pub fn number(name: &str, x: f64, decimals: usize) -> String {
         let b = name.as_bytes();
         let is_entry =
@@ -89,7 +90,7 @@ impl Formula {
         } else {
             decimals
         };
-        format_decimal(x, places)
+        small_fraction(x, places).unwrap_or_else(|| format_decimal(x, places))
     }
 
     fn serialize_text<S: serde::Serializer>(f: &Formula, s: S) -> Result<S::Ok, S::Error> {
@@ -200,7 +201,9 @@ impl Value {
             Value::None => "—".to_string(),
             Value::Bool(b) => b.to_string(),
             Value::Int(i) => i.to_string(),
-            Value::Num(x) => format_decimal(*x, decimals),
+            Value::Num(x) => {
+                small_fraction(*x, decimals).unwrap_or_else(|| format_decimal(*x, decimals))
+            }
             Value::Frac(f) => match Rational::new(i128::from(f.num), i128::from(f.den)) {
                 Ok(r) if f.is_long() => format!("≈{}", format_decimal(r.to_f64(), decimals)),
                 Ok(r) => r.to_string(),
@@ -260,6 +263,27 @@ pub fn cell_word(text: &str, lang: crate::i18n::Lang) -> Option<&'static str> {
 
 /// The most decimal places [`format_decimal`] writes, whatever it is asked for.
 pub const MAX_FORMAT_DECIMALS: usize = 1074;
+
+/// `x` as the fraction `p/q` with a denominator from 3 to 12 when it is that fraction up to the
+/// rounding of a few operations and its decimal does not end within `decimals` places: `1/3`
+/// and `2/9` where a decimal would show `0.3333` and `0.2222`. Terminating values stay decimals
+/// (`0.5`, `0.25`), as does anything else (`None`).
+pub fn small_fraction(x: f64, decimals: usize) -> Option<String> {
+    if !x.is_finite() || x.abs() > 1e6 {
+        return None;
+    }
+    let scale = 10f64.powi(i32::try_from(decimals.min(15)).unwrap_or(15));
+    let tol = 16.0 * f64::EPSILON * x.abs().max(1.0);
+    if ((x * scale).round() / scale - x).abs() <= tol {
+        return None;
+    }
+    (3..=12_i64).find_map(|q| {
+        let p = (x * q as f64).round();
+        let exact = (p / q as f64 - x).abs() <= tol;
+        // Lowest terms: a smaller denominator would have been found first.
+        (exact && p != 0.0).then(|| format!("{}/{q}", p as i64))
+    })
+}
 
 /// Formats `x` with at most `decimals` places, trailing zeros dropped, `-0` as `0`.
 pub fn format_decimal(x: f64, decimals: usize) -> String {
@@ -349,5 +373,45 @@ impl From<Rational> for Value {
 impl<T: Into<Value>> From<Option<T>> for Value {
     fn from(v: Option<T>) -> Self {
         v.map_or(Value::None, Into::into)
+    }
+}
+
+#[cfg(test)]
+mod small_fraction_tests {
+    use super::*;
+
+    #[test]
+    fn repeating_decimals_are_fractions() {
+        assert_eq!(small_fraction(1.0 / 3.0, 4).as_deref(), Some("1/3"));
+        assert_eq!(small_fraction(2.0 / 3.0, 4).as_deref(), Some("2/3"));
+        assert_eq!(small_fraction(-2.0 / 9.0, 4).as_deref(), Some("-2/9"));
+        assert_eq!(small_fraction(7.0 / 6.0, 4).as_deref(), Some("7/6"));
+        // A few operations of rounding: the unit normal of (1, 2, 2).
+        let n = 2.0 / (1.0_f64 + 4.0 + 4.0).sqrt();
+        assert_eq!(small_fraction(n, 4).as_deref(), Some("2/3"));
+        assert_eq!(Value::Num(1.0 / 3.0).format(4), "1/3");
+    }
+
+    #[test]
+    fn terminating_and_other_values_stay_decimals() {
+        for x in [
+            0.5,
+            0.25,
+            0.125,
+            1.0,
+            0.0,
+            0.3,
+            0.3333,
+            0.5922,
+            1.0 / 13.0,
+            0.1 + 0.2,
+        ] {
+            assert_eq!(small_fraction(x, 4), None, "{x}");
+        }
+        assert_eq!(small_fraction(1.0 / 7.0, 4).as_deref(), Some("1/7"));
+        // 1/8 ends at 3 places: a decimal at 4, a fraction at 2 (where 0.13 would be wrong).
+        assert_eq!(small_fraction(0.125, 2).as_deref(), Some("1/8"));
+        assert_eq!(small_fraction(f64::NAN, 4), None);
+        assert_eq!(Value::Num(0.3333).format(4), "0.3333");
     }
 }

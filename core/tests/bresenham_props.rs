@@ -191,8 +191,8 @@ fn check_table(
     prop_assert_eq!(two_f(2 * u1, 2 * v1), 0, "the line passes through the end");
     // The variables of the set-up steps.
     let s = &b.trace.steps;
-    prop_assert_eq!(s[0].get("(u0, v0)"), Some(&Value::tuple([u0, v0])));
-    prop_assert_eq!(s[0].get("(u1, v1)"), Some(&Value::tuple([u1, v1])));
+    prop_assert_eq!(s[0].get("(u_0, v_0)"), Some(&Value::tuple([u0, v0])));
+    prop_assert_eq!(s[0].get("(u_1, v_1)"), Some(&Value::tuple([u1, v1])));
     prop_assert_eq!(s[1].get("Dx"), Some(&Value::Int(big_dx)));
     prop_assert_eq!(s[1].get("Dy"), Some(&Value::Int(big_dy)));
     prop_assert_eq!(s[2].get("d"), Some(&Value::Int(2 * big_dy - big_dx)));

@@ -12,6 +12,7 @@ pub fn label_box_in(
     size: f32,
     align: Align,
 ) -> ([f32; 2], [f32; 4]) {
+    let size = size.max(super::MIN_TEXT_SIZE);
     let w = p.text_width(s, size);
     let margin = 6.0 * p.ppp;
     let pad = 3.0 * p.ppp;

@@ -390,33 +390,82 @@ impl Painter {
         self.fill_polygon(&[b, p1, p2], color);
     }
 
-    /// Width of `text` at `size` points, in pixels.
+    /// Width of `text` at `size` points (at least [`MIN_TEXT_SIZE`]), in pixels.
     pub fn text_width(&self, text: &str, size: f32) -> f32 {
+        self.fitted_width(text, size.max(MIN_TEXT_SIZE))
+    }
+
+    /// Width of `text` at exactly `size` points, in pixels (see [`Painter::fitted_text`]).
+    pub fn fitted_width(&self, text: &str, size: f32) -> f32 {
         let Some(font) = &self.font else {
             return 0.0;
         };
-        let scaled = font.as_scaled(size * self.ppp);
-        text.chars()
-            .map(|c| scaled.h_advance(font.glyph_id(c)))
+        let px = size * self.ppp;
+        crate::notation::pieces(text)
+            .iter()
+            .map(|(s, shift)| {
+                let scaled = font.as_scaled(script_px(px, *shift));
+                s.chars()
+                    .map(|c| scaled.h_advance(font.glyph_id(c)))
+                    .sum::<f32>()
+            })
             .sum()
     }
 
-    /// Draws `text` at `size` points; `pos` is the anchor on the text's vertical centre.
+    /// Draws `text` at `size` points, at least [`MIN_TEXT_SIZE`]; `pos` is the anchor on the
+    /// text's vertical centre.
     pub fn text(&mut self, pos: [f32; 2], text: &str, size: f32, color: Color, align: Align) {
+        self.fitted_text(pos, text, size.max(MIN_TEXT_SIZE), color, align);
+    }
+
+    /// [`Painter::text`] at exactly `size` points, also below [`MIN_TEXT_SIZE`]: for numbers
+    /// that must fit a cell (pixel coordinates along a grid, the values in a pixel block),
+    /// whose size follows the cell.
+    pub fn fitted_text(
+        &mut self,
+        pos: [f32; 2],
+        text: &str,
+        size: f32,
+        color: Color,
+        align: Align,
+    ) {
         let Some(font) = self.font.clone() else {
             return;
         };
         let px = size * self.ppp;
         let scaled = font.as_scaled(px);
-        let w = self.text_width(text, size);
+        let w = self.fitted_width(text, size);
         let mut x = match align {
             Align::Left => pos[0],
             Align::Center => pos[0] - w / 2.0,
             Align::Right => pos[0] - w,
         };
         let baseline = pos[1] + f32::midpoint(scaled.ascent(), scaled.descent());
-        let (pw, ph) = (self.pixmap.width() as i64, self.pixmap.height() as i64);
         let c = color.to_color_u8();
+        for (piece, shift) in crate::notation::pieces(text) {
+            let spx = script_px(px, shift);
+            let dy = match shift {
+                crate::notation::Shift::Base => 0.0,
+                crate::notation::Shift::Sub => 0.22 * px,
+                crate::notation::Shift::Sup => -0.38 * px,
+            };
+            x = self.glyph_run(&font, &piece, spx, [x, baseline + dy], c);
+        }
+    }
+
+    /// Draws the characters of `text` at `px` pixels from `at` (the start on the baseline);
+    /// returns the x after the last.
+    fn glyph_run(
+        &mut self,
+        font: &FontRef<'static>,
+        text: &str,
+        px: f32,
+        at: [f32; 2],
+        c: tiny_skia::ColorU8,
+    ) -> f32 {
+        let scaled = font.as_scaled(px);
+        let [mut x, baseline] = at;
+        let (pw, ph) = (self.pixmap.width() as i64, self.pixmap.height() as i64);
         let mut prev: Option<ab_glyph::Rect> = None;
         for ch in text.chars() {
             let id = font.glyph_id(ch);
@@ -460,11 +509,13 @@ impl Painter {
                 }
             });
         }
+        x
     }
 
     /// Text on a rounded background box, for labels that must stay readable.
     pub fn label(&mut self, pos: [f32; 2], text: &str, tag: Tag, align: Align) {
         let Tag { size, fg, bg } = tag;
+        let size = size.max(MIN_TEXT_SIZE);
         let w = self.text_width(text, size);
         let h = size * self.ppp * 1.35;
         let wanted = self.label_rect(pos, text, size, align);
@@ -499,6 +550,7 @@ impl Painter {
 
     /// The box of a label as [`Painter::label`] draws it where it is asked for.
     fn label_rect(&self, pos: [f32; 2], text: &str, size: f32, align: Align) -> [f32; 4] {
+        let size = size.max(MIN_TEXT_SIZE);
         let w = self.text_width(text, size);
         let h = size * self.ppp * 1.35;
         let pad = 3.0 * self.ppp;
@@ -828,6 +880,20 @@ pub fn paint_texture(ui: &egui::Ui, texture: &egui::TextureHandle, rect: egui::R
         egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
         egui::Color32::WHITE,
     );
+}
+
+/// The smallest text on a canvas, in points: the body size (12.5) one step down, so that
+/// hints, legends and tags stay readable. Numbers fitted to a cell may be smaller
+/// ([`Painter::fitted_text`]).
+pub const MIN_TEXT_SIZE: f32 = 11.0;
+
+/// The pixel size of a piece of text of `px` pixels in the course's notation.
+fn script_px(px: f32, shift: crate::notation::Shift) -> f32 {
+    if shift == crate::notation::Shift::Base {
+        px
+    } else {
+        px * crate::notation::SCRIPT_SCALE
+    }
 }
 
 #[cfg(test)]

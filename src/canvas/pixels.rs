@@ -85,7 +85,7 @@ impl PixelRange {
         for x in self.x_lo..=self.x_hi {
             if x % every == 0 {
                 let at = view.to_px([x as f64, self.y_lo as f64 - 0.5]);
-                p.text(
+                p.fitted_text(
                     [at[0], at[1] + dy],
                     &x.to_string(),
                     size,

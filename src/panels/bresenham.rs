@@ -241,7 +241,7 @@ fn draw(
     for y in y_lo..=y_hi {
         if y % every == 0 {
             let at = view.to_px([x_lo as f64 - 0.5, y as f64]);
-            p.text(
+            p.fitted_text(
                 [at[0] - 6.0 * p.ppp, at[1]],
                 &y.to_string(),
                 label_size,

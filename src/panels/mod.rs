@@ -165,7 +165,8 @@ registry! {
     ClipPolygon => clip_polygon: clip_polygon::ClipPolygonPanel, 7, "7.1",
         ("Polygon clipping", "Polygon-Clipping"), "clipping-polygons";
     ClipHomogeneous => clip_homogeneous: clip_homogeneous::ClipHomogeneousPanel, 7, "7.1",
-        ("Homogeneous clipping", "Homogenes Clipping"), "clipping-polygons";
+        ("Homogeneous clipping", "Homogenes Clipping"), "clipping-homogeneous"
+        ["clipping-homogeneous", "clipping-polygons"];
     Wtv => wtv: wtv::WtvPanel, 7, "7.2", ("Window to viewport", "Fenster → Viewport"),
         "window-viewport";
     #[default]
@@ -517,7 +518,11 @@ fn trace_views_ui(ui: &mut egui::Ui, salt: &str, t: &Trace, step: usize, env: En
                 ui.add_space(6.0);
                 ui.label(egui::RichText::new(env.lang.pick("Result", "Ergebnis")).strong());
                 for m in &t.summary {
-                    ui.label(format!("• {}", m.render_with(env.lang, env.decimals)));
+                    crate::notation::label(
+                        ui,
+                        &format!("• {}", m.render_with(env.lang, env.decimals)),
+                        |t| t,
+                    );
                 }
             }
         });

@@ -66,22 +66,51 @@ impl WtvPanel {
                 let (id, viewport) = (egui::Id::unique("wtv-vp"), &mut self.input.viewport);
                 rational_row(ui, "Viewport", id, viewport, &names, lang);
             });
-            ui.horizontal_wrapped(|ui| {
+            ui.horizontal_top(|ui| {
                 ui.label(egui::RichText::new(lang.pick("Points", "Punkte")).strong());
                 let mut remove = None;
-                for (i, p) in self.input.points.iter_mut().enumerate() {
-                    ui.group(|ui| {
-                        ui.label(format!("P{}", i + 1));
-                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 0)), &mut p[0], "x", lang);
-                        rational_edit(ui, egui::Id::unique(("wtv-p", i, 1)), &mut p[1], "y", lang);
-                        if ui
-                            .small_button("✖")
-                            .on_hover_text(lang.pick("Remove point", "Punkt entfernen"))
-                            .clicked()
-                        {
-                            remove = Some(i);
-                        }
-                    });
+                // The points in a grid of whole points per row (a point never breaks over two
+                // lines); beyond two rows the grid scrolls, so the canvas keeps its place.
+                let point_w = 212.0;
+                let per_row = (((ui.available_width() - 90.0) / point_w).floor() as usize).max(1);
+                let rows = self.input.points.len().div_ceil(per_row);
+                let row_h = ui.spacing().interact_size.y + 10.0;
+                let points = &mut self.input.points;
+                let grid = |ui: &mut egui::Ui| {
+                    egui::Grid::new("wtv-points")
+                        .spacing([6.0, 4.0])
+                        .show(ui, |ui| {
+                            for (i, p) in points.iter_mut().enumerate() {
+                                ui.group(|ui| {
+                                    ui.horizontal(|ui| {
+                                        ui.label(format!("P{}", i + 1));
+                                        let id = |k| egui::Id::unique(("wtv-p", i, k));
+                                        rational_edit(ui, id(0), &mut p[0], "x", lang);
+                                        rational_edit(ui, id(1), &mut p[1], "y", lang);
+                                        if ui
+                                            .small_button("✖")
+                                            .on_hover_text(
+                                                lang.pick("Remove point", "Punkt entfernen"),
+                                            )
+                                            .clicked()
+                                        {
+                                            remove = Some(i);
+                                        }
+                                    });
+                                });
+                                if (i + 1) % per_row == 0 {
+                                    ui.end_row();
+                                }
+                            }
+                        });
+                };
+                if rows > 2 {
+                    egui::ScrollArea::vertical()
+                        .id_salt("wtv-points-scroll")
+                        .max_height(2.0 * row_h + 6.0)
+                        .show(ui, grid);
+                } else {
+                    ui.vertical(grid);
                 }
                 if let Some(i) = remove {
                     self.input.points.remove(i);

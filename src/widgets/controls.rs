@@ -147,7 +147,7 @@ pub fn vector_row<T: FieldNumber>(
     lang: Lang,
 ) -> bool {
     ui.horizontal(|ui| {
-        ui.label(egui::RichText::new(format!("{name} = (")).strong());
+        crate::notation::label(ui, &format!("{name} = ("), egui::RichText::strong);
         ui.spacing_mut().item_spacing.x = 2.0;
         tuple_fields(ui, values, |ui, i, v| {
             let axis = ["x", "y", "z", "w"].get(i).copied().unwrap_or("?");

@@ -87,7 +87,8 @@ impl FieldNumber for f64 {
     }
 
     fn show_field(&self) -> String {
-        format_decimal(*self, 6)
+        // `1/3` as written, not 0.333333 (which would not read back as 1/3).
+        cg_core::value::small_fraction(*self, 6).unwrap_or_else(|| format_decimal(*self, 6))
     }
 
     fn same(&self, other: &Self) -> bool {
@@ -166,7 +167,8 @@ pub fn number_field<T: FieldNumber>(
     }
     let (resp, name) = match field.name {
         FieldName::Shown(label) => {
-            let label_id = ui.label(label).id;
+            // `x_min^W` with its scripts; the label's name is the text as written.
+            let label_id = crate::notation::label(ui, label, |t| t).id;
             (ui.add(edit).labelled_by(label_id), Some(label))
         }
         FieldName::Hidden(name) => (ui.add(edit).accessible_name(name), Some(name)),

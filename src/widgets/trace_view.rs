@@ -33,12 +33,16 @@ pub fn pseudocode_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang) 
             // code beside it, so a wrapped line continues under its code, not at column 0.
             let code = line.trim_start();
             let indent = line.len() - code.len();
-            let style = |t: String| {
-                let rich = egui::RichText::new(t).monospace();
+            let style = |t: egui::RichText| {
+                let rich = t.monospace();
                 if is_current { rich.strong() } else { rich }
             };
-            let head = style(format!("{:>2}  {}", i + 1, " ".repeat(indent)));
-            let rich = style(code.to_string());
+            let head = style(egui::RichText::new(format!(
+                "{:>2}  {}",
+                i + 1,
+                " ".repeat(indent)
+            )));
+            let rich = crate::notation::job(ui, code, style);
             let frame = egui::Frame::new()
                 .fill(if is_current {
                     hl
@@ -144,7 +148,7 @@ pub fn explanation_ui(ui: &mut egui::Ui, trace: &Trace, step: usize, lang: Lang,
         .fill(ui.visuals().faint_bg_color)
         .show(ui, |ui| {
             ui.set_min_width(ui.available_width());
-            ui.label(egui::RichText::new(s.message.render_with(lang, decimals)).size(15.0));
+            crate::notation::label(ui, &s.message.render_with(lang, decimals), |t| t.size(15.0));
         });
 }
 
@@ -176,7 +180,7 @@ pub fn variables_in_ui(
             for v in &s.vars {
                 let changed = prev.and_then(|p| p.get(&v.name)) != Some(&v.value);
                 let name = lang.map_or_else(|| v.name.clone(), |l| text(&v.name, l));
-                ui.label(egui::RichText::new(name).monospace());
+                crate::notation::label(ui, &name, egui::RichText::monospace);
                 let value = egui::RichText::new(v.value.format(decimals)).monospace();
                 ui.add(
                     egui::Label::new(if changed {
@@ -236,7 +240,15 @@ pub fn table_ui(
             .header(row_height + 2.0, |mut header| {
                 for c in &table.columns {
                     header.col(|ui| {
-                        ui.label(egui::RichText::new(text(&c.label, lang)).strong());
+                        let head = crate::notation::label(
+                            ui,
+                            &text(&c.label, lang),
+                            egui::RichText::strong,
+                        );
+                        // A column that needs words of explanation has them on hover.
+                        if let Some(hint) = cg_core::i18n::entry(&format!("{}.hint", c.label)) {
+                            head.on_hover_text(lang.pick(hint.en, hint.de));
+                        }
                     });
                 }
                 header.col(|_| {});
@@ -254,12 +266,16 @@ pub fn table_ui(
                                     hl,
                                 );
                             }
-                            let t = egui::RichText::new(cell.format_in(decimals, lang)).monospace();
+                            let t =
+                                crate::notation::job(ui, &cell.format_in(decimals, lang), |t| {
+                                    if is_current {
+                                        t.monospace().strong()
+                                    } else {
+                                        t.monospace()
+                                    }
+                                });
                             // Not selectable: a click belongs to the row (jump to its step).
-                            ui.add(
-                                egui::Label::new(if is_current { t.strong() } else { t })
-                                    .selectable(false),
-                            );
+                            ui.add(egui::Label::new(t).selectable(false));
                         });
                     }
                     row.col(|ui| {

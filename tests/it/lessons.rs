@@ -13,6 +13,8 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 const PANE: f32 = 380.0;
 
 fn pane(md: &'static str, height: f32, wgpu: bool) -> Harness<'static> {
+    // As the app shows it: code with the course's scripts as math.
+    let md: &'static str = Box::leak(cg_workbench::notation::markdown_scripts(md).into_boxed_str());
     let mut cache = egui_commonmark::CommonMarkCache::default();
     let mut fonts = false;
     let mut builder = Harness::builder().with_size([PANE, height]);
@@ -28,7 +30,7 @@ fn pane(md: &'static str, height: f32, wgpu: bool) -> Harness<'static> {
         egui::Frame::NONE.inner_margin(8.0).show(ui, |ui| {
             cg_workbench::lessons::style_pane(ui);
             egui::ScrollArea::vertical().show(ui, |ui| {
-                egui_commonmark::CommonMarkViewer::new().show(ui, &mut cache, md);
+                cg_workbench::lessons::view(ui, &mut cache, md);
             });
         });
     });
@@ -132,7 +134,19 @@ fn every_lesson_fits_its_pane() {
 #[test]
 fn a_wide_table_or_code_line_is_caught() {
     let table = "| a | b | c | d | e | f | g | h | i | j | k | l |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n| 1/3, 2/3 | 0.25 | in → out | (1, 2) | (3, 4) | (5, 6) | (7, 8) | 1/6 | 5/6 | x_min | y_max | done |\n";
-    let code = "    p_clip ← T_P · T_V · M · p_MC, then p_NDC ← p_clip / w_clip, then p_RC ← viewport(p_NDC)\n";
+    let code =
+        "    pclip ← TP · TV · M · pMC, then pNDC ← pclip / wclip, then pRC ← viewport(pNDC)\n";
+    // A block with the course's scripts is drawn as math, which does not wrap: its long line
+    // reaches past the pane instead, and is caught there.
+    let math = "    p_clip ← T_P · T_V · M · p_MC, then p_NDC ← p_clip / w_clip, then p_RC ← viewport(p_NDC)\n";
+    assert!(
+        !overflows(math).1.is_empty(),
+        "a long formula line is caught"
+    );
+    assert!(
+        overflows("    q_x = s_x · p_x\n").1.is_empty(),
+        "a short one is not"
+    );
     let prose = "A paragraph of the same words wraps: p_clip ← T_P · T_V · M · p_MC, then p_NDC ← p_clip / w_clip, then p_RC ← viewport(p_NDC).\n";
     assert!(
         !overflows(table).1.is_empty(),

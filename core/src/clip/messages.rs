@@ -440,8 +440,8 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "clip.poly.code.0",
-        "clip edges: the window's L, R, B, T, or the convex polygon's Q_i Q_i+1 with outward normal n_i, wec_i(P) = −(n_i · (P − Q_i))",
-        "Clip-Kanten: L, R, B, T des Fensters oder Q_i Q_i+1 des konvexen Polygons mit Normale n_i nach außen, wec_i(P) = −(n_i · (P − Q_i))",
+        "clip edges: the window's L, R, B, T, or the convex polygon's Q_i Q_{i+1} with outward normal n_i, wec_i(P) = −(n_i · (P − Q_i))",
+        "Clip-Kanten: L, R, B, T des Fensters oder Q_i Q_{i+1} des konvexen Polygons mit Normale n_i nach außen, wec_i(P) = −(n_i · (P − Q_i))",
     ),
     e(
         "clip.poly.code.1",
@@ -495,14 +495,17 @@ pub(crate) const MESSAGES: &[Entry] = &[
     ),
     e(
         "clip.poly.msg.ccw",
-        "Convex clip polygon with {n} vertices, counter-clockwise (2·area = {area2} > 0): the outward normal of Q_i Q_i+1 is n_i = (Δy, −Δx).",
-        "Konvexes Clip-Polygon mit {n} Eckpunkten, gegen den Uhrzeigersinn (2·Fläche = {area2} > 0): die Normale nach außen von Q_i Q_i+1 ist n_i = (Δy, −Δx).",
+        "Convex clip polygon with {n} vertices, counter-clockwise (2·area = {area2} > 0): the outward normal of Q_i Q_{i+1} is n_i = (Δy, −Δx).",
+        "Konvexes Clip-Polygon mit {n} Eckpunkten, gegen den Uhrzeigersinn (2·Fläche = {area2} > 0): die Normale nach außen von Q_i Q_{i+1} ist n_i = (Δy, −Δx).",
     ),
     e(
         "clip.poly.msg.cw",
-        "Convex clip polygon with {n} vertices, clockwise (2·area = {area2} < 0): the outward normal of Q_i Q_i+1 is n_i = (−Δy, Δx).",
-        "Konvexes Clip-Polygon mit {n} Eckpunkten, im Uhrzeigersinn (2·Fläche = {area2} < 0): die Normale nach außen von Q_i Q_i+1 ist n_i = (−Δy, Δx).",
+        "Convex clip polygon with {n} vertices, clockwise (2·area = {area2} < 0): the outward normal of Q_i Q_{i+1} is n_i = (−Δy, Δx).",
+        "Konvexes Clip-Polygon mit {n} Eckpunkten, im Uhrzeigersinn (2·Fläche = {area2} < 0): die Normale nach außen von Q_i Q_{i+1} ist n_i = (−Δy, Δx).",
     ),
+    e("clip.sh.var.subject", "polygon", "Polygon"),
+    e("clip.sh.var.input", "input list", "Eingabeliste"),
+    e("clip.sh.var.output", "output list", "Ausgabeliste"),
     e(
         "clip.sh.msg.stage",
         "Clip edge {edge} (wec = {formula}): input list of {n} vertices {list}.",

@@ -92,11 +92,11 @@ fn exam_rgb_to_hls() {
         .unwrap();
     assert_eq!(
         equation(h6, 2).unwrap(),
-        "H′ = (G − B)/Δ = (0.2 − 0.4)/0.6 = -0.33"
+        "H′ = (G − B)/Δ = (0.2 − 0.4)/0.6 = -1/3"
     );
     assert_eq!(
         equation(h6, 6).unwrap(),
-        "H′ = (G − B)/Δ = (0.2 − 0.4)/0.6 = -0.333333"
+        "H′ = (G − B)/Δ = (0.2 − 0.4)/0.6 = -1/3"
     );
     assert!(equation(&c.trace.steps[0], 2).is_none());
     // The other models, as worked out by hand.

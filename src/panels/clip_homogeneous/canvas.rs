@@ -442,9 +442,15 @@ pub(super) fn draw_clip_space(
                 Align::Center,
             );
         }
-        p.disc(
-            at,
-            4.0,
+        // A diamond, not a round handle: the vertices are typed in, not dragged.
+        let r = 5.0 * ppp;
+        p.fill_polygon(
+            &[
+                [at[0], at[1] - r],
+                [at[0] + r, at[1]],
+                [at[0], at[1] + r],
+                [at[0] - r, at[1]],
+            ],
             if wv <= Rational::ZERO {
                 pal.warn
             } else {

@@ -241,10 +241,14 @@ fn label_beyond(
     p.label(c, s, Tag::new(size, fg, bg), Align::Center);
 }
 
-fn cross(p: &mut Painter, at: [f32; 2], colour: Color) {
-    let r = 4.0 * p.ppp;
-    p.line([at[0] - r, at[1]], [at[0] + r, at[1]], colour, 1.5, None);
-    p.line([at[0], at[1] - r], [at[0], at[1] + r], colour, 1.5, None);
+/// A white point's cross, on a halo of `halo` so that it stays visible over the pale fill near
+/// the white point in either theme.
+fn cross(p: &mut Painter, at: [f32; 2], colour: Color, halo: Color) {
+    let r = 4.5 * p.ppp;
+    for (c, w) in [(halo, 4.0), (colour, 1.6)] {
+        p.line([at[0] - r, at[1]], [at[0] + r, at[1]], c, w, None);
+        p.line([at[0], at[1] - r], [at[0], at[1] + r], c, w, None);
+    }
 }
 
 /// The style of a triangle: colour, width, dash, legend text.
@@ -430,21 +434,27 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
         }
     }
     let e = px(matrix::WHITE_E);
-    cross(p, e, pal.text);
-    p.text(
-        [e[0] + 6.0 * p.ppp, e[1] + 9.0 * p.ppp],
+    let halo = with_alpha(
+        if d.dark {
+            rgb(0, 0, 0)
+        } else {
+            rgb(255, 255, 255)
+        },
+        0.8,
+    );
+    cross(p, e, if d.dark { rgb(20, 20, 24) } else { pal.text }, halo);
+    p.label(
+        [e[0] + 6.0 * p.ppp, e[1] + 10.0 * p.ppp],
         "E",
-        11.0,
-        pal.text,
+        pal.tag(11.0, 0.75),
         Align::Left,
     );
     let d65 = px(matrix::D65);
-    cross(p, d65, pal.accent);
-    p.text(
-        [d65[0] - 6.0 * p.ppp, d65[1] - 8.0 * p.ppp],
+    cross(p, d65, pal.accent, halo);
+    p.label(
+        [d65[0] - 6.0 * p.ppp, d65[1] - 9.0 * p.ppp],
         "D65",
-        11.0,
-        pal.accent,
+        pal.tag_in(pal.accent, 11.0, 0.75),
         Align::Right,
     );
     // The region where CIE RGB needs R < 0 is the large one left of the G–B side; the
@@ -465,9 +475,16 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
         Some(xy) => {
             let at = px(xy);
             let fillc = d.colour.map_or(pal.muted, |c| rgb(c[0], c[1], c[2]));
-            p.disc(at, 9.0, pal.bg);
-            p.disc(at, 7.0, pal.text);
-            p.disc(at, 5.5, fillc);
+            // A swatch square, not a round handle: the point follows the input, it is not
+            // dragged.
+            let (o, i) = (8.0 * p.ppp, 6.0 * p.ppp);
+            p.rect([at[0] - o, at[1] - o], [at[0] + o, at[1] + o], pal.bg);
+            p.rect(
+                [at[0] - i - 1.5 * p.ppp, at[1] - i - 1.5 * p.ppp],
+                [at[0] + i + 1.5 * p.ppp, at[1] + i + 1.5 * p.ppp],
+                pal.text,
+            );
+            p.rect([at[0] - i, at[1] - i], [at[0] + i, at[1] + i], fillc);
             let s = format!(
                 "(x, y) = ({}, {})",
                 format_decimal(xy[0], d.decimals),
@@ -508,7 +525,13 @@ fn draw(p: &mut Painter, view: &View, d: &DiagramData, fill: &mut Option<(u64, P
             .into(),
     ));
     rows.push((
-        LegendMark::Hatch(hatch_colour),
+        // On the legend's own background the hatch of the dark theme (near black) would
+        // vanish: there it is drawn in the text colour.
+        LegendMark::Hatch(if d.dark {
+            with_alpha(pal.text, 0.75)
+        } else {
+            hatch_colour
+        }),
         lang.pick("a CIE RGB weight < 0", "ein CIE-RGB-Gewicht < 0")
             .into(),
     ));

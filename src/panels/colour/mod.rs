@@ -687,9 +687,12 @@ impl ColourPanel {
             let Some(t) = trace else {
                 return;
             };
+            // The trace column as in every panel: explanation, pseudocode, variables, result,
+            // in that order, wide enough that a pseudocode line reads as one line.
+            let width = ui.available_width();
             egui::Panel::right("colour-explain")
                 .resizable(true)
-                .default_size(240.0)
+                .default_size((width * 0.46).clamp(240.0, 560.0))
                 .min_size(200.0)
                 .show(ui, |ui| {
                     egui::ScrollArea::vertical()
@@ -699,20 +702,32 @@ impl ColourPanel {
                                 egui::RichText::new(lang.pick("Explanation", "Erklärung")).strong(),
                             );
                             trace_view::explanation_ui(ui, t, step, lang, env.decimals);
+                            ui.add_space(4.0);
+                            ui.label(
+                                egui::RichText::new(lang.pick("Pseudocode", "Pseudocode")).strong(),
+                            );
+                            trace_view::pseudocode_ui(ui, t, step, lang);
+                            if t.steps.get(step).is_some_and(|s| !s.vars.is_empty()) {
+                                ui.add_space(4.0);
+                                ui.label(
+                                    egui::RichText::new(lang.pick("Variables", "Variablen"))
+                                        .strong(),
+                                );
+                                trace_view::variables_in_ui(ui, t, step, env.decimals, Some(lang));
+                            }
                             if !t.summary.is_empty() {
                                 ui.add_space(4.0);
                                 ui.label(
                                     egui::RichText::new(lang.pick("Result", "Ergebnis")).strong(),
                                 );
                                 for m in &t.summary {
-                                    ui.label(format!("• {}", m.render_with(lang, env.decimals)));
+                                    crate::notation::label(
+                                        ui,
+                                        &format!("• {}", m.render_with(lang, env.decimals)),
+                                        |t| t,
+                                    );
                                 }
                             }
-                            ui.add_space(4.0);
-                            ui.label(
-                                egui::RichText::new(lang.pick("Pseudocode", "Pseudocode")).strong(),
-                            );
-                            trace_view::pseudocode_ui(ui, t, step, lang);
                         });
                 });
             egui::CentralPanel::default().show(ui, |ui| {

@@ -51,7 +51,7 @@ pub(super) fn symbol_edit(
     name: &str,
     lang: Lang,
 ) -> bool {
-    ui.label(egui::RichText::new(format!("{symbol} =")).strong());
+    crate::notation::label(ui, &format!("{symbol} ="), egui::RichText::strong);
     num_edit(ui, egui::Id::unique(id), value, name, lang)
 }
 
@@ -63,7 +63,7 @@ pub(super) fn vec_edit(
     name: &str,
     lang: Lang,
 ) -> bool {
-    ui.label(egui::RichText::new(format!("{name} =")).strong());
+    crate::notation::label(ui, &format!("{name} ="), egui::RichText::strong);
     ui.spacing_mut().item_spacing.x = 2.0;
     ui.label("(");
     let mut a = v.to_array();
@@ -86,7 +86,7 @@ pub(super) fn term_edit(
     name: &str,
     lang: Lang,
 ) -> bool {
-    ui.label(egui::RichText::new(format!("{name} =")).strong());
+    crate::notation::label(ui, &format!("{name} ="), egui::RichText::strong);
     let mut changed = false;
     ui.spacing_mut().item_spacing.x = 2.0;
     match t {
@@ -191,6 +191,11 @@ impl PhongPanel {
                     head(ui, lang.pick("Light", "Lichtquelle"));
                     ui.horizontal(|ui| self.light_ui(ui, lang));
                     ui.end_row();
+                    if self.shows_spot() {
+                        head(ui, "Spot");
+                        ui.horizontal(|ui| self.spot_ui(ui, lang));
+                        ui.end_row();
+                    }
 
                     head(ui, lang.pick("Intensities", "Intensitäten"));
                     ui.horizontal(|ui| {
@@ -223,7 +228,7 @@ impl PhongPanel {
                     head(ui, lang.pick("Model", "Modell"));
                     ui.horizontal_wrapped(|ui| {
                         ui.radio_value(&mut self.input.model, Model::Phong, "Phong")
-                            .on_hover_text("cos α = l̂·r̂_v");
+                            .on_hover_text(crate::notation::widget_text(ui, "cos α = l̂·r̂_v"));
                         ui.radio_value(&mut self.input.model, Model::BlinnPhong, "Blinn–Phong")
                             .on_hover_text("cos α = n̂·ĥ");
                         ui.add_space(10.0);
@@ -239,11 +244,12 @@ impl PhongPanel {
                              Formel des Kurses behält den Term: für die Antwort der Klausur \
                              ausschalten.",
                         ));
-                        ui.checkbox(
-                            &mut self.input.spot_scales_ambient,
+                        let spot = crate::notation::widget_text(
+                            ui,
                             lang.pick("spot scales I_a too", "Spot skaliert auch I_a"),
-                        )
-                        .on_hover_text(lang.pick(
+                        );
+                        ui.checkbox(&mut self.input.spot_scales_ambient, spot)
+                            .on_hover_text(lang.pick(
                             "The course's convention: a spot light's factor f scales the whole \
                              light, the ambient term included. Off (default): f scales only the \
                              diffuse and specular terms, as OpenGL does.",
@@ -363,14 +369,35 @@ impl PhongPanel {
                     egui::RichText::new(lang.pick("(towards the light)", "(zum Licht hin)")).weak(),
                 );
             }
+            LightKind::Spot { position, .. } => {
+                // The spot's axis, exponent and cut-off have a row of their own (`spot_ui`):
+                // on one row they pushed δ and “+ light” off the panel's right edge.
+                vec_edit(ui, "l-pos", position, "L", lang);
+            }
+        }
+    }
+
+    /// Whether the light shown is a spot light (its parameters get a row of their own).
+    pub(super) fn shows_spot(&self) -> bool {
+        self.input
+            .lights
+            .get(self.light_tab)
+            .is_some_and(|l| matches!(l.kind, LightKind::Spot { .. }))
+    }
+
+    /// The axis, the exponent and the cut-off angle of the spot light shown.
+    pub(super) fn spot_ui(&mut self, ui: &mut egui::Ui, lang: Lang) {
+        let Some(light) = self.input.lights.get_mut(self.light_tab) else {
+            return;
+        };
+        match &mut light.kind {
+            LightKind::Point { .. } | LightKind::Directional { .. } => {}
             LightKind::Spot {
-                position,
                 direction,
                 exponent,
                 cutoff_deg,
+                ..
             } => {
-                vec_edit(ui, "l-pos", position, "L", lang);
-                ui.add_space(6.0);
                 vec_edit(ui, "l-axis", direction, "d₀", lang);
                 ui.add_space(6.0);
                 symbol_edit(

@@ -87,12 +87,16 @@ impl PhongPanel {
             .show(ui, |ui| {
                 for (i, s) in trace.steps.iter().enumerate() {
                     let line = s.message.render_with(lang, decimals);
-                    let mut rich = egui::RichText::new(format!("{:>2}  {line}", i + 1));
-                    if i == step {
-                        rich = rich.strong().color(ui.visuals().strong_text_color());
-                    } else if i > step {
-                        rich = rich.color(ui.visuals().weak_text_color());
-                    }
+                    let (strong, weak) = (
+                        ui.visuals().strong_text_color(),
+                        ui.visuals().weak_text_color(),
+                    );
+                    let written = format!("{:>2}  {line}", i + 1);
+                    let rich = crate::notation::job(ui, &written, |t| match i.cmp(&step) {
+                        std::cmp::Ordering::Equal => t.strong().color(strong),
+                        std::cmp::Ordering::Greater => t.color(weak),
+                        std::cmp::Ordering::Less => t,
+                    });
                     let frame = egui::Frame::new()
                         .fill(if i == step {
                             hl
@@ -107,6 +111,8 @@ impl PhongPanel {
                             ui.add(egui::Label::new(rich).wrap().sense(egui::Sense::click()))
                         })
                         .inner;
+                    // Its name is the line as written (`r̂_v`, `^2`), not the shown glyphs.
+                    r.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &written));
                     if r.clicked() {
                         jump = Some(i);
                     }

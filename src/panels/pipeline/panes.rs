@@ -75,12 +75,13 @@ impl PipelinePanel {
         let [w, h] = m.viewport;
         let aspect = f64::from(w) / f64::from(h);
         ui.label(egui::RichText::new(lang.pick("Matrices", "Matrizen")).strong());
-        ui.label(
-            egui::RichText::new(lang.pick(
+        crate::notation::label(
+            ui,
+            lang.pick(
                 "p_clip = T_P · T_V · M · p_MC (points are columns)",
                 "p_clip = T_P · T_V · M · p_MC (Punkte als Spalten)",
-            ))
-            .weak(),
+            ),
+            egui::RichText::weak,
         );
         ui.add_space(4.0);
         let f = cam.frame().ok();
@@ -97,7 +98,7 @@ impl PipelinePanel {
         if let Some(f) = f {
             numbers_line(
                 ui,
-                format!("V = {}   v_z = {}", vec_text(f.eye, d), vec_text(f.z, d)),
+                &format!("V = {}   v_z = {}", vec_text(f.eye, d), vec_text(f.z, d)),
             );
         }
         ui.add_space(6.0);
@@ -119,20 +120,20 @@ impl PipelinePanel {
                 if let Ok((b, hh)) = transform::window_from_fov(fovy, aspect, cam.near) {
                     numbers_line(
                         ui,
-                        format!(
+                        &format!(
                             "h = 2n·tan(fovy/2) = {}   b = h·W/H = {}",
                             fmt(hh, d),
                             fmt(b, d)
                         ),
                     );
-                    ui.label(
-                        egui::RichText::new(format!(
+                    crate::notation::label(
+                        ui,
+                        &format!(
                             "T_P = (1/n)·glFrustum(−b/2, b/2, −h/2, h/2, n, f), n = {}, f = {}",
                             fmt(cam.near, d),
                             fmt(cam.far, d)
-                        ))
-                        .small()
-                        .weak(),
+                        ),
+                        |t| t.small().weak(),
                     );
                 }
             }
@@ -153,7 +154,7 @@ impl PipelinePanel {
                 let b = height * aspect;
                 numbers_line(
                     ui,
-                    format!(
+                    &format!(
                         "x ∈ [{}, {}], y ∈ [{}, {}], z ∈ [−f, −n] = [{}, {}]",
                         fmt(-b / 2.0, d),
                         fmt(b / 2.0, d),
@@ -169,16 +170,17 @@ impl PipelinePanel {
                     [-cam.far, -cam.near],
                 ) {
                     let z = |zv: f64| transform::apply(&bad, DVec3::new(0.0, 0.0, zv)).z;
-                    ui.label(
-                        egui::RichText::new(format!(
+                    let warn = ui.visuals().warn_fg_color;
+                    crate::notation::label(
+                        ui,
+                        &format!(
                             "{} (0, 0, 2/Δz, −2z_min/Δz + 1) {} z = −n ↦ {}, z = −f ↦ {}",
                             lang.pick("Pitfall: the z row", "Falle: die z-Zeile"),
                             lang.pick("would map", "bildet ab:"),
                             fmt(z(-cam.near), d),
                             fmt(z(-cam.far), d),
-                        ))
-                        .small()
-                        .color(ui.visuals().warn_fg_color),
+                        ),
+                        |t| t.small().color(warn),
                     );
                 }
             }
@@ -199,7 +201,7 @@ impl PipelinePanel {
         );
         numbers_line(
             ui,
-            format!(
+            &format!(
                 "x_r = (x+1)/2·{w}   y_r = (1−y)/2·{h}   {} = (z+1)/2",
                 lang.pick("depth", "Tiefe")
             ),
@@ -354,7 +356,7 @@ pub(super) fn vec_text(v: DVec3, d: usize) -> String {
 
 /// A 4 × 4 matrix as a grid of right-aligned numbers under its title.
 pub(super) fn matrix_ui(ui: &mut egui::Ui, id: &str, title: &str, m: &DMat4, decimals: usize) {
-    ui.label(egui::RichText::new(title).strong().small());
+    crate::notation::label(ui, title, |t| t.strong().small());
     egui::Frame::group(ui.style())
         .inner_margin(egui::Margin::symmetric(8, 4))
         .show(ui, |ui| {
@@ -379,6 +381,6 @@ pub(super) fn matrix_ui(ui: &mut egui::Ui, id: &str, title: &str, m: &DMat4, dec
 }
 
 /// A line of numbers under a matrix, small and in monospace.
-fn numbers_line(ui: &mut egui::Ui, text: String) {
-    ui.label(egui::RichText::new(text).monospace().small());
+fn numbers_line(ui: &mut egui::Ui, text: &str) {
+    crate::notation::label(ui, text, |t| t.monospace().small());
 }

@@ -118,10 +118,15 @@ impl PipelinePanel {
         if self.input.wireframe && frame.is_some() {
             let visible = overlay::visible_faces(fb, overlay::total_faces(scene));
             if let Ok(edges) = overlay::wireframe(scene, &cam, w, h, &visible) {
+                // A dense mesh (the 75k sphere) would cover the picture in lines: the more
+                // edges per pixel, the fainter each one, down to a quarter.
+                let per_pixel = edges.len() as f32 / (w as f32 * h as f32).max(1.0);
+                let fade = (1.0 / (200.0 * per_pixel).max(1.0)).max(0.25);
+                let alpha = |a: f32| (a * fade).round() as u8;
                 let color = if self.input.depth_view || dark {
-                    tiny_skia::Color::from_rgba8(90, 200, 255, 200)
+                    tiny_skia::Color::from_rgba8(90, 200, 255, alpha(200.0))
                 } else {
-                    tiny_skia::Color::from_rgba8(20, 40, 90, 170)
+                    tiny_skia::Color::from_rgba8(20, 40, 90, alpha(170.0))
                 };
                 hairlines(&mut p, &edges, color);
             }

@@ -378,9 +378,9 @@ pub(super) fn draw(p: &mut Painter, s: &Scene) {
             );
             placed.push(label_rect(p, [pos[0] - w, pos[1]], &t, label_size + 1.0));
         } else if flagged.contains(&y) {
-            p.text(pos, &format!("!{y}"), label_size, pal.ideal, Align::Right);
+            p.fitted_text(pos, &format!("!{y}"), label_size, pal.ideal, Align::Right);
         } else if y % every == 0 {
-            p.text(pos, &y.to_string(), label_size, pal.muted, Align::Right);
+            p.fitted_text(pos, &y.to_string(), label_size, pal.muted, Align::Right);
         }
     }
 

@@ -39,7 +39,7 @@ fn cells(
         p.rect_outline([x, y], [x + size, y + size], pal.grid, 1.0);
         let s = show_symbol(c);
         let font = (size / p.ppp * 0.55).clamp(7.0, 16.0);
-        p.text(
+        p.fitted_text(
             [x + size / 2.0, y + size / 2.0],
             &s,
             font,
@@ -421,7 +421,7 @@ pub fn draw_diff(p: &mut Painter, d: &Diff, step: usize, pal: &Palette, lang: La
             [x + w * 0.85, bot],
             with_alpha(c, 0.75),
         );
-        p.text(
+        p.fitted_text(
             [x + w / 2.0, top - 8.0 * p.ppp],
             &v.to_string(),
             font,
@@ -451,7 +451,7 @@ pub fn draw_diff(p: &mut Painter, d: &Diff, step: usize, pal: &Palette, lang: La
                 c,
                 1.5,
             );
-            p.text(
+            p.fitted_text(
                 [x + w / 2.0, base2],
                 &v.to_string(),
                 font,
@@ -476,7 +476,7 @@ pub fn draw_diff(p: &mut Painter, d: &Diff, step: usize, pal: &Palette, lang: La
         } else {
             bot + 8.0 * p.ppp
         };
-        p.text(
+        p.fitted_text(
             [x + w / 2.0, ty],
             &v.to_string(),
             font,
@@ -782,7 +782,7 @@ pub fn draw_dct(p: &mut Painter, d: &Dct, step: usize, quality: i64, pal: &Palet
                         pal.text
                     };
                     let size = (cell / p.ppp * 0.32).clamp(6.0, 11.0);
-                    p.text(
+                    p.fitted_text(
                         [cx + cell / 2.0, cy + cell / 2.0],
                         &number,
                         size,

@@ -417,7 +417,7 @@ pub(crate) fn trace_stages<const D: usize>(
         )
         .var("k", label.clone())
         .var("wec", formula.clone())
-        .var("in[]", pts(&st.input));
+        .var("clip.sh.var.input", pts(&st.input));
         step.tables.push(input_table);
         step.data.insert("edge".into(), label.to_string().into());
         step.data.insert(
@@ -484,7 +484,10 @@ pub(crate) fn trace_stages<const D: usize>(
                 .var("wec(E)", ex(pair.wec_e.clone()))
                 .var("α", Value::from(pair.alpha.clone().map(ex)))
                 .var("I", Value::from(pair.intersection.as_ref().map(pt)))
-                .var("out[]", pts(&st.output[..emitted.min(st.output.len())]))
+                .var(
+                    "clip.sh.var.output",
+                    pts(&st.output[..emitted.min(st.output.len())]),
+                )
                 .row(row);
             let d = &mut step.data;
             d.insert("edge".into(), label.to_string().into());
@@ -532,7 +535,7 @@ pub(crate) fn trace_stages<const D: usize>(
                 .arg("n", st.output.len())
                 .arg("list", pts(&st.output)),
         )
-        .var("out[]", pts(&st.output));
+        .var("clip.sh.var.output", pts(&st.output));
         step.tables.push(output_table);
         step.data.insert("edge".into(), label.to_string().into());
         step.data.insert(
@@ -827,7 +830,8 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             .arg("n", edges.len())
             .arg("area2", ex(clip_area2.unwrap_or(Rational::ZERO))),
     };
-    let mut step = Step::new(poly_line::SETUP, setup_msg).var("P[]", pts(&input.subject));
+    let mut step =
+        Step::new(poly_line::SETUP, setup_msg).var("clip.sh.var.subject", pts(&input.subject));
     step.tables.push(edge_table.clone());
     if let Some(o) = orientation {
         step.data.insert(
@@ -904,7 +908,7 @@ pub fn clip_polygon(input: &PolygonClipInput) -> Result<PolygonClip, ClipError> 
             .arg("list", pts(&polygon))
             .arg("area", ex(area.clone())),
     )
-    .var("out[]", pts(&polygon))
+    .var("clip.sh.var.output", pts(&polygon))
     .var("A", ex(area.clone()));
     step.data.insert(
         "polygon".into(),

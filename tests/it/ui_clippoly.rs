@@ -132,9 +132,15 @@ fn clip_polygon_window_against_convex_polygon() {
         }
     }
     let area_ccw = h.state().panels.clip_polygon.run().map(|r| r.area.clone());
+    // The orientation is the canvas's banner and the explanation's first words.
+    assert!(
+        h.query_all_by_label_contains("counter-clockwise (2·area")
+            .next()
+            .is_some()
+    );
     assert!(has_label(
         &h,
-        "Q runs counter-clockwise: n_i = (Δy, −Δx) (either order; found from the signed area)"
+        "either vertex order: found from the signed area"
     ));
     // The other vertex order: the normals turn, the result stays.
     h.get_by_label("⇄ Reverse Q").click();

@@ -7,7 +7,7 @@ use crate::panels::presets_ui;
 use crate::widgets::controls::{hint_button, radios, titled_radios, window_row};
 use crate::widgets::number::rational_edit;
 use cg_core::Lang;
-use cg_core::clip::{self, ClipRegion, EdgeVertex, Orientation, Point};
+use cg_core::clip::{self, ClipRegion, EdgeVertex, Point};
 use cg_core::i18n::text;
 
 impl ClipPolygonPanel {
@@ -95,25 +95,13 @@ impl ClipPolygonPanel {
                     if hint_button(ui, ("⇄ Reverse Q", "⇄ Q umkehren"), hint, lang) {
                         self.clip_polygon.reverse();
                     }
+                    // The orientation itself is the canvas's banner ("Q is counter-clockwise:
+                    // outward normals n_i = ..."); here only how it is found.
                     ui.add_space(8.0);
-                    let order = self.run().and_then(|r| r.orientation).map(|o| match o {
-                        Orientation::CounterClockwise => lang.pick(
-                            "Q runs counter-clockwise: n_i = (Δy, −Δx)",
-                            "Q läuft gegen den Uhrzeigersinn: n_i = (Δy, −Δx)",
-                        ),
-                        Orientation::Clockwise => lang.pick(
-                            "Q runs clockwise: n_i = (−Δy, Δx)",
-                            "Q läuft im Uhrzeigersinn: n_i = (−Δy, Δx)",
-                        ),
-                    });
                     ui.label(
-                        egui::RichText::new(format!(
-                            "{} {}",
-                            order.unwrap_or_default(),
-                            lang.pick(
-                                "(either order; found from the signed area)",
-                                "(beide Reihenfolgen; aus der orientierten Fläche)"
-                            )
+                        egui::RichText::new(lang.pick(
+                            "either vertex order: found from the signed area",
+                            "beide Reihenfolgen: aus der orientierten Fläche bestimmt",
                         ))
                         .weak(),
                     );

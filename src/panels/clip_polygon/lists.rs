@@ -58,7 +58,16 @@ impl ClipPolygonPanel {
             .id_salt("clip-poly-lists")
             .auto_shrink([false, false])
             .show(ui, |ui| {
-                ui.horizontal_top(|ui| match (phase, stage) {
+                // The clip edges' table beside P needs about 560 points; narrower, it goes
+                // below P (and the strip scrolls) instead of being cut at the right.
+                let setup = matches!((phase, stage), (Phase::Setup, _) | (_, None));
+                let wide = !setup || ui.available_width() >= 560.0;
+                let layout = if wide {
+                    egui::Layout::left_to_right(egui::Align::Min)
+                } else {
+                    egui::Layout::top_down(egui::Align::Min)
+                };
+                ui.with_layout(layout, |ui| match (phase, stage) {
                     (Phase::Setup, _) | (_, None) => {
                         ui.vertical(|ui| {
                             ui.label(

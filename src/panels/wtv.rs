@@ -67,14 +67,37 @@ impl WtvPanel {
                 rational_row(ui, "Viewport", id, viewport, &names, lang);
             });
             ui.horizontal_top(|ui| {
-                ui.label(egui::RichText::new(lang.pick("Points", "Punkte")).strong());
+                // The title and "+ point" in a column of their own, so the grid has the row.
+                ui.vertical(|ui| {
+                    ui.label(egui::RichText::new(lang.pick("Points", "Punkte")).strong());
+                    let hint = (
+                        "Add a point at the window centre",
+                        "Punkt in der Fenstermitte hinzufügen",
+                    );
+                    if self.input.points.len() < 12
+                        && hint_button(ui, ("+ point", "+ Punkt"), hint, lang)
+                    {
+                        let w = &self.input.window;
+                        let half = Rational::new(1, 2).unwrap_or(Rational::ONE);
+                        let c = |a: Rational, b: Rational| {
+                            a.checked_add(b)
+                                .and_then(|s| s.checked_mul(&half))
+                                .unwrap_or(a)
+                        };
+                        self.input
+                            .points
+                            .push([c(w[0].clone(), w[2].clone()), c(w[1].clone(), w[3].clone())]);
+                    }
+                });
                 let mut remove = None;
                 // The points in a grid of whole points per row (a point never breaks over two
                 // lines); beyond two rows the grid scrolls, so the canvas keeps its place.
                 let point_w = 212.0;
-                let per_row = (((ui.available_width() - 90.0) / point_w).floor() as usize).max(1);
+                let per_row = ((ui.available_width() / point_w).floor() as usize).max(1);
                 let rows = self.input.points.len().div_ceil(per_row);
-                let row_h = ui.spacing().interact_size.y + 10.0;
+                // A point's group: the field, the group frame's margins (6 each) and stroke,
+                // and the grid's gap.
+                let row_h = ui.spacing().interact_size.y + 2.0 * 7.0 + 4.0;
                 let points = &mut self.input.points;
                 let grid = |ui: &mut egui::Ui| {
                     egui::Grid::new("wtv-points")
@@ -114,24 +137,6 @@ impl WtvPanel {
                 }
                 if let Some(i) = remove {
                     self.input.points.remove(i);
-                }
-                let hint = (
-                    "Add a point at the window centre",
-                    "Punkt in der Fenstermitte hinzufügen",
-                );
-                if self.input.points.len() < 12
-                    && hint_button(ui, ("+ point", "+ Punkt"), hint, lang)
-                {
-                    let w = &self.input.window;
-                    let half = Rational::new(1, 2).unwrap_or(Rational::ONE);
-                    let c = |a: Rational, b: Rational| {
-                        a.checked_add(b)
-                            .and_then(|s| s.checked_mul(&half))
-                            .unwrap_or(a)
-                    };
-                    self.input
-                        .points
-                        .push([c(w[0].clone(), w[2].clone()), c(w[1].clone(), w[3].clone())]);
                 }
             });
             ui.horizontal_wrapped(|ui| {

@@ -577,6 +577,15 @@ pub(super) fn overlay(p: &mut Painter, tile: &TileRender, sc: &SceneOverlay<'_>)
         }
     };
     let title_size = if main { 12.5 } else { 11.0 };
+    // A tile too small for its name takes the name's first letters ("Gour." in 46 px).
+    let title = if p.text_width(title, title_size) > size - 10.0 * pp && title.len() > 5 {
+        match tile.shading {
+            Shading::Gouraud => "Gour.",
+            _ => title,
+        }
+    } else {
+        title
+    };
     p.reserve_label([6.0 * pp, 11.0 * pp], title, title_size, Align::Left);
     let caption = if visible && let Some(px) = pixel_at(tile, run.point) {
         // The triple with fewer decimals on a small view, or nothing when even that is too wide.
@@ -987,7 +996,11 @@ pub(super) fn draw_caption(
             (hint, 10.5, pal.muted),
             (pixel, 10.5, pal.muted),
         ]);
+        // As many lines as the caption's box holds (the muted ones at the end go first):
+        // they never run up into the views above.
         let step = 16.0 * pp;
+        let fit = ((h / step).floor() as usize).max(1);
+        lines.truncate(fit);
         let top = y + (h - step * lines.len() as f32) / 2.0 + step / 2.0;
         for (i, (s, size, color)) in lines.iter().enumerate() {
             p.text(

@@ -140,7 +140,12 @@ pub(super) fn simple_table(ui: &mut egui::Ui, id: &str, header: &[&str], rows: &
             .header(row_height + 2.0, |mut h| {
                 for c in header {
                     h.col(|ui| {
-                        ui.add(egui::Label::new(egui::RichText::new(*c).strong()).extend());
+                        let job = crate::notation::job(ui, c, egui::RichText::strong);
+                        let head = ui.add(egui::Label::new(job).extend());
+                        let name = (*c).to_string();
+                        head.widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::Label, true, &name)
+                        });
                     });
                 }
             })

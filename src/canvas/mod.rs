@@ -900,6 +900,48 @@ fn script_px(px: f32, shift: crate::notation::Shift) -> f32 {
 mod tests {
     use super::*;
 
+    /// WCAG's contrast ratio of two opaque colours.
+    fn contrast(a: Color, b: Color) -> f32 {
+        let lum = |c: Color| {
+            let f = |v: f32| {
+                if v <= 0.039_28 {
+                    v / 12.92
+                } else {
+                    ((v + 0.055) / 1.055).powf(2.4)
+                }
+            };
+            0.2126 * f(c.red()) + 0.7152 * f(c.green()) + 0.0722 * f(c.blue())
+        };
+        let (x, y) = (lum(a), lum(b));
+        (x.max(y) + 0.05) / (x.min(y) + 0.05)
+    }
+
+    #[test]
+    fn canvas_text_is_at_least_the_minimum_size_unless_fitted() {
+        let p = Painter::new(200, 100, 1.0, rgb(255, 255, 255)).expect("a pixmap");
+        let at = |size: f32| p.text_width("drag P0 or P1", size);
+        assert!(at(8.0) > 0.0);
+        assert!((at(8.0) - at(MIN_TEXT_SIZE)).abs() < 1e-3);
+        assert!(p.fitted_width("drag P0 or P1", 8.0) < at(8.0) * 0.8);
+        assert!(at(14.0) > at(MIN_TEXT_SIZE));
+        // Scripts are smaller: x_min is narrower than xmin.
+        assert!(p.text_width("x_min", 12.0) < p.text_width("xmin", 12.0));
+    }
+
+    #[test]
+    fn canvas_text_reads_at_4_5_to_1_in_both_themes() {
+        for dark in [false, true] {
+            let pal = Palette::new(dark);
+            for (name, c) in [("text", pal.text), ("muted", pal.muted)] {
+                let r = contrast(c, pal.bg);
+                assert!(r >= 4.5, "dark {dark}: {name} {r:.2}:1");
+            }
+        }
+        // The check itself: black on white is 21:1, mid grey on white about 4:1.
+        assert!((contrast(rgb(0, 0, 0), rgb(255, 255, 255)) - 21.0).abs() < 0.01);
+        assert!(contrast(rgb(128, 128, 128), rgb(255, 255, 255)) < 4.5);
+    }
+
     #[test]
     fn textures_of_their_rects_size_land_on_whole_pixels() {
         let r = |x0: f32, y0: f32, x1: f32, y1: f32| {

@@ -2,7 +2,9 @@
 //! `perf`): `cargo run --release -p cg-core --example frame_profile -- DISTANCE FRAMES THREADS
 //! [TEXTURE [CELL]]` with TEXTURE `none` (default), `bilinear`, `mip-nearest` (bilinear on the
 //! nearest mip level) or `trilinear`, on the 8×8 checkerboard of CELL-texel squares (default 32,
-//! the bench's texture).
+//! the bench's texture). With `MESH=FILE` (an `.off` or `.obj` file) the bench scene draws that
+//! mesh instead of the built-in sphere, fitted and lit the same way (the scanned meshes of the
+//! peer benchmark, `scripts/peer_bench.py`).
 
 use cg_core::render::bench::BenchScene;
 use cg_core::render::{Framebuffer, Mesh, Renderer, Texturing, Workers};
@@ -13,7 +15,31 @@ fn main() {
     let distance: f64 = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(3.6);
     let frames: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(20);
     let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
-    let mut scene = BenchScene::new(Mesh::bench_default(), distance);
+    let mesh = match std::env::var("MESH") {
+        Ok(path) => {
+            let Ok(bytes) = std::fs::read(&path) else {
+                eprintln!("frame_profile: cannot read {path}");
+                return;
+            };
+            let off = std::path::Path::new(&path)
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("off"));
+            let m = if off {
+                Mesh::from_off(&String::from_utf8_lossy(&bytes))
+            } else {
+                Mesh::from_obj(&bytes, &mut |_| None)
+            };
+            match m {
+                Ok(m) => m,
+                Err(e) => {
+                    eprintln!("frame_profile: {path}: {e}");
+                    return;
+                }
+            }
+        }
+        Err(_) => Mesh::bench_default(),
+    };
+    let mut scene = BenchScene::new(mesh, distance);
     let mip = match args.get(4).map(String::as_str) {
         Some("bilinear") => Some(MipMode::Off),
         Some("mip-nearest") => Some(MipMode::Nearest),

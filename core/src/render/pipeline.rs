@@ -603,6 +603,7 @@ pub struct Renderer {
     workers: Workers,
     /// The vertex stage's output, one per vertex of the frame.
     proj: Vec<Projected>,
+    clip: Vec<Vec4>,
     vary: Vec<Varying>,
     /// The setup's output, one per chunk of triangles.
     chunks: Vec<ChunkOut>,
@@ -620,6 +621,7 @@ impl Renderer {
         Self {
             workers,
             proj: Vec::new(),
+            clip: Vec::new(),
             vary: Vec::new(),
             chunks: Vec::new(),
         }
@@ -667,11 +669,18 @@ impl Renderer {
         let (w, h) = (target.width(), target.height());
         let ctx = FrameCtx::jittered(scene, camera, settings, w, h, jitter)?;
         let (order, opaque) = ctx.draw_order();
-        vertex::run(&ctx, self.workers, &mut self.proj, &mut self.vary);
+        vertex::run(
+            &ctx,
+            self.workers,
+            &mut self.proj,
+            &mut self.clip,
+            &mut self.vary,
+        );
         let split = setup::run(
             &ctx,
             self.workers,
             &self.proj,
+            &self.clip,
             &self.vary,
             &order,
             opaque,
@@ -710,11 +719,18 @@ impl Renderer {
         let mut ctx = FrameCtx::new(scene, camera, settings, w, h)?;
         ctx.front_clockwise = state.front_clockwise;
         let order: Vec<usize> = (0..scene.items.len()).collect();
-        vertex::run(&ctx, self.workers, &mut self.proj, &mut self.vary);
+        vertex::run(
+            &ctx,
+            self.workers,
+            &mut self.proj,
+            &mut self.clip,
+            &mut self.vary,
+        );
         setup::run(
             &ctx,
             self.workers,
             &self.proj,
+            &self.clip,
             &self.vary,
             &order,
             order.len(),

@@ -15,7 +15,7 @@ use super::vertex::{
     NON_FINITE, PLANE_NAMES, Projected, RasterVertex, SUBPIXEL, Varying, to_raster,
 };
 use super::workers::Workers;
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 /// An edge function `E(px, py) = a·px + b·py + c` over pixel indices, exact in integers, in
 /// units of (1/256 pixel)²; `c` includes the top-left bias.
@@ -247,6 +247,8 @@ pub(crate) struct ChunkOut {
     pub(crate) clipped: Vec<ClippedTriangle>,
     /// Scratch of [`ChunkOut::group_by_strip`], kept for its memory.
     grouped: (Vec<SetupTri>, Vec<AttrPlanes>, Vec<u32>),
+    /// Scratch of [`reject`], kept for its memory.
+    survivors: Vec<u32>,
 }
 
 impl ChunkOut {
@@ -322,11 +324,13 @@ pub(crate) enum SetupFate {
 /// Sets up one triangle (index `t` of the item's mesh): rejection, clipping, divide,
 /// culling, edge functions; pushes the resulting triangles onto `out`. Returns the fate of
 /// the input triangle and whether it was clipped.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn setup_triangle(
     ctx: &FrameCtx<'_>,
     item: usize,
     t: usize,
     proj: &[Projected],
+    clip: &[Vec4],
     vary: &[Varying],
     out: &mut ChunkOut,
     strip_rows: u32,
@@ -381,7 +385,7 @@ pub(crate) fn setup_triangle(
     let mut poly = [ClipVertex::default(); MAX_CLIPPED];
     for k in 0..3 {
         poly[k] = ClipVertex {
-            clip: p[k].clip,
+            clip: clip[gi[k]],
             vary: vary[gi[k]],
         };
     }
@@ -389,7 +393,7 @@ pub(crate) fn setup_triangle(
     if ctx.settings.record_clipping && out.clipped.len() < 4096 {
         out.clipped.push(ClippedTriangle {
             face,
-            input: [p[0].clip, p[1].clip, p[2].clip],
+            input: gi.map(|i| clip[i]),
             output: poly[..n].iter().map(|v| v.clip).collect(),
             planes: (0..6)
                 .filter(|k| or & (1 << k) != 0)
@@ -452,6 +456,22 @@ pub(crate) fn setup_triangle(
     (fate, true)
 }
 
+/// The most samples of a bounding box that [`push_setup`] tests one by one before it sets
+/// up the planes.
+const SMALL_BOX: i64 = 4;
+
+/// Whether a triangle whose samples lie in the pixel box `[px0, px1] × [py0, py1]` covers one
+/// of them, by the rasteriser's own test (all three edge functions `≥ 0`); a box of more
+/// than [`SMALL_BOX`] samples counts as covered without a test. Many triangles of a scanned
+/// mesh are smaller than a pixel, and most of those cover no sample: they need no planes.
+#[inline]
+fn covers_a_sample(edges: &[EdgeFn; 3], px0: i64, px1: i64, py0: i64, py1: i64) -> bool {
+    if (px1 - px0 + 1) * (py1 - py0 + 1) > SMALL_BOX {
+        return true;
+    }
+    (py0..=py1).any(|py| (px0..=px1).any(|px| edges.iter().all(|e| e.at(px, py) >= 0)))
+}
+
 #[allow(clippy::too_many_arguments)]
 fn push_setup(
     ctx: &FrameCtx<'_>,
@@ -503,7 +523,7 @@ fn push_setup(
     let px1 = (max_x - h).div_euclid(s).min(i64::from(ctx.width) - 1);
     let py0 = (min_y - h + s - 1).div_euclid(s).max(0);
     let py1 = (max_y - h).div_euclid(s).min(i64::from(ctx.height) - 1);
-    if px0 > px1 || py0 > py1 {
+    if px0 > px1 || py0 > py1 || !covers_a_sample(&edges, px0, px1, py0, py1) {
         // Covers no sample centre; not an error, just nothing to draw.
         out.stats.rasterised += 1;
         return SetupFate::Drawn;
@@ -585,6 +605,54 @@ fn push_setup(
     SetupFate::Drawn
 }
 
+/// The first look at a chunk's triangles: the rejections of [`setup_triangle`] that need
+/// only the outcodes and the snapped positions (non-finite, outside one plane, zero area,
+/// back faces), counted as it counts them. Returns the triangles left (those to clip among
+/// them), for `setup_triangle`.
+///
+/// A loop of its own because of the memory: it gathers three small vertices per triangle,
+/// and in a scanned mesh, whose consecutive triangles lie anywhere, each gather is a cache
+/// miss. Iterations that depend on nothing but their own loads let the processor wait for
+/// many misses at once, which the long body of `setup_triangle` does not.
+fn reject(ctx: &FrameCtx<'_>, c: &mut ChunkOut, proj: &[Projected]) -> Vec<u32> {
+    let mesh = &ctx.scene.meshes[ctx.scene.items[c.item].mesh];
+    let base = ctx.vertex_base[c.item];
+    let cull = ctx.settings.cull_back_faces;
+    let front_clockwise = ctx.front_clockwise;
+    let mut survivors = std::mem::take(&mut c.survivors);
+    survivors.clear();
+    let stats = &mut c.stats;
+    for (t, tri) in mesh.triangles[c.start..c.end].iter().enumerate() {
+        let p = tri.map(|i| &proj[base + i as usize]);
+        let or = p[0].outcode | p[1].outcode | p[2].outcode;
+        if or == 0 {
+            let pt = p.map(|q| (i64::from(q.raster.x), i64::from(q.raster.y)));
+            let area = (pt[1].0 - pt[0].0) * (pt[2].1 - pt[0].1)
+                - (pt[2].0 - pt[0].0) * (pt[1].1 - pt[0].1);
+            if area == 0 {
+                stats.triangles += 1;
+                stats.degenerate += 1;
+                continue;
+            }
+            if cull && ((area > 0) != front_clockwise) {
+                stats.triangles += 1;
+                stats.culled += 1;
+                continue;
+            }
+        } else if or & NON_FINITE != 0 {
+            stats.triangles += 1;
+            stats.non_finite += 1;
+            continue;
+        } else if p[0].outcode & p[1].outcode & p[2].outcode != 0 {
+            stats.triangles += 1;
+            stats.outside += 1;
+            continue;
+        }
+        survivors.push((c.start + t) as u32);
+    }
+    survivors
+}
+
 /// The setup of the frame: the triangles of the draw items in `order` in chunks of about 2048
 /// (more for very large scenes, at most 2^12 chunks), each chunk set up by one worker into
 /// `chunks` (kept from frame to frame for their buffers). Returns the number of chunks of the
@@ -595,6 +663,7 @@ pub(crate) fn run(
     ctx: &FrameCtx<'_>,
     workers: Workers,
     proj: &[Projected],
+    clip: &[Vec4],
     vary: &[Varying],
     order: &[usize],
     split: usize,
@@ -639,9 +708,11 @@ pub(crate) fn run(
         chunks.clear();
     }
     workers.for_each(chunks, |c| {
-        for t in c.start..c.end {
-            setup_triangle(ctx, c.item, t, proj, vary, c, STRIP_ROWS);
+        let survivors = reject(ctx, c, proj);
+        for &t in &survivors {
+            setup_triangle(ctx, c.item, t as usize, proj, clip, vary, c, STRIP_ROWS);
         }
+        c.survivors = survivors;
         c.group_by_strip(STRIP_ROWS);
     });
     Ok(split_chunks)

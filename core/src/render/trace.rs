@@ -383,12 +383,14 @@ pub fn trace_pixel(
     }
     let nv = ctx.vertex_base.last().copied().unwrap_or(0);
     let mut proj = vec![Projected::default(); nv];
+    let mut clip = vec![glam::Vec4::ZERO; nv];
     let mut vary = vec![Varying::default(); nv];
     for (item, it) in scene.items.iter().enumerate() {
         let mesh = &scene.meshes[it.mesh];
         for v in 0..mesh.positions.len() {
-            let (p, a) = vertex::vertex_stage(&ctx, item, mesh, v);
+            let (p, c, a) = vertex::vertex_stage(&ctx, item, mesh, v);
             proj[ctx.vertex_base[item] + v] = p;
+            clip[ctx.vertex_base[item] + v] = c;
             vary[ctx.vertex_base[item] + v] = a;
         }
     }
@@ -401,7 +403,7 @@ pub fn trace_pixel(
         for t in 0..scene.meshes[it.mesh].triangles.len() {
             out.reset(1);
             let (fate, clipped) =
-                setup::setup_triangle(&ctx, item, t, &proj, &vary, &mut out, u32::MAX);
+                setup::setup_triangle(&ctx, item, t, &proj, &clip, &vary, &mut out, u32::MAX);
             if fate == SetupFate::Culled {
                 culled += 1;
             }

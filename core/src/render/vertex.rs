@@ -12,11 +12,12 @@ use serde::{Deserialize, Serialize};
 /// Sub-pixel precision: vertices are snapped to `1/SUBPIXEL` of a pixel.
 pub const SUBPIXEL: i32 = 256;
 
-/// A vertex after the vertex stage: clip coordinates, its outcode, and (when inside) its
-/// snapped raster position.
+/// A vertex after the vertex stage: its outcode and (when inside) its snapped raster
+/// position. Its clip coordinates are kept apart (only clipping reads them), so that the
+/// setup, which gathers three of these per triangle in the mesh's order, reads 20 bytes per
+/// vertex and not 48.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct Projected {
-    pub(crate) clip: Vec4,
     /// Bit k set when plane k (`w+x, w−x, w+y, w−y, w+z, w−z`) is negative; bit 6: non-finite.
     pub(crate) outcode: u8,
     pub(crate) raster: RasterVertex,
@@ -105,7 +106,7 @@ pub(crate) fn vertex_stage(
     item: usize,
     mesh: &Mesh,
     v: usize,
-) -> (Projected, Varying) {
+) -> (Projected, Vec4, Varying) {
     let m = &ctx.items[item];
     let p = mesh.positions[v];
     let clip = m.clip_from_model * p.extend(1.0);
@@ -136,10 +137,10 @@ pub(crate) fn vertex_stage(
     };
     (
         Projected {
-            clip,
             outcode: code,
             raster,
         },
+        clip,
         Varying {
             world,
             normal,
@@ -150,19 +151,22 @@ pub(crate) fn vertex_stage(
 }
 
 /// The vertex stage of the frame: every vertex of every draw item once, in tasks of 8192
-/// vertices, into `proj` and `vary` (one entry per vertex, items one after another).
+/// vertices, into `proj`, `clip` and `vary` (one entry per vertex, items one after another).
 pub(crate) fn run(
     ctx: &FrameCtx<'_>,
     workers: Workers,
     proj: &mut Vec<Projected>,
+    clip: &mut Vec<Vec4>,
     vary: &mut Vec<Varying>,
 ) {
     let scene = ctx.scene;
     let nv = ctx.vertex_base.last().copied().unwrap_or(0);
     proj.resize(nv, Projected::default());
+    clip.resize(nv, Vec4::ZERO);
     vary.resize(nv, Varying::default());
     let mut tasks = Vec::new();
     let mut proj: &mut [Projected] = proj;
+    let mut clip: &mut [Vec4] = clip;
     let mut vary: &mut [Varying] = vary;
     for (item, it) in scene.items.iter().enumerate() {
         let count = scene.meshes[it.mesh].positions.len();
@@ -170,17 +174,19 @@ pub(crate) fn run(
         while start < count {
             let len = (count - start).min(8192);
             let (p, prest) = std::mem::take(&mut proj).split_at_mut(len);
+            let (c, crest) = std::mem::take(&mut clip).split_at_mut(len);
             let (v, vrest) = std::mem::take(&mut vary).split_at_mut(len);
             proj = prest;
+            clip = crest;
             vary = vrest;
-            tasks.push((item, start, p, v));
+            tasks.push((item, start, p, c, v));
             start += len;
         }
     }
-    workers.for_each(&mut tasks, |(item, start, p, v)| {
+    workers.for_each(&mut tasks, |(item, start, p, c, v)| {
         let mesh = &ctx.scene.meshes[ctx.scene.items[*item].mesh];
-        for (k, (po, vo)) in p.iter_mut().zip(v.iter_mut()).enumerate() {
-            (*po, *vo) = vertex_stage(ctx, *item, mesh, *start + k);
+        for (k, ((po, co), vo)) in p.iter_mut().zip(c.iter_mut()).zip(v.iter_mut()).enumerate() {
+            (*po, *co, *vo) = vertex_stage(ctx, *item, mesh, *start + k);
         }
     });
 }

@@ -278,6 +278,18 @@ pub struct PipelinePanel {
     last_view: Option<(egui::Rect, f32)>,
     #[serde(skip)]
     dragging: bool,
+    /// The camera moved this frame (dragged or zoomed): the view is rendered at the reduced
+    /// size of `motion` into `preview_fb`, and the full size once the motion stops.
+    #[serde(skip)]
+    moving: bool,
+    #[serde(skip)]
+    motion: Motion,
+    /// The framebuffer of the reduced frames drawn while the camera moves.
+    #[serde(skip)]
+    preview_fb: Option<Framebuffer>,
+    /// The image shown is the reduced one of `preview_fb`, at this fraction of the full size.
+    #[serde(skip)]
+    preview: Option<f32>,
     /// Practising: a vertex task (`T_V`, `T_P` and the viewport by hand) and the student's cells.
     pub practice: super::practice::Practice,
     /// The task's trace as far as the student may see it (all of it once the solution is
@@ -317,6 +329,54 @@ struct Timing {
     run: std::collections::VecDeque<crate::platform::Instant>,
     /// Frames per second of the last run of at least [`Timing::MIN_RUN`] frames.
     rate: Option<f64>,
+    /// The full size, when the last render was reduced because the camera moved.
+    reduced_from: Option<[u32; 2]>,
+    /// The size of the last render while the camera moved.
+    motion_size: Option<[u32; 2]>,
+}
+
+/// The resolution of the view while the camera moves. Interactive viewports draw a moving
+/// view at a reduced resolution and the full one when it stops: here the scale is chosen
+/// from the cost of the last full-resolution frame (core render and overlay) so that a
+/// moving frame takes about [`Motion::BUDGET`], in steps of 1/8 from 1/4 to 1, and stepped
+/// down while moving if the frames still take longer.
+#[derive(Debug, Clone, Copy)]
+struct Motion {
+    /// The fraction of the full width and height rendered while moving.
+    scale: f32,
+}
+
+impl Default for Motion {
+    fn default() -> Self {
+        Self { scale: 1.0 }
+    }
+}
+
+impl Motion {
+    /// What the core render and the overlay of one moving frame may take: painting the window
+    /// in software takes about a frame of its own on the course's machines.
+    const BUDGET: f64 = 0.008;
+    /// The smallest scale.
+    const MIN_SCALE: f32 = 0.25;
+
+    /// The size rendered while moving, for a view of `full` pixels.
+    fn size(self, full: [u32; 2]) -> [u32; 2] {
+        full.map(|n| ((n as f32 * self.scale).round() as u32).clamp(1, n))
+    }
+
+    /// Notes a frame (core render and overlay) of `seconds`: a full-resolution frame sets
+    /// the scale of the next motion to `√(BUDGET / seconds)` (the cost is about proportional
+    /// to the pixels); a moving frame over 1.5 × the budget steps the scale down by 1/8.
+    fn note(&mut self, seconds: f64, moving: bool) {
+        let quantised = |s: f64| ((s * 8.0).floor() / 8.0).clamp(f64::from(Self::MIN_SCALE), 1.0);
+        if !moving {
+            if seconds > 0.0 {
+                self.scale = quantised((Self::BUDGET / seconds).sqrt()) as f32;
+            }
+        } else if seconds > 1.5 * Self::BUDGET {
+            self.scale = (self.scale - 0.125).max(Self::MIN_SCALE);
+        }
+    }
 }
 
 impl Timing {
@@ -368,6 +428,17 @@ impl Timing {
         if let Some(c) = self.compose {
             s = format!("{s}, {} {} ms", lang.pick("overlay", "Overlay"), ms(c));
         }
+        s = match self.reduced_from {
+            Some([fw, fh]) => format!(
+                "{s}; {} ({} {fw} × {fh} px)",
+                lang.pick(
+                    "reduced while the camera moves",
+                    "verkleinert, solange sich die Kamera bewegt"
+                ),
+                lang.pick("full:", "voll:"),
+            ),
+            None => format!("{s}; {}", lang.pick("full resolution", "volle Auflösung")),
+        };
         if let Some(rate) = self.rate {
             s = format!(
                 "{s}; {} {} {}",
@@ -375,6 +446,9 @@ impl Timing {
                 format_decimal(rate, 0),
                 lang.pick("frames/s", "Bilder/s")
             );
+            if let Some([mw, mh]) = self.motion_size {
+                s = format!("{s} {} {mw} × {mh} px", lang.pick("at", "bei"));
+            }
         }
         Some(s)
     }
@@ -489,8 +563,16 @@ impl PipelinePanel {
         Some(sc.clone())
     }
 
-    /// Renders when the scene, camera, settings or size changed.
+    /// Renders when the scene, camera, settings or size changed; while the camera moves, at
+    /// the reduced size of [`Motion`] into `preview_fb`.
     fn update(&mut self, size: [u32; 2], dark: bool) {
+        let full = size;
+        let size = if self.moving {
+            self.motion.size(full)
+        } else {
+            full
+        };
+        let reduced = size != full;
         let cam = self.input.camera();
         let settings = self.input.settings(dark);
         let key = hash_of(
@@ -515,11 +597,23 @@ impl PipelinePanel {
         let Some(scene) = self.place_lights() else {
             return;
         };
-        let fresh = self
-            .fb
+        let target = if reduced {
+            &mut self.preview_fb
+        } else {
+            &mut self.fb
+        };
+        let fresh = target
             .as_ref()
             .is_none_or(|fb| [fb.width(), fb.height()] != size);
-        if fresh {
+        if fresh && reduced {
+            match Framebuffer::new(size[0], size[1]) {
+                Ok(fb) => self.preview_fb = Some(fb),
+                Err(e) => {
+                    self.error = Some(e.to_string());
+                    return;
+                }
+            }
+        } else if fresh {
             // A picked pixel keeps its place in the image when the view is resized.
             if let (Some(pick), Some(old)) = (self.pick.as_mut(), self.fb.as_ref()) {
                 for k in 0..2 {
@@ -537,13 +631,23 @@ impl PipelinePanel {
                 }
             }
         }
-        let Some(fb) = self.fb.as_mut() else {
+        let target = if reduced {
+            self.preview_fb.as_mut()
+        } else {
+            self.fb.as_mut()
+        };
+        let Some(fb) = target else {
             return;
         };
         let start = crate::platform::Instant::now();
         let result = self.renderer.render(&scene, &cam, &settings, fb);
         self.timing.render = Some((start.elapsed(), size));
         self.timing.note_render(crate::platform::Instant::now());
+        self.timing.reduced_from = reduced.then_some(full);
+        if self.moving {
+            self.timing.motion_size = Some(size);
+        }
+        self.preview = reduced.then(|| size[0] as f32 / full[0] as f32);
         match result {
             Ok(frame) => {
                 self.frame = Some(frame);
@@ -568,7 +672,7 @@ impl PipelinePanel {
         };
         let scene = &*scene;
         let key = hash_of(&(pick.pixel, pick.vertex), self.render_key.unwrap_or(0));
-        if self.pick_key == Some(key) || self.dragging {
+        if self.pick_key == Some(key) || self.dragging || self.moving {
             return;
         }
         let (w, h) = (fb.width(), fb.height());
@@ -843,7 +947,7 @@ impl PipelinePanel {
 
 #[cfg(test)]
 mod tests {
-    use super::Timing;
+    use super::{Motion, Timing};
     use cg_core::Lang;
     use std::time::{Duration, Instant};
 
@@ -879,9 +983,63 @@ mod tests {
         let en = t.text(2, Lang::En).expect("a text");
         assert_eq!(
             en,
-            "core render 6.9 ms for 573 × 587 px on 2 threads; last in motion: 100 frames/s"
+            "core render 6.9 ms for 573 × 587 px on 2 threads; full resolution; last in motion: 100 frames/s"
         );
         let de = t.text(2, Lang::De).expect("a text");
         assert!(de.ends_with("zuletzt in Bewegung: 100 Bilder/s"), "{de}");
+        assert!(de.contains("; volle Auflösung;"), "{de}");
+    }
+
+    #[test]
+    fn timing_tells_a_reduced_frame() {
+        let t = Timing {
+            render: Some((Duration::from_micros(2_000), [287, 294])),
+            reduced_from: Some([573, 587]),
+            rate: Some(60.0),
+            motion_size: Some([287, 294]),
+            ..Timing::default()
+        };
+        assert_eq!(
+            t.text(2, Lang::En).expect("a text"),
+            "core render 2.0 ms for 287 × 294 px on 2 threads; reduced while the camera moves \
+             (full: 573 × 587 px); last in motion: 60 frames/s at 287 × 294 px"
+        );
+        let de = t.text(2, Lang::De).expect("a text");
+        assert!(
+            de.contains("; verkleinert, solange sich die Kamera bewegt (voll: 573 × 587 px);"),
+            "{de}"
+        );
+        assert!(
+            de.ends_with("zuletzt in Bewegung: 60 Bilder/s bei 287 × 294 px"),
+            "{de}"
+        );
+    }
+
+    #[test]
+    fn motion_scale_keeps_a_moving_frame_near_the_budget() {
+        let mut m = Motion::default();
+        assert_eq!(m.size([1000, 500]), [1000, 500]);
+        // A full frame of 30 ms: √(8/30) = 0.516, so half the width and height (a quarter of
+        // the pixels, 7.5 ms).
+        m.note(0.030, false);
+        assert_eq!(m.scale, 0.5);
+        assert_eq!(m.size([1000, 501]), [500, 251]);
+        // Within budget: full resolution while moving too.
+        m.note(0.005, false);
+        assert_eq!(m.scale, 1.0);
+        // √(8/20) = 0.632: down to the step 5/8.
+        m.note(0.020, false);
+        assert_eq!(m.scale, 0.625);
+        // A moving frame over 1.5 × the budget steps down by 1/8; one within it keeps the scale.
+        m.note(0.013, true);
+        assert_eq!(m.scale, 0.5);
+        m.note(0.011, true);
+        assert_eq!(m.scale, 0.5);
+        // Never below a quarter, never a size of 0.
+        m.note(10.0, false);
+        assert_eq!(m.scale, 0.25);
+        m.note(10.0, true);
+        assert_eq!(m.scale, 0.25);
+        assert_eq!(m.size([2, 3]), [1, 1]);
     }
 }

@@ -36,9 +36,11 @@ impl PipelinePanel {
         } else if response.hovered() {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Crosshair);
         }
+        let mut zoomed = false;
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             if scroll != 0.0 {
+                zoomed = true;
                 let k = (-f64::from(scroll) * 0.002).exp();
                 match self.input.projection {
                     ProjectionKind::Perspective => {
@@ -51,7 +53,14 @@ impl PipelinePanel {
                 }
             }
         }
+        // While the camera moves the view is drawn at a reduced resolution; one more frame
+        // after the motion draws it at the full one.
+        self.moving = self.dragging || zoomed;
+        if self.moving {
+            ui.ctx().request_repaint();
+        }
         let dark = ui.visuals().dark_mode;
+        let frame_start = crate::platform::Instant::now();
         self.update(size, dark);
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
@@ -64,6 +73,9 @@ impl PipelinePanel {
         let start = crate::platform::Instant::now();
         if self.compose(ui, ppp, dark, lang) {
             self.timing.compose = Some(start.elapsed());
+            // The render and the overlay of a new image choose the resolution of motion.
+            self.motion
+                .note(frame_start.elapsed().as_secs_f64(), self.moving);
         }
         if let Some(t) = &self.texture {
             crate::canvas::paint_texture(ui, t, rect);
@@ -76,8 +88,14 @@ impl PipelinePanel {
     /// Draws the framebuffer (or its depth) and the overlays into a pixmap and uploads it.
     /// Returns whether a new image was drawn.
     pub(super) fn compose(&mut self, ui: &egui::Ui, ppp: f32, dark: bool, lang: Lang) -> bool {
-        let (Some(fb), Some(scene)) = (self.fb.as_ref(), self.scene.as_ref().map(|s| s.2.clone()))
-        else {
+        // The reduced image while the camera moves: the overlays are drawn on it at the same
+        // size on the screen (`ppp` scaled with it), the pick where it lies in it.
+        let (source, scale) = match self.preview {
+            Some(scale) => (self.preview_fb.as_ref(), scale),
+            None => (self.fb.as_ref(), 1.0),
+        };
+        let ppp = ppp * scale;
+        let (Some(fb), Some(scene)) = (source, self.scene.as_ref().map(|s| s.2.clone())) else {
             return false;
         };
         let scene = &*scene;
@@ -134,7 +152,10 @@ impl PipelinePanel {
         // The pick: the pixel in a square with a cross hair, the vertex in a ring; each with a
         // dark halo so it shows on light and dark surfaces.
         if let Some(pick) = self.pick {
-            let (x, y) = (pick.pixel[0] as f32 + 0.5, pick.pixel[1] as f32 + 0.5);
+            let (x, y) = (
+                (pick.pixel[0] as f32 + 0.5) * scale,
+                (pick.pixel[1] as f32 + 0.5) * scale,
+            );
             let halo = tiny_skia::Color::from_rgba8(20, 20, 24, 200);
             let (s, a, b) = (3.5 * ppp, 6.0 * ppp, 14.0 * ppp);
             for (color, width) in [(halo, 3.5), (pal.current, 1.5)] {
@@ -150,7 +171,7 @@ impl PipelinePanel {
                 }
             }
             if let Some(r) = self.vertex_trace().and_then(|t| t.raster) {
-                let at = [r.x as f32, r.y as f32];
+                let at = [r.x as f32 * scale, r.y as f32 * scale];
                 p.circle(at, 7.0, halo, 4.5);
                 p.circle(at, 7.0, pal.chosen, 2.0);
                 p.disc(at, 2.0, pal.chosen);

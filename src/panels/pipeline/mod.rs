@@ -993,7 +993,7 @@ mod tests {
     #[test]
     fn timing_tells_a_reduced_frame() {
         let t = Timing {
-            render: Some((Duration::from_micros(2_000), [287, 294])),
+            render: Some((Duration::from_micros(2_100), [287, 294])),
             reduced_from: Some([573, 587]),
             rate: Some(60.0),
             motion_size: Some([287, 294]),
@@ -1001,7 +1001,7 @@ mod tests {
         };
         assert_eq!(
             t.text(2, Lang::En).expect("a text"),
-            "core render 2.0 ms for 287 × 294 px on 2 threads; reduced while the camera moves \
+            "core render 2.1 ms for 287 × 294 px on 2 threads; reduced while the camera moves \
              (full: 573 × 587 px); last in motion: 60 frames/s at 287 × 294 px"
         );
         let de = t.text(2, Lang::De).expect("a text");
@@ -1015,6 +1015,8 @@ mod tests {
         );
     }
 
+    // The scales are multiples of 1/8, exact in f32.
+    #[allow(clippy::float_cmp)]
     #[test]
     fn motion_scale_keeps_a_moving_frame_near_the_budget() {
         let mut m = Motion::default();

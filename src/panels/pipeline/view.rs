@@ -60,8 +60,9 @@ impl PipelinePanel {
             ui.ctx().request_repaint();
         }
         let dark = ui.visuals().dark_mode;
-        let frame_start = crate::platform::Instant::now();
+        let key_before = self.render_key;
         self.update(size, dark);
+        let rendered = self.render_key != key_before;
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
         {
@@ -72,10 +73,13 @@ impl PipelinePanel {
         self.update_traces(dark);
         let start = crate::platform::Instant::now();
         if self.compose(ui, ppp, dark, lang) {
-            self.timing.compose = Some(start.elapsed());
-            // The render and the overlay of a new image choose the resolution of motion.
-            self.motion
-                .note(frame_start.elapsed().as_secs_f64(), self.moving);
+            let compose = start.elapsed();
+            self.timing.compose = Some(compose);
+            // The render and the overlay of a new frame choose the resolution of motion.
+            if rendered && let Some((render, _)) = self.timing.render {
+                self.motion
+                    .note((render + compose).as_secs_f64(), self.moving);
+            }
         }
         if let Some(t) = &self.texture {
             crate::canvas::paint_texture(ui, t, rect);

@@ -121,20 +121,8 @@ mod tests {
     fn contrast(a: egui::Color32, b: egui::Color32) -> f32 {
         let alpha = 1.0 - f32::from(a.a()) / 255.0;
         let over = |x: u8, y: u8| (f32::from(x) + alpha * f32::from(y)).round().min(255.0) as u8;
-        let a = egui::Color32::from_rgb(over(a.r(), b.r()), over(a.g(), b.g()), over(a.b(), b.b()));
-        let lum = |c: egui::Color32| {
-            let ch = |v: u8| {
-                let v = f32::from(v) / 255.0;
-                if v <= 0.040_45 {
-                    v / 12.92
-                } else {
-                    ((v + 0.055) / 1.055).powf(2.4)
-                }
-            };
-            0.2126 * ch(c.r()) + 0.7152 * ch(c.g()) + 0.0722 * ch(c.b())
-        };
-        let (x, y) = (lum(a), lum(b));
-        (x.max(y) + 0.05) / (x.min(y) + 0.05)
+        let a = [over(a.r(), b.r()), over(a.g(), b.g()), over(a.b(), b.b())];
+        crate::canvas::contrast_ratio(a, [b.r(), b.g(), b.b()])
     }
 
     #[test]

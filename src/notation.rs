@@ -130,11 +130,7 @@ pub fn markdown_scripts(md: &str) -> String {
                 .map(|l| l.trim_end_matches('\n'))
                 .collect();
             let close = (end + 1).min(lines.len());
-            if block_has_scripts(&body) {
-                display_math(&mut out, &body);
-            } else {
-                out.extend(lines[i..close].iter().copied());
-            }
+            block(&mut out, &body, &lines[i..close]);
             i = close;
             after_blank = false;
             continue;
@@ -160,11 +156,7 @@ pub fn markdown_scripts(md: &str) -> String {
                         .unwrap_or(l.trim())
                 })
                 .collect();
-            if block_has_scripts(&body) {
-                display_math(&mut out, &body);
-            } else {
-                out.extend(lines[i..end].iter().copied());
-            }
+            block(&mut out, &body, &lines[i..end]);
             i = end;
             after_blank = false;
             continue;
@@ -178,24 +170,32 @@ pub fn markdown_scripts(md: &str) -> String {
                     .is_some_and(|(n, _)| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
             in_list = marker || (in_list && line.starts_with("  "));
         }
-        for (k, part) in line.split('`').enumerate() {
-            let math =
-                k % 2 == 1 && has_scripts(part) && !part.contains('$') && part.trim() == part;
-            if k > 0 && !math {
-                // The backtick before this part (a math span takes the place of both).
-                let prev_math = k % 2 == 0 && {
-                    let p = line.split('`').nth(k - 1).unwrap_or("");
-                    has_scripts(p) && !p.contains('$') && p.trim() == p
-                };
-                out.push(if prev_math { '$' } else { '`' });
-            } else if k > 0 {
-                out.push('$');
+        // Odd parts lie between backticks: a span with scripts becomes math, its two
+        // backticks dollars.
+        let parts: Vec<&str> = line.split('`').collect();
+        let math = |k: usize| {
+            let p = parts.get(k).copied().unwrap_or("");
+            k % 2 == 1 && has_scripts(p) && !p.contains('$') && p.trim() == p
+        };
+        for (k, part) in parts.iter().enumerate() {
+            if k > 0 {
+                // The mark before `part`: it opens span k or closes span k − 1.
+                out.push(if math(k) || math(k - 1) { '$' } else { '`' });
             }
             out.push_str(part);
         }
         i += 1;
     }
     out
+}
+
+/// A code block's `body` as display math when it has scripts, else its `original` lines.
+fn block(out: &mut String, body: &[&str], original: &[&str]) {
+    if block_has_scripts(body) {
+        display_math(out, body);
+    } else {
+        out.extend(original.iter().copied());
+    }
 }
 
 fn block_has_scripts(body: &[&str]) -> bool {

@@ -887,6 +887,24 @@ pub fn paint_texture(ui: &egui::Ui, texture: &egui::TextureHandle, rect: egui::R
 /// ([`Painter::fitted_text`]).
 pub const MIN_TEXT_SIZE: f32 = 11.0;
 
+/// WCAG's contrast ratio of two opaque sRGB colours, from 1:1 to 21:1 (the lesson pane's and
+/// the canvases' readability tests).
+pub fn contrast_ratio(a: [u8; 3], b: [u8; 3]) -> f32 {
+    let lum = |c: [u8; 3]| {
+        let ch = |v: u8| {
+            let v = f32::from(v) / 255.0;
+            if v <= 0.040_45 {
+                v / 12.92
+            } else {
+                ((v + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        0.2126 * ch(c[0]) + 0.7152 * ch(c[1]) + 0.0722 * ch(c[2])
+    };
+    let (x, y) = (lum(a), lum(b));
+    (x.max(y) + 0.05) / (x.min(y) + 0.05)
+}
+
 /// The pixel size of a piece of text of `px` pixels in the course's notation.
 fn script_px(px: f32, shift: crate::notation::Shift) -> f32 {
     if shift == crate::notation::Shift::Base {
@@ -900,20 +918,12 @@ fn script_px(px: f32, shift: crate::notation::Shift) -> f32 {
 mod tests {
     use super::*;
 
-    /// WCAG's contrast ratio of two opaque colours.
     fn contrast(a: Color, b: Color) -> f32 {
-        let lum = |c: Color| {
-            let f = |v: f32| {
-                if v <= 0.039_28 {
-                    v / 12.92
-                } else {
-                    ((v + 0.055) / 1.055).powf(2.4)
-                }
-            };
-            0.2126 * f(c.red()) + 0.7152 * f(c.green()) + 0.0722 * f(c.blue())
+        let c = |c: Color| {
+            let u = c.to_color_u8();
+            [u.red(), u.green(), u.blue()]
         };
-        let (x, y) = (lum(a), lum(b));
-        (x.max(y) + 0.05) / (x.min(y) + 0.05)
+        contrast_ratio(c(a), c(b))
     }
 
     #[test]

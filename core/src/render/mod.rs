@@ -28,6 +28,7 @@ mod framebuffer;
 mod light;
 pub mod mesh;
 pub mod multipass;
+mod order;
 pub mod overlay;
 pub mod pipeline;
 mod raster;

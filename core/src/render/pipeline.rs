@@ -34,7 +34,8 @@ pub use super::workers::Workers;
 use super::framebuffer::Strip;
 use super::light::ShadeMaterial;
 use super::mesh::{Material, Mesh};
-use super::setup::ChunkOut;
+use super::order::{MeshOrder, Order};
+use super::setup::{ChunkOut, SetupTri};
 use super::transform::{self, TransformError};
 use super::vertex::Projected;
 use super::{forward, raster, setup, shade, vertex};
@@ -592,8 +593,9 @@ thread_local! {
     /// Each worker's depth and front-triangle buffers for the strip it draws: small enough to
     /// stay in its cache, so the raster pass does not stream the whole frame's buffers through
     /// memory. The depth is copied to the framebuffer when the strip is done.
-    static STRIP_SCRATCH: std::cell::RefCell<(Vec<f32>, Vec<u32>)> =
-        const { std::cell::RefCell::new((Vec::new(), Vec::new())) };
+    #[allow(clippy::type_complexity)]
+    static STRIP_SCRATCH: std::cell::RefCell<(Vec<f32>, Vec<u32>, (Vec<u64>, Vec<(u32, SetupTri)>))> =
+        const { std::cell::RefCell::new((Vec::new(), Vec::new(), (Vec::new(), Vec::new()))) };
 }
 
 /// The software renderer. It keeps its scratch buffers between frames; one instance renders
@@ -607,6 +609,8 @@ pub struct Renderer {
     vary: Vec<Varying>,
     /// The setup's output, one per chunk of triangles.
     chunks: Vec<ChunkOut>,
+    /// The setup order of each mesh of the last scene.
+    orders: Vec<MeshOrder>,
 }
 
 impl Default for Renderer {
@@ -624,6 +628,7 @@ impl Renderer {
             clip: Vec::new(),
             vary: Vec::new(),
             chunks: Vec::new(),
+            orders: Vec::new(),
         }
     }
 
@@ -669,9 +674,32 @@ impl Renderer {
         let (w, h) = (target.width(), target.height());
         let ctx = FrameCtx::jittered(scene, camera, settings, w, h, jitter)?;
         let (order, opaque) = ctx.draw_order();
+        // The opaque items of large scattered meshes are set up in a spatial order (not
+        // while the clipped triangles are recorded, whose list follows the setup).
+        self.orders
+            .resize_with(scene.meshes.len(), MeshOrder::default);
+        let mut permuted = vec![false; scene.meshes.len()];
+        if !settings.record_clipping {
+            for &i in &order[..opaque] {
+                permuted[scene.items[i].mesh] = true;
+            }
+        }
+        let mesh_orders: Vec<Option<Order<'_>>> = self
+            .orders
+            .iter_mut()
+            .zip(&scene.meshes)
+            .zip(&permuted)
+            .map(|((o, mesh), &p)| if p { o.update(mesh) } else { None })
+            .collect();
+        let mut item_orders = vec![None; scene.items.len()];
+        for &i in &order[..opaque] {
+            item_orders[i] = mesh_orders[scene.items[i].mesh];
+        }
+        let slots: Vec<Option<&[u32]>> = item_orders.iter().map(|o| o.map(|o| o.slots)).collect();
         vertex::run(
             &ctx,
             self.workers,
+            &slots,
             &mut self.proj,
             &mut self.clip,
             &mut self.vary,
@@ -684,6 +712,7 @@ impl Renderer {
             &self.vary,
             &order,
             opaque,
+            &item_orders,
             &mut self.chunks,
         )?;
         let mut strips = Strip::split(target, STRIP_ROWS);
@@ -722,6 +751,7 @@ impl Renderer {
         vertex::run(
             &ctx,
             self.workers,
+            &[],
             &mut self.proj,
             &mut self.clip,
             &mut self.vary,
@@ -734,6 +764,7 @@ impl Renderer {
             &self.vary,
             &order,
             order.len(),
+            &[],
             &mut self.chunks,
         )?;
         let mut strips = Strip::split(target, STRIP_ROWS);
@@ -748,13 +779,13 @@ impl Renderer {
 /// Raster and shade one strip: the z-buffer pass records the front triangle of every pixel,
 /// the shading pass shades each pixel once; then the strip's depth goes to the framebuffer.
 fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
-    STRIP_SCRATCH.with_borrow_mut(|(depth, ids)| {
+    STRIP_SCRATCH.with_borrow_mut(|(depth, ids, sorted)| {
         let n = s.depth.len();
         depth.clear();
         depth.resize(n, 1.0);
         ids.clear();
         ids.resize(n, NO_FACE);
-        raster::depth_pass(ctx, chunks, s, depth, ids);
+        raster::depth_pass(ctx, chunks, s, depth, ids, sorted);
         shade::shade_pass(ctx, chunks, s, ids);
         s.depth.copy_from_slice(depth);
     });

@@ -14,7 +14,8 @@ pub(crate) const TRI_MASK: u32 = (1 << CHUNK_SHIFT) - 1;
 /// left to right, with the exact (biased) edge values and the depth. The depth is computed
 /// exactly from the edge values at the first pixel of each row's span and then stepped by
 /// `∂z/∂x` (the pixel trace calls this same function, so it sees the same depths).
-#[inline]
+#[allow(clippy::inline_always)]
+#[inline(always)]
 pub(crate) fn rasterise(
     tri: &SetupTri,
     rows: std::ops::Range<u32>,
@@ -140,6 +141,11 @@ mod div_tests {
 /// The z-buffer pass of strip `s`: rasterises every triangle binned to it, in submission
 /// order, into the strip's depth buffer `depth_buf` (cleared to 1) and records the front
 /// triangle of each pixel in `ids_buf` (cleared to [`NO_FACE`]) as chunk and triangle index.
+/// Where a chunk was set up out of submission order ([`ChunkOut::permuted`]), the strip's
+/// triangles are first copied and sorted by face (`sorted` is the scratch), which is
+/// submission order:
+/// the faces of the opaque items grow with the item, a clipped triangle's pieces share its
+/// face and follow each other in their chunk.
 // Inlined by measurement: as a call it costs instructions per frame (docs/design.md).
 #[allow(clippy::inline_always)]
 #[inline(always)]
@@ -149,6 +155,7 @@ pub(crate) fn depth_pass(
     s: &mut Strip<'_>,
     depth_buf: &mut [f32],
     ids_buf: &mut [u32],
+    sorted: &mut (Vec<u64>, Vec<(u32, SetupTri)>),
 ) {
     let strip = (s.rows.start / STRIP_ROWS) as usize;
     let width = ctx.width as usize;
@@ -156,27 +163,53 @@ pub(crate) fn depth_pass(
     let depth_test = ctx.settings.depth_test;
     let mut fragments = 0u64;
     let mut passed = 0u64;
-    for (ci, chunk) in chunks.iter().enumerate() {
-        let Some(bin) = chunk.bins.get(strip) else {
-            continue;
-        };
-        for &ti in bin {
-            let tri = &chunk.tris[ti as usize];
-            let id = ((ci as u32) << CHUNK_SHIFT) | ti;
-            let depth = &mut *depth_buf;
-            let ids = &mut *ids_buf;
-            rasterise(tri, s.rows.clone(), |px, py, _, z| {
-                fragments += 1;
-                let i = (py as usize - y_base) * width + px as usize;
-                if !depth_test {
-                    ids[i] = id;
-                    passed += 1;
-                } else if z < depth[i] {
-                    depth[i] = z;
-                    ids[i] = id;
-                    passed += 1;
-                }
-            });
+    let rows = s.rows.clone();
+    let mut draw = |id: u32, tri: &SetupTri| {
+        let depth = &mut *depth_buf;
+        let ids = &mut *ids_buf;
+        rasterise(tri, rows.clone(), |px, py, _, z| {
+            fragments += 1;
+            let i = (py as usize - y_base) * width + px as usize;
+            if !depth_test {
+                ids[i] = id;
+                passed += 1;
+            } else if z < depth[i] {
+                depth[i] = z;
+                ids[i] = id;
+                passed += 1;
+            }
+        });
+    };
+    if chunks.iter().any(|c| c.permuted) {
+        // The strip's triangles are copied in the order of the chunks (which is near memory
+        // order) and then drawn from the copy in the order of their faces.
+        let (keys, local) = sorted;
+        keys.clear();
+        local.clear();
+        for (ci, chunk) in chunks.iter().enumerate() {
+            let Some(bin) = chunk.bins.get(strip) else {
+                continue;
+            };
+            for &ti in bin {
+                let tri = &chunk.tris[ti as usize];
+                keys.push((u64::from(tri.face) << 32) | local.len() as u64);
+                local.push((((ci as u32) << CHUNK_SHIFT) | ti, *tri));
+            }
+        }
+        keys.sort_unstable();
+        for &key in keys.iter() {
+            #[allow(clippy::cast_possible_truncation)]
+            let (id, tri) = &local[key as u32 as usize];
+            draw(*id, tri);
+        }
+    } else {
+        for (ci, chunk) in chunks.iter().enumerate() {
+            let Some(bin) = chunk.bins.get(strip) else {
+                continue;
+            };
+            for &ti in bin {
+                draw(((ci as u32) << CHUNK_SHIFT) | ti, &chunk.tris[ti as usize]);
+            }
         }
     }
     s.stats.fragments = fragments;

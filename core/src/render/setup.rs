@@ -9,6 +9,7 @@
 use super::clip::{ClipVertex, MAX_CLIPPED, clip_polygon};
 use super::framebuffer::to_rgba8;
 use super::light::{NoRecord, light_point};
+use super::order::Order;
 use super::pipeline::{ClippedTriangle, FrameCtx, FrameStats, RenderError, STRIP_ROWS, Shading};
 use super::raster::CHUNK_SHIFT;
 use super::vertex::{
@@ -245,6 +246,9 @@ pub(crate) struct ChunkOut {
     pub(crate) bins: Vec<Vec<u32>>,
     pub(crate) stats: FrameStats,
     pub(crate) clipped: Vec<ClippedTriangle>,
+    /// The chunk's triangles were set up in the order of [`order`](super::order), not in
+    /// submission order: the raster pass sorts them back by face.
+    pub(crate) permuted: bool,
     /// Scratch of [`ChunkOut::group_by_strip`], kept for its memory.
     grouped: (Vec<SetupTri>, Vec<AttrPlanes>, Vec<u32>),
     /// Scratch of [`reject`], kept for its memory.
@@ -262,6 +266,7 @@ impl ChunkOut {
         }
         self.stats = FrameStats::default();
         self.clipped.clear();
+        self.permuted = false;
     }
 
     /// Reorders `tris` (and `planes`) so that the triangles whose first strip is strip 0 come
@@ -321,14 +326,14 @@ pub(crate) enum SetupFate {
     Culled,
 }
 
-/// Sets up one triangle (index `t` of the item's mesh): rejection, clipping, divide,
+/// Sets up one triangle (index `t` of the item's mesh, its vertices `tri`): rejection, clipping, divide,
 /// culling, edge functions; pushes the resulting triangles onto `out`. Returns the fate of
 /// the input triangle and whether it was clipped.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn setup_triangle(
     ctx: &FrameCtx<'_>,
     item: usize,
-    t: usize,
+    (t, tri): (usize, [u32; 3]),
     proj: &[Projected],
     clip: &[Vec4],
     vary: &[Varying],
@@ -338,7 +343,6 @@ pub(crate) fn setup_triangle(
     let mesh_index = ctx.scene.items[item].mesh;
     let mesh = &ctx.scene.meshes[mesh_index];
     let base = ctx.vertex_base[item];
-    let tri = mesh.triangles[t];
     let gi = tri.map(|i| base + i as usize);
     let p = gi.map(|i| &proj[i]);
     let face = ctx.face_base[item] + t as u32;
@@ -607,23 +611,29 @@ fn push_setup(
 
 /// The first look at a chunk's triangles: the rejections of [`setup_triangle`] that need
 /// only the outcodes and the snapped positions (non-finite, outside one plane, zero area,
-/// back faces), counted as it counts them. Returns the triangles left (those to clip among
-/// them), for `setup_triangle`.
+/// back faces), counted as it counts them. `source` holds the chunk's triangles in the order
+/// they are set up. Returns the positions in `source` of the triangles left (those to clip
+/// among them), for `setup_triangle`.
 ///
 /// A loop of its own because of the memory: it gathers three small vertices per triangle,
 /// and in a scanned mesh, whose consecutive triangles lie anywhere, each gather is a cache
 /// miss. Iterations that depend on nothing but their own loads let the processor wait for
 /// many misses at once, which the long body of `setup_triangle` does not.
-fn reject(ctx: &FrameCtx<'_>, c: &mut ChunkOut, proj: &[Projected]) -> Vec<u32> {
-    let mesh = &ctx.scene.meshes[ctx.scene.items[c.item].mesh];
+fn reject<S>(
+    ctx: &FrameCtx<'_>,
+    c: &mut ChunkOut,
+    proj: &[Projected],
+    source: &[S],
+    vertices: impl Fn(&S) -> [u32; 3],
+) -> Vec<u32> {
     let base = ctx.vertex_base[c.item];
     let cull = ctx.settings.cull_back_faces;
     let front_clockwise = ctx.front_clockwise;
     let mut survivors = std::mem::take(&mut c.survivors);
     survivors.clear();
     let stats = &mut c.stats;
-    for (t, tri) in mesh.triangles[c.start..c.end].iter().enumerate() {
-        let p = tri.map(|i| &proj[base + i as usize]);
+    for (k, e) in source.iter().enumerate() {
+        let p = vertices(e).map(|i| &proj[base + i as usize]);
         let or = p[0].outcode | p[1].outcode | p[2].outcode;
         if or == 0 {
             let pt = p.map(|q| (i64::from(q.raster.x), i64::from(q.raster.y)));
@@ -648,7 +658,7 @@ fn reject(ctx: &FrameCtx<'_>, c: &mut ChunkOut, proj: &[Projected]) -> Vec<u32> 
             stats.outside += 1;
             continue;
         }
-        survivors.push((c.start + t) as u32);
+        survivors.push(k as u32);
     }
     survivors
 }
@@ -657,7 +667,8 @@ fn reject(ctx: &FrameCtx<'_>, c: &mut ChunkOut, proj: &[Projected]) -> Vec<u32> 
 /// (more for very large scenes, at most 2^12 chunks), each chunk set up by one worker into
 /// `chunks` (kept from frame to frame for their buffers). Returns the number of chunks of the
 /// first `split` items of `order` (the opaque ones; the chunks after them are the transparent
-/// items').
+/// items'). `orders[item]`, where given, is the order in which an item's triangles are set up
+/// ([`order`](super::order); only for opaque items drawn by the deferred passes).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn run(
     ctx: &FrameCtx<'_>,
@@ -667,6 +678,7 @@ pub(crate) fn run(
     vary: &[Varying],
     order: &[usize],
     split: usize,
+    orders: &[Option<Order<'_>>],
     chunks: &mut Vec<ChunkOut>,
 ) -> Result<usize, RenderError> {
     let scene = ctx.scene;
@@ -708,12 +720,48 @@ pub(crate) fn run(
         chunks.clear();
     }
     workers.for_each(chunks, |c| {
-        let survivors = reject(ctx, c, proj);
-        for &t in &survivors {
-            setup_triangle(ctx, c.item, t as usize, proj, clip, vary, c, STRIP_ROWS);
-        }
+        let (item, start, end) = (c.item, c.start, c.end);
+        let survivors = if let Some(order) = orders.get(item).copied().flatten() {
+            // A mesh set up in the order of `order`: no grouping by strip, the raster pass
+            // sorts each strip's triangles by face.
+            let source = &order.triangles[start..end];
+            let survivors = reject(ctx, c, proj, source, |e| e.1);
+            for &k in &survivors {
+                let (t, tri) = source[k as usize];
+                setup_triangle(
+                    ctx,
+                    item,
+                    (t as usize, tri),
+                    proj,
+                    clip,
+                    vary,
+                    c,
+                    STRIP_ROWS,
+                );
+            }
+            c.permuted = true;
+            survivors
+        } else {
+            let mesh = &ctx.scene.meshes[ctx.scene.items[item].mesh];
+            let source = &mesh.triangles[start..end];
+            let survivors = reject(ctx, c, proj, source, |t| *t);
+            for &k in &survivors {
+                let k = k as usize;
+                setup_triangle(
+                    ctx,
+                    item,
+                    (start + k, source[k]),
+                    proj,
+                    clip,
+                    vary,
+                    c,
+                    STRIP_ROWS,
+                );
+            }
+            c.group_by_strip(STRIP_ROWS);
+            survivors
+        };
         c.survivors = survivors;
-        c.group_by_strip(STRIP_ROWS);
     });
     Ok(split_chunks)
 }

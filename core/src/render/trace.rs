@@ -402,8 +402,16 @@ pub fn trace_pixel(
     for (item, it) in scene.items.iter().enumerate() {
         for t in 0..scene.meshes[it.mesh].triangles.len() {
             out.reset(1);
-            let (fate, clipped) =
-                setup::setup_triangle(&ctx, item, t, &proj, &clip, &vary, &mut out, u32::MAX);
+            let (fate, clipped) = setup::setup_triangle(
+                &ctx,
+                item,
+                (t, scene.meshes[it.mesh].triangles[t]),
+                &proj,
+                &clip,
+                &vary,
+                &mut out,
+                u32::MAX,
+            );
             if fate == SetupFate::Culled {
                 culled += 1;
             }

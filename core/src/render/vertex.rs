@@ -152,9 +152,12 @@ pub(crate) fn vertex_stage(
 
 /// The vertex stage of the frame: every vertex of every draw item once, in tasks of 8192
 /// vertices, into `proj`, `clip` and `vary` (one entry per vertex, items one after another).
+/// An item with `slots` (its mesh's setup [`order`](super::order)) has its vertices in that
+/// order: entry `s` of the item is vertex `slots[s]`.
 pub(crate) fn run(
     ctx: &FrameCtx<'_>,
     workers: Workers,
+    slots: &[Option<&[u32]>],
     proj: &mut Vec<Projected>,
     clip: &mut Vec<Vec4>,
     vary: &mut Vec<Varying>,
@@ -185,8 +188,18 @@ pub(crate) fn run(
     }
     workers.for_each(&mut tasks, |(item, start, p, c, v)| {
         let mesh = &ctx.scene.meshes[ctx.scene.items[*item].mesh];
-        for (k, ((po, co), vo)) in p.iter_mut().zip(c.iter_mut()).zip(v.iter_mut()).enumerate() {
-            (*po, *co, *vo) = vertex_stage(ctx, *item, mesh, *start + k);
+        let out = p.iter_mut().zip(c.iter_mut()).zip(v.iter_mut());
+        match slots.get(*item).copied().flatten() {
+            Some(slots) => {
+                for (&vertex, ((po, co), vo)) in slots[*start..].iter().zip(out) {
+                    (*po, *co, *vo) = vertex_stage(ctx, *item, mesh, vertex as usize);
+                }
+            }
+            None => {
+                for (k, ((po, co), vo)) in out.enumerate() {
+                    (*po, *co, *vo) = vertex_stage(ctx, *item, mesh, *start + k);
+                }
+            }
         }
     });
 }

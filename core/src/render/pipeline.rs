@@ -590,12 +590,12 @@ impl<'a> FrameCtx<'a> {
 }
 
 thread_local! {
-    /// Each worker's depth and front-triangle buffers for the strip it draws: small enough to
-    /// stay in its cache, so the raster pass does not stream the whole frame's buffers through
-    /// memory. The depth is copied to the framebuffer when the strip is done.
+    /// Each worker's front-triangle buffer for the strip it draws (small enough to stay in
+    /// its cache; the depth pass writes the framebuffer's depth of the strip directly), and
+    /// the scratch of the sorted raster pass.
     #[allow(clippy::type_complexity)]
-    static STRIP_SCRATCH: std::cell::RefCell<(Vec<f32>, Vec<u32>, (Vec<u64>, Vec<(u32, SetupTri)>))> =
-        const { std::cell::RefCell::new((Vec::new(), Vec::new(), (Vec::new(), Vec::new()))) };
+    static STRIP_SCRATCH: std::cell::RefCell<(Vec<u32>, (Vec<u64>, Vec<(u32, SetupTri)>))> =
+        const { std::cell::RefCell::new((Vec::new(), (Vec::new(), Vec::new()))) };
 }
 
 /// The software renderer. It keeps its scratch buffers between frames; one instance renders
@@ -776,18 +776,17 @@ impl Renderer {
     }
 }
 
-/// Raster and shade one strip: the z-buffer pass records the front triangle of every pixel,
-/// the shading pass shades each pixel once; then the strip's depth goes to the framebuffer.
+/// Raster and shade one strip: the z-buffer pass (into the strip's depth) records the front
+/// triangle of every pixel, the shading pass shades each pixel once.
 fn draw_strip(ctx: &FrameCtx<'_>, chunks: &[ChunkOut], s: &mut Strip<'_>) {
-    STRIP_SCRATCH.with_borrow_mut(|(depth, ids, sorted)| {
-        let n = s.depth.len();
-        depth.clear();
-        depth.resize(n, 1.0);
+    STRIP_SCRATCH.with_borrow_mut(|(ids, sorted)| {
         ids.clear();
-        ids.resize(n, NO_FACE);
+        ids.resize(s.depth.len(), NO_FACE);
+        let depth = std::mem::take(&mut s.depth);
+        depth.fill(1.0);
         raster::depth_pass(ctx, chunks, s, depth, ids, sorted);
+        s.depth = depth;
         shade::shade_pass(ctx, chunks, s, ids);
-        s.depth.copy_from_slice(depth);
     });
 }
 

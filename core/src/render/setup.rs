@@ -249,8 +249,6 @@ pub(crate) struct ChunkOut {
     /// The chunk's triangles were set up in the order of [`order`](super::order), not in
     /// submission order: the raster pass sorts them back by face.
     pub(crate) permuted: bool,
-    /// Scratch of [`ChunkOut::group_by_strip`], kept for its memory.
-    grouped: (Vec<SetupTri>, Vec<AttrPlanes>, Vec<u32>),
     /// Scratch of [`reject`], kept for its memory.
     survivors: Vec<u32>,
 }
@@ -267,51 +265,6 @@ impl ChunkOut {
         self.stats = FrameStats::default();
         self.clipped.clear();
         self.permuted = false;
-    }
-
-    /// Reorders `tris` (and `planes`) so that the triangles whose first strip is strip 0 come
-    /// first, then those of strip 1, and so on, each group in submission order, and renumbers
-    /// `bins` to match. Every bin still lists the same triangles in the same order, so the
-    /// pixels are the same; but a strip now reads its triangles from one stretch of memory
-    /// instead of from all over the chunk. A mesh whose consecutive triangles lie far apart
-    /// on the screen (a scanned mesh) otherwise costs a cache miss per triangle in the raster
-    /// pass and again in the shading pass.
-    pub(crate) fn group_by_strip(&mut self, strip_rows: u32) {
-        let n = self.tris.len();
-        if n < 2 || self.bins.len() < 2 {
-            return;
-        }
-        let with_planes = self.planes.len() == n;
-        let (tris, planes, index) = &mut self.grouped;
-        tris.clear();
-        planes.clear();
-        index.clear();
-        index.resize(n, 0);
-        for (s, bin) in self.bins.iter().enumerate() {
-            for &i in bin {
-                let t = &self.tris[i as usize];
-                if (u32::from(t.y0) / strip_rows) as usize == s {
-                    index[i as usize] = tris.len() as u32;
-                    tris.push(*t);
-                    if with_planes {
-                        planes.push(self.planes[i as usize]);
-                    }
-                }
-            }
-        }
-        if tris.len() != n {
-            // A triangle without a bin of its own first strip: leave the order as it is.
-            return;
-        }
-        std::mem::swap(&mut self.tris, tris);
-        if with_planes {
-            std::mem::swap(&mut self.planes, planes);
-        }
-        for bin in &mut self.bins {
-            for i in bin {
-                *i = index[*i as usize];
-            }
-        }
     }
 }
 
@@ -722,8 +675,8 @@ pub(crate) fn run(
     workers.for_each(chunks, |c| {
         let (item, start, end) = (c.item, c.start, c.end);
         let survivors = if let Some(order) = orders.get(item).copied().flatten() {
-            // A mesh set up in the order of `order`: no grouping by strip, the raster pass
-            // sorts each strip's triangles by face.
+            // A mesh set up in the order of `order`: the raster pass sorts each strip's
+            // triangles by face.
             let source = &order.triangles[start..end];
             let survivors = reject(ctx, c, proj, source, |e| e.1);
             for &k in &survivors {
@@ -758,7 +711,6 @@ pub(crate) fn run(
                     STRIP_ROWS,
                 );
             }
-            c.group_by_strip(STRIP_ROWS);
             survivors
         };
         c.survivors = survivors;

@@ -78,6 +78,19 @@ pub(crate) fn outcode(c: Vec4) -> u8 {
     code
 }
 
+/// `x.round() as i32` (half away from zero) for `|x| < 2^23`, without the library call that
+/// `round` is on the baseline x86-64: the truncation `t` is exact, so is `x − t` (both have
+/// the same sign and `|t| ≤ |x| < 2|t|` or `t = 0`), and the fraction decides. NaN gives 0 as
+/// the cast does.
+#[inline]
+pub(crate) fn round_to_int(x: f32) -> i32 {
+    #[allow(clippy::cast_possible_truncation)]
+    let t = x as i32;
+    #[allow(clippy::cast_precision_loss)]
+    let f = x - t as f32;
+    t + i32::from(f >= 0.5) - i32::from(f <= -0.5)
+}
+
 /// The divide and window-to-viewport of a clip-space point inside the frustum.
 #[inline]
 pub(crate) fn to_raster(c: Vec4, width: u32, height: u32) -> RasterVertex {
@@ -90,8 +103,8 @@ pub(crate) fn to_raster(c: Vec4, width: u32, height: u32) -> RasterVertex {
     let lim_x = (width as f32 + 1.0) * s;
     let lim_y = (height as f32 + 1.0) * s;
     RasterVertex {
-        x: (xr * s).round().clamp(-s, lim_x) as i32,
-        y: (yr * s).round().clamp(-s, lim_y) as i32,
+        x: round_to_int((xr * s).clamp(-s, lim_x)),
+        y: round_to_int((yr * s).clamp(-s, lim_y)),
         z: ((ndc.z + 1.0) * 0.5).clamp(0.0, 1.0),
         inv_w,
     }
@@ -202,4 +215,47 @@ pub(crate) fn run(
             }
         }
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round_to_int;
+    use proptest::prelude::*;
+
+    #[test]
+    fn rounds_half_away_from_zero() {
+        for (x, r) in [
+            (0.5, 1),
+            (-0.5, -1),
+            (1.5, 2),
+            (2.5, 3),
+            (-2.5, -3),
+            (0.499_999_97, 0),
+            (-0.499_999_97, 0),
+            (4_194_303.5, 4_194_304),
+            (8_388_607.0, 8_388_607),
+            (-8_388_607.0, -8_388_607),
+            (f32::NAN, 0),
+        ] {
+            assert_eq!(round_to_int(x), r, "{x}");
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn equals_the_library_round(x in -8_388_607.0f32..8_388_607.0) {
+            #[allow(clippy::cast_possible_truncation)]
+            let want = x.round() as i32;
+            prop_assert_eq!(round_to_int(x), want);
+        }
+
+        #[test]
+        fn equals_the_library_round_near_halves(k in -4_000_000i32..4_000_000, d in -2i32..=2) {
+            #[allow(clippy::cast_precision_loss)]
+            let x = f32::from_bits(((k as f32 + 0.5).to_bits() as i32 + d) as u32);
+            #[allow(clippy::cast_possible_truncation)]
+            let want = x.round() as i32;
+            prop_assert_eq!(round_to_int(x), want);
+        }
+    }
 }

@@ -6,6 +6,7 @@
 pub mod geometry;
 pub mod grid;
 pub mod labels;
+pub mod motion;
 pub mod pixels;
 pub mod space;
 pub mod text;
@@ -782,7 +783,7 @@ impl CanvasTexture {
     }
 
     /// Shows the canvas in `rect`, redrawing through `draw` when `key` (a hash of everything
-    /// drawn) changed. Returns the pixmap size in pixels.
+    /// drawn) changed.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
@@ -791,23 +792,72 @@ impl CanvasTexture {
         draw: impl FnOnce(&mut Painter),
     ) {
         let ppp = ui.ctx().pixels_per_point();
-        let w = (rect.width() * ppp).round().max(1.0) as u32;
-        let h = (rect.height() * ppp).round().max(1.0) as u32;
-        let full_key = key ^ (u64::from(w) << 40) ^ (u64::from(h) << 20) ^ u64::from(ppp.to_bits());
-        if self.texture.is_none() || full_key != self.key {
-            let dark = ui.visuals().dark_mode;
-            if let Some(mut painter) = Painter::new(w, h, ppp, Palette::new(dark).bg) {
-                draw(&mut painter);
-                let image = painter.to_color_image();
-                self.pixmap = Some(painter.pixmap);
-                self.png = std::cell::OnceCell::new();
-                upload(ui.ctx(), &mut self.texture, "canvas", image);
-                self.key = full_key;
-            }
+        self.draw_at(ui, rect, key, ppp, draw);
+        if let Some(t) = &self.texture {
+            paint_texture(ui, t, rect);
+        }
+    }
+
+    /// [`CanvasTexture::show`] for a 3D view whose camera may move: while `moving`, drawn at
+    /// the reduced resolution of `motion` (the pixels per point scaled with it, so that the
+    /// overlays keep their size on the screen) and stretched to `rect`; at the full one again
+    /// once the motion stops. Every drawing is timed for `motion`. Returns the full size in
+    /// pixels when the image shown is reduced (for the hover text,
+    /// [`motion::resolution_text`]).
+    pub fn show_moving(
+        &mut self,
+        ui: &mut egui::Ui,
+        rect: egui::Rect,
+        key: u64,
+        motion: &mut motion::Motion,
+        moving: bool,
+        draw: impl FnOnce(&mut Painter),
+    ) -> Option<[u32; 2]> {
+        let ppp = ui.ctx().pixels_per_point();
+        let full = pixel_size(rect, ppp);
+        let scale = if moving { motion.scale() } else { 1.0 };
+        let start = crate::platform::Instant::now();
+        if self.draw_at(ui, rect, key, ppp * scale, draw) {
+            motion.note(start.elapsed().as_secs_f64(), moving);
+        }
+        if moving {
+            // One more frame after the motion draws the full resolution.
+            ui.ctx().request_repaint();
         }
         if let Some(t) = &self.texture {
             paint_texture(ui, t, rect);
         }
+        let shown = self.texture.as_ref().map(egui::TextureHandle::size);
+        shown
+            .is_some_and(|[w, h]| [w as u32, h as u32] != full)
+            .then_some(full)
+    }
+
+    /// Redraws at `ppp` pixels per point when `key` or the size changed; whether it drew.
+    fn draw_at(
+        &mut self,
+        ui: &egui::Ui,
+        rect: egui::Rect,
+        key: u64,
+        ppp: f32,
+        draw: impl FnOnce(&mut Painter),
+    ) -> bool {
+        let [w, h] = pixel_size(rect, ppp);
+        let full_key = key ^ (u64::from(w) << 40) ^ (u64::from(h) << 20) ^ u64::from(ppp.to_bits());
+        if self.texture.is_some() && full_key == self.key {
+            return false;
+        }
+        let dark = ui.visuals().dark_mode;
+        let Some(mut painter) = Painter::new(w, h, ppp, Palette::new(dark).bg) else {
+            return false;
+        };
+        draw(&mut painter);
+        let image = painter.to_color_image();
+        self.pixmap = Some(painter.pixmap);
+        self.png = std::cell::OnceCell::new();
+        upload(ui.ctx(), &mut self.texture, "canvas", image);
+        self.key = full_key;
+        true
     }
 }
 
@@ -852,6 +902,11 @@ pub fn on_whole_pixels(rect: egui::Rect, size: [usize; 2], ppp: f32) -> egui::Re
         (rect.min.y * ppp).round() / ppp,
     );
     egui::Rect::from_min_size(min, egui::vec2(w / ppp, h / ppp))
+}
+
+/// The size in pixels of `rect` at `ppp` pixels per point (at least 1 × 1).
+fn pixel_size(rect: egui::Rect, ppp: f32) -> [u32; 2] {
+    [rect.width(), rect.height()].map(|x| (x * ppp).round().max(1.0) as u32)
 }
 
 /// A path builder that has moved to the first point and drawn lines to the others.
@@ -983,6 +1038,38 @@ mod tests {
         // The crash of the scanline panel: min 10, max 7.
         assert!(same(fit_within(3.0, 10.0, 7.0), 8.5));
         assert!(same(fit_within(f32::NAN, 1.0, 2.0), 1.0));
+    }
+
+    /// A moving view is drawn at the reduced size of its motion and says so; once it stops,
+    /// the same key is drawn again at the full size.
+    #[test]
+    fn a_moving_canvas_is_drawn_smaller_until_it_stops() {
+        let ctx = egui::Context::default();
+        let mut canvas = CanvasTexture::default();
+        let mut motion = motion::Motion::default();
+        // A full frame of 1 s: the next motion is drawn at the smallest scale, 1/4.
+        motion.note(1.0, false);
+        let mut sizes = Vec::new();
+        let mut frame = |canvas: &mut CanvasTexture, moving: bool| {
+            let mut reduced = None;
+            let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+                let rect = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(80.0, 40.0));
+                reduced = canvas.show_moving(ui, rect, 7, &mut motion, moving, |p| {
+                    sizes.push([p.pixmap.width(), p.pixmap.height()]);
+                });
+            });
+            out.textures_delta.clear();
+            reduced
+        };
+        assert_eq!(frame(&mut canvas, true), Some([80, 40]));
+        assert_eq!(frame(&mut canvas, true), Some([80, 40]));
+        assert_eq!(frame(&mut canvas, false), None);
+        assert_eq!(frame(&mut canvas, false), None);
+        assert_eq!(
+            sizes,
+            vec![[20, 10], [80, 40]],
+            "drawn once moving, once stopped"
+        );
     }
 
     /// The export PNG is encoded only when asked for, from the last drawing, and again after a

@@ -5,6 +5,7 @@
 
 use super::{Cone, show_value};
 use crate::canvas::Tag;
+use crate::canvas::motion::{Motion, resolution_text};
 use crate::canvas::{Align, CanvasTexture, Painter, Palette, hash_of, with_alpha};
 use cg_core::Lang;
 use cg_core::colour::{AllModels, Model};
@@ -37,12 +38,27 @@ pub struct SolidData {
 }
 
 /// The two views' textures, the renderer and where the views were shown.
-#[derive(Default)]
 pub struct SolidViews {
     textures: [CanvasTexture; 2],
     renderer: Renderer,
+    /// The resolution of each view while it is orbited (the two share one frame's budget).
+    motion: [Motion; 2],
+    /// The views' widget ids: dragging either orbits both.
+    ids: [Option<egui::Id>; 2],
     /// The screen rectangles of the cube and the cone in the last frame.
     pub rects: [Option<egui::Rect>; 2],
+}
+
+impl Default for SolidViews {
+    fn default() -> Self {
+        Self {
+            textures: Default::default(),
+            renderer: Renderer::default(),
+            motion: [Motion::new(Motion::BUDGET / 2.0); 2],
+            ids: [None; 2],
+            rects: [None; 2],
+        }
+    }
 }
 
 /// One view: the mesh, where it stands, the camera and the marks drawn over it.
@@ -533,6 +549,8 @@ impl SolidViews {
             ),
             cone_text,
         ];
+        let dragged = ui.ctx().dragged_id();
+        let moving = dragged.is_some() && self.ids.contains(&dragged);
         ui.horizontal_top(|ui| {
             for (k, (title, note)) in captions.iter().enumerate() {
                 ui.vertical(|ui| {
@@ -556,6 +574,7 @@ impl SolidViews {
                         });
                     }
                     self.rects[k] = Some(rect);
+                    self.ids[k] = Some(resp.id);
                     let solid = if k == 0 {
                         cube(d, *orbit)
                     } else {
@@ -563,7 +582,16 @@ impl SolidViews {
                     };
                     let key = hash_of(&(k, d, *orbit), 0x50_11D5);
                     let renderer = &mut self.renderer;
-                    self.textures[k].show(ui, rect, key, |p| draw(p, &solid, renderer, d));
+                    // Orbiting draws both views at a reduced resolution, the full one after.
+                    let reduced = self.textures[k].show_moving(
+                        ui,
+                        rect,
+                        key,
+                        &mut self.motion[k],
+                        moving || resp.dragged(),
+                        |p| draw(p, &solid, renderer, d),
+                    );
+                    resp.on_hover_text(resolution_text(reduced, lang));
                     ui.label(egui::RichText::new(*note).small());
                     ui.label(
                         egui::RichText::new(lang.pick(

@@ -7,6 +7,7 @@
 //! plane are highlighted with the vertices clipping made.
 
 use super::{Env, Panel, PanelId};
+use crate::canvas::motion::{Motion, resolution_text};
 use crate::canvas::{CanvasTexture, hash_of};
 use crate::widgets::player::Player;
 use cg_core::render::overlay::{self};
@@ -335,50 +336,6 @@ struct Timing {
     motion_size: Option<[u32; 2]>,
 }
 
-/// The resolution of the view while the camera moves. Interactive viewports draw a moving
-/// view at a reduced resolution and the full one when it stops: here the scale is chosen
-/// from the cost of the last full-resolution frame (core render and overlay) so that a
-/// moving frame takes about [`Motion::BUDGET`], in steps of 1/8 from 1/4 to 1, and stepped
-/// down while moving if the frames still take longer.
-#[derive(Debug, Clone, Copy)]
-struct Motion {
-    /// The fraction of the full width and height rendered while moving.
-    scale: f32,
-}
-
-impl Default for Motion {
-    fn default() -> Self {
-        Self { scale: 1.0 }
-    }
-}
-
-impl Motion {
-    /// What the core render and the overlay of one moving frame may take: painting the window
-    /// in software takes about a frame of its own on the course's machines.
-    const BUDGET: f64 = 0.008;
-    /// The smallest scale.
-    const MIN_SCALE: f32 = 0.25;
-
-    /// The size rendered while moving, for a view of `full` pixels.
-    fn size(self, full: [u32; 2]) -> [u32; 2] {
-        full.map(|n| ((n as f32 * self.scale).round() as u32).clamp(1, n))
-    }
-
-    /// Notes a frame (core render and overlay) of `seconds`: a full-resolution frame sets
-    /// the scale of the next motion to `√(BUDGET / seconds)` (the cost is about proportional
-    /// to the pixels); a moving frame over 1.5 × the budget steps the scale down by 1/8.
-    fn note(&mut self, seconds: f64, moving: bool) {
-        let quantised = |s: f64| ((s * 8.0).floor() / 8.0).clamp(f64::from(Self::MIN_SCALE), 1.0);
-        if !moving {
-            if seconds > 0.0 {
-                self.scale = quantised((Self::BUDGET / seconds).sqrt()) as f32;
-            }
-        } else if seconds > 1.5 * Self::BUDGET {
-            self.scale = (self.scale - 0.125).max(Self::MIN_SCALE);
-        }
-    }
-}
-
 impl Timing {
     /// Renders further apart than this end a run.
     const GAP: std::time::Duration = std::time::Duration::from_millis(250);
@@ -428,17 +385,7 @@ impl Timing {
         if let Some(c) = self.compose {
             s = format!("{s}, {} {} ms", lang.pick("overlay", "Overlay"), ms(c));
         }
-        s = match self.reduced_from {
-            Some([fw, fh]) => format!(
-                "{s}; {} ({} {fw} × {fh} px)",
-                lang.pick(
-                    "reduced while the camera moves",
-                    "verkleinert, solange sich die Kamera bewegt"
-                ),
-                lang.pick("full:", "voll:"),
-            ),
-            None => format!("{s}; {}", lang.pick("full resolution", "volle Auflösung")),
-        };
+        s = format!("{s}; {}", resolution_text(self.reduced_from, lang));
         if let Some(rate) = self.rate {
             s = format!(
                 "{s}; {} {} {}",
@@ -947,7 +894,7 @@ impl PipelinePanel {
 
 #[cfg(test)]
 mod tests {
-    use super::{Motion, Timing};
+    use super::Timing;
     use cg_core::Lang;
     use std::time::{Duration, Instant};
 
@@ -1013,35 +960,5 @@ mod tests {
             de.ends_with("zuletzt in Bewegung: 60 Bilder/s bei 287 × 294 px"),
             "{de}"
         );
-    }
-
-    // The scales are multiples of 1/8, exact in f32.
-    #[allow(clippy::float_cmp)]
-    #[test]
-    fn motion_scale_keeps_a_moving_frame_near_the_budget() {
-        let mut m = Motion::default();
-        assert_eq!(m.size([1000, 500]), [1000, 500]);
-        // A full frame of 30 ms: √(8/30) = 0.516, so half the width and height (a quarter of
-        // the pixels, 7.5 ms).
-        m.note(0.030, false);
-        assert_eq!(m.scale, 0.5);
-        assert_eq!(m.size([1000, 501]), [500, 251]);
-        // Within budget: full resolution while moving too.
-        m.note(0.005, false);
-        assert_eq!(m.scale, 1.0);
-        // √(8/20) = 0.632: down to the step 5/8.
-        m.note(0.020, false);
-        assert_eq!(m.scale, 0.625);
-        // A moving frame over 1.5 × the budget steps down by 1/8; one within it keeps the scale.
-        m.note(0.013, true);
-        assert_eq!(m.scale, 0.5);
-        m.note(0.011, true);
-        assert_eq!(m.scale, 0.5);
-        // Never below a quarter, never a size of 0.
-        m.note(10.0, false);
-        assert_eq!(m.scale, 0.25);
-        m.note(10.0, true);
-        assert_eq!(m.scale, 0.25);
-        assert_eq!(m.size([2, 3]), [1, 1]);
     }
 }

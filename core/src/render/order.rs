@@ -18,8 +18,12 @@ pub(crate) const MIN_TRIANGLES: usize = 16_384;
 #[derive(Debug, Default)]
 pub(crate) struct MeshOrder {
     /// The mesh's triangles when the order was made: the order is used only while the mesh
-    /// has exactly these.
+    /// has exactly these (empty when its own order is kept).
     source: Vec<[u32; 3]>,
+    /// The triangle and vertex counts and a hash of every 61st triangle of the mesh whose
+    /// own order is kept: the check that its triangles changed, without comparing them all
+    /// (a changed mesh that is missed is only set up in its own order, still exactly).
+    fingerprint: Option<(usize, usize, u64)>,
     /// The triangles in the setup's order, each with its index in the mesh and its vertices
     /// as slots of `slots`; empty when the mesh's own order is kept.
     order: Vec<(u32, [u32; 3])>,
@@ -43,18 +47,20 @@ impl MeshOrder {
             *self = Self::default();
             return None;
         }
-        if self.source != mesh.triangles || self.slots.len() != mesh.positions.len() {
-            self.source.clone_from(&mesh.triangles);
-            (self.order, self.slots) = if coherent(&mesh.triangles) {
-                (Vec::new(), Vec::new())
+        let print = fingerprint(mesh);
+        let same = if self.order.is_empty() {
+            self.fingerprint == Some(print)
+        } else {
+            self.source == mesh.triangles && self.slots.len() == mesh.positions.len()
+        };
+        if !same {
+            *self = Self::default();
+            if coherent(&mesh.triangles) {
+                self.fingerprint = Some(print);
             } else {
-                let mut order = morton_order(mesh);
-                let slots = renumber(&mut order, mesh.positions.len());
-                (order, slots)
-            };
-            if self.order.is_empty() {
-                // Remember the vertex count too, so that the check above holds.
-                self.slots = (0..mesh.positions.len() as u32).collect();
+                self.source.clone_from(&mesh.triangles);
+                self.order = morton_order(mesh);
+                self.slots = renumber(&mut self.order, mesh.positions.len());
             }
         }
         (!self.order.is_empty()).then_some(Order {
@@ -62,6 +68,19 @@ impl MeshOrder {
             slots: &self.slots,
         })
     }
+}
+
+/// The counts of `mesh` and an FNV-1a hash of every 61st triangle.
+fn fingerprint(mesh: &Mesh) -> (usize, usize, u64) {
+    let hash = mesh
+        .triangles
+        .iter()
+        .step_by(61)
+        .flatten()
+        .fold(0xcbf2_9ce4_8422_2325_u64, |h, &v| {
+            (h ^ u64::from(v)).wrapping_mul(0x0100_0000_01b3)
+        });
+    (mesh.triangles.len(), mesh.positions.len(), hash)
 }
 
 /// Whether at least half of the consecutive triangles share a vertex (a mesh generated or
@@ -185,6 +204,10 @@ mod tests {
     fn small_and_coherent_meshes_keep_their_order() {
         let mut o = MeshOrder::default();
         assert!(o.update(&grid(8, true)).is_none());
+        assert!(o.update(&grid(96, false)).is_none());
+        assert!(o.update(&grid(96, false)).is_none());
+        // The same counts, other triangles: looked at again, and reordered.
+        assert!(o.update(&grid(96, true)).is_some());
         assert!(o.update(&grid(96, false)).is_none());
     }
 

@@ -10,6 +10,7 @@
 //! order.
 
 use super::mesh::Mesh;
+use glam::Vec3;
 
 /// Meshes with fewer triangles are set up in their own order.
 pub(crate) const MIN_TRIANGLES: usize = 16_384;
@@ -30,6 +31,10 @@ pub(crate) struct MeshOrder {
     /// The vertex of each slot of the vertex stage's output: the vertices in the order the
     /// triangles of `order` first use them, then those no triangle uses.
     slots: Vec<u32>,
+    /// The mesh's positions and normals when `vertices` was made (compared bit for bit).
+    source_vertices: (Vec<Vec3>, Vec<Vec3>),
+    /// The position and normal of each slot, so that the vertex stage reads them in order.
+    vertices: Vec<[Vec3; 2]>,
 }
 
 /// The setup order of a mesh: its triangles with their slots, and the vertex of each slot.
@@ -37,6 +42,8 @@ pub(crate) struct MeshOrder {
 pub(crate) struct Order<'a> {
     pub(crate) triangles: &'a [(u32, [u32; 3])],
     pub(crate) slots: &'a [u32],
+    /// The position and normal of each slot's vertex.
+    pub(crate) vertices: &'a [[Vec3; 2]],
 }
 
 impl MeshOrder {
@@ -63,11 +70,32 @@ impl MeshOrder {
                 self.slots = renumber(&mut self.order, mesh.positions.len());
             }
         }
-        (!self.order.is_empty()).then_some(Order {
+        if self.order.is_empty() || mesh.normals.len() != mesh.positions.len() {
+            return None;
+        }
+        let (positions, normals) = &self.source_vertices;
+        if !same_bits(positions, &mesh.positions) || !same_bits(normals, &mesh.normals) {
+            self.source_vertices = (mesh.positions.clone(), mesh.normals.clone());
+            self.vertices = self
+                .slots
+                .iter()
+                .map(|&v| [mesh.positions[v as usize], mesh.normals[v as usize]])
+                .collect();
+        }
+        Some(Order {
             triangles: &self.order,
             slots: &self.slots,
+            vertices: &self.vertices,
         })
     }
+}
+
+/// Whether `a` and `b` hold the same numbers, bit for bit (so `−0` differs from `0`).
+fn same_bits(a: &[Vec3], b: &[Vec3]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(x, y)| x.to_array().map(f32::to_bits) == y.to_array().map(f32::to_bits))
 }
 
 /// The counts of `mesh` and an FNV-1a hash of every 61st triangle.
@@ -162,7 +190,6 @@ fn morton3(q: [u32; 3]) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::Vec3;
 
     #[test]
     fn morton_interleaves_bits() {
@@ -179,6 +206,7 @@ mod tests {
         for y in 0..=n {
             for x in 0..=n {
                 m.positions.push(Vec3::new(x as f32, y as f32, 0.0));
+                m.normals.push(Vec3::Z);
             }
         }
         for y in 0..n {
@@ -234,8 +262,21 @@ mod tests {
         assert!(coherent(&tris));
         assert!(!coherent(&mesh.triangles));
         // A changed mesh gets a new order; the same mesh keeps it.
-        let again = o.update(&mesh).expect("kept").triangles.to_vec();
-        assert_eq!(again, order);
+        let again = o.update(&mesh).expect("kept");
+        assert_eq!(again.triangles, order.as_slice());
+        for (s, &v) in slots.iter().enumerate() {
+            let [p, n] = again.vertices[s];
+            assert_eq!(
+                (p, n),
+                (mesh.positions[v as usize], mesh.normals[v as usize])
+            );
+        }
+        // A moved vertex is read from the mesh again (bit for bit: −0 is not 0).
+        let mut moved = mesh.clone();
+        moved.positions[5].z = -0.0;
+        let got = o.update(&moved).expect("kept");
+        let s5 = slots.iter().position(|&v| v == 5).expect("a slot");
+        assert_eq!(got.vertices[s5][0].z.to_bits(), (-0.0f32).to_bits());
         let mut changed = mesh.clone();
         changed.triangles.swap(0, 1);
         let new = o.update(&changed).expect("remade");

@@ -695,11 +695,10 @@ impl Renderer {
         for &i in &order[..opaque] {
             item_orders[i] = mesh_orders[scene.items[i].mesh];
         }
-        let slots: Vec<Option<&[u32]>> = item_orders.iter().map(|o| o.map(|o| o.slots)).collect();
         vertex::run(
             &ctx,
             self.workers,
-            &slots,
+            &item_orders,
             &mut self.proj,
             &mut self.clip,
             &mut self.vary,

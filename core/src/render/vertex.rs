@@ -4,6 +4,7 @@
 
 use super::light::{NoRecord, light_point};
 use super::mesh::Mesh;
+use super::order::Order;
 use super::pipeline::{FrameCtx, Shading};
 use super::workers::Workers;
 use glam::{Vec2, Vec3, Vec4};
@@ -120,11 +121,23 @@ pub(crate) fn vertex_stage(
     mesh: &Mesh,
     v: usize,
 ) -> (Projected, Vec4, Varying) {
+    vertex_stage_of(ctx, item, mesh, v, [mesh.positions[v], mesh.normals[v]])
+}
+
+/// [`vertex_stage`] of vertex `v` with its position and normal given.
+#[allow(clippy::inline_always)]
+#[inline(always)]
+fn vertex_stage_of(
+    ctx: &FrameCtx<'_>,
+    item: usize,
+    mesh: &Mesh,
+    v: usize,
+    [p, n]: [Vec3; 2],
+) -> (Projected, Vec4, Varying) {
     let m = &ctx.items[item];
-    let p = mesh.positions[v];
     let clip = m.clip_from_model * p.extend(1.0);
     let world = m.world_from_model.transform_point3(p);
-    let normal = (m.normal * mesh.normals[v]).normalize_or_zero();
+    let normal = (m.normal * n).normalize_or_zero();
     let code = outcode(clip);
     let raster = if code == 0 {
         to_raster(clip, ctx.width, ctx.height)
@@ -165,12 +178,13 @@ pub(crate) fn vertex_stage(
 
 /// The vertex stage of the frame: every vertex of every draw item once, in tasks of 8192
 /// vertices, into `proj`, `clip` and `vary` (one entry per vertex, items one after another).
-/// An item with `slots` (its mesh's setup [`order`](super::order)) has its vertices in that
-/// order: entry `s` of the item is vertex `slots[s]`.
+/// An item with an order (its mesh's setup [`order`](super::order)) has its vertices in that
+/// order: entry `s` of the item is vertex `slots[s]`, read from the order's copy of the
+/// positions and normals.
 pub(crate) fn run(
     ctx: &FrameCtx<'_>,
     workers: Workers,
-    slots: &[Option<&[u32]>],
+    slots: &[Option<Order<'_>>],
     proj: &mut Vec<Projected>,
     clip: &mut Vec<Vec4>,
     vary: &mut Vec<Varying>,
@@ -203,9 +217,10 @@ pub(crate) fn run(
         let mesh = &ctx.scene.meshes[ctx.scene.items[*item].mesh];
         let out = p.iter_mut().zip(c.iter_mut()).zip(v.iter_mut());
         match slots.get(*item).copied().flatten() {
-            Some(slots) => {
-                for (&vertex, ((po, co), vo)) in slots[*start..].iter().zip(out) {
-                    (*po, *co, *vo) = vertex_stage(ctx, *item, mesh, vertex as usize);
+            Some(order) => {
+                let slots = order.slots[*start..].iter().zip(&order.vertices[*start..]);
+                for ((&vertex, &pn), ((po, co), vo)) in slots.zip(out) {
+                    (*po, *co, *vo) = vertex_stage_of(ctx, *item, mesh, vertex as usize, pn);
                 }
             }
             None => {

@@ -15,6 +15,10 @@ use glam::Vec3;
 /// Meshes with fewer triangles are set up in their own order.
 pub(crate) const MIN_TRIANGLES: usize = 16_384;
 
+/// Meshes with more triangles are set up in their own order too: the order and its copies
+/// take about 60 bytes per triangle, which a mesh this large should not have to find.
+pub(crate) const MAX_TRIANGLES: usize = 1 << 22;
+
 /// The setup order of one mesh, kept by the renderer from frame to frame.
 #[derive(Debug, Default)]
 pub(crate) struct MeshOrder {
@@ -48,9 +52,10 @@ pub(crate) struct Order<'a> {
 
 impl MeshOrder {
     /// The setup order for `mesh`, remade when its triangles changed; `None` where the mesh's
-    /// own order is kept (a small mesh, or one whose consecutive triangles are neighbours).
+    /// own order is kept (a small or a very large mesh, or one whose consecutive triangles are
+    /// neighbours).
     pub(crate) fn update(&mut self, mesh: &Mesh) -> Option<Order<'_>> {
-        if mesh.triangles.len() < MIN_TRIANGLES {
+        if !(MIN_TRIANGLES..=MAX_TRIANGLES).contains(&mesh.triangles.len()) {
             *self = Self::default();
             return None;
         }

@@ -6,6 +6,9 @@
 //! mesh instead of the built-in sphere, fitted and lit the same way (the scanned meshes of the
 //! peer benchmark, `scripts/peer_bench.py`).
 
+#[path = "shared/mesh_file.rs"]
+mod mesh_file;
+
 use cg_core::render::bench::BenchScene;
 use cg_core::render::{Framebuffer, Mesh, Renderer, Texturing, Workers};
 use cg_core::texture::{Filter, Image, MaterialTexture, MipMode, Sampler, Texture};
@@ -16,27 +19,13 @@ fn main() {
     let frames: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(20);
     let threads: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
     let mesh = match std::env::var("MESH") {
-        Ok(path) => {
-            let Ok(bytes) = std::fs::read(&path) else {
-                eprintln!("frame_profile: cannot read {path}");
+        Ok(path) => match mesh_file::read(&path) {
+            Ok(m) => m,
+            Err(e) => {
+                eprintln!("frame_profile: {e}");
                 return;
-            };
-            let off = std::path::Path::new(&path)
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("off"));
-            let m = if off {
-                Mesh::from_off(&String::from_utf8_lossy(&bytes))
-            } else {
-                Mesh::from_obj(&bytes, &mut |_| None)
-            };
-            match m {
-                Ok(m) => m,
-                Err(e) => {
-                    eprintln!("frame_profile: {path}: {e}");
-                    return;
-                }
             }
-        }
+        },
         Err(_) => Mesh::bench_default(),
     };
     let mut scene = BenchScene::new(mesh, distance);

@@ -22,6 +22,9 @@
 //! light of the bench: 1), so the fragment shader is
 //! `ambient + max(n·l, 0)·diffuse + max(r·l, 0)^shininess·specular` with `r = 2(n·v)n − v`.
 
+#[path = "shared/mesh_file.rs"]
+mod mesh_file;
+
 use cg_core::render::bench::BenchScene;
 use cg_core::render::{LightKind, Mesh, transform};
 use glam::DMat4;
@@ -30,18 +33,7 @@ use std::io::Write;
 fn mesh(arg: Option<&str>) -> Result<Mesh, String> {
     match arg {
         None | Some("sphere") => Ok(Mesh::bench_default()),
-        Some(path) => {
-            let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
-            let off = std::path::Path::new(path)
-                .extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("off"));
-            let m = if off {
-                Mesh::from_off(&String::from_utf8_lossy(&bytes))
-            } else {
-                Mesh::from_obj(&bytes, &mut |_| None)
-            };
-            m.map_err(|e| format!("{path}: {e}"))
-        }
+        Some(path) => mesh_file::read(path),
     }
 }
 

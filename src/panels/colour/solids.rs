@@ -487,10 +487,12 @@ fn draw(p: &mut Painter, s: &Solid, renderer: &mut Renderer, d: &SolidData) {
         };
         let wdt = p.text_width(&s, 11.0);
         let right = at[0] + 12.0 * p.ppp + wdt < p.width() - 4.0 * p.ppp;
+        // Right of the point where it fits, else left of it, but never past the left edge (a
+        // small view at a laptop's size cut "(hidden)" labels off there).
         let (x, align) = if right {
             (at[0] + 12.0 * p.ppp, Align::Left)
         } else {
-            (at[0] - 12.0 * p.ppp, Align::Right)
+            ((at[0] - 12.0 * p.ppp).max(wdt + 4.0 * p.ppp), Align::Right)
         };
         p.label([x, at[1] - 12.0 * p.ppp], &s, pal.tag(11.0, 0.9), align);
     }
